@@ -1,0 +1,693 @@
+//! The closed-form pose solver (thesis §2.1, rewritten in vector form).
+//!
+//! All geometry is in the corner frame (see [`crate::frame`]): x forward, y outboard, z up.
+//!
+//! A pose is found in four closed-form steps, each one square root:
+//!
+//! 1. **Lower arm.** LCA3 moves on the circle about the pivot axis LCA1–LCA2. For a given
+//!    vertical position of LCA3 the circle point is found from `a cos θ + b sin θ = s`
+//!    without trigonometry.
+//! 2. **Upper arm.** UCA3 lies on the circle about UCA1–UCA2 and on the sphere of radius
+//!    |UCA3 − LCA3| about LCA3: a circle–circle intersection in the upper arm's plane.
+//! 3. **Tie rod.** TR2 lies on the circle about the kingpin axis LCA3–UCA3 (fixed in the
+//!    upright) and on the sphere of radius |TR2 − TR1| about the (steered) TR1.
+//! 4. **Upright.** LCA3, UCA3 and TR2 fix the upright; WCN and SPN are carried in its
+//!    orthonormal frame, and the contact patch is the lowest point of the wheel circle with
+//!    respect to the body vertical (thesis eq. 87 with `v0` pointing down).
+//!
+//! Of the two intersections in steps 1–3, the solver keeps the one on the *same branch as the
+//! reference position*: the branch sign is a constant of the geometry computed once, so a sweep
+//! never flips branch. Where the circles no longer meet the pose is an error naming the joint.
+
+use crate::hardpoints::{Hardpoint, Hardpoints, Point};
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// Shortest length (mm) that is not treated as zero when checking the geometry.
+pub const LENGTH_EPS: f64 = 1e-6;
+
+/// Tolerance (mm) of the wheel-centre travel solve.
+pub const TRAVEL_TOL: f64 = 1e-9;
+
+/// What the travel of a pose measures.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum TravelAt {
+    /// Vertical (body z) displacement of the wheel centre from the reference pose.
+    #[default]
+    #[serde(alias = "wheel-centre", alias = "wheel_center", alias = "wheel-center")]
+    WheelCentre,
+    /// Vertical (body z) displacement of the lower ball joint LCA3 (the thesis's definition).
+    Lca3,
+}
+
+impl TravelAt {
+    /// The name used in files (`"wheel_centre"`, `"lca3"`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            TravelAt::WheelCentre => "wheel_centre",
+            TravelAt::Lca3 => "lca3",
+        }
+    }
+}
+
+impl fmt::Display for TravelAt {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A joint whose position the solver computes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Joint {
+    /// The lower ball joint (lower arm circle at the requested height).
+    Lca3,
+    /// The upper ball joint (upper arm circle and kingpin sphere).
+    Uca3,
+    /// The tie-rod outer end (steering-arm circle and tie-rod sphere).
+    Tr2,
+}
+
+impl Joint {
+    /// The hardpoint this joint is.
+    pub const fn hardpoint(self) -> Hardpoint {
+        match self {
+            Joint::Lca3 => Hardpoint::Lca3,
+            Joint::Uca3 => Hardpoint::Uca3,
+            Joint::Tr2 => Hardpoint::Tr2,
+        }
+    }
+
+    const fn why(self) -> &'static str {
+        match self {
+            Joint::Lca3 => "the lower arm cannot lift the ball joint that far",
+            Joint::Uca3 => "the upper arm circle and the kingpin-length sphere about LCA3 do not meet",
+            Joint::Tr2 => "the steering-arm circle and the tie-rod-length sphere about TR1 do not meet",
+        }
+    }
+}
+
+/// A pose that cannot be assembled.
+///
+/// ```
+/// # use hardpoint_kinematics::{Joint, PoseError};
+/// let e = PoseError::Unreachable { joint: Joint::Uca3, travel: 120.0, steer: 0.0 };
+/// assert!(e.to_string().starts_with("UCA3 cannot be assembled at travel 120 mm, steer 0 mm"));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum PoseError {
+    /// The named joint has no position: circle and sphere (or circle and plane) do not meet.
+    #[error("{} cannot be assembled at travel {travel} mm, steer {steer} mm: {}", joint.hardpoint(), joint.why())]
+    Unreachable {
+        /// The joint that cannot close.
+        joint: Joint,
+        /// Requested travel (mm), as measured by the request's [`TravelAt`].
+        travel: f64,
+        /// Requested rack displacement (mm, positive towards the vehicle's right).
+        steer: f64,
+    },
+    /// The travel or steer is not a finite number.
+    #[error("travel ({travel}) and steer ({steer}) must be finite numbers")]
+    NotFinite {
+        /// Requested travel.
+        travel: f64,
+        /// Requested steer.
+        steer: f64,
+    },
+    /// The wheel-centre travel solve did not converge.
+    #[error("no pose has wheel-centre travel {travel} mm at steer {steer} mm: the wheel centre cannot move that far")]
+    WheelCentreTravel {
+        /// Requested wheel-centre travel.
+        travel: f64,
+        /// Requested steer.
+        steer: f64,
+    },
+}
+
+/// A corner whose hardpoints do not form a working double wishbone.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum GeometryError {
+    /// A hardpoint is not a finite number.
+    #[error("{0} has a coordinate that is not a finite number")]
+    NotFinite(Hardpoint),
+    /// Two points that must be apart coincide.
+    #[error("{a} and {b} coincide ({what})")]
+    Coincident {
+        /// First point.
+        a: Hardpoint,
+        /// Second point.
+        b: Hardpoint,
+        /// What this breaks.
+        what: &'static str,
+    },
+    /// A point lies on an axis it must be off.
+    #[error("{point} lies on the {a}–{b} axis ({what})")]
+    OnAxis {
+        /// The point.
+        point: Hardpoint,
+        /// First point of the axis.
+        a: Hardpoint,
+        /// Second point of the axis.
+        b: Hardpoint,
+        /// What this breaks.
+        what: &'static str,
+    },
+    /// The corner's outboard points are not on one side of the centreline.
+    #[error("{0}")]
+    Side(String),
+    /// The corner does not assemble, or assembles at a dead point, in the reference position.
+    #[error("the corner does not assemble at the reference position: {0}")]
+    Reference(String),
+    /// The wheel radius is not positive.
+    #[error("wheel radius must be positive, got {0} mm")]
+    WheelRadius(f64),
+}
+
+/// A solved position of the corner, in the corner frame (x forward, y outboard, z up; mm).
+///
+/// The inner pivots LCA1, LCA2, UCA1, UCA2 are fixed to the body and are found in
+/// [`Corner::reference`]; TR1 moves only with the steering rack.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// Lower ball joint.
+    pub lca3: Point,
+    /// Upper ball joint.
+    pub uca3: Point,
+    /// Tie-rod inner end, moved by the rack.
+    pub tr1: Point,
+    /// Tie-rod outer end.
+    pub tr2: Point,
+    /// Wheel centre.
+    pub wcn: Point,
+    /// Spin-axis point.
+    pub spn: Point,
+    /// Contact patch: lowest point of the wheel circle w.r.t. the body vertical.
+    pub cp: Point,
+    /// Vertical displacement of LCA3 from the reference (mm, up positive).
+    pub lca3_travel: f64,
+    /// Rack displacement of this pose in the corner frame (mm, positive outboard).
+    pub rack_outboard: f64,
+}
+
+impl Pose {
+    /// The position of a hardpoint in this pose, with the body-fixed pivots taken from `corner`.
+    pub fn point(&self, corner: &Corner, h: Hardpoint) -> Point {
+        match h {
+            Hardpoint::Lca3 => self.lca3,
+            Hardpoint::Uca3 => self.uca3,
+            Hardpoint::Tr1 => self.tr1,
+            Hardpoint::Tr2 => self.tr2,
+            Hardpoint::Wcn => self.wcn,
+            Hardpoint::Spn => self.spn,
+            fixed => corner.reference()[fixed],
+        }
+    }
+
+    /// Unit spin axis, pointing outboard (from SPN towards WCN).
+    #[inline]
+    pub fn spin_axis(&self) -> Point {
+        (self.wcn - self.spn).normalize()
+    }
+}
+
+/// A circle in space: centre, and two orthogonal in-plane radius vectors (length = radius).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Circle {
+    centre: Point,
+    e1: Point,
+    e2: Point,
+}
+
+/// A corner prepared for solving: the constants of its mechanism (thesis §2.1.1).
+///
+/// ```
+/// use hardpoint_kinematics::{Corner, Hardpoints, Side, TravelAt};
+/// // VulpesR rear left, converted to the corner frame (x forward, y outboard, z up).
+/// let hp = Hardpoints::from_arrays([
+///     [-2038.67, 411.71, 132.32], [-2241.15, 408.20, 126.21], [-2135.0, 600.0, 140.0],
+///     [-2040.56, 416.25, 275.20], [-2241.48, 417.31, 270.74], [-2153.0, 578.0, 315.0],
+///     [-2234.8, 411.45, 194.6], [-2225.0, 582.0, 220.0], [-2143.6, 620.5, 220.07],
+///     [-2143.6, 595.5, 219.34],
+/// ]);
+/// let corner = Corner::new(&hp, Side::Left, 210.0)?;
+/// let up = corner.solve(30.0, 0.0, TravelAt::Lca3)?;
+/// assert!((up.lca3.z - 170.0).abs() < 1e-12);
+/// // Link lengths are kept.
+/// let l = |a: hardpoint_kinematics::Point, b| (a - b).norm();
+/// assert!((l(up.uca3, up.lca3) - l(hp.0[5], hp.0[2])).abs() < 1e-9);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Corner {
+    reference: Hardpoints,
+    side: Side,
+    wheel_radius: f64,
+    /// LCA3 circle about LCA1–LCA2, `e1` through the reference LCA3.
+    lower: Circle,
+    /// Branch sign of the lower arm.
+    lower_sign: f64,
+    /// UCA3 circle about UCA1–UCA2, `e1` through the reference UCA3.
+    upper: Circle,
+    upper_radius2: f64,
+    upper_sign: f64,
+    /// |UCA3 − LCA3|.
+    kingpin_len: f64,
+    /// Distance from LCA3 along the kingpin axis to TR2's projection on it.
+    steer_arm_offset: f64,
+    /// Distance of TR2 from the kingpin axis.
+    steer_arm_radius: f64,
+    /// |TR2 − TR1|² at the reference.
+    tie_rod_len2: f64,
+    tie_rod_sign: f64,
+    /// WCN and SPN in the upright frame (kingpin, steering arm, normal) relative to LCA3.
+    wcn_local: Point,
+    spn_local: Point,
+}
+
+use crate::frame::Side;
+
+#[inline]
+fn sign(x: f64) -> f64 {
+    if x < 0.0 { -1.0 } else { 1.0 }
+}
+
+/// The intersection of the circle of radius `r` about the origin with the circle of radius
+/// `rho` (given as `rho2 = rho²`) about `q = (qx, qy)` in a plane, on branch `sign`.
+/// Returns the point scaled by `1/r` (a unit vector), or `None` if they do not meet.
+#[inline]
+fn circle_circle(r2: f64, rho2: f64, qx: f64, qy: f64, branch: f64) -> Option<(f64, f64)> {
+    let q2 = qx * qx + qy * qy;
+    let k = 0.5 * (r2 - rho2 + q2);
+    let disc = r2 * q2 - k * k;
+    if disc.is_nan() || disc < 0.0 || q2 == 0.0 {
+        return None;
+    }
+    let root = branch * disc.sqrt();
+    let inv = 1.0 / q2;
+    // point = (k q + root q⊥) / |q|², q⊥ = (−qy, qx)
+    Some(((k * qx - root * qy) * inv, (k * qy + root * qx) * inv))
+}
+
+impl Corner {
+    /// Prepares a corner from its ten hardpoints **in the corner frame**, the side it is on
+    /// and the loaded wheel radius (mm). Checks that the mechanism is not degenerate and that it
+    /// assembles robustly (not at a dead point) in the reference position.
+    pub fn new(hp: &Hardpoints, side: Side, wheel_radius: f64) -> Result<Corner, GeometryError> {
+        use Hardpoint::*;
+        for (h, p) in hp.iter() {
+            if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
+                return Err(GeometryError::NotFinite(h));
+            }
+        }
+        if !(wheel_radius.is_finite() && wheel_radius > 0.0) {
+            return Err(GeometryError::WheelRadius(wheel_radius));
+        }
+        let coincident = |a: Hardpoint, b: Hardpoint, what| {
+            if (hp[a] - hp[b]).norm() < LENGTH_EPS {
+                Err(GeometryError::Coincident { a, b, what })
+            } else {
+                Ok(())
+            }
+        };
+        coincident(Lca1, Lca2, "the lower arm pivot axis is undefined")?;
+        coincident(Uca1, Uca2, "the upper arm pivot axis is undefined")?;
+        coincident(Lca3, Uca3, "the kingpin axis is undefined")?;
+        coincident(Tr1, Tr2, "the tie rod has zero length")?;
+        coincident(Wcn, Spn, "the spin axis is undefined")?;
+        if hp[Wcn].y <= 0.0 {
+            return Err(GeometryError::Side(format!(
+                "WCN must be off the vehicle centreline (lateral coordinate {})",
+                hp[Wcn].y
+            )));
+        }
+        if hp[Wcn].y - hp[Spn].y <= 0.0 {
+            return Err(GeometryError::Side(
+                "SPN must be inboard of WCN (it marks the inboard direction of the spin axis)"
+                    .into(),
+            ));
+        }
+
+        // 1. Lower arm circle.
+        let (lower, _) = arm_circle(hp, Lca1, Lca2, Lca3)?;
+        let b = lower.e2.z;
+        if b.abs() < LENGTH_EPS {
+            return Err(GeometryError::Reference(
+                "the lower arm is at the top or bottom of its arc (LCA3 cannot move both up and down)"
+                    .into(),
+            ));
+        }
+        // Branch continuous with θ = 0 (see `solve_lca3`).
+        let lower_sign = -sign(b);
+
+        // 2. Upper arm circle and kingpin sphere.
+        let (upper, upper_r) = arm_circle(hp, Uca1, Uca2, Uca3)?;
+        let kingpin_len = (hp[Uca3] - hp[Lca3]).norm();
+        let q = hp[Lca3] - upper.centre;
+        let qy = q.dot(&upper.e2) / upper_r;
+        if qy.abs() < LENGTH_EPS {
+            return Err(GeometryError::Reference(
+                "the upper arm and the kingpin are at a dead point (UCA3's two solutions coincide)"
+                    .into(),
+            ));
+        }
+        let upper_sign = sign(-qy);
+
+        // 3. Upright frame and steering arm.
+        let kp = (hp[Uca3] - hp[Lca3]) / kingpin_len;
+        let rel = hp[Tr2] - hp[Lca3];
+        let steer_arm_offset = rel.dot(&kp);
+        let arm = rel - kp * steer_arm_offset;
+        let steer_arm_radius = arm.norm();
+        if steer_arm_radius < LENGTH_EPS {
+            return Err(GeometryError::OnAxis {
+                point: Tr2,
+                a: Lca3,
+                b: Uca3,
+                what: "the upright is not a rigid triangle and cannot be steered",
+            });
+        }
+        let m = arm / steer_arm_radius;
+        let n = kp.cross(&m);
+        let local = |p: Point| {
+            let d = p - hp[Lca3];
+            Point::new(d.dot(&kp), d.dot(&m), d.dot(&n))
+        };
+        let tie_rod_len2 = (hp[Tr2] - hp[Tr1]).norm_squared();
+        // Branch of TR2: the sign of its component along kp × (TR1 − c)⊥.
+        let c = hp[Lca3] + kp * steer_arm_offset;
+        let v = hp[Tr1] - c;
+        let v_perp = v - kp * v.dot(&kp);
+        if v_perp.norm() < LENGTH_EPS {
+            return Err(GeometryError::Reference(
+                "TR1 lies on the kingpin axis, so the tie rod cannot steer the upright".into(),
+            ));
+        }
+        let y_ref = (hp[Tr2] - c).dot(&kp.cross(&v_perp)) / v_perp.norm();
+        if y_ref.abs() < LENGTH_EPS {
+            return Err(GeometryError::Reference(
+                "the tie rod and the steering arm are in line (dead point of the steering)".into(),
+            ));
+        }
+
+        Ok(Corner {
+            reference: *hp,
+            side,
+            wheel_radius,
+            lower,
+            lower_sign,
+            upper,
+            upper_radius2: upper_r * upper_r,
+            upper_sign,
+            kingpin_len,
+            steer_arm_offset,
+            steer_arm_radius,
+            tie_rod_len2,
+            tie_rod_sign: sign(y_ref),
+            wcn_local: local(hp[Wcn]),
+            spn_local: local(hp[Spn]),
+        })
+    }
+
+    /// The reference hardpoints (corner frame).
+    pub fn reference(&self) -> &Hardpoints {
+        &self.reference
+    }
+
+    /// The side of the vehicle this corner is on.
+    pub fn side(&self) -> Side {
+        self.side
+    }
+
+    /// The loaded wheel radius (mm).
+    pub fn wheel_radius(&self) -> f64 {
+        self.wheel_radius
+    }
+
+    /// The rack displacement in this corner's frame (positive outboard) for a steer input
+    /// (positive when the rack moves towards the vehicle's right).
+    #[inline]
+    pub fn rack_outboard(&self, steer: f64) -> f64 {
+        match self.side {
+            Side::Left => -steer,
+            Side::Right => steer,
+        }
+    }
+
+    /// The reference pose (travel 0, steer 0): the input points themselves.
+    pub fn reference_pose(&self) -> Pose {
+        let hp = &self.reference;
+        let wcn = hp[Hardpoint::Wcn];
+        let spn = hp[Hardpoint::Spn];
+        Pose {
+            lca3: hp[Hardpoint::Lca3],
+            uca3: hp[Hardpoint::Uca3],
+            tr1: hp[Hardpoint::Tr1],
+            tr2: hp[Hardpoint::Tr2],
+            wcn,
+            spn,
+            cp: self.contact_patch(&wcn, &spn),
+            lca3_travel: 0.0,
+            rack_outboard: 0.0,
+        }
+    }
+
+    /// The range of LCA3 travel (mm) the lower arm allows: the lowest and highest point of its
+    /// circle relative to the reference.
+    pub fn lca3_travel_range(&self) -> (f64, f64) {
+        let r = self.lower.e1.z.hypot(self.lower.e2.z);
+        let z0 = self.reference[Hardpoint::Lca3].z - self.lower.centre.z;
+        (-r - z0, r - z0)
+    }
+
+    /// Solves the pose at `travel` (mm, bump positive, measured as `at` says) and `steer`
+    /// (rack displacement in mm, positive towards the vehicle's right).
+    pub fn solve(&self, travel: f64, steer: f64, at: TravelAt) -> Result<Pose, PoseError> {
+        self.solve_rack(travel, self.rack_outboard(steer), at)
+            .map_err(|e| fix_steer(e, steer))
+    }
+
+    /// Like [`Corner::solve`], but with the rack displacement given in this corner's frame
+    /// (positive outboard). The mirrored opposite corner of an axle is solved with the negated
+    /// rack displacement of this one.
+    pub fn solve_rack(
+        &self,
+        travel: f64,
+        rack_outboard: f64,
+        at: TravelAt,
+    ) -> Result<Pose, PoseError> {
+        if !(travel.is_finite() && rack_outboard.is_finite()) {
+            return Err(PoseError::NotFinite {
+                travel,
+                steer: rack_outboard,
+            });
+        }
+        match at {
+            TravelAt::Lca3 => self.solve_lca3(travel, rack_outboard),
+            TravelAt::WheelCentre => self.solve_wheel_centre(travel, rack_outboard),
+        }
+    }
+
+    /// Closed-form pose at LCA3 travel `t` (mm, up positive) and corner-frame rack
+    /// displacement `rack` (mm, positive outboard).
+    pub fn solve_lca3(&self, t: f64, rack: f64) -> Result<Pose, PoseError> {
+        let err = |joint| PoseError::Unreachable {
+            joint,
+            travel: t,
+            steer: rack,
+        };
+        let hp = &self.reference;
+        // 1. Lower arm: z(θ) = c_z + a cosθ + b sinθ with (a, b) = (e1.z, e2.z).
+        let lo = &self.lower;
+        let (a, b) = (lo.e1.z, lo.e2.z);
+        let s = (hp[Hardpoint::Lca3].z + t) - lo.centre.z;
+        let r2 = a * a + b * b;
+        let disc = r2 - s * s;
+        if disc.is_nan() || disc < 0.0 {
+            return Err(err(Joint::Lca3));
+        }
+        let root = self.lower_sign * disc.sqrt();
+        let inv = 1.0 / r2;
+        let cos = (s * a - root * b) * inv;
+        let sin = (s * b + root * a) * inv;
+        let lca3 = lo.centre + lo.e1 * cos + lo.e2 * sin;
+
+        // 2. Upper arm: circle (radius r_u about its centre) ∩ sphere(LCA3, kingpin length).
+        let up = &self.upper;
+        let q = lca3 - up.centre;
+        let r2u = self.upper_radius2;
+        // In-plane coordinates scaled by r_u (e1, e2 have length r_u).
+        let qx = q.dot(&up.e1) / r2u;
+        let qy = q.dot(&up.e2) / r2u;
+        let axis_dist2 = q.norm_squared() - (qx * qx + qy * qy) * r2u;
+        let rho2 = self.kingpin_len * self.kingpin_len - axis_dist2;
+        // Work in units of r_u: unit circle vs circle of radius² rho2/r2u about (qx, qy).
+        let (u, v) = circle_circle(1.0, rho2 / r2u, qx, qy, self.upper_sign)
+            .ok_or_else(|| err(Joint::Uca3))?;
+        let uca3 = up.centre + up.e1 * u + up.e2 * v;
+
+        // 3. Tie rod: steering-arm circle about the kingpin axis ∩ sphere(TR1, tie-rod length).
+        let kp = (uca3 - lca3) / self.kingpin_len;
+        let c = lca3 + kp * self.steer_arm_offset;
+        let mut tr1 = hp[Hardpoint::Tr1];
+        tr1.y += rack;
+        let w = tr1 - c;
+        let h = w.dot(&kp);
+        let w_perp = w - kp * h;
+        let p2 = w_perp.norm_squared();
+        let rs = self.steer_arm_radius;
+        let rho2 = self.tie_rod_len2 - h * h;
+        let (x, y) = circle_circle(rs * rs, rho2, p2.sqrt(), 0.0, self.tie_rod_sign)
+            .ok_or_else(|| err(Joint::Tr2))?;
+        // (x, y) are in the basis (b1, b2) = (w⊥/|w⊥|, kp × b1), in mm.
+        let inv_p = 1.0 / p2.sqrt();
+        let b1 = w_perp * inv_p;
+        let b2 = kp.cross(&b1);
+        let m = (b1 * x + b2 * y) / rs;
+        let tr2 = c + m * rs;
+
+        // 4. Upright frame carries WCN and SPN.
+        let n = kp.cross(&m);
+        let carry = |l: &Point| lca3 + kp * l.x + m * l.y + n * l.z;
+        let wcn = carry(&self.wcn_local);
+        let spn = carry(&self.spn_local);
+        Ok(Pose {
+            lca3,
+            uca3,
+            tr1,
+            tr2,
+            wcn,
+            spn,
+            cp: self.contact_patch(&wcn, &spn),
+            lca3_travel: t,
+            rack_outboard: rack,
+        })
+    }
+
+    /// The contact patch of a wheel with centre `wcn` and spin-axis point `spn`: the lowest
+    /// point (body vertical) of the circle of the wheel radius about the spin axis.
+    #[inline]
+    pub fn contact_patch(&self, wcn: &Point, spn: &Point) -> Point {
+        let a = (wcn - spn).normalize();
+        // d = −ẑ + (ẑ·a) a, |d| = sqrt(1 − a_z²)
+        let d = Point::new(a.z * a.x, a.z * a.y, a.z * a.z - 1.0);
+        wcn + d * (self.wheel_radius / (1.0 - a.z * a.z).sqrt())
+    }
+
+    /// Finds the LCA3 travel that puts the wheel centre at `travel` above its reference height,
+    /// by a safeguarded secant iteration to [`TRAVEL_TOL`].
+    fn solve_wheel_centre(&self, travel: f64, rack: f64) -> Result<Pose, PoseError> {
+        let z_ref = self.reference[Hardpoint::Wcn].z;
+        let (lo, hi) = self.lca3_travel_range();
+        let fail = PoseError::WheelCentreTravel {
+            travel,
+            steer: rack,
+        };
+        let g = |t: f64| -> Result<(Pose, f64), PoseError> {
+            let p = self
+                .solve_lca3(t, rack)
+                .map_err(|e| retravel(e, travel))?;
+            let r = p.wcn.z - z_ref - travel;
+            Ok((p, r))
+        };
+        // Start from the reference with the local wheel-centre/LCA3 motion ratio.
+        let (mut t0, mut r0) = (0.0, g(0.0)?.1);
+        if r0.abs() <= TRAVEL_TOL {
+            return Ok(g(0.0)?.0);
+        }
+        let mut slope = {
+            let d = 1e-3;
+            let (_, rp) = g(d)?;
+            let (_, rm) = g(-d)?;
+            (rp - rm) / (2.0 * d)
+        };
+        if !(slope.abs() > 1e-9) {
+            return Err(fail);
+        }
+        let mut t1 = (t0 - r0 / slope).clamp(lo, hi);
+        let mut last_err = fail;
+        for _ in 0..100 {
+            match g(t1) {
+                Ok((pose, r1)) => {
+                    if r1.abs() <= TRAVEL_TOL {
+                        return Ok(pose);
+                    }
+                    let dt = t1 - t0;
+                    if dt != 0.0 {
+                        let s = (r1 - r0) / dt;
+                        if s.abs() > 1e-9 && s.signum() == slope.signum() {
+                            slope = s;
+                        }
+                    }
+                    t0 = t1;
+                    r0 = r1;
+                    let next = (t1 - r1 / slope).clamp(lo, hi);
+                    if next == t1 {
+                        // Pinned at the end of the arm's range: unreachable.
+                        return Err(fail);
+                    }
+                    t1 = next;
+                }
+                Err(e) => {
+                    // Overshot into a region that does not assemble: back off halfway.
+                    last_err = e;
+                    t1 = 0.5 * (t0 + t1);
+                    if (t1 - t0).abs() < 1e-12 {
+                        return Err(last_err);
+                    }
+                }
+            }
+        }
+        Err(last_err)
+    }
+}
+
+/// Reports the user's travel (not the internal LCA3 travel) in errors of a wheel-centre solve.
+fn retravel(e: PoseError, travel: f64) -> PoseError {
+    match e {
+        PoseError::Unreachable { joint, steer, .. } => PoseError::Unreachable {
+            joint,
+            travel,
+            steer,
+        },
+        other => other,
+    }
+}
+
+/// Reports the user's steer (not the corner-frame rack displacement) in errors.
+fn fix_steer(e: PoseError, steer: f64) -> PoseError {
+    match e {
+        PoseError::Unreachable { joint, travel, .. } => PoseError::Unreachable {
+            joint,
+            travel,
+            steer,
+        },
+        PoseError::NotFinite { travel, .. } => PoseError::NotFinite { travel, steer },
+        PoseError::WheelCentreTravel { travel, .. } => {
+            PoseError::WheelCentreTravel { travel, steer }
+        }
+    }
+}
+
+/// The circle that `outer` describes about the axis `inner1`–`inner2`; `e1` points to `outer`.
+fn arm_circle(
+    hp: &Hardpoints,
+    inner1: Hardpoint,
+    inner2: Hardpoint,
+    outer: Hardpoint,
+) -> Result<(Circle, f64), GeometryError> {
+    let axis = (hp[inner1] - hp[inner2]).normalize();
+    let rel = hp[outer] - hp[inner1];
+    let centre = hp[inner1] + axis * rel.dot(&axis);
+    let e1 = hp[outer] - centre;
+    let r = e1.norm();
+    if r < LENGTH_EPS {
+        return Err(GeometryError::OnAxis {
+            point: outer,
+            a: inner1,
+            b: inner2,
+            what: "the arm has no lever to move it",
+        });
+    }
+    let e2 = axis.cross(&e1);
+    Ok((Circle { centre, e1, e2 }, r))
+}
