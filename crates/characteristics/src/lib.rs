@@ -1,1 +1,41 @@
+//! # hardpoint-characteristics
+//!
+//! Every suspension characteristic of the FS-BMK thesis (Table 2) and the ones engineers read
+//! next, computed from solved poses of [`hardpoint_kinematics`].
+//!
+//! ```
+//! use hardpoint_characteristics::{Analyzer, Characteristic};
+//! use hardpoint_kinematics::{Mode, Suspension, TravelAt};
+//!
+//! let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
+//! let analyzer = Analyzer::new(&susp)?;
+//! let up = analyzer.position(30.0, 0.0, Mode::Roll, TravelAt::Lca3)?;
+//! let camber = up.characteristics.camber;
+//! assert!((camber - -0.9786).abs() < 1e-4);
+//! assert_eq!(up.characteristics.get(Characteristic::Camber), Some(camber));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! ## Frames and signs
+//! All characteristics are computed in the corner frame of the modelled wheel (x forward,
+//! y outboard, z up; see [`hardpoint_kinematics::frame`]), so they do not depend on the
+//! file's frame or on the side of the vehicle.
+//!
+//! Angles are measured in the pose's **ground frame**: `x_g` is the vehicle's longitudinal
+//! axis, `z_g` the ground normal (up) and `y_g = z_g × x_g` lateral, outboard. In
+//! [`Mode::Roll`] the ground plane contains the vehicle's x axis and both contact patches
+//! (the opposite wheel being the mirror image at the opposite travel); in [`Mode::Bump`] it is
+//! the body-horizontal plane through the contact patch.
+//!
+//! Signs follow SAE J670 / Milliken. Where the FS-BMK thesis prints another sign, the
+//! characteristic's documentation says so. See [`Characteristics`] for each definition.
 
+#![warn(missing_docs)]
+
+mod analyzer;
+mod characteristic;
+mod compute;
+
+pub use analyzer::{Analyzer, Params, Position};
+pub use characteristic::{Characteristic, UnknownCharacteristic};
+pub use compute::{Characteristics, compute};

@@ -114,6 +114,16 @@ pub enum PoseError {
         /// Requested steer.
         steer: f64,
     },
+    /// The opposite wheel of the axle cannot be assembled (its own travel and steer given).
+    #[error("the opposite wheel cannot be assembled: {} at its travel {travel} mm, steer {steer} mm: {}", joint.hardpoint(), joint.why())]
+    OppositeWheel {
+        /// The joint that cannot close.
+        joint: Joint,
+        /// The opposite wheel's travel (mm).
+        travel: f64,
+        /// The rack displacement (mm, positive towards the vehicle's right).
+        steer: f64,
+    },
     /// The wheel-centre travel solve did not converge.
     #[error("no pose has wheel-centre travel {travel} mm at steer {steer} mm: the wheel centre cannot move that far")]
     WheelCentreTravel {
@@ -490,6 +500,10 @@ impl Corner {
     /// Closed-form pose at LCA3 travel `t` (mm, up positive) and corner-frame rack
     /// displacement `rack` (mm, positive outboard).
     pub fn solve_lca3(&self, t: f64, rack: f64) -> Result<Pose, PoseError> {
+        if t == 0.0 && rack == 0.0 {
+            // Exactly the input, not merely to rounding.
+            return Ok(self.reference_pose());
+        }
         let err = |joint| PoseError::Unreachable {
             joint,
             travel: t,
@@ -665,6 +679,11 @@ fn fix_steer(e: PoseError, steer: f64) -> PoseError {
         PoseError::WheelCentreTravel { travel, .. } => {
             PoseError::WheelCentreTravel { travel, steer }
         }
+        PoseError::OppositeWheel { joint, travel, .. } => PoseError::OppositeWheel {
+            joint,
+            travel,
+            steer,
+        },
     }
 }
 

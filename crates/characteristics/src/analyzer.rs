@@ -1,0 +1,160 @@
+//! Solving positions of the axle and computing their characteristics.
+
+use crate::compute::{Characteristics, compute};
+use hardpoint_kinematics::{
+    Axle, Corner, GeometryError, Mode, Pose, PoseError, Suspension, TravelAt, Vehicle,
+};
+
+/// The constant parameters of an analysis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// Axle of the corner (names and signs of the anti-features and wheelbase change).
+    pub axle: Axle,
+    /// Vehicle parameters (anti-features).
+    pub vehicle: Vehicle,
+}
+
+/// One solved position of the axle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Position {
+    /// Requested travel (mm, bump positive).
+    pub travel: f64,
+    /// Requested rack displacement (mm, positive towards the vehicle's right).
+    pub steer: f64,
+    /// The modelled corner's pose (corner frame).
+    pub pose: Pose,
+    /// The opposite corner's pose, in its own corner frame (mirror it for vehicle coordinates).
+    pub other: Pose,
+    /// The characteristics of the modelled corner.
+    pub characteristics: Characteristics,
+}
+
+/// A corner ready for analysis: the solver plus the vehicle parameters.
+///
+/// ```
+/// use hardpoint_characteristics::Analyzer;
+/// use hardpoint_kinematics::{Suspension, TravelAt};
+/// let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
+/// let [down, reference, up] = Analyzer::new(&susp)?.roll3(30.0, TravelAt::Lca3)?;
+/// assert!((reference.caster - 5.8726).abs() < 1e-4);
+/// assert!(down.camber < reference.camber && reference.camber < up.camber);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Analyzer {
+    corner: Corner,
+    params: Params,
+    reference: Pose,
+}
+
+impl Analyzer {
+    /// Prepares the analysis of a suspension file's corner.
+    pub fn new(susp: &Suspension) -> Result<Self, GeometryError> {
+        Ok(Analyzer::from_corner(
+            susp.corner()?,
+            Params {
+                axle: susp.axle,
+                vehicle: susp.vehicle,
+            },
+        ))
+    }
+
+    /// Prepares the analysis of a corner that is already built.
+    pub fn from_corner(corner: Corner, params: Params) -> Self {
+        let reference = corner.reference_pose();
+        Analyzer {
+            corner,
+            params,
+            reference,
+        }
+    }
+
+    /// The pose solver.
+    pub fn corner(&self) -> &Corner {
+        &self.corner
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The reference pose.
+    pub fn reference(&self) -> &Pose {
+        &self.reference
+    }
+
+    /// Solves both wheels of the axle at `travel` and `steer` and computes the
+    /// characteristics of the modelled one.
+    ///
+    /// In [`Mode::Roll`] the opposite wheel is at `−travel`, in [`Mode::Bump`] at `travel`;
+    /// both tie rods move with the one rack.
+    pub fn position(
+        &self,
+        travel: f64,
+        steer: f64,
+        mode: Mode,
+        at: TravelAt,
+    ) -> Result<Position, PoseError> {
+        let pose = self.corner.solve(travel, steer, at)?;
+        let other_travel = match mode {
+            Mode::Roll => -travel,
+            Mode::Bump => travel,
+        };
+        let other = if other_travel == travel && steer == 0.0 {
+            pose
+        } else {
+            // The same rack displacement is the opposite one in the mirrored corner's frame.
+            let rack = -self.corner.rack_outboard(steer);
+            self.corner
+                .solve_rack(other_travel, rack, at)
+                .map_err(|e| opposite_error(e, other_travel, steer))?
+        };
+        Ok(Position {
+            travel,
+            steer,
+            pose,
+            other,
+            characteristics: self.characteristics(&pose, &other, mode),
+        })
+    }
+
+    /// The characteristics of `pose` with the opposite wheel at `other` (its own frame).
+    pub fn characteristics(&self, pose: &Pose, other: &Pose, mode: Mode) -> Characteristics {
+        compute(
+            &self.corner,
+            self.params.axle,
+            &self.params.vehicle,
+            mode,
+            pose,
+            other,
+            &self.reference,
+        )
+    }
+
+    /// The optimiser's three positions in roll: down (−travel), reference and up (+travel),
+    /// rack centred. Each wheel's opposite is the other end of the stroke, so only two poses
+    /// are solved.
+    pub fn roll3(&self, travel: f64, at: TravelAt) -> Result<[Characteristics; 3], PoseError> {
+        let up = self.corner.solve_rack(travel, 0.0, at)?;
+        let down = self.corner.solve_rack(-travel, 0.0, at)?;
+        let r = &self.reference;
+        Ok([
+            self.characteristics(&down, &up, Mode::Roll),
+            self.characteristics(r, r, Mode::Roll),
+            self.characteristics(&up, &down, Mode::Roll),
+        ])
+    }
+}
+
+/// An error of the opposite wheel, reported as such, with its travel and the user's steer.
+fn opposite_error(e: PoseError, travel: f64, steer: f64) -> PoseError {
+    match e {
+        PoseError::Unreachable { joint, .. } => PoseError::OppositeWheel {
+            joint,
+            travel,
+            steer,
+        },
+        other => other,
+    }
+}
