@@ -1,6 +1,6 @@
 //! Solving positions of the axle and computing their characteristics.
 
-use crate::compute::{Characteristics, compute};
+use crate::compute::{Characteristics, Context};
 use hardpoint_kinematics::{
     Axle, Corner, GeometryError, Mode, Pose, PoseError, Suspension, TravelAt, Vehicle,
 };
@@ -44,7 +44,7 @@ pub struct Position {
 pub struct Analyzer {
     corner: Corner,
     params: Params,
-    reference: Pose,
+    context: Context,
 }
 
 impl Analyzer {
@@ -61,11 +61,11 @@ impl Analyzer {
 
     /// Prepares the analysis of a corner that is already built.
     pub fn from_corner(corner: Corner, params: Params) -> Self {
-        let reference = corner.reference_pose();
+        let context = Context::new(&corner, params.axle, &params.vehicle);
         Analyzer {
             corner,
             params,
-            reference,
+            context,
         }
     }
 
@@ -79,9 +79,9 @@ impl Analyzer {
         &self.params
     }
 
-    /// The reference pose.
-    pub fn reference(&self) -> &Pose {
-        &self.reference
+    /// The characteristics context of the corner.
+    pub fn context(&self) -> &Context {
+        &self.context
     }
 
     /// Solves both wheels of the axle at `travel` and `steer` and computes the
@@ -121,28 +121,22 @@ impl Analyzer {
 
     /// The characteristics of `pose` with the opposite wheel at `other` (its own frame).
     pub fn characteristics(&self, pose: &Pose, other: &Pose, mode: Mode) -> Characteristics {
-        compute(
-            &self.corner,
-            self.params.axle,
-            &self.params.vehicle,
-            mode,
-            pose,
-            other,
-            &self.reference,
-        )
+        let c = &self.context;
+        c.characteristics(mode, &c.prepare(pose), &c.prepare(other))
     }
 
     /// The optimiser's three positions in roll: down (−travel), reference and up (+travel),
     /// rack centred. Each wheel's opposite is the other end of the stroke, so only two poses
     /// are solved.
     pub fn roll3(&self, travel: f64, at: TravelAt) -> Result<[Characteristics; 3], PoseError> {
-        let up = self.corner.solve_rack(travel, 0.0, at)?;
-        let down = self.corner.solve_rack(-travel, 0.0, at)?;
-        let r = &self.reference;
+        let c = &self.context;
+        let up = c.prepare(&self.corner.solve_rack(travel, 0.0, at)?);
+        let down = c.prepare(&self.corner.solve_rack(-travel, 0.0, at)?);
+        let r = c.prepare(&self.corner.reference_pose());
         Ok([
-            self.characteristics(&down, &up, Mode::Roll),
-            self.characteristics(r, r, Mode::Roll),
-            self.characteristics(&up, &down, Mode::Roll),
+            c.characteristics(Mode::Roll, &down, &up),
+            c.characteristics(Mode::Roll, &r, &r),
+            c.characteristics(Mode::Roll, &up, &down),
         ])
     }
 }

@@ -120,26 +120,39 @@ fn dehomogenise(h: &Vector3<f64>) -> Option<(f64, f64)> {
     }
 }
 
-/// Front-view (body y–z) homogeneous instant centre of a pose at the plane `x = x_m`.
-#[inline]
-fn front_ic(corner: &Corner, pose: &Pose, x_m: f64) -> Vector3<f64> {
-    let hp = corner.reference();
-    let (nl, dl) = plane(&hp[Hardpoint::Lca1], &hp[Hardpoint::Lca2], &pose.lca3);
-    let (nu, du) = plane(&hp[Hardpoint::Uca1], &hp[Hardpoint::Uca2], &pose.uca3);
-    let ll = plane_line(nl.y, nl.z, nl.x, dl, x_m);
-    let lu = plane_line(nu.y, nu.z, nu.x, du, x_m);
-    ll.cross(&lu)
+/// The planes of the lower (LCA1, LCA2, LCA3) and upper (UCA1, UCA2, UCA3) arms of a pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ArmPlanes {
+    lower: (Vector3<f64>, f64),
+    upper: (Vector3<f64>, f64),
 }
 
-/// Side-view (body x–z) homogeneous instant centre of a pose at the plane `y = y0`.
+impl ArmPlanes {
+    /// Front-view (body y–z) homogeneous instant centre at the plane `x = x_m`.
+    #[inline]
+    fn front_ic(&self, x_m: f64) -> Vector3<f64> {
+        let ((nl, dl), (nu, du)) = (self.lower, self.upper);
+        plane_line(nl.y, nl.z, nl.x, dl, x_m).cross(&plane_line(nu.y, nu.z, nu.x, du, x_m))
+    }
+
+    /// Side-view (body x–z) homogeneous instant centre at the plane `y = y0`.
+    #[inline]
+    fn side_ic(&self, y0: f64) -> Vector3<f64> {
+        let ((nl, dl), (nu, du)) = (self.lower, self.upper);
+        plane_line(nl.x, nl.z, nl.y, dl, y0).cross(&plane_line(nu.x, nu.z, nu.y, du, y0))
+    }
+}
+
+/// `atan2(y, x)` in degrees. For the small angles of suspension geometry (|y| < x) it uses
+/// `asin(y / √(x² + y²))`, which libm evaluates several times faster than `atan2`, with an
+/// error amplification of at most √2 (a few ulp); elsewhere it is `atan2` itself.
 #[inline]
-fn side_ic(corner: &Corner, pose: &Pose, y0: f64) -> Vector3<f64> {
-    let hp = corner.reference();
-    let (nl, dl) = plane(&hp[Hardpoint::Lca1], &hp[Hardpoint::Lca2], &pose.lca3);
-    let (nu, du) = plane(&hp[Hardpoint::Uca1], &hp[Hardpoint::Uca2], &pose.uca3);
-    let ll = plane_line(nl.x, nl.z, nl.y, dl, y0);
-    let lu = plane_line(nu.x, nu.z, nu.y, du, y0);
-    ll.cross(&lu)
+fn angle_deg(y: f64, x: f64) -> f64 {
+    if x > 0.0 && y.abs() < x {
+        (y / (x * x + y * y).sqrt()).asin().to_degrees()
+    } else {
+        y.atan2(x).to_degrees()
+    }
 }
 
 /// One anti-feature from the side-view instant centre `ic` (homogeneous x, z, w).
@@ -161,11 +174,156 @@ fn anti(ic: &Vector3<f64>, from: &Point, axle: Axle, vehicle: &Vehicle, bias: f6
     Some(s * dz / dx * vehicle.wheelbase / vehicle.cg_height * bias * 100.0)
 }
 
-/// Computes the characteristics of `pose` of `corner`.
+/// What the characteristics of one corner need besides its poses, computed once per corner.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Context {
+    axle: Axle,
+    vehicle: Vehicle,
+    /// LCA1, LCA2, UCA1, UCA2 (corner frame).
+    pivots: [Point; 4],
+    reference_cp: Point,
+    reference_wcn_z: f64,
+    reference_lca3_z: f64,
+    /// Free radii and wheel-centre-plane distances of LCA3, UCA3, TR2: constants of the rigid
+    /// upright, so they are computed once, at the reference.
+    free: [f64; 3],
+    depth: [f64; 3],
+}
+
+/// A pose with the planes of its arms, ready to be used as either wheel of a position.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoseData {
+    /// The pose.
+    pub pose: Pose,
+    planes: ArmPlanes,
+}
+
+impl Context {
+    /// The context of `corner` on `axle` of `vehicle`.
+    pub fn new(corner: &Corner, axle: Axle, vehicle: &Vehicle) -> Self {
+        let hp = corner.reference();
+        let r = corner.reference_pose();
+        let a = r.spin_axis();
+        let upright = [r.lca3, r.uca3, r.tr2];
+        Context {
+            axle,
+            vehicle: *vehicle,
+            pivots: [
+                hp[Hardpoint::Lca1],
+                hp[Hardpoint::Lca2],
+                hp[Hardpoint::Uca1],
+                hp[Hardpoint::Uca2],
+            ],
+            reference_cp: r.cp,
+            reference_wcn_z: r.wcn.z,
+            reference_lca3_z: r.lca3.z,
+            free: upright.map(|p| (p - r.wcn).cross(&a).norm()),
+            depth: upright.map(|p| (p - r.wcn).dot(&a)),
+        }
+    }
+
+    /// Attaches the arm planes to a pose of this corner.
+    #[inline]
+    pub fn prepare(&self, pose: &Pose) -> PoseData {
+        let [l1, l2, u1, u2] = &self.pivots;
+        PoseData {
+            pose: *pose,
+            planes: ArmPlanes {
+                lower: plane(l1, l2, &pose.lca3),
+                upper: plane(u1, u2, &pose.uca3),
+            },
+        }
+    }
+
+    /// The characteristics of `this` pose with the opposite wheel at `other` (a pose of the
+    /// same corner, i.e. the opposite wheel in its own, mirrored, corner frame).
+    pub fn characteristics(&self, mode: Mode, this: &PoseData, other: &PoseData) -> Characteristics {
+        let pose = &this.pose;
+        let vehicle = &self.vehicle;
+        let a = pose.spin_axis();
+        let cp = pose.cp;
+        let cpo = Point::new(other.pose.cp.x, -other.pose.cp.y, other.pose.cp.z);
+
+        // Ground frame: x_g = x, z_g = n, y_g = n × x = (0, n_z, −n_y).
+        let n = match mode {
+            Mode::Roll => {
+                let d = cp - cpo;
+                Vector3::new(0.0, -d.z, d.y).normalize()
+            }
+            Mode::Bump => Vector3::new(0.0, 0.0, 1.0),
+        };
+        let yg = Vector3::new(0.0, n.z, -n.y);
+
+        let camber = -a.dot(&n).asin().to_degrees();
+        let toe = angle_deg(a.x, a.dot(&yg));
+        let k = pose.uca3 - pose.lca3;
+        let k_n = k.dot(&n);
+        let k_y = k.dot(&yg);
+        let caster = angle_deg(-k.x, k_n);
+        let kingpin = angle_deg(-k_y, k_n);
+        // Kingpin axis ∩ ground plane, and the axis at the wheel centre's height.
+        let gc = pose.lca3 + k * ((cp - pose.lca3).dot(&n) / k_n) - cp;
+        let kp_at_wcn = pose.lca3 + k * ((pose.wcn - pose.lca3).dot(&n) / k_n);
+
+        // Front view: roll centre and front-view swing arm.
+        let x_m = 0.5 * (cp.x + cpo.x);
+        let ic = this.planes.front_ic(x_m);
+        let ic_o = {
+            let h = other.planes.front_ic(x_m);
+            Vector3::new(-h.x, h.y, h.z)
+        };
+        let line_this = Vector3::new(cp.y, cp.z, 1.0).cross(&ic);
+        let line_other = Vector3::new(cpo.y, cpo.z, 1.0).cross(&ic_o);
+        let rc = dehomogenise(&line_this.cross(&line_other));
+        let height = |(y, z): (f64, f64)| (y - cp.y) * n.y + (z - cp.z) * n.z;
+        let fv = dehomogenise(&ic);
+
+        // Side view: anti-features and side-view swing arm.
+        let sic = this.planes.side_ic(cp.y);
+        let drive_from = if vehicle.drive_inboard { pose.wcn } else { cp };
+        let brake_from = if vehicle.brake_inboard { pose.wcn } else { cp };
+        let sv = dehomogenise(&sic);
+
+        let wb_sign = match self.axle {
+            Axle::Front => 1.0,
+            Axle::Rear => -1.0,
+        };
+        Characteristics {
+            camber,
+            toe,
+            caster,
+            kingpin,
+            caster_trail: gc.x,
+            scrub_radius: -gc.dot(&yg),
+            roll_centre_height: rc.map(height),
+            roll_centre_lateral: rc.map(|(y, _)| y),
+            anti_drive: anti(&sic, &drive_from, self.axle, vehicle, vehicle.drive_bias),
+            anti_brake: anti(&sic, &brake_from, self.axle, vehicle, vehicle.brake_bias),
+            half_track_change: cp.y - self.reference_cp.y,
+            wheelbase_change: wb_sign * (cp.x - self.reference_cp.x),
+            lca3_free_radius: self.free[0],
+            uca3_free_radius: self.free[1],
+            tr2_free_radius: self.free[2],
+            lca3_wcn_distance: self.depth[0],
+            uca3_wcn_distance: self.depth[1],
+            tr2_wcn_distance: self.depth[2],
+            camber_body: -a.z.asin().to_degrees(),
+            kingpin_offset: (pose.wcn - kp_at_wcn).dot(&yg),
+            fvsa_length: fv.map(|(y, _)| cp.y - y),
+            fvsa_height: fv.map(height),
+            svsa_length: sv.map(|(x, _)| x - cp.x),
+            svsa_height: sv.map(|(_, z)| z - cp.z),
+            wheel_centre_travel: pose.wcn.z - self.reference_wcn_z,
+            lca3_travel: pose.lca3.z - self.reference_lca3_z,
+        }
+    }
+}
+
+/// Computes the characteristics of `pose` of `corner` on `axle` of `vehicle`.
 ///
 /// `other` is the pose of the opposite wheel of the axle, given in *its own* corner frame
-/// (i.e. solved on the same corner and mirrored here); `reference` is this corner's reference
-/// pose (for the track and wheelbase changes). `mode` selects the ground plane.
+/// (i.e. solved on the same corner; it is mirrored here). `mode` selects the ground plane.
+/// For many positions of one corner, build a [`Context`] once instead.
 pub fn compute(
     corner: &Corner,
     axle: Axle,
@@ -173,92 +331,7 @@ pub fn compute(
     mode: Mode,
     pose: &Pose,
     other: &Pose,
-    reference: &Pose,
 ) -> Characteristics {
-    let mirror = |p: &Point| Point::new(p.x, -p.y, p.z);
-    let a = pose.spin_axis();
-    let cp = pose.cp;
-    let cpo = mirror(&other.cp);
-
-    // Ground frame: x_g = x, z_g = n, y_g = n × x = (0, n_z, −n_y).
-    let n = match mode {
-        Mode::Roll => {
-            let d = cp - cpo;
-            Vector3::new(0.0, -d.z, d.y).normalize()
-        }
-        Mode::Bump => Vector3::new(0.0, 0.0, 1.0),
-    };
-    let yg = Vector3::new(0.0, n.z, -n.y);
-
-    let a_n = a.dot(&n);
-    let camber = -a_n.asin().to_degrees();
-    let toe = a.x.atan2(a.dot(&yg)).to_degrees();
-    let k = pose.uca3 - pose.lca3;
-    let k_n = k.dot(&n);
-    let k_y = k.dot(&yg);
-    let caster = (-k.x).atan2(k_n).to_degrees();
-    let kingpin = (-k_y).atan2(k_n).to_degrees();
-    // Kingpin axis ∩ ground plane.
-    let g = pose.lca3 + k * ((cp - pose.lca3).dot(&n) / k_n);
-    let gc = g - cp;
-    let caster_trail = gc.x;
-    let scrub_radius = -gc.dot(&yg);
-    let kp_at_wcn = pose.lca3 + k * ((pose.wcn - pose.lca3).dot(&n) / k_n);
-    let kingpin_offset = (pose.wcn - kp_at_wcn).dot(&yg);
-
-    // Front view: roll centre and front-view swing arm.
-    let x_m = 0.5 * (cp.x + cpo.x);
-    let ic = front_ic(corner, pose, x_m);
-    let ic_o = {
-        let h = front_ic(corner, other, x_m);
-        Vector3::new(-h.x, h.y, h.z)
-    };
-    let line_this = Vector3::new(cp.y, cp.z, 1.0).cross(&ic);
-    let line_other = Vector3::new(cpo.y, cpo.z, 1.0).cross(&ic_o);
-    let rc = dehomogenise(&line_this.cross(&line_other));
-    let height = |(y, z): (f64, f64)| (y - cp.y) * n.y + (z - cp.z) * n.z;
-    let fv = dehomogenise(&ic);
-
-    // Side view: anti-features and side-view swing arm.
-    let sic = side_ic(corner, pose, cp.y);
-    let drive_from = if vehicle.drive_inboard { pose.wcn } else { cp };
-    let brake_from = if vehicle.brake_inboard { pose.wcn } else { cp };
-    let sv = dehomogenise(&sic);
-
-    // Packaging.
-    let free = |p: &Point| (p - pose.wcn).cross(&a).norm();
-    let depth = |p: &Point| (p - pose.wcn).dot(&a);
-
-    let wb_sign = match axle {
-        Axle::Front => 1.0,
-        Axle::Rear => -1.0,
-    };
-    Characteristics {
-        camber,
-        toe,
-        caster,
-        kingpin,
-        caster_trail,
-        scrub_radius,
-        roll_centre_height: rc.map(height),
-        roll_centre_lateral: rc.map(|(y, _)| y),
-        anti_drive: anti(&sic, &drive_from, axle, vehicle, vehicle.drive_bias),
-        anti_brake: anti(&sic, &brake_from, axle, vehicle, vehicle.brake_bias),
-        half_track_change: cp.y - reference.cp.y,
-        wheelbase_change: wb_sign * (cp.x - reference.cp.x),
-        lca3_free_radius: free(&pose.lca3),
-        uca3_free_radius: free(&pose.uca3),
-        tr2_free_radius: free(&pose.tr2),
-        lca3_wcn_distance: depth(&pose.lca3),
-        uca3_wcn_distance: depth(&pose.uca3),
-        tr2_wcn_distance: depth(&pose.tr2),
-        camber_body: -a.z.asin().to_degrees(),
-        kingpin_offset,
-        fvsa_length: fv.map(|(y, _)| cp.y - y),
-        fvsa_height: fv.map(height),
-        svsa_length: sv.map(|(x, _)| x - cp.x),
-        svsa_height: sv.map(|(_, z)| z - cp.z),
-        wheel_centre_travel: pose.wcn.z - reference.wcn.z,
-        lca3_travel: pose.lca3.z - reference.lca3.z,
-    }
+    let ctx = Context::new(corner, axle, vehicle);
+    ctx.characteristics(mode, &ctx.prepare(pose), &ctx.prepare(other))
 }

@@ -38,4 +38,4 @@ mod compute;
 
 pub use analyzer::{Analyzer, Params, Position};
 pub use characteristic::{Characteristic, UnknownCharacteristic};
-pub use compute::{Characteristics, compute};
+pub use compute::{Characteristics, Context, PoseData, compute};

@@ -1,1 +1,61 @@
-fn main(){}
+//! `hardpoint`: analyse, sweep and optimise double-wishbone suspension corners.
+//!
+//! Exit codes: 0 success, 2 bad input or usage, 1 internal error (a bug: please report it).
+
+mod analyze;
+mod args;
+mod bench;
+mod error;
+mod output;
+
+use clap::{Parser, Subcommand};
+use error::CliError;
+use std::process::ExitCode;
+
+/// hardpoint — find and check suspension hardpoints for double-wishbone corners.
+#[derive(Parser, Debug)]
+#[command(name = "hardpoint", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Characteristics of a suspension at a few positions (default −T, 0, +T).
+    Analyze(analyze::Args),
+    /// Time the core: N evaluations of the down/reference/up poses with every characteristic.
+    Bench(bench::Args),
+}
+
+fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Analyze(a) => analyze::run(a),
+        Command::Bench(a) => bench::run(a),
+    }
+}
+
+fn main() -> ExitCode {
+    error::install_panic_hook();
+    let parsed = match std::panic::catch_unwind(Cli::try_parse) {
+        Ok(p) => p,
+        Err(_) => return ExitCode::from(1),
+    };
+    let cli = match parsed {
+        Ok(c) => c,
+        Err(e) => {
+            // Help and version go to stdout with exit 0; usage errors exit 2.
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    match std::panic::catch_unwind(|| run(cli)) {
+        Ok(Ok(())) => ExitCode::SUCCESS,
+        Ok(Err(e)) => {
+            eprintln!("hardpoint: {e}");
+            ExitCode::from(e.exit_code())
+        }
+        Err(_) => ExitCode::from(1),
+    }
+}

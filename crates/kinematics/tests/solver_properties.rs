@@ -1,0 +1,742 @@
+//! Properties of the closed-form pose solver, checked against an independent Newton solver
+//! (`support/newton.rs`) over random perturbations of the VulpesR rear corner.
+//!
+//! Run with `-- --nocapture` to see the largest disagreement between the two solvers.
+
+mod support {
+    pub mod newton;
+}
+
+use hardpoint_kinematics::{
+    Corner, Frame, Hardpoint, Hardpoints, Point, Pose, PoseError, Side, Suspension, TravelAt,
+};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, TestCaseError, TestCaseResult, TestRunner};
+use std::cell::Cell;
+use support::newton::{NewtonCorner, newton_pose, newton_pose_wheel_centre};
+
+const EXAMPLE: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../examples/vulpes-r/suspension.toml"
+);
+
+/// Link lengths, upright rigidity and reproduction of the reference (mm).
+const GEOMETRY_TOL: f64 = 1e-9;
+/// Agreement of the library and the Newton solver (mm).
+const AGREE_TOL: f64 = 1e-8;
+/// Distance from the reach limit (mm of travel and of rack) inside which the library's
+/// success must be matched by the Newton solver's.
+const REACH_MARGIN: f64 = 2.0;
+
+fn vulpes() -> Suspension {
+    Suspension::load(EXAMPLE).expect("the example loads")
+}
+
+fn config(cases: u32) -> Config {
+    Config {
+        cases,
+        max_global_rejects: 10 * cases,
+        failure_persistence: None,
+        ..Config::default()
+    }
+}
+
+/// Runs a property with proptest's runner (so the caller can report statistics afterwards).
+fn run<S: Strategy>(name: &str, cases: u32, strategy: S, test: impl Fn(S::Value) -> TestCaseResult)
+where
+    S::Value: std::fmt::Debug,
+{
+    let mut runner = TestRunner::new(config(cases));
+    if let Err(e) = runner.run(&strategy, test) {
+        panic!("{name}: {e}");
+    }
+}
+
+/// Random offsets of ±10 mm on every coordinate of every hardpoint.
+fn perturbation() -> impl Strategy<Value = [[f64; 3]; 10]> {
+    prop::array::uniform10(prop::array::uniform3(-10.0f64..10.0))
+}
+
+/// The VulpesR corner-frame hardpoints moved by `d`, and its corner (rejecting the case if
+/// the library refuses the geometry).
+fn perturbed(
+    base: &Hardpoints,
+    radius: f64,
+    d: &[[f64; 3]; 10],
+) -> Result<(Hardpoints, Corner), TestCaseError> {
+    let mut hp = *base;
+    for (p, d) in hp.0.iter_mut().zip(d) {
+        *p += Point::from(*d);
+    }
+    match Corner::new(&hp, Side::Left, radius) {
+        Ok(c) => Ok((hp, c)),
+        Err(e) => Err(TestCaseError::reject(format!("geometry refused: {e}"))),
+    }
+}
+
+fn p3(a: &[f64; 3]) -> Point {
+    Point::from(*a)
+}
+
+/// LCA3, UCA3, TR2, WCN, SPN, CP of a library pose.
+fn six(p: &Pose) -> [[f64; 3]; 6] {
+    [p.lca3, p.uca3, p.tr2, p.wcn, p.spn, p.cp].map(|q| [q.x, q.y, q.z])
+}
+
+const NAMES: [&str; 6] = ["LCA3", "UCA3", "TR2", "WCN", "SPN", "CP"];
+
+/// Largest point distance between two six-point poses, and which point it is.
+fn max_diff(a: &[[f64; 3]; 6], b: &[[f64; 3]; 6]) -> (f64, &'static str) {
+    (0..6)
+        .map(|i| ((p3(&a[i]) - p3(&b[i])).norm(), NAMES[i]))
+        .fold((0.0, NAMES[0]), |m, x| if x.0 > m.0 { x } else { m })
+}
+
+/// The nine constraint equations and the ten pairwise upright distances of a pose hold to
+/// [`GEOMETRY_TOL`].
+fn check_geometry(
+    who: &str,
+    hp: &Hardpoints,
+    pose: &[[f64; 3]; 6],
+    lca3_travel: f64,
+    rack_outboard: f64,
+) -> TestCaseResult {
+    use Hardpoint::*;
+    let d = |a: Point, b: Point| (a - b).norm();
+    let [l, u, t, w, s, _] = pose.map(|q| p3(&q));
+    let tr1 = hp[Tr1] + Point::new(0.0, rack_outboard, 0.0);
+    let links = [
+        ("LCA3-LCA1", d(l, hp[Lca1]) - d(hp[Lca3], hp[Lca1])),
+        ("LCA3-LCA2", d(l, hp[Lca2]) - d(hp[Lca3], hp[Lca2])),
+        ("LCA3 height", l.z - (hp[Lca3].z + lca3_travel)),
+        ("UCA3-UCA1", d(u, hp[Uca1]) - d(hp[Uca3], hp[Uca1])),
+        ("UCA3-UCA2", d(u, hp[Uca2]) - d(hp[Uca3], hp[Uca2])),
+        ("UCA3-LCA3", d(u, l) - d(hp[Uca3], hp[Lca3])),
+        ("TR2-TR1'", d(t, tr1) - d(hp[Tr2], hp[Tr1])),
+        ("TR2-LCA3", d(t, l) - d(hp[Tr2], hp[Lca3])),
+        ("TR2-UCA3", d(t, u) - d(hp[Tr2], hp[Uca3])),
+    ];
+    for (what, r) in links {
+        prop_assert!(r.abs() <= GEOMETRY_TOL, "{who}: {what} off by {r:e} mm");
+    }
+    let now = [l, u, t, w, s];
+    let refs = [Lca3, Uca3, Tr2, Wcn, Spn];
+    for i in 0..5 {
+        for j in i + 1..5 {
+            let r = d(now[i], now[j]) - d(hp[refs[i]], hp[refs[j]]);
+            prop_assert!(
+                r.abs() <= GEOMETRY_TOL,
+                "{who}: upright distance {}-{} off by {r:e} mm",
+                refs[i],
+                refs[j]
+            );
+        }
+    }
+    Ok(())
+}
+
+/// The library assembles (travel at LCA3) everywhere within `m` mm, in travel and in steer,
+/// of the straight path from `(t0, s0)` to `(t1, s1)`.
+fn library_ok_near_path(
+    corner: &Corner,
+    (t0, s0): (f64, f64),
+    (t1, s1): (f64, f64),
+    m: f64,
+) -> bool {
+    let n = ((t1 - t0).abs().max((s1 - s0).abs()).ceil() as usize).max(1);
+    (0..=n).all(|k| {
+        let f = k as f64 / n as f64;
+        let (t, s) = (t0 + f * (t1 - t0), s0 + f * (s1 - s0));
+        [-m, 0.0, m].iter().all(|dt| {
+            [-m, 0.0, m]
+                .iter()
+                .all(|ds| corner.solve(t + dt, s + ds, TravelAt::Lca3).is_ok())
+        })
+    })
+}
+
+/// Tracks the largest value seen.
+struct Max(Cell<(f64, String)>);
+
+impl Max {
+    fn new() -> Self {
+        Max(Cell::new((0.0, String::new())))
+    }
+    fn see(&self, v: f64, what: impl FnOnce() -> String) {
+        let cur = self.0.take();
+        self.0.set(if v > cur.0 { (v, what()) } else { cur });
+    }
+    fn get(&self) -> (f64, String) {
+        let v = self.0.take();
+        self.0.set(v.clone());
+        v
+    }
+}
+
+#[test]
+fn library_agrees_with_newton_at_lca3_travel() {
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    let worst = Max::new();
+    let (both, neither, lib_only) = (Cell::new(0), Cell::new(0), Cell::new(0));
+    run(
+        "LCA3 travel",
+        256,
+        (perturbation(), -40.0f64..40.0, -15.0f64..15.0),
+        |(d, t, steer)| {
+            let (hp, corner) = perturbed(&base, r, &d)?;
+            let rack = corner.rack_outboard(steer);
+            prop_assert_eq!(
+                rack,
+                -steer,
+                "a left corner's rack moves inboard for steer > 0"
+            );
+            let lib = corner.solve(t, steer, TravelAt::Lca3);
+            let new = newton_pose(&hp.to_arrays(), r, t, rack);
+            match (lib, new) {
+                (Ok(p), Some(q)) => {
+                    both.set(both.get() + 1);
+                    prop_assert_eq!(p.lca3_travel, t);
+                    prop_assert_eq!(p.rack_outboard, rack);
+                    prop_assert_eq!(p.tr1, hp[Hardpoint::Tr1] + Point::new(0.0, rack, 0.0));
+                    check_geometry("library", &hp, &six(&p), t, rack)?;
+                    check_geometry("newton", &hp, &q, t, rack)?;
+                    let (e, at) = max_diff(&six(&p), &q);
+                    worst.see(e, || format!("{at} at travel {t}, steer {steer}"));
+                    prop_assert!(
+                        e <= AGREE_TOL,
+                        "{at} differs by {e:e} mm:\nlibrary {:?}\nnewton  {:?}",
+                        six(&p),
+                        q
+                    );
+                }
+                (Err(e), Some(q)) => {
+                    prop_assert!(false, "Newton assembles ({q:?}) but the library says: {e}");
+                }
+                (Ok(p), None) => {
+                    lib_only.set(lib_only.get() + 1);
+                    prop_assert!(
+                        !library_ok_near_path(&corner, (0.0, 0.0), (t, steer), REACH_MARGIN),
+                        "the library assembles ({:?}) well inside its reach, Newton does not",
+                        six(&p)
+                    );
+                }
+                (Err(_), None) => neither.set(neither.get() + 1),
+            }
+            Ok(())
+        },
+    );
+    let (e, at) = worst.get();
+    eprintln!(
+        "LCA3 travel: max |library - newton| = {e:.3e} mm ({at}); both assemble {}, neither {}, library only (near reach limit) {}",
+        both.get(),
+        neither.get(),
+        lib_only.get()
+    );
+}
+
+#[test]
+fn library_agrees_with_newton_at_wheel_centre_travel() {
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    let worst = Max::new();
+    let (both, neither, lib_only) = (Cell::new(0), Cell::new(0), Cell::new(0));
+    run(
+        "wheel-centre travel",
+        256,
+        (perturbation(), -40.0f64..40.0, -15.0f64..15.0),
+        |(d, travel, steer)| {
+            let (hp, corner) = perturbed(&base, r, &d)?;
+            let rack = corner.rack_outboard(steer);
+            let wcn_z = hp[Hardpoint::Wcn].z;
+            let lib = corner.solve(travel, steer, TravelAt::WheelCentre);
+            let new = newton_pose_wheel_centre(&hp.to_arrays(), r, travel, rack);
+            match (lib, new) {
+                (Ok(p), Some((q, t_newton))) => {
+                    both.set(both.get() + 1);
+                    let dz = p.wcn.z - wcn_z - travel;
+                    prop_assert!(dz.abs() <= GEOMETRY_TOL, "library WCN travel off by {dz:e}");
+                    let dz = q[3][2] - wcn_z - travel;
+                    prop_assert!(dz.abs() <= GEOMETRY_TOL, "newton WCN travel off by {dz:e}");
+                    check_geometry("library", &hp, &six(&p), p.lca3_travel, rack)?;
+                    check_geometry("newton", &hp, &q, t_newton, rack)?;
+                    let (e, at) = max_diff(&six(&p), &q);
+                    worst.see(e, || format!("{at} at travel {travel}, steer {steer}"));
+                    prop_assert!(
+                        e <= AGREE_TOL,
+                        "{at} differs by {e:e} mm (LCA3 travel {} vs {t_newton}):\nlibrary {:?}\nnewton  {:?}",
+                        p.lca3_travel,
+                        six(&p),
+                        q
+                    );
+                }
+                (Err(e), Some((q, _))) => {
+                    prop_assert!(false, "Newton assembles ({q:?}) but the library says: {e}");
+                }
+                (Ok(p), None) => {
+                    lib_only.set(lib_only.get() + 1);
+                    let m = REACH_MARGIN;
+                    let inside = library_ok_near_path(&corner, (0.0, 0.0), (0.0, steer), m)
+                        && library_ok_near_path(&corner, (0.0, steer), (p.lca3_travel, steer), m)
+                        && [-m, 0.0, m].iter().all(|dt| {
+                            [-m, 0.0, m].iter().all(|ds| {
+                                corner
+                                    .solve(travel + dt, steer + ds, TravelAt::WheelCentre)
+                                    .is_ok()
+                            })
+                        });
+                    prop_assert!(
+                        !inside,
+                        "the library assembles ({:?}) well inside its reach, Newton does not",
+                        six(&p)
+                    );
+                }
+                (Err(_), None) => neither.set(neither.get() + 1),
+            }
+            Ok(())
+        },
+    );
+    let (e, at) = worst.get();
+    eprintln!(
+        "wheel-centre travel: max |library - newton| = {e:.3e} mm ({at}); both assemble {}, neither {}, library only (near reach limit) {}",
+        both.get(),
+        neither.get(),
+        lib_only.get()
+    );
+}
+
+#[test]
+fn reference_position_is_reproduced() {
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    run("reference", 256, perturbation(), |d| {
+        use Hardpoint::*;
+        let (hp, corner) = perturbed(&base, r, &d)?;
+        let want = [Lca3, Uca3, Tr2, Wcn, Spn].map(|h| hp[h]);
+        let cp_ref = corner.reference_pose().cp;
+        for at in [TravelAt::Lca3, TravelAt::WheelCentre] {
+            let p = corner
+                .solve(0.0, 0.0, at)
+                .map_err(|e| TestCaseError::fail(format!("{at}: {e}")))?;
+            let got = [p.lca3, p.uca3, p.tr2, p.wcn, p.spn];
+            for (i, (g, w)) in got.iter().zip(&want).enumerate() {
+                let e = (g - w).norm();
+                prop_assert!(e <= GEOMETRY_TOL, "{at}: {} moved by {e:e}", NAMES[i]);
+            }
+            prop_assert!((p.tr1 - hp[Tr1]).norm() <= GEOMETRY_TOL);
+            prop_assert!((p.cp - cp_ref).norm() <= GEOMETRY_TOL);
+        }
+        let q = newton_pose(&hp.to_arrays(), r, 0.0, 0.0).expect("the reference assembles");
+        for (i, w) in want.iter().enumerate() {
+            let e = (p3(&q[i]) - w).norm();
+            prop_assert!(e <= GEOMETRY_TOL, "newton: {} moved by {e:e}", NAMES[i]);
+        }
+        let e = (p3(&q[5]) - cp_ref).norm();
+        prop_assert!(
+            e <= AGREE_TOL,
+            "reference contact patch: library {cp_ref:?}, newton {:?}",
+            q[5]
+        );
+        Ok(())
+    });
+}
+
+#[test]
+fn travel_sweep_never_flips_branch() {
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    // Largest movement of any point per 1 mm of LCA3 travel, and largest change of that
+    // movement between consecutive steps (mm). VulpesR-like corners move ~1 mm/mm with a
+    // curvature of ~1e-2 mm/mm²; the other assembly branch is tens of mm away.
+    const STEP_BOUND: f64 = 3.0;
+    const CURVATURE_BOUND: f64 = 0.25;
+    let worst_step = Max::new();
+    let worst_curv = Max::new();
+    let worst_diff = Max::new();
+    run(
+        "sweep",
+        128,
+        (perturbation(), -15.0f64..15.0),
+        |(d, steer)| {
+            let (hp, corner) = perturbed(&base, r, &d)?;
+            let newton = NewtonCorner::new(&hp.to_arrays(), r);
+            let rack = corner.rack_outboard(steer);
+            let start = corner
+                .solve(0.0, steer, TravelAt::Lca3)
+                .map_err(|_| TestCaseError::reject("does not steer that far"))?;
+            let newton_start = newton.solve(0.0, rack);
+            for dir in [1.0, -1.0] {
+                let mut prev = six(&start);
+                let mut prev_step: Option<[Point; 6]> = None;
+                let mut state = newton_start;
+                for k in 1..=40 {
+                    let t = dir * k as f64;
+                    let Ok(p) = corner.solve(t, steer, TravelAt::Lca3) else {
+                        break;
+                    };
+                    let now = six(&p);
+                    let step: [Point; 6] = std::array::from_fn(|i| p3(&now[i]) - p3(&prev[i]));
+                    for (i, s) in step.iter().enumerate() {
+                        worst_step.see(s.norm(), || format!("{} at travel {t}", NAMES[i]));
+                        prop_assert!(
+                            s.norm() <= STEP_BOUND,
+                            "{} jumps by {} mm from travel {} to {t}",
+                            NAMES[i],
+                            s.norm(),
+                            t - dir
+                        );
+                        if let Some(ps) = &prev_step {
+                            let c = (s - ps[i]).norm();
+                            worst_curv.see(c, || format!("{} at travel {t}", NAMES[i]));
+                            prop_assert!(
+                                c <= CURVATURE_BOUND,
+                                "{} changes direction abruptly at travel {t}: step {s:?} after {:?}",
+                                NAMES[i],
+                                ps[i]
+                            );
+                        }
+                    }
+                    // The Newton solver, continued from the previous sweep position, stays on the
+                    // branch continuous with the reference: the library must be there too.
+                    if let Some(s) = state {
+                        state = newton.track(&s, t, rack);
+                        match state {
+                            Some(s) => {
+                                let (e, at) = max_diff(&now, &newton.pose(&s));
+                                worst_diff.see(e, || format!("{at} at travel {t}, steer {steer}"));
+                                prop_assert!(
+                                    e <= AGREE_TOL,
+                                    "{at} differs from Newton by {e:e} at travel {t}"
+                                );
+                            }
+                            None => prop_assert!(
+                                !library_ok_near_path(
+                                    &corner,
+                                    (t, steer),
+                                    (t, steer),
+                                    REACH_MARGIN
+                                ),
+                                "Newton loses the branch at travel {t}, well inside the library's reach"
+                            ),
+                        }
+                    }
+                    prev = now;
+                    prev_step = Some(step);
+                }
+            }
+            Ok(())
+        },
+    );
+    eprintln!(
+        "sweep: max step {:.4} mm ({}), max step change {:.4} mm ({}), max |library - newton| {:.3e} mm ({})",
+        worst_step.get().0,
+        worst_step.get().1,
+        worst_curv.get().0,
+        worst_curv.get().1,
+        worst_diff.get().0,
+        worst_diff.get().1
+    );
+}
+
+/// The example file's text with another frame and the hardpoints mapped by `f`.
+fn rewrite(text: &str, frame: Frame, f: impl Fn([f64; 3]) -> [f64; 3]) -> String {
+    let mut out = String::new();
+    let mut section = "";
+    let mut points = 0;
+    for line in text.lines() {
+        let trimmed = line.trim_start();
+        if trimmed.starts_with('[') {
+            section = trimmed;
+        } else if section.is_empty() && trimmed.starts_with("frame") {
+            out.push_str(&format!("frame = \"{}\"\n", frame.name()));
+            continue;
+        } else if section.starts_with("[hardpoints]")
+            && let Some((key, rest)) = line.split_once('=')
+            && let Some((array, comment)) = rest
+                .trim_start()
+                .strip_prefix('[')
+                .and_then(|r| r.split_once(']'))
+        {
+            let v: Vec<f64> = array
+                .split(',')
+                .map(|x| x.trim().parse().unwrap())
+                .collect();
+            let [x, y, z] = f([v[0], v[1], v[2]]);
+            out.push_str(&format!("{key}= [{x:?}, {y:?}, {z:?}]{comment}\n"));
+            points += 1;
+            continue;
+        }
+        out.push_str(line);
+        out.push('\n');
+    }
+    assert_eq!(points, 10, "all ten hardpoints rewritten");
+    out
+}
+
+fn bits(p: &Point) -> [u64; 3] {
+    [p.x.to_bits(), p.y.to_bits(), p.z.to_bits()]
+}
+
+fn pose_bits(p: &Pose) -> Vec<u64> {
+    let mut v: Vec<u64> = [p.lca3, p.uca3, p.tr1, p.tr2, p.wcn, p.spn, p.cp]
+        .iter()
+        .flat_map(bits)
+        .collect();
+    v.extend([p.lca3_travel.to_bits(), p.rack_outboard.to_bits()]);
+    v
+}
+
+fn error_kind(e: &PoseError) -> String {
+    match e {
+        PoseError::Unreachable { joint, travel, .. } => {
+            format!("unreachable {joint:?} at {travel}")
+        }
+        // Other errors carry the (mirrored) steer: compare the kind only.
+        other => format!("{:?}", std::mem::discriminant(other)),
+    }
+}
+
+#[test]
+fn frames_and_sides_give_identical_corner_poses() {
+    let text = std::fs::read_to_string(EXAMPLE).unwrap();
+    let sae = Suspension::from_toml_str(&text, "sae").unwrap();
+    assert_eq!(sae.frame, Frame::Sae);
+    assert_eq!(sae.side().unwrap(), Side::Left);
+    // Conversions of SAE file coordinates; the mirror image of the corner is y -> -y (SAE).
+    type Map = fn([f64; 3]) -> [f64; 3];
+    let to: [(Frame, Map); 3] = [
+        (Frame::Sae, |p| p),
+        (Frame::Iso, |[x, y, z]| [x, -y, -z]),
+        (Frame::Lotus, |[x, y, z]| [-x, y, -z]),
+    ];
+    let mirror = |[x, y, z]: [f64; 3]| [x, -y, z];
+    let mut variants = Vec::new();
+    for (frame, conv) in to {
+        for side in [Side::Left, Side::Right] {
+            let map = move |p: [f64; 3]| {
+                if side == Side::Right {
+                    conv(mirror(p))
+                } else {
+                    conv(p)
+                }
+            };
+            let s = Suspension::from_toml_str(&rewrite(&text, frame, map), "variant").unwrap();
+            assert_eq!(s.frame, frame);
+            assert_eq!(s.side().unwrap(), side, "{frame} {side}");
+            let c = s.corner().unwrap();
+            assert_eq!(c.side(), side);
+            let cb: Vec<_> = s
+                .corner_hardpoints()
+                .unwrap()
+                .0
+                .iter()
+                .flat_map(bits)
+                .collect();
+            let sb: Vec<_> = sae
+                .corner_hardpoints()
+                .unwrap()
+                .0
+                .iter()
+                .flat_map(bits)
+                .collect();
+            assert_eq!(cb, sb, "{frame} {side}: corner-frame hardpoints differ");
+            variants.push((frame, side, s, c, map));
+        }
+    }
+    let sae_corner = sae.corner().unwrap();
+    let sae_tr1_y = sae.hardpoints[Hardpoint::Tr1].y;
+    run(
+        "frames",
+        256,
+        (-40.0f64..40.0, -15.0f64..15.0, prop::bool::ANY),
+        |(t, steer, at_wc)| {
+            let at = if at_wc {
+                TravelAt::WheelCentre
+            } else {
+                TravelAt::Lca3
+            };
+            let want = sae_corner.solve(t, steer, at);
+            if let Ok(p) = &want {
+                // Rack towards the vehicle's right moves the left corner's TR1 towards SAE +y.
+                let dy = sae.to_file_frame(&p.tr1).y - sae_tr1_y;
+                prop_assert!(
+                    (dy - steer).abs() <= 1e-12,
+                    "TR1 moved {dy} for steer {steer}"
+                );
+            }
+            for (frame, side, s, c, map) in &variants {
+                // Rack towards the vehicle's right is inboard for the left corner, outboard for
+                // the right one: the right corner at -steer is the mirror image.
+                let s_in = if *side == Side::Right { -steer } else { steer };
+                let got = c.solve(t, s_in, at);
+                match (&want, &got) {
+                    (Ok(w), Ok(g)) => {
+                        prop_assert_eq!(
+                            pose_bits(w),
+                            pose_bits(g),
+                            "{} {}: corner-frame pose",
+                            frame,
+                            side
+                        );
+                        for (wp, gp) in [w.lca3, w.uca3, w.tr1, w.tr2, w.wcn, w.spn, w.cp]
+                            .iter()
+                            .zip([g.lca3, g.uca3, g.tr1, g.tr2, g.wcn, g.spn, g.cp])
+                        {
+                            let ws = sae.to_file_frame(wp);
+                            let expect = Point::from(map([ws.x, ws.y, ws.z]));
+                            prop_assert_eq!(
+                                bits(&s.to_file_frame(&gp)),
+                                bits(&expect),
+                                "{} {}: file frame",
+                                frame,
+                                side
+                            );
+                        }
+                        if *frame == Frame::Sae && *side == Side::Right {
+                            let dy = s.to_file_frame(&g.tr1).y - s.hardpoints[Hardpoint::Tr1].y;
+                            prop_assert!(
+                                (dy - s_in).abs() <= 1e-12,
+                                "right corner: TR1 moved {dy} (SAE y, right) for steer {s_in}"
+                            );
+                        }
+                    }
+                    (Err(a), Err(b)) => prop_assert_eq!(error_kind(a), error_kind(b)),
+                    _ => prop_assert!(false, "{frame} {side}: {want:?} vs {got:?}"),
+                }
+            }
+            Ok(())
+        },
+    );
+}
+
+/// Far beyond the usual travel and steer, up to and past the reach limits (the lower arm
+/// tops out near ±190 mm of LCA3 travel, the tie rod near 50 mm of rack towards the right):
+/// the library and the Newton solver must agree on where the corner assembles, and on the
+/// pose wherever both assemble.
+#[test]
+fn reach_limits_agree() {
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    let worst = Max::new();
+    let worst_inside = Max::new();
+    let counts: [Cell<u32>; 4] = Default::default();
+    run(
+        "reach limits",
+        256,
+        (
+            perturbation(),
+            -230.0f64..230.0,
+            -70.0f64..70.0,
+            prop::bool::ANY,
+        ),
+        |(d, travel, steer, at_wc)| {
+            let (hp, corner) = perturbed(&base, r, &d)?;
+            let rack = corner.rack_outboard(steer);
+            let (lib, new) = if at_wc {
+                (
+                    corner.solve(travel, steer, TravelAt::WheelCentre),
+                    newton_pose_wheel_centre(&hp.to_arrays(), r, travel, rack),
+                )
+            } else {
+                (
+                    corner.solve(travel, steer, TravelAt::Lca3),
+                    newton_pose(&hp.to_arrays(), r, travel, rack).map(|q| (q, travel)),
+                )
+            };
+            let count = |i: usize| counts[i].set(counts[i].get() + 1);
+            match (lib, new) {
+                (Ok(p), Some((q, t_newton))) => {
+                    count(0);
+                    check_geometry("library", &hp, &six(&p), p.lca3_travel, rack)?;
+                    check_geometry("newton", &hp, &q, t_newton, rack)?;
+                    let (e, at) = max_diff(&six(&p), &q);
+                    let what =
+                        || format!("{at} at travel {travel}, steer {steer}, wheel centre {at_wc}");
+                    worst.see(e, what);
+                    let inside =
+                        library_ok_near_path(&corner, (0.0, 0.0), (0.0, steer), REACH_MARGIN)
+                            && library_ok_near_path(
+                                &corner,
+                                (0.0, steer),
+                                (p.lca3_travel, steer),
+                                REACH_MARGIN,
+                            );
+                    if inside {
+                        worst_inside.see(e, what);
+                    }
+                    // Close to a fold the closed form loses digits (a square root of a small
+                    // discriminant): agreement is required to full precision only inside.
+                    let tol = if inside { AGREE_TOL } else { 1e-5 };
+                    prop_assert!(
+                        e <= tol,
+                        "{at} differs by {e:e} mm (LCA3 travel {} vs {t_newton}):\nlibrary {:?}\nnewton  {:?}",
+                        p.lca3_travel,
+                        six(&p),
+                        q
+                    );
+                }
+                (Err(e), Some((q, _))) => {
+                    prop_assert!(false, "Newton assembles ({q:?}) but the library says: {e}");
+                }
+                (Ok(p), None) => {
+                    count(1);
+                    let m = REACH_MARGIN;
+                    let inside = library_ok_near_path(&corner, (0.0, 0.0), (0.0, steer), m)
+                        && library_ok_near_path(&corner, (0.0, steer), (p.lca3_travel, steer), m);
+                    prop_assert!(
+                        !inside,
+                        "the library assembles ({:?}, LCA3 travel {}) well inside its reach, Newton does not",
+                        six(&p),
+                        p.lca3_travel
+                    );
+                }
+                (Err(_), None) => count(2),
+            }
+            Ok(())
+        },
+    );
+    eprintln!(
+        "reach limits: max |library - newton| = {:.3e} mm ({}), {:.3e} mm at least {REACH_MARGIN} mm inside the reach ({}); both assemble {}, library only (near the limit) {}, neither {}",
+        worst.get().0,
+        worst.get().1,
+        worst_inside.get().0,
+        worst_inside.get().1,
+        counts[0].get(),
+        counts[1].get(),
+        counts[2].get()
+    );
+}
+
+#[test]
+fn vulpes_known_answers() {
+    let susp = vulpes();
+    let corner = susp.corner().unwrap();
+    let hp = susp.corner_hardpoints().unwrap().to_arrays();
+    // The droop value originally quoted for this test, (-2134.0834, -599.3000, -110.0), is
+    // 9e-4 mm from what both solvers give and is not a position of the lower arm to that
+    // precision: it changes |LCA3 - LCA1| by 7.8e-4 mm (both solvers keep it to 1e-13 mm). It
+    // is presumably from a single-precision solver; the double-precision value is used here.
+    let cases = [
+        (30.0, [-2135.8344, -595.9133, -170.0000]),
+        (-30.0, [-2134.0826, -599.2995, -110.0000]),
+    ];
+    for (t, want) in cases {
+        let want = Point::from(want);
+        let lib = susp.to_file_frame(&corner.solve(t, 0.0, TravelAt::Lca3).unwrap().lca3);
+        assert!(
+            (lib - want).norm() < 1e-4,
+            "library at {t}: {lib:?}, want {want:?}"
+        );
+        let new = newton_pose(&hp, susp.wheel.radius, t, corner.rack_outboard(0.0)).unwrap();
+        let new = susp.to_file_frame(&p3(&new[0]));
+        assert!(
+            (new - want).norm() < 1e-4,
+            "newton at {t}: {new:?}, want {want:?}"
+        );
+    }
+}
