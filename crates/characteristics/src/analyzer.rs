@@ -119,6 +119,74 @@ impl Analyzer {
         })
     }
 
+    /// Solves a sweep over `travels` at one `steer`, solving every distinct pose once: in
+    /// roll with the rack centred, the opposite wheel of travel `t` is the pose at `−t`, which
+    /// a symmetric sweep already has.
+    ///
+    /// Each entry is the position or the error of that travel; the caller decides whether a
+    /// curve ends at the first error.
+    ///
+    /// ```
+    /// # use hardpoint_characteristics::Analyzer;
+    /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
+    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// let travels: Vec<f64> = (-30..=30).map(f64::from).collect();
+    /// let sweep = a.sweep(&travels, 0.0, Mode::Roll, TravelAt::Lca3);
+    /// let single = a.position(12.0, 0.0, Mode::Roll, TravelAt::Lca3)?;
+    /// assert_eq!(sweep[42].as_ref().unwrap().characteristics, single.characteristics);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn sweep(
+        &self,
+        travels: &[f64],
+        steer: f64,
+        mode: Mode,
+        at: TravelAt,
+    ) -> Vec<Result<Position, PoseError>> {
+        let c = &self.context;
+        let solved: Vec<Result<crate::PoseData, PoseError>> = travels
+            .iter()
+            .map(|&t| self.corner.solve(t, steer, at).map(|p| c.prepare(&p)))
+            .collect();
+        let rack_other = -self.corner.rack_outboard(steer);
+        travels
+            .iter()
+            .zip(&solved)
+            .map(|(&travel, this)| {
+                let this = this.as_ref().map_err(|e| *e)?;
+                let other_travel = match mode {
+                    Mode::Roll => -travel,
+                    Mode::Bump => travel,
+                };
+                let reuse = if steer == 0.0 {
+                    travels
+                        .iter()
+                        .position(|&t| t == other_travel)
+                        .and_then(|j| solved[j].as_ref().ok())
+                        .copied()
+                } else {
+                    None
+                };
+                let other = match reuse {
+                    Some(o) => o,
+                    None => c.prepare(
+                        &self
+                            .corner
+                            .solve_rack(other_travel, rack_other, at)
+                            .map_err(|e| opposite_error(e, other_travel, steer))?,
+                    ),
+                };
+                Ok(Position {
+                    travel,
+                    steer,
+                    pose: this.pose,
+                    other: other.pose,
+                    characteristics: c.characteristics(mode, this, &other),
+                })
+            })
+            .collect()
+    }
+
     /// The characteristics of `pose` with the opposite wheel at `other` (its own frame).
     pub fn characteristics(&self, pose: &Pose, other: &Pose, mode: Mode) -> Characteristics {
         let c = &self.context;

@@ -237,7 +237,12 @@ impl Context {
 
     /// The characteristics of `this` pose with the opposite wheel at `other` (a pose of the
     /// same corner, i.e. the opposite wheel in its own, mirrored, corner frame).
-    pub fn characteristics(&self, mode: Mode, this: &PoseData, other: &PoseData) -> Characteristics {
+    pub fn characteristics(
+        &self,
+        mode: Mode,
+        this: &PoseData,
+        other: &PoseData,
+    ) -> Characteristics {
         let pose = &this.pose;
         let vehicle = &self.vehicle;
         let a = pose.spin_axis();

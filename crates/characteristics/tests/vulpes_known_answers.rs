@@ -35,10 +35,22 @@ fn travel_dependent_characteristics() {
     let [down, reference, up] = positions();
     type Get = fn(&Characteristics) -> f64;
     let rows: [(&str, Get, [f64; 3]); 4] = [
-        ("camber", |c: &Characteristics| c.camber, [-2.6529, -1.6726, -0.9786]),
+        (
+            "camber",
+            |c: &Characteristics| c.camber,
+            [-2.6529, -1.6726, -0.9786],
+        ),
         ("toe", |c: &Characteristics| c.toe, [-0.0758, 0.0, 0.0469]),
-        ("half_track_change", |c: &Characteristics| c.half_track_change, [-4.9331, 0.0, 0.7567]),
-        ("wheelbase_change", |c: &Characteristics| c.wheelbase_change, [-0.7701, 0.0, 0.7378]),
+        (
+            "half_track_change",
+            |c: &Characteristics| c.half_track_change,
+            [-4.9331, 0.0, 0.7567],
+        ),
+        (
+            "wheelbase_change",
+            |c: &Characteristics| c.wheelbase_change,
+            [-0.7701, 0.0, 0.7378],
+        ),
     ];
     for (name, get, want) in rows {
         for (c, w) in [down, reference, up].iter().zip(want) {
@@ -54,7 +66,12 @@ fn reference_characteristics() {
     close("kingpin", r.kingpin, 7.1653, 1e-4);
     close("caster_trail", r.caster_trail, 21.955, 1e-3);
     close("scrub_radius", r.scrub_radius, 10.3066, 1e-4);
-    close("roll_centre_height", r.roll_centre_height.unwrap(), 55.9934, 1e-4);
+    close(
+        "roll_centre_height",
+        r.roll_centre_height.unwrap(),
+        55.9934,
+        1e-4,
+    );
     close("anti_drive", r.anti_drive.unwrap(), 13.685, 1e-3);
     close("anti_brake", r.anti_brake.unwrap(), 6.7645, 1e-4);
     close("lca3_free_radius", r.lca3_free_radius, 79.902, 1e-3);
