@@ -48,7 +48,10 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let file = args.file.display().to_string();
     let t = susp.analysis.travel;
     let settings = Settings {
-        travels: args.travel.clone().map_or_else(|| vec![-t, 0.0, t], |v| v.0),
+        travels: args
+            .travel
+            .clone()
+            .map_or_else(|| vec![-t, 0.0, t], |v| v.0),
         steer: args.steer,
         mode: args.mode.unwrap_or(susp.analysis.mode),
         travel_at: args.travel_at.unwrap_or(susp.analysis.travel_at),
@@ -115,14 +118,22 @@ fn table(susp: &Suspension, s: &Settings, positions: &[Position]) -> String {
         }
         out.push('\n');
         if c == Characteristic::Tr2WcnDistance {
-            let _ = writeln!(out, "{:-<width$}", "", width = label_w + 6 + col_w * positions.len());
+            let _ = writeln!(
+                out,
+                "{:-<width$}",
+                "",
+                width = label_w + 6 + col_w * positions.len()
+            );
         }
     }
     out
 }
 
 /// The moved points of a position, in the file frame.
-pub fn moved_points(susp: &Suspension, p: &Position) -> [(&'static str, hardpoint_kinematics::Point); 6] {
+pub fn moved_points(
+    susp: &Suspension,
+    p: &Position,
+) -> [(&'static str, hardpoint_kinematics::Point); 6] {
     let f = |q| susp.to_file_frame(q);
     [
         ("LCA3", f(&p.pose.lca3)),

@@ -27,7 +27,10 @@ fn table_has_axle_names_units_and_known_values() {
     let o = hardpoint(&["analyze", example().to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
-    assert!(out.contains("anti-squat") && out.contains("anti-lift"), "{out}");
+    assert!(
+        out.contains("anti-squat") && out.contains("anti-lift"),
+        "{out}"
+    );
     let camber = out.lines().find(|l| l.starts_with("camber ")).unwrap();
     let fields: Vec<&str> = camber.split_whitespace().collect();
     assert_eq!(fields[1], "deg");
@@ -72,9 +75,23 @@ fn negative_ranges_and_lists_as_users_type_them() {
     let out = stdout(&o);
     assert_eq!(out.lines().count(), 1 + 13);
     assert!(out.lines().nth(1).unwrap().starts_with("-30,0,"));
-    let o = hardpoint(&["analyze", f, "--travel=-30,0,30", "--travel-at", "wheel-centre"]);
+    let o = hardpoint(&[
+        "analyze",
+        f,
+        "--travel=-30,0,30",
+        "--travel-at",
+        "wheel-centre",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let o = hardpoint(&["analyze", f, "--travel=-10", "--steer", "-5", "--mode", "bump"]);
+    let o = hardpoint(&[
+        "analyze",
+        f,
+        "--travel=-10",
+        "--steer",
+        "-5",
+        "--mode",
+        "bump",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
 
@@ -92,7 +109,9 @@ fn wheel_centre_travel_is_exact() {
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     for (p, want) in v["positions"].as_array().unwrap().iter().zip([-25.0, 25.0]) {
-        let got = p["characteristics"]["wheel_centre_travel"].as_f64().unwrap();
+        let got = p["characteristics"]["wheel_centre_travel"]
+            .as_f64()
+            .unwrap();
         assert!((got - want).abs() < 1e-9, "{got}");
     }
 }
@@ -108,7 +127,10 @@ fn bad_input_exits_2_with_a_message_naming_the_file() {
     let o = hardpoint(&["analyze", f, "--travel", "200"]);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
-    assert!(e.contains("cannot be assembled") && e.contains("200"), "{e}");
+    assert!(
+        e.contains("cannot be assembled") && e.contains("200"),
+        "{e}"
+    );
 
     let o = hardpoint(&["analyze", f, "--travel", "a:b:c"]);
     assert_eq!(o.status.code(), Some(2));
@@ -132,7 +154,8 @@ fn out_file_is_written() {
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     assert_eq!(v["positions"].as_array().unwrap().len(), 3);
     // Only the result is left in the folder: no temporary files.
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);

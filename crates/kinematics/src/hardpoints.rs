@@ -101,7 +101,9 @@ impl fmt::Display for Hardpoint {
 
 /// Error of [`Hardpoint::from_str`]: the name is not one of the ten hardpoints.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("unknown hardpoint `{0}` (expected one of LCA1, LCA2, LCA3, UCA1, UCA2, UCA3, TR1, TR2, WCN, SPN)")]
+#[error(
+    "unknown hardpoint `{0}` (expected one of LCA1, LCA2, LCA3, UCA1, UCA2, UCA3, TR1, TR2, WCN, SPN)"
+)]
 pub struct UnknownHardpoint(pub String);
 
 impl FromStr for Hardpoint {

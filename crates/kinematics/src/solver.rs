@@ -81,8 +81,12 @@ impl Joint {
     const fn why(self) -> &'static str {
         match self {
             Joint::Lca3 => "the lower arm cannot lift the ball joint that far",
-            Joint::Uca3 => "the upper arm circle and the kingpin-length sphere about LCA3 do not meet",
-            Joint::Tr2 => "the steering-arm circle and the tie-rod-length sphere about TR1 do not meet",
+            Joint::Uca3 => {
+                "the upper arm circle and the kingpin-length sphere about LCA3 do not meet"
+            }
+            Joint::Tr2 => {
+                "the steering-arm circle and the tie-rod-length sphere about TR1 do not meet"
+            }
         }
     }
 }
@@ -125,7 +129,9 @@ pub enum PoseError {
         steer: f64,
     },
     /// The wheel-centre travel solve did not converge.
-    #[error("no pose has wheel-centre travel {travel} mm at steer {steer} mm: the wheel centre cannot move that far")]
+    #[error(
+        "no pose has wheel-centre travel {travel} mm at steer {steer} mm: the wheel centre cannot move that far"
+    )]
     WheelCentreTravel {
         /// Requested wheel-centre travel.
         travel: f64,
@@ -597,9 +603,7 @@ impl Corner {
             steer: rack,
         };
         let g = |t: f64| -> Result<(Pose, f64), PoseError> {
-            let p = self
-                .solve_lca3(t, rack)
-                .map_err(|e| retravel(e, travel))?;
+            let p = self.solve_lca3(t, rack).map_err(|e| retravel(e, travel))?;
             let r = p.wcn.z - z_ref - travel;
             Ok((p, r))
         };

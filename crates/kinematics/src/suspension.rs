@@ -343,7 +343,8 @@ impl Suspension {
     /// Every number is checked (finite, positive lengths, biases in 0..1) and so is the
     /// geometry (it must assemble at the reference position).
     pub fn from_toml_str(text: &str, file: &str) -> Result<Self, FileError> {
-        let raw: RawFile = toml::from_str(text).map_err(|e| FileError::from_toml(file, text, &e))?;
+        let raw: RawFile =
+            toml::from_str(text).map_err(|e| FileError::from_toml(file, text, &e))?;
         let num = |key: &str, v: &Spanned<f64>, ok: fn(f64) -> bool, exp: &str| {
             check_number(file, text, key, v, ok, exp)
         };
