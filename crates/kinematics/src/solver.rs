@@ -141,7 +141,16 @@ pub enum PoseError {
 }
 
 /// A corner whose hardpoints do not form a working double wishbone.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+///
+/// It is `Copy` and carries no heap data, so that an optimiser can reject millions of
+/// candidate geometries cheaply; every message still names the hardpoints concerned.
+///
+/// ```
+/// # use hardpoint_kinematics::{GeometryError, Hardpoint};
+/// let e = GeometryError::Inboard { point: Hardpoint::Wcn, lateral: -3.5 };
+/// assert!(e.to_string().starts_with("WCN must be outboard of the vehicle centreline"));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum GeometryError {
     /// A hardpoint is not a finite number.
     #[error("{0} has a coordinate that is not a finite number")]
@@ -170,10 +179,20 @@ pub enum GeometryError {
     },
     /// The corner's outboard points are not on one side of the centreline.
     #[error("{0}")]
-    Side(String),
+    Side(&'static str),
+    /// A point that must be outboard of the vehicle centreline (corner-frame `y > 0`) is not.
+    #[error(
+        "{point} must be outboard of the vehicle centreline, on the corner's side (lateral coordinate {lateral} mm in the corner frame)"
+    )]
+    Inboard {
+        /// The point.
+        point: Hardpoint,
+        /// Its lateral (corner-frame y, outboard positive) coordinate (mm).
+        lateral: f64,
+    },
     /// The corner does not assemble, or assembles at a dead point, in the reference position.
     #[error("the corner does not assemble at the reference position: {0}")]
-    Reference(String),
+    Reference(&'static str),
     /// The wheel radius is not positive.
     #[error("wheel radius must be positive, got {0} mm")]
     WheelRadius(f64),
@@ -236,8 +255,12 @@ struct Circle {
 
 /// A corner prepared for solving: the constants of its mechanism (thesis §2.1.1).
 ///
+/// Preparing it costs a few hundred floating-point operations and no heap allocation, so an
+/// optimiser can build one for every candidate geometry; solving a pose then takes four
+/// square roots and three divisions, and no trigonometry.
+///
 /// ```
-/// use hardpoint_kinematics::{Corner, Hardpoints, Side, TravelAt};
+/// use hardpoint_kinematics::{Corner, Hardpoints, Point, Side, TravelAt};
 /// // VulpesR rear left, converted to the corner frame (x forward, y outboard, z up).
 /// let hp = Hardpoints::from_arrays([
 ///     [-2038.67, 411.71, 132.32], [-2241.15, 408.20, 126.21], [-2135.0, 600.0, 140.0],
@@ -249,35 +272,44 @@ struct Circle {
 /// let up = corner.solve(30.0, 0.0, TravelAt::Lca3)?;
 /// assert!((up.lca3.z - 170.0).abs() < 1e-12);
 /// // Link lengths are kept.
-/// let l = |a: hardpoint_kinematics::Point, b| (a - b).norm();
+/// let l = |a: Point, b: Point| (a - b).norm();
 /// assert!((l(up.uca3, up.lca3) - l(hp.0[5], hp.0[2])).abs() < 1e-9);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Corner {
     reference: Hardpoints,
+    /// Contact patch of the reference pose.
+    reference_cp: Point,
     side: Side,
     wheel_radius: f64,
     /// LCA3 circle about LCA1–LCA2, `e1` through the reference LCA3.
     lower: Circle,
+    /// `1 / (e1.z² + e2.z²)` of the lower circle.
+    lower_inv_r2z: f64,
     /// Branch sign of the lower arm.
     lower_sign: f64,
     /// UCA3 circle about UCA1–UCA2, `e1` through the reference UCA3.
     upper: Circle,
-    upper_radius2: f64,
+    /// `1 / r_u²` of the upper circle.
+    upper_inv_r2: f64,
     upper_sign: f64,
-    /// |UCA3 − LCA3|.
-    kingpin_len: f64,
+    /// |UCA3 − LCA3|² and 1 / |UCA3 − LCA3|.
+    kingpin_len2: f64,
+    kingpin_inv_len: f64,
     /// Distance from LCA3 along the kingpin axis to TR2's projection on it.
     steer_arm_offset: f64,
-    /// Distance of TR2 from the kingpin axis.
-    steer_arm_radius: f64,
+    /// Distance of TR2 from the kingpin axis, its square and its inverse.
+    steer_arm_radius2: f64,
+    steer_arm_inv_radius: f64,
     /// |TR2 − TR1|² at the reference.
     tie_rod_len2: f64,
     tie_rod_sign: f64,
     /// WCN and SPN in the upright frame (kingpin, steering arm, normal) relative to LCA3.
     wcn_local: Point,
     spn_local: Point,
+    /// The unit spin axis (SPN → WCN) in the upright frame.
+    spin_local: Point,
 }
 
 use crate::frame::Side;
@@ -287,21 +319,18 @@ fn sign(x: f64) -> f64 {
     if x < 0.0 { -1.0 } else { 1.0 }
 }
 
-/// The intersection of the circle of radius `r` about the origin with the circle of radius
-/// `rho` (given as `rho2 = rho²`) about `q = (qx, qy)` in a plane, on branch `sign`.
-/// Returns the point scaled by `1/r` (a unit vector), or `None` if they do not meet.
-#[inline]
-fn circle_circle(r2: f64, rho2: f64, qx: f64, qy: f64, branch: f64) -> Option<(f64, f64)> {
-    let q2 = qx * qx + qy * qy;
-    let k = 0.5 * (r2 - rho2 + q2);
-    let disc = r2 * q2 - k * k;
-    if disc.is_nan() || disc < 0.0 || q2 == 0.0 {
-        return None;
-    }
-    let root = branch * disc.sqrt();
-    let inv = 1.0 / q2;
-    // point = (k q + root q⊥) / |q|², q⊥ = (−qy, qx)
-    Some(((k * qx - root * qy) * inv, (k * qy + root * qx) * inv))
+/// The contact patch of a wheel of radius `radius` with centre `wcn` and unit spin axis `a`.
+#[inline(always)]
+fn contact_patch_axis(wcn: &Point, a: &Point, radius: f64) -> Point {
+    // d = −ẑ + (ẑ·a) a, |d| = sqrt(1 − a_z²)
+    let d = Point::new(a.z * a.x, a.z * a.y, a.z * a.z - 1.0);
+    wcn + d * (radius / (1.0 - a.z * a.z).sqrt())
+}
+
+/// The coordinates of `d` in the orthonormal basis `(e1, e2, e3)`.
+#[inline(always)]
+fn local_coords(d: &Point, e1: &Point, e2: &Point, e3: &Point) -> Point {
+    Point::new(d.dot(e1), d.dot(e2), d.dot(e3))
 }
 
 impl Corner {
@@ -310,16 +339,22 @@ impl Corner {
     /// assembles robustly (not at a dead point) in the reference position.
     pub fn new(hp: &Hardpoints, side: Side, wheel_radius: f64) -> Result<Corner, GeometryError> {
         use Hardpoint::*;
-        for (h, p) in hp.iter() {
-            if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
-                return Err(GeometryError::NotFinite(h));
+        // The sum of all 30 coordinates is finite unless one is not (or it overflows): one
+        // cheap test on the fast path, the search for the culprit only when it fails.
+        let all: f64 = hp.0.iter().map(|p| p.x + p.y + p.z).sum();
+        if !all.is_finite() {
+            for (h, p) in hp.iter() {
+                if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
+                    return Err(GeometryError::NotFinite(h));
+                }
             }
         }
         if !(wheel_radius.is_finite() && wheel_radius > 0.0) {
             return Err(GeometryError::WheelRadius(wheel_radius));
         }
+        const EPS2: f64 = LENGTH_EPS * LENGTH_EPS;
         let coincident = |a: Hardpoint, b: Hardpoint, what| {
-            if (hp[a] - hp[b]).norm() < LENGTH_EPS {
+            if (hp[a] - hp[b]).norm_squared() < EPS2 {
                 Err(GeometryError::Coincident { a, b, what })
             } else {
                 Ok(())
@@ -331,15 +366,14 @@ impl Corner {
         coincident(Tr1, Tr2, "the tie rod has zero length")?;
         coincident(Wcn, Spn, "the spin axis is undefined")?;
         if hp[Wcn].y <= 0.0 {
-            return Err(GeometryError::Side(format!(
-                "WCN must be off the vehicle centreline (lateral coordinate {})",
-                hp[Wcn].y
-            )));
+            return Err(GeometryError::Inboard {
+                point: Wcn,
+                lateral: hp[Wcn].y,
+            });
         }
         if hp[Wcn].y - hp[Spn].y <= 0.0 {
             return Err(GeometryError::Side(
-                "SPN must be inboard of WCN (it marks the inboard direction of the spin axis)"
-                    .into(),
+                "SPN must be inboard of WCN (it marks the inboard direction of the spin axis)",
             ));
         }
 
@@ -348,33 +382,33 @@ impl Corner {
         let b = lower.e2.z;
         if b.abs() < LENGTH_EPS {
             return Err(GeometryError::Reference(
-                "the lower arm is at the top or bottom of its arc (LCA3 cannot move both up and down)"
-                    .into(),
+                "the lower arm is at the top or bottom of its arc (LCA3 cannot move both up and down)",
             ));
         }
         // Branch continuous with θ = 0 (see `solve_lca3`).
         let lower_sign = -sign(b);
 
         // 2. Upper arm circle and kingpin sphere.
-        let (upper, upper_r) = arm_circle(hp, Uca1, Uca2, Uca3)?;
-        let kingpin_len = (hp[Uca3] - hp[Lca3]).norm();
-        let q = hp[Lca3] - upper.centre;
-        let qy = q.dot(&upper.e2) / upper_r;
-        if qy.abs() < LENGTH_EPS {
+        let (upper, upper_r2) = arm_circle(hp, Uca1, Uca2, Uca3)?;
+        let kingpin = hp[Uca3] - hp[Lca3];
+        let kingpin_len2 = kingpin.norm_squared();
+        let kingpin_inv_len = 1.0 / kingpin_len2.sqrt();
+        // The in-plane coordinate of LCA3 along e2 (times r_u): zero at a dead point.
+        let qy = (hp[Lca3] - upper.centre).dot(&upper.e2);
+        if qy * qy < EPS2 * upper_r2 {
             return Err(GeometryError::Reference(
-                "the upper arm and the kingpin are at a dead point (UCA3's two solutions coincide)"
-                    .into(),
+                "the upper arm and the kingpin are at a dead point (UCA3's two solutions coincide)",
             ));
         }
         let upper_sign = sign(-qy);
 
         // 3. Upright frame and steering arm.
-        let kp = (hp[Uca3] - hp[Lca3]) / kingpin_len;
+        let kp = kingpin * kingpin_inv_len;
         let rel = hp[Tr2] - hp[Lca3];
         let steer_arm_offset = rel.dot(&kp);
         let arm = rel - kp * steer_arm_offset;
-        let steer_arm_radius = arm.norm();
-        if steer_arm_radius < LENGTH_EPS {
+        let steer_arm_radius2 = arm.norm_squared();
+        if steer_arm_radius2 < EPS2 {
             return Err(GeometryError::OnAxis {
                 point: Tr2,
                 a: Lca3,
@@ -382,45 +416,54 @@ impl Corner {
                 what: "the upright is not a rigid triangle and cannot be steered",
             });
         }
-        let m = arm / steer_arm_radius;
+        let steer_arm_inv_radius = 1.0 / steer_arm_radius2.sqrt();
+        let m = arm * steer_arm_inv_radius;
         let n = kp.cross(&m);
-        let local = |p: Point| {
-            let d = p - hp[Lca3];
-            Point::new(d.dot(&kp), d.dot(&m), d.dot(&n))
-        };
+        let local = |d: Point| local_coords(&d, &kp, &m, &n);
         let tie_rod_len2 = (hp[Tr2] - hp[Tr1]).norm_squared();
         // Branch of TR2: the sign of its component along kp × (TR1 − c)⊥.
         let c = hp[Lca3] + kp * steer_arm_offset;
         let v = hp[Tr1] - c;
         let v_perp = v - kp * v.dot(&kp);
-        if v_perp.norm() < LENGTH_EPS {
+        let v_perp2 = v_perp.norm_squared();
+        if v_perp2 < EPS2 {
             return Err(GeometryError::Reference(
-                "TR1 lies on the kingpin axis, so the tie rod cannot steer the upright".into(),
+                "TR1 lies on the kingpin axis, so the tie rod cannot steer the upright",
             ));
         }
-        let y_ref = (hp[Tr2] - c).dot(&kp.cross(&v_perp)) / v_perp.norm();
-        if y_ref.abs() < LENGTH_EPS {
+        // y_ref · |v⊥|: its sign is the branch, its size (over |v⊥|) the distance from the dead
+        // point.
+        let y_ref = (hp[Tr2] - c).dot(&kp.cross(&v_perp));
+        if y_ref * y_ref < EPS2 * v_perp2 {
             return Err(GeometryError::Reference(
-                "the tie rod and the steering arm are in line (dead point of the steering)".into(),
+                "the tie rod and the steering arm are in line (dead point of the steering)",
             ));
         }
 
+        let spin = hp[Wcn] - hp[Spn];
+        let spin_inv_len = 1.0 / spin.norm();
         Ok(Corner {
             reference: *hp,
+            // As `contact_patch` computes it, so that the reference pose is reproducible.
+            reference_cp: contact_patch_axis(&hp[Wcn], &(spin / spin.norm()), wheel_radius),
             side,
             wheel_radius,
             lower,
+            lower_inv_r2z: 1.0 / (lower.e1.z * lower.e1.z + b * b),
             lower_sign,
             upper,
-            upper_radius2: upper_r * upper_r,
+            upper_inv_r2: 1.0 / upper_r2,
             upper_sign,
-            kingpin_len,
+            kingpin_len2,
+            kingpin_inv_len,
             steer_arm_offset,
-            steer_arm_radius,
+            steer_arm_radius2,
+            steer_arm_inv_radius,
             tie_rod_len2,
             tie_rod_sign: sign(y_ref),
-            wcn_local: local(hp[Wcn]),
-            spn_local: local(hp[Spn]),
+            wcn_local: local(hp[Wcn] - hp[Lca3]),
+            spn_local: local(hp[Spn] - hp[Lca3]),
+            spin_local: local(spin) * spin_inv_len,
         })
     }
 
@@ -450,18 +493,17 @@ impl Corner {
     }
 
     /// The reference pose (travel 0, steer 0): the input points themselves.
+    #[inline]
     pub fn reference_pose(&self) -> Pose {
         let hp = &self.reference;
-        let wcn = hp[Hardpoint::Wcn];
-        let spn = hp[Hardpoint::Spn];
         Pose {
             lca3: hp[Hardpoint::Lca3],
             uca3: hp[Hardpoint::Uca3],
             tr1: hp[Hardpoint::Tr1],
             tr2: hp[Hardpoint::Tr2],
-            wcn,
-            spn,
-            cp: self.contact_patch(&wcn, &spn),
+            wcn: hp[Hardpoint::Wcn],
+            spn: hp[Hardpoint::Spn],
+            cp: self.reference_cp,
             lca3_travel: 0.0,
             rack_outboard: 0.0,
         }
@@ -477,6 +519,7 @@ impl Corner {
 
     /// Solves the pose at `travel` (mm, bump positive, measured as `at` says) and `steer`
     /// (rack displacement in mm, positive towards the vehicle's right).
+    #[inline]
     pub fn solve(&self, travel: f64, steer: f64, at: TravelAt) -> Result<Pose, PoseError> {
         self.solve_rack(travel, self.rack_outboard(steer), at)
             .map_err(|e| fix_steer(e, steer))
@@ -485,6 +528,7 @@ impl Corner {
     /// Like [`Corner::solve`], but with the rack displacement given in this corner's frame
     /// (positive outboard). The mirrored opposite corner of an axle is solved with the negated
     /// rack displacement of this one.
+    #[inline]
     pub fn solve_rack(
         &self,
         travel: f64,
@@ -505,6 +549,8 @@ impl Corner {
 
     /// Closed-form pose at LCA3 travel `t` (mm, up positive) and corner-frame rack
     /// displacement `rack` (mm, positive outboard).
+    ///
+    /// Four square roots, three divisions, no trigonometry, no allocation.
     pub fn solve_lca3(&self, t: f64, rack: f64) -> Result<Pose, PoseError> {
         if t == 0.0 && rack == 0.0 {
             // Exactly the input, not merely to rounding.
@@ -520,33 +566,39 @@ impl Corner {
         let lo = &self.lower;
         let (a, b) = (lo.e1.z, lo.e2.z);
         let s = (hp[Hardpoint::Lca3].z + t) - lo.centre.z;
-        let r2 = a * a + b * b;
-        let disc = r2 - s * s;
-        if disc.is_nan() || disc < 0.0 {
+        let disc = (a * a + b * b) - s * s;
+        if !(disc >= 0.0) {
             return Err(err(Joint::Lca3));
         }
         let root = self.lower_sign * disc.sqrt();
-        let inv = 1.0 / r2;
+        let inv = self.lower_inv_r2z;
         let cos = (s * a - root * b) * inv;
         let sin = (s * b + root * a) * inv;
         let lca3 = lo.centre + lo.e1 * cos + lo.e2 * sin;
 
         // 2. Upper arm: circle (radius r_u about its centre) ∩ sphere(LCA3, kingpin length).
+        // In-plane coordinates in units of r_u (e1, e2 have length r_u): the unit circle meets
+        // the circle about (qx, qy) where |p − q|² = (L² − distance of LCA3 from the plane)/r_u².
         let up = &self.upper;
         let q = lca3 - up.centre;
-        let r2u = self.upper_radius2;
-        // In-plane coordinates scaled by r_u (e1, e2 have length r_u).
-        let qx = q.dot(&up.e1) / r2u;
-        let qy = q.dot(&up.e2) / r2u;
-        let axis_dist2 = q.norm_squared() - (qx * qx + qy * qy) * r2u;
-        let rho2 = self.kingpin_len * self.kingpin_len - axis_dist2;
-        // Work in units of r_u: unit circle vs circle of radius² rho2/r2u about (qx, qy).
-        let (u, v) = circle_circle(1.0, rho2 / r2u, qx, qy, self.upper_sign)
-            .ok_or_else(|| err(Joint::Uca3))?;
+        let inv_r2u = self.upper_inv_r2;
+        let qx = q.dot(&up.e1) * inv_r2u;
+        let qy = q.dot(&up.e2) * inv_r2u;
+        let q2 = qx * qx + qy * qy;
+        // k = (1 − ρ² + |q|²)/2 with ρ² = (L² − |q_3d|²)/r_u² + |q|²: the |q|² cancel.
+        let k = 0.5 * (1.0 - (self.kingpin_len2 - q.norm_squared()) * inv_r2u);
+        let disc = q2 - k * k;
+        if !(disc >= 0.0) || q2 == 0.0 {
+            return Err(err(Joint::Uca3));
+        }
+        let root = self.upper_sign * disc.sqrt();
+        let inv = 1.0 / q2;
+        let u = (k * qx - root * qy) * inv;
+        let v = (k * qy + root * qx) * inv;
         let uca3 = up.centre + up.e1 * u + up.e2 * v;
 
         // 3. Tie rod: steering-arm circle about the kingpin axis ∩ sphere(TR1, tie-rod length).
-        let kp = (uca3 - lca3) / self.kingpin_len;
+        let kp = (uca3 - lca3) * self.kingpin_inv_len;
         let c = lca3 + kp * self.steer_arm_offset;
         let mut tr1 = hp[Hardpoint::Tr1];
         tr1.y += rack;
@@ -554,22 +606,26 @@ impl Corner {
         let h = w.dot(&kp);
         let w_perp = w - kp * h;
         let p2 = w_perp.norm_squared();
-        let rs = self.steer_arm_radius;
-        let rho2 = self.tie_rod_len2 - h * h;
-        let (x, y) = circle_circle(rs * rs, rho2, p2.sqrt(), 0.0, self.tie_rod_sign)
-            .ok_or_else(|| err(Joint::Tr2))?;
-        // (x, y) are in the basis (b1, b2) = (w⊥/|w⊥|, kp × b1), in mm.
-        let inv_p = 1.0 / p2.sqrt();
-        let b1 = w_perp * inv_p;
-        let b2 = kp.cross(&b1);
-        let m = (b1 * x + b2 * y) / rs;
-        let tr2 = c + m * rs;
+        let rs2 = self.steer_arm_radius2;
+        // In the plane ⟂ kp through c, with b1 = w⊥/|w⊥| and b2 = kp × b1, TR2 − c = x b1 + y b2
+        // with x = k/|w⊥|, y = ±√(rs² |w⊥|² − k²)/|w⊥|.
+        let k = 0.5 * (rs2 - (self.tie_rod_len2 - h * h) + p2);
+        let disc = rs2 * p2 - k * k;
+        if !(disc >= 0.0) || p2 == 0.0 {
+            return Err(err(Joint::Tr2));
+        }
+        let root = self.tie_rod_sign * disc.sqrt();
+        // TR2 − c = (k w⊥ + root (kp × w⊥)) / |w⊥|², of length rs.
+        let arm = (w_perp * k + kp.cross(&w_perp) * root) * (1.0 / p2);
+        let tr2 = c + arm;
+        let m = arm * self.steer_arm_inv_radius;
 
-        // 4. Upright frame carries WCN and SPN.
+        // 4. Upright frame carries WCN, SPN and the spin axis.
         let n = kp.cross(&m);
-        let carry = |l: &Point| lca3 + kp * l.x + m * l.y + n * l.z;
-        let wcn = carry(&self.wcn_local);
-        let spn = carry(&self.spn_local);
+        let carry = |l: &Point| kp * l.x + m * l.y + n * l.z;
+        let wcn = lca3 + carry(&self.wcn_local);
+        let spn = lca3 + carry(&self.spn_local);
+        let axis = carry(&self.spin_local);
         Ok(Pose {
             lca3,
             uca3,
@@ -577,7 +633,7 @@ impl Corner {
             tr2,
             wcn,
             spn,
-            cp: self.contact_patch(&wcn, &spn),
+            cp: contact_patch_axis(&wcn, &axis, self.wheel_radius),
             lca3_travel: t,
             rack_outboard: rack,
         })
@@ -587,10 +643,7 @@ impl Corner {
     /// point (body vertical) of the circle of the wheel radius about the spin axis.
     #[inline]
     pub fn contact_patch(&self, wcn: &Point, spn: &Point) -> Point {
-        let a = (wcn - spn).normalize();
-        // d = −ẑ + (ẑ·a) a, |d| = sqrt(1 − a_z²)
-        let d = Point::new(a.z * a.x, a.z * a.y, a.z * a.z - 1.0);
-        wcn + d * (self.wheel_radius / (1.0 - a.z * a.z).sqrt())
+        contact_patch_axis(wcn, &(wcn - spn).normalize(), self.wheel_radius)
     }
 
     /// Finds the LCA3 travel that puts the wheel centre at `travel` above its reference height,
@@ -692,18 +745,20 @@ fn fix_steer(e: PoseError, steer: f64) -> PoseError {
 }
 
 /// The circle that `outer` describes about the axis `inner1`–`inner2`; `e1` points to `outer`.
+/// Returns the circle and its radius squared.
 fn arm_circle(
     hp: &Hardpoints,
     inner1: Hardpoint,
     inner2: Hardpoint,
     outer: Hardpoint,
 ) -> Result<(Circle, f64), GeometryError> {
-    let axis = (hp[inner1] - hp[inner2]).normalize();
+    let d = hp[inner1] - hp[inner2];
+    let axis = d * (1.0 / d.norm());
     let rel = hp[outer] - hp[inner1];
     let centre = hp[inner1] + axis * rel.dot(&axis);
     let e1 = hp[outer] - centre;
-    let r = e1.norm();
-    if r < LENGTH_EPS {
+    let r2 = e1.norm_squared();
+    if r2 < LENGTH_EPS * LENGTH_EPS {
         return Err(GeometryError::OnAxis {
             point: outer,
             a: inner1,
@@ -712,5 +767,5 @@ fn arm_circle(
         });
     }
     let e2 = axis.cross(&e1);
-    Ok((Circle { centre, e1, e2 }, r))
+    Ok((Circle { centre, e1, e2 }, r2))
 }

@@ -463,7 +463,7 @@ impl Suspension {
             Ok(Side::Right)
         } else {
             Err(GeometryError::Side(
-                "WCN lies on the vehicle centreline (lateral coordinate 0); the centreline must be y = 0 and the corner off it".into(),
+                "WCN lies on the vehicle centreline (lateral coordinate 0); the centreline must be y = 0 and the corner off it",
             ))
         }
     }
@@ -590,6 +590,7 @@ fn geometry_hardpoint(e: &GeometryError) -> Option<Hardpoint> {
         GeometryError::Coincident { a, .. } => Some(*a),
         GeometryError::OnAxis { point, .. } => Some(*point),
         GeometryError::Side(_) => Some(Hardpoint::Wcn),
+        GeometryError::Inboard { point, .. } => Some(*point),
         GeometryError::Reference(_) | GeometryError::WheelRadius(_) => None,
     }
 }
