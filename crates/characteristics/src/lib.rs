@@ -35,7 +35,9 @@
 mod analyzer;
 mod characteristic;
 mod compute;
+pub mod curves;
 
 pub use analyzer::{Analyzer, Params, Position};
 pub use characteristic::{Characteristic, UnknownCharacteristic};
 pub use compute::{Characteristics, Context, PoseData, compute};
+pub use curves::{Curve, Derived, Grid, Quantity, SweepSpec};
