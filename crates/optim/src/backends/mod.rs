@@ -1,0 +1,18 @@
+//! The built-in local backends.
+
+mod cobyla;
+mod nelder_mead;
+#[cfg(feature = "nlopt")]
+pub mod nlopt;
+
+pub use self::cobyla::Cobyla;
+pub use self::nelder_mead::NelderMead;
+
+/// Per-variable widths of the bounds (1 where a variable's bounds coincide).
+pub(crate) fn widths(lower: &[f64], upper: &[f64]) -> Vec<f64> {
+    lower
+        .iter()
+        .zip(upper)
+        .map(|(l, u)| if u > l { u - l } else { 1.0 })
+        .collect()
+}

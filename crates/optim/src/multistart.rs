@@ -1,0 +1,287 @@
+//! The multi-start driver (thesis §4.2): uniform random starts inside the bounds, a local run
+//! from each, in parallel.
+//!
+//! Start `i` is drawn from its own ChaCha8 stream `i` of the seed, and each local run depends
+//! only on its start, so the same seed and number of starts give the same results whatever the
+//! number of threads or the order in which runs finish.
+
+use crate::optimiser::{Budget, LocalProblem, LocalResult, Optimiser};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+/// Settings of a multi-start optimisation. At least one of `max_starts` and `time_limit`
+/// should be set; with neither, 100 starts are run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MultiStart {
+    /// Seed of the random starts.
+    pub seed: u64,
+    /// Worker threads (0: one per core).
+    pub threads: usize,
+    /// Stop after this many local runs.
+    pub max_starts: Option<usize>,
+    /// Stop starting runs after this long (runs under way finish).
+    pub time_limit: Option<Duration>,
+    /// Stop once a feasible design with objective ≤ this is found.
+    pub target: Option<f64>,
+    /// Evaluations per local run (default: the backend's).
+    pub max_evals: Option<usize>,
+}
+
+impl Default for MultiStart {
+    fn default() -> Self {
+        MultiStart {
+            seed: 0,
+            threads: 0,
+            max_starts: None,
+            time_limit: Some(Duration::from_secs(10)),
+            target: None,
+            max_evals: None,
+        }
+    }
+}
+
+/// One finished local run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Run {
+    /// Index of the start (0-based): the run's identity.
+    pub start: usize,
+    /// The start point.
+    pub x0: Vec<f64>,
+    /// What the backend returned.
+    pub result: LocalResult,
+    /// Every constraint met (within the problem's tolerance) at `result.x`.
+    pub feasible: bool,
+    /// Largest violation at `result.x`, in the problem's units.
+    pub max_violation: f64,
+    /// Seconds from the start of the optimisation to the end of this run.
+    pub found_at_s: f64,
+    /// Seconds this run took.
+    pub seconds: f64,
+}
+
+/// Why the optimisation ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StopReason {
+    /// All requested starts ran.
+    Starts,
+    /// The time limit passed.
+    Time,
+    /// A feasible design reached the target.
+    Target,
+    /// The user stopped it.
+    User,
+}
+
+/// A snapshot of the optimisation, given to the observer after every run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Progress {
+    /// Local runs finished.
+    pub runs: usize,
+    /// Of them, feasible.
+    pub feasible: usize,
+    /// Best objective among feasible runs.
+    pub best_feasible: Option<f64>,
+    /// Smallest violation among all runs.
+    pub least_violation: f64,
+    /// Evaluations so far.
+    pub evaluations: u64,
+    /// Seconds since the start.
+    pub elapsed_s: f64,
+}
+
+/// The result of a multi-start optimisation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    /// Every finished run: feasible first, then by objective, then by start index.
+    pub runs: Vec<Run>,
+    /// Wall-clock seconds.
+    pub elapsed_s: f64,
+    /// Why it ended.
+    pub stop_reason: StopReason,
+    /// Total evaluations.
+    pub evaluations: u64,
+    /// Threads used.
+    pub threads: usize,
+}
+
+impl Outcome {
+    /// The best run (feasible if any), if any run finished.
+    pub fn best(&self) -> Option<&Run> {
+        self.runs.first()
+    }
+}
+
+/// The start point of start `index` for `seed`: uniform inside the bounds.
+///
+/// ```
+/// use hardpoint_optim::start_point;
+/// let a = start_point(7, 3, &[0.0, -1.0], &[1.0, 1.0]);
+/// assert_eq!(a, start_point(7, 3, &[0.0, -1.0], &[1.0, 1.0]));
+/// assert!(a[0] >= 0.0 && a[0] <= 1.0 && a[1] >= -1.0 && a[1] <= 1.0);
+/// ```
+pub fn start_point(seed: u64, index: usize, lower: &[f64], upper: &[f64]) -> Vec<f64> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(index as u64);
+    lower
+        .iter()
+        .zip(upper)
+        .map(|(&l, &u)| if u > l { rng.random_range(l..=u) } else { l })
+        .collect()
+}
+
+/// Sorts runs: feasible first, then lower objective, then lower violation, then start.
+pub fn sort_runs(runs: &mut [Run]) {
+    runs.sort_by(|a, b| {
+        b.feasible
+            .cmp(&a.feasible)
+            .then(a.result.f.total_cmp(&b.result.f))
+            .then(a.max_violation.total_cmp(&b.max_violation))
+            .then(a.start.cmp(&b.start))
+    });
+}
+
+struct Shared {
+    runs: Vec<Run>,
+    progress: Progress,
+}
+
+/// Runs the multi-start optimisation.
+///
+/// `stop` ends it early (e.g. from Ctrl-C); `observe` is called after every run (one call at a
+/// time) with the progress and the run.
+///
+/// ```
+/// use hardpoint_optim::{Cobyla, LocalProblem, MultiStart, multistart};
+/// use std::sync::atomic::AtomicBool;
+/// struct Toy; // min (x−1)² + (y−2)²  s.t.  x + y ≤ 2
+/// impl LocalProblem for Toy {
+///     fn dim(&self) -> usize { 2 }
+///     fn n_constraints(&self) -> usize { 1 }
+///     fn lower(&self) -> &[f64] { &[0.0, 0.0] }
+///     fn upper(&self) -> &[f64] { &[3.0, 3.0] }
+///     fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
+///         g[0] = 2.0 - x[0] - x[1];
+///         (x[0] - 1.0).powi(2) + (x[1] - 2.0).powi(2)
+///     }
+/// }
+/// let cfg = MultiStart { max_starts: Some(8), time_limit: None, threads: 2, ..Default::default() };
+/// let out = multistart(&Toy, &Cobyla::default(), &cfg, &AtomicBool::new(false), &|_, _| {});
+/// assert_eq!(out.runs.len(), 8);
+/// assert!(out.best().unwrap().feasible && (out.best().unwrap().result.f - 0.5).abs() < 1e-6);
+/// ```
+pub fn multistart(
+    problem: &dyn LocalProblem,
+    optimiser: &dyn Optimiser,
+    cfg: &MultiStart,
+    stop: &AtomicBool,
+    observe: &(dyn Fn(&Progress, &Run) + Sync),
+) -> Outcome {
+    let started = Instant::now();
+    let max_starts = match (cfg.max_starts, cfg.time_limit) {
+        (Some(n), _) => n,
+        (None, Some(_)) => usize::MAX,
+        (None, None) => 100,
+    };
+    let deadline = cfg.time_limit.map(|d| started + d);
+    let max_evals = cfg.max_evals.unwrap_or_else(|| optimiser.default_max_evals(problem.dim()));
+    let threads = if cfg.threads == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        cfg.threads
+    };
+    let next = AtomicUsize::new(0);
+    let target_hit = AtomicBool::new(false);
+    let shared = Mutex::new(Shared {
+        runs: Vec::new(),
+        progress: Progress {
+            runs: 0,
+            feasible: 0,
+            best_feasible: None,
+            least_violation: f64::INFINITY,
+            evaluations: 0,
+            elapsed_s: 0.0,
+        },
+    });
+    let tol = problem.feasibility_tol();
+    let worker = || {
+        loop {
+            if stop.load(Ordering::Relaxed)
+                || target_hit.load(Ordering::Relaxed)
+                || deadline.is_some_and(|d| Instant::now() >= d)
+            {
+                break;
+            }
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            if i >= max_starts {
+                break;
+            }
+            let x0 = start_point(cfg.seed, i, problem.lower(), problem.upper());
+            let t0 = Instant::now();
+            let budget = Budget { max_evals, deadline, stop: Some(stop) };
+            let result = optimiser.minimise(problem, &x0, &budget);
+            let max_violation = problem.max_violation(&result.x, &result.g);
+            let feasible = max_violation <= tol
+                && result
+                    .x
+                    .iter()
+                    .zip(problem.lower().iter().zip(problem.upper()))
+                    .all(|(x, (l, u))| x >= l && x <= u);
+            let run = Run {
+                start: i,
+                x0,
+                feasible,
+                max_violation,
+                found_at_s: started.elapsed().as_secs_f64(),
+                seconds: t0.elapsed().as_secs_f64(),
+                result,
+            };
+            if feasible && cfg.target.is_some_and(|t| run.result.f <= t) {
+                target_hit.store(true, Ordering::Relaxed);
+            }
+            let mut sh = shared.lock().unwrap_or_else(|e| e.into_inner());
+            let p = &mut sh.progress;
+            p.runs += 1;
+            p.evaluations += run.result.evaluations as u64;
+            p.least_violation = p.least_violation.min(run.max_violation);
+            if feasible {
+                p.feasible += 1;
+                p.best_feasible = Some(p.best_feasible.map_or(run.result.f, |b| b.min(run.result.f)));
+            }
+            p.elapsed_s = started.elapsed().as_secs_f64();
+            let snapshot = p.clone();
+            observe(&snapshot, &run);
+            sh.runs.push(run);
+        }
+    };
+    match rayon::ThreadPoolBuilder::new().num_threads(threads).build() {
+        Ok(pool) => pool.scope(|s| {
+            for _ in 0..threads {
+                s.spawn(|_| worker());
+            }
+        }),
+        // No pool (e.g. thread creation refused): run on this thread.
+        Err(_) => worker(),
+    }
+    let sh = shared.into_inner().unwrap_or_else(|e| e.into_inner());
+    let mut runs = sh.runs;
+    sort_runs(&mut runs);
+    let stop_reason = if stop.load(Ordering::Relaxed) {
+        StopReason::User
+    } else if target_hit.load(Ordering::Relaxed) {
+        StopReason::Target
+    } else if next.load(Ordering::Relaxed) >= max_starts {
+        StopReason::Starts
+    } else {
+        StopReason::Time
+    };
+    Outcome {
+        runs,
+        elapsed_s: started.elapsed().as_secs_f64(),
+        stop_reason,
+        evaluations: sh.progress.evaluations,
+        threads,
+    }
+}
