@@ -55,14 +55,21 @@
 //!
 //! ## Gradients
 //! Every gradient is a derivative at the pose itself, computed from the exact (closed-form)
-//! solver by a **central difference** of step `h` ([`DEFAULT_STEP`], 0.01 mm of travel or rack)
-//! — not from the neighbouring samples of the curve, so it does not depend on the sweep's step.
-//! Its truncation error is `h²/6·f'''`, far below the printed digits. Where a pose at `±h`
-//! does not assemble (the end of the wheel's reach), the one-sided second-order difference
-//! `(−3f(x) + 4f(x±h) − f(x±2h)) / (±2h)` is used; where neither side assembles the gradient
-//! is `None`. Travel gradients are per mm of the requested travel (wheel centre or LCA3, as
-//! the sweep's [`TravelAt`] says), with the opposite wheel following the mode exactly as in
-//! [`Analyzer::position`]; steer gradients are per mm of rack.
+//! solver by a **central difference** `(f(x + h) − f(x − h)) / 2h` of step `h`
+//! ([`DEFAULT_STEP`], 0.002 mm of travel or rack) — not from the neighbouring samples of the
+//! curve, so it does not depend on the sweep's step. Its truncation error is `h²/6·f'''`
+//! (below 1e-6 relative on VulpesR, where the roll centre's lateral position is the most
+//! curved quantity) and its rounding error is of order 1e-11; in wheel-centre travel, whose
+//! solve is to 1e-9 mm, the error is at most ~1e-9 mm / 2h ≈ 3e-7 relative. Travel gradients
+//! are per mm of the requested travel (wheel centre or LCA3, as the sweep's [`TravelAt`]
+//! says), with the opposite wheel following the mode exactly as in [`Analyzer::position`];
+//! steer gradients are per mm of rack.
+//!
+//! Where a pose at `x ± h` does not assemble (the end of the wheel's reach), the one-sided
+//! second-order difference `(−3f(x) + 4f(x + s) − f(x + 2s)) / 2s` with `s = ±h` towards the
+//! side that assembles is used; where neither side assembles the gradient is `None`. Near the
+//! end of the reach a joint's circle and sphere become tangent and every gradient grows like
+//! `1/√(distance to the end)`, so there the one-sided value is only an estimate.
 //!
 //! | quantity | definition | unit |
 //! |---|---|---|
@@ -86,7 +93,7 @@ use hardpoint_kinematics::{Mode, PoseError, Side, TravelAt};
 use std::fmt;
 
 /// The default difference step of the gradients (mm of travel or rack).
-pub const DEFAULT_STEP: f64 = 0.01;
+pub const DEFAULT_STEP: f64 = 0.002;
 
 /// The variable a curve runs along.
 ///
@@ -851,9 +858,10 @@ impl<'a> Stencil<'a> {
 /// let (p, d) = derive(&a, 0.0, 0.0, &Options::new(Mode::Roll, TravelAt::Lca3))?;
 /// assert_eq!(d.roll_angle, 0.0);
 /// let gain = d.camber_gain.unwrap();
-/// let up = a.position(0.01, 0.0, Mode::Roll, TravelAt::Lca3)?.characteristics.camber;
-/// let down = a.position(-0.01, 0.0, Mode::Roll, TravelAt::Lca3)?.characteristics.camber;
-/// assert!((gain - (up - down) / 0.02).abs() < 1e-12);
+/// let h = hardpoint_characteristics::curves::DEFAULT_STEP;
+/// let up = a.position(h, 0.0, Mode::Roll, TravelAt::Lca3)?.characteristics.camber;
+/// let down = a.position(-h, 0.0, Mode::Roll, TravelAt::Lca3)?.characteristics.camber;
+/// assert_eq!(gain, (up - down) / (2.0 * h));
 /// # let _ = p;
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
@@ -978,6 +986,9 @@ pub struct Grid {
     pub into_turn_steer_sign: f64,
 }
 
+/// A value of a grid and the sample it is at ([`Grid::extremes`]).
+pub type Extreme<'a> = (f64, &'a Sample);
+
 /// The largest camber of the modelled wheel at one pose of a grid.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CamberPeak {
@@ -1066,7 +1077,18 @@ impl Grid {
     }
 
     /// The smallest and largest value of `key` over the grid, with their samples.
-    pub fn extremes(&self, key: Key) -> Option<((f64, &Sample), (f64, &Sample))> {
+    ///
+    /// ```
+    /// # use hardpoint_characteristics::{Analyzer, Characteristic, curves::{Key, SweepSpec}};
+    /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
+    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// let grid = SweepSpec::new(vec![-30.0, 0.0, 30.0], vec![0.0], Mode::Roll, TravelAt::Lca3).solve(&a);
+    /// let ((lo, at_lo), (hi, _)) = grid.extremes(Key::Characteristic(Characteristic::Camber)).unwrap();
+    /// assert!(lo < hi);
+    /// assert_eq!(at_lo.position.travel, -30.0);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn extremes(&self, key: Key) -> Option<(Extreme<'_>, Extreme<'_>)> {
         let mut it = self.samples().filter_map(|s| key.of(s).map(|v| (v, s)));
         let first = it.next()?;
         Some(it.fold((first, first), |(lo, hi), x| {
