@@ -60,6 +60,7 @@ impl Analyzer {
     }
 
     /// Prepares the analysis of a corner that is already built.
+    #[inline]
     pub fn from_corner(corner: Corner, params: Params) -> Self {
         let context = Context::new(&corner, params.axle, &params.vehicle);
         Analyzer {
@@ -196,16 +197,9 @@ impl Analyzer {
     /// The optimiser's three positions in roll: down (−travel), reference and up (+travel),
     /// rack centred. Each wheel's opposite is the other end of the stroke, so only two poses
     /// are solved.
+    #[inline]
     pub fn roll3(&self, travel: f64, at: TravelAt) -> Result<[Characteristics; 3], PoseError> {
-        let c = &self.context;
-        let up = c.prepare(&self.corner.solve_rack(travel, 0.0, at)?);
-        let down = c.prepare(&self.corner.solve_rack(-travel, 0.0, at)?);
-        let r = c.prepare(&self.corner.reference_pose());
-        Ok([
-            c.characteristics(Mode::Roll, &down, &up),
-            c.characteristics(Mode::Roll, &r, &r),
-            c.characteristics(Mode::Roll, &up, &down),
-        ])
+        self.context.roll3(&self.corner, travel, at)
     }
 }
 

@@ -337,6 +337,7 @@ impl Corner {
     /// Prepares a corner from its ten hardpoints **in the corner frame**, the side it is on
     /// and the loaded wheel radius (mm). Checks that the mechanism is not degenerate and that it
     /// assembles robustly (not at a dead point) in the reference position.
+    #[inline]
     pub fn new(hp: &Hardpoints, side: Side, wheel_radius: f64) -> Result<Corner, GeometryError> {
         use Hardpoint::*;
         // The sum of all 30 coordinates is finite unless one is not (or it overflows): one
@@ -567,7 +568,7 @@ impl Corner {
         let (a, b) = (lo.e1.z, lo.e2.z);
         let s = (hp[Hardpoint::Lca3].z + t) - lo.centre.z;
         let disc = (a * a + b * b) - s * s;
-        if !(disc >= 0.0) {
+        if disc.is_nan() || disc < 0.0 {
             return Err(err(Joint::Lca3));
         }
         let root = self.lower_sign * disc.sqrt();
@@ -588,7 +589,7 @@ impl Corner {
         // k = (1 − ρ² + |q|²)/2 with ρ² = (L² − |q_3d|²)/r_u² + |q|²: the |q|² cancel.
         let k = 0.5 * (1.0 - (self.kingpin_len2 - q.norm_squared()) * inv_r2u);
         let disc = q2 - k * k;
-        if !(disc >= 0.0) || q2 == 0.0 {
+        if disc.is_nan() || disc < 0.0 || q2 == 0.0 {
             return Err(err(Joint::Uca3));
         }
         let root = self.upper_sign * disc.sqrt();
@@ -611,7 +612,7 @@ impl Corner {
         // with x = k/|w⊥|, y = ±√(rs² |w⊥|² − k²)/|w⊥|.
         let k = 0.5 * (rs2 - (self.tie_rod_len2 - h * h) + p2);
         let disc = rs2 * p2 - k * k;
-        if !(disc >= 0.0) || p2 == 0.0 {
+        if disc.is_nan() || disc < 0.0 || p2 == 0.0 {
             return Err(err(Joint::Tr2));
         }
         let root = self.tie_rod_sign * disc.sqrt();
@@ -671,7 +672,7 @@ impl Corner {
             let (_, rm) = g(-d)?;
             (rp - rm) / (2.0 * d)
         };
-        if !(slope.abs() > 1e-9) {
+        if slope.is_nan() || slope.abs() <= 1e-9 {
             return Err(fail);
         }
         let mut t1 = (t0 - r0 / slope).clamp(lo, hi);
