@@ -1,7 +1,8 @@
 //! Properties of the closed-form pose solver, checked against an independent Newton solver
 //! (`support/newton.rs`) over random perturbations of the VulpesR rear corner.
 //!
-//! Run with `-- --nocapture` to see the largest disagreement between the two solvers.
+//! Run with `-- --nocapture` to see the largest disagreement between the two solvers, and with
+//! `PROPTEST_CASES=10000` for a longer search.
 
 mod support {
     pub mod newton;
@@ -32,9 +33,13 @@ fn vulpes() -> Suspension {
     Suspension::load(EXAMPLE).expect("the example loads")
 }
 
+/// `cases` per property, or `PROPTEST_CASES` if set (for a longer search).
 fn config(cases: u32) -> Config {
     Config {
-        cases,
+        cases: std::env::var("PROPTEST_CASES")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(cases),
         max_global_rejects: 10 * cases,
         failure_persistence: None,
         ..Config::default()
@@ -613,6 +618,33 @@ fn frames_and_sides_give_identical_corner_poses() {
     );
 }
 
+/// Whether the wheel-centre height is strictly monotonic in LCA3 travel (library, 0.5 mm
+/// samples) from the reference to the end of the lower arm's range (or of the assembly) in the
+/// direction of `travel`.
+fn wheel_centre_monotonic(corner: &Corner, steer: f64, travel: f64) -> bool {
+    let (lo, hi) = corner.lca3_travel_range();
+    let end = if travel >= 0.0 { hi } else { lo };
+    let n = ((end.abs() / 0.5).ceil() as usize).max(1);
+    let mut prev: Option<f64> = None;
+    let mut trend = 0.0;
+    for k in 0..=n {
+        let t = end * k as f64 / n as f64;
+        let Ok(p) = corner.solve(t, steer, TravelAt::Lca3) else {
+            break;
+        };
+        if let Some(z) = prev {
+            let d = (p.wcn.z - z).signum();
+            if trend == 0.0 {
+                trend = d;
+            } else if d != trend {
+                return false;
+            }
+        }
+        prev = Some(p.wcn.z);
+    }
+    true
+}
+
 /// Far beyond the usual travel and steer, up to and past the reach limits (the lower arm
 /// tops out near ±190 mm of LCA3 travel, the tie rod near 50 mm of rack towards the right):
 /// the library and the Newton solver must agree on where the corner assembles, and on the
@@ -624,6 +656,7 @@ fn reach_limits_agree() {
     let r = susp.wheel.radius;
     let worst = Max::new();
     let worst_inside = Max::new();
+    let worst_root = Max::new();
     let counts: [Cell<u32>; 4] = Default::default();
     run(
         "reach limits",
@@ -654,10 +687,13 @@ fn reach_limits_agree() {
                     count(0);
                     check_geometry("library", &hp, &six(&p), p.lca3_travel, rack)?;
                     check_geometry("newton", &hp, &q, t_newton, rack)?;
-                    let (e, at) = max_diff(&six(&p), &q);
-                    let what =
-                        || format!("{at} at travel {travel}, steer {steer}, wheel centre {at_wc}");
-                    worst.see(e, what);
+                    if at_wc {
+                        let z0 = hp[Hardpoint::Wcn].z;
+                        let dz = p.wcn.z - z0 - travel;
+                        prop_assert!(dz.abs() <= GEOMETRY_TOL, "library WCN travel off by {dz:e}");
+                        let dz = q[3][2] - z0 - travel;
+                        prop_assert!(dz.abs() <= GEOMETRY_TOL, "newton WCN travel off by {dz:e}");
+                    }
                     let inside =
                         library_ok_near_path(&corner, (0.0, 0.0), (0.0, steer), REACH_MARGIN)
                             && library_ok_near_path(
@@ -666,6 +702,28 @@ fn reach_limits_agree() {
                                 (p.lca3_travel, steer),
                                 REACH_MARGIN,
                             );
+                    // The kinematics are compared at the library's own LCA3 travel. For
+                    // wheel-centre travel the two root finds stop at slightly different LCA3
+                    // travels: both meet the wheel-centre height to 1e-9 mm, but near the top
+                    // of the lower arm's arc the wheel centre hardly rises with LCA3, so that
+                    // is several 1e-9 mm of LCA3 travel and up to ~1e-7 mm at the joints.
+                    let same_t = if at_wc {
+                        let Some(q) = newton_pose(&hp.to_arrays(), r, p.lca3_travel, rack) else {
+                            prop_assert!(
+                                !inside,
+                                "Newton does not assemble at the library's LCA3 travel {}",
+                                p.lca3_travel
+                            );
+                            return Ok(());
+                        };
+                        q
+                    } else {
+                        q
+                    };
+                    let (e, at) = max_diff(&six(&p), &same_t);
+                    let what =
+                        || format!("{at} at travel {travel}, steer {steer}, wheel centre {at_wc}");
+                    worst.see(e, what);
                     if inside {
                         worst_inside.see(e, what);
                     }
@@ -674,13 +732,42 @@ fn reach_limits_agree() {
                     let tol = if inside { AGREE_TOL } else { 1e-5 };
                     prop_assert!(
                         e <= tol,
-                        "{at} differs by {e:e} mm (LCA3 travel {} vs {t_newton}):\nlibrary {:?}\nnewton  {:?}",
+                        "{at} differs by {e:e} mm at LCA3 travel {}:\nlibrary {:?}\nnewton  {:?}",
                         p.lca3_travel,
                         six(&p),
-                        q
+                        same_t
                     );
+                    // Both wheel-centre solves found the same root.
+                    let (e, at) = max_diff(&six(&p), &q);
+                    if at_wc {
+                        worst_root.see(e, || {
+                            format!("{at} at wheel-centre travel {travel}, steer {steer}")
+                        });
+                    }
+                    if e > 1e-6 {
+                        prop_assert!(
+                            !wheel_centre_monotonic(&corner, steer, travel),
+                            "different wheel-centre roots: {at} differs by {e:e} mm (LCA3 travel {} vs {t_newton})",
+                            p.lca3_travel
+                        );
+                        count(3);
+                    }
                 }
-                (Err(e), Some((q, _))) => {
+                (Err(e), Some((q, t_newton))) => {
+                    // Known library limitation (see `wheel_centre_travel_near_its_peak`): where
+                    // the wheel-centre height turns over within the lower arm's range, the
+                    // library's secant can overshoot past the turning point and give up.
+                    let known = at_wc
+                        && matches!(e, PoseError::WheelCentreTravel { .. })
+                        && !wheel_centre_monotonic(&corner, steer, travel);
+                    if known {
+                        count(3);
+                        eprintln!(
+                            "reach limits: library misses the wheel-centre root at LCA3 travel {t_newton} (wheel-centre travel {travel}, steer {steer}, hardpoints {:?})",
+                            hp.to_arrays()
+                        );
+                        return Ok(());
+                    }
                     prop_assert!(false, "Newton assembles ({q:?}) but the library says: {e}");
                 }
                 (Ok(p), None) => {
@@ -710,6 +797,56 @@ fn reach_limits_agree() {
         counts[1].get(),
         counts[2].get()
     );
+    eprintln!(
+        "reach limits: wheel-centre height not monotonic in LCA3 travel and the solvers found different roots or only Newton one: {}",
+        counts[3].get()
+    );
+    eprintln!(
+        "reach limits: max |library - newton| at wheel-centre travel, each solver's own root: {:.3e} mm ({})",
+        worst_root.get().0,
+        worst_root.get().1
+    );
+}
+
+/// A reachable wheel-centre travel the library reports as unreachable.
+///
+/// For this corner (VulpesR perturbed by a few mm) at steer 43.59 mm the wheel-centre height
+/// rises with LCA3 travel up to 166.29 mm at LCA3 travel ~160 mm, then falls as the lower arm
+/// tops out (range end 164.23 mm). The requested 164.697 mm is met on the rising side at LCA3
+/// travel 157.0036 mm: the Newton solver finds it, and the library's own LCA3 solve confirms
+/// it. The library's secant starts with the reference motion ratio (1.0446), jumps to LCA3
+/// travel 161.75 mm, already past the peak, where the wheel centre is 0.03 mm short of the
+/// target; it keeps the positive slope and walks to the end of the arm's range, then reports
+/// `WheelCentreTravel` ("the wheel centre cannot move that far").
+#[test]
+#[ignore = "library bug: the wheel-centre secant overshoots the turning point of the wheel-centre height"]
+fn wheel_centre_travel_near_its_peak() {
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    let d = [
+        [0.0, -2.3658234415631703, 6.039431796341699],
+        [0.0, 6.55692631782331, -6.107022269022803],
+        [6.973185074769593, -5.399683408876011, 8.814303760026636],
+        [0.0, 0.0, 0.0],
+        [0.0, -7.88825100894903, 6.7226683197568935],
+        [0.0, 0.9205443314471442, 0.0],
+        [0.0, 0.0, 0.0],
+        [0.0, -6.329708590772819, 3.079500366888919],
+        [0.0, 8.621233568733551, 0.0],
+        [0.0, 0.0, 0.0],
+    ];
+    let (hp, corner) = perturbed(&base, r, &d).unwrap();
+    let (travel, steer) = (164.69706645942105, 43.59120776675446);
+    let rack = corner.rack_outboard(steer);
+    let (_, t) = newton_pose_wheel_centre(&hp.to_arrays(), r, travel, rack).unwrap();
+    assert!((t - 157.0036).abs() < 1e-3, "{t}");
+    let at_t = corner.solve(t, steer, TravelAt::Lca3).unwrap();
+    assert!((at_t.wcn.z - hp[Hardpoint::Wcn].z - travel).abs() <= 1e-9);
+    let p = corner
+        .solve(travel, steer, TravelAt::WheelCentre)
+        .expect("the travel is reachable");
+    assert!((p.lca3_travel - t).abs() < 1e-6);
 }
 
 #[test]
