@@ -7,6 +7,8 @@ mod args;
 mod bench;
 mod error;
 mod output;
+mod plot;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 use error::CliError;
@@ -26,12 +28,15 @@ enum Command {
     Analyze(analyze::Args),
     /// Time the core: N evaluations of the down/reference/up poses with every characteristic.
     Bench(bench::Args),
+    /// Curves over travel, steer or the roll+steer grid, their gradients, and plots.
+    Sweep(sweep::Args),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Analyze(a) => analyze::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Sweep(a) => sweep::run(a),
     }
 }
 

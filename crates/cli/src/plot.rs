@@ -1,0 +1,524 @@
+//! Plots of sweeps (`hardpoint sweep --plot`): the chosen characteristics against travel or
+//! steer, one chart per key, to SVG or PNG.
+//!
+//! One line per curve (per steer value in a grid), the reference position marked by a dashed
+//! line and a dot, the ends of curves that stop short (a pose that does not assemble) by a
+//! cross, and compared suspensions overlaid in their own colours with a legend.
+
+use crate::error::CliError;
+use crate::output;
+use hardpoint_characteristics::curves::{Grid, Key, Variable};
+use hardpoint_kinematics::{Axle, TravelAt};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+use std::path::Path;
+use std::sync::Once;
+
+/// One suspension to draw.
+pub struct Input<'a> {
+    /// Legend name.
+    pub name: String,
+    /// Its sweep.
+    pub grid: &'a Grid,
+}
+
+/// What to draw.
+pub struct Plot<'a> {
+    /// One chart per key.
+    pub keys: &'a [Key],
+    /// For the labels of the anti-features.
+    pub axle: Axle,
+    /// For the travel axis label.
+    pub travel_at: TravelAt,
+    /// Pixels; default from [`default_size`].
+    pub size: Option<(u32, u32)>,
+    /// The main suspension first, then the compared ones.
+    pub inputs: &'a [Input<'a>],
+}
+
+/// The image formats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ImageFormat {
+    /// Scalable vector graphics.
+    Svg,
+    /// Portable network graphics.
+    Png,
+}
+
+/// The format of a plot file, from its extension.
+pub fn format_of(path: &Path) -> Result<ImageFormat, CliError> {
+    match path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .as_deref()
+    {
+        Some("svg") => Ok(ImageFormat::Svg),
+        Some("png") => Ok(ImageFormat::Png),
+        _ => Err(CliError::input(format!(
+            "--plot-out {}: the plot file must end in .svg or .png",
+            path.display()
+        ))),
+    }
+}
+
+/// Parses `--plot-size WIDTHxHEIGHT`.
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .trim()
+        .split_once(['x', 'X', '×'])
+        .ok_or_else(|| format!("`{s}`: expected WIDTHxHEIGHT in pixels, e.g. 1200x800"))?;
+    let px = |v: &str| -> Result<u32, String> {
+        let n: u32 = v
+            .trim()
+            .parse()
+            .map_err(|_| format!("`{s}`: `{v}` is not a whole number of pixels"))?;
+        if (200..=10_000).contains(&n) {
+            Ok(n)
+        } else {
+            Err(format!("`{s}`: sizes must be 200 to 10000 pixels"))
+        }
+    };
+    Ok((px(w)?, px(h)?))
+}
+
+/// Columns of the chart layout.
+fn columns(charts: usize) -> usize {
+    if charts <= 2 { 1 } else { 2 }
+}
+
+/// The default image size: 1000 px wide per column, 560 px per chart row.
+pub fn default_size(charts: usize) -> (u32, u32) {
+    let cols = columns(charts);
+    let rows = charts.max(1).div_ceil(cols);
+    (1000 * cols as u32, 560 * rows as u32)
+}
+
+const FONT: &str = "sans-serif";
+
+fn register_fonts() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        // The bytes are valid TrueType fonts: registering cannot fail.
+        let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
+        let _ = plotters::style::register_font(FONT, FontStyle::Bold, dejavu::sans::bold());
+    });
+}
+
+/// Renders the plot to `path` (atomically), as SVG or PNG by its extension.
+pub fn render(plot: &Plot, path: &Path) -> Result<(), CliError> {
+    let format = format_of(path)?;
+    register_fonts();
+    let size = plot.size.unwrap_or_else(|| default_size(plot.keys.len()));
+    let fail = |e: String| CliError::Internal(format!("drawing {}: {e}", path.display()));
+    let bytes = match format {
+        ImageFormat::Svg => {
+            let mut svg = String::new();
+            {
+                let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+                draw(&root, plot).map_err(fail)?;
+                root.present().map_err(|e| fail(e.to_string()))?;
+            }
+            svg.into_bytes()
+        }
+        ImageFormat::Png => {
+            let mut rgb = vec![0u8; size.0 as usize * size.1 as usize * 3];
+            {
+                let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
+                draw(&root, plot).map_err(fail)?;
+                root.present().map_err(|e| fail(e.to_string()))?;
+            }
+            encode_png(&rgb, size).map_err(fail)?
+        }
+    };
+    output::write_file(path, &bytes)
+}
+
+fn encode_png(rgb: &[u8], (w, h): (u32, u32)) -> Result<Vec<u8>, String> {
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, w, h);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut writer = enc.write_header().map_err(|e| e.to_string())?;
+        writer.write_image_data(rgb).map_err(|e| e.to_string())?;
+        writer.finish().map_err(|e| e.to_string())?;
+    }
+    Ok(out)
+}
+
+/// Base colours of the suspensions (main first).
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(31, 100, 180),
+    RGBColor(214, 60, 30),
+    RGBColor(30, 140, 60),
+    RGBColor(140, 80, 180),
+    RGBColor(150, 100, 40),
+    RGBColor(0, 150, 160),
+];
+
+/// Colour of curve `j` of `n` of suspension `i` (of `inputs`).
+fn colour(i: usize, inputs: usize, j: usize, n: usize) -> RGBColor {
+    let t = if n > 1 {
+        j as f64 / (n - 1) as f64
+    } else {
+        0.5
+    };
+    if inputs == 1 && n > 1 {
+        // One suspension, a grid: blue (most negative) through purple to red (most positive).
+        let stops = [
+            (40.0, 70.0, 200.0),
+            (130.0, 50.0, 150.0),
+            (215.0, 45.0, 30.0),
+        ];
+        let (a, b, u) = if t < 0.5 {
+            (stops[0], stops[1], t * 2.0)
+        } else {
+            (stops[1], stops[2], (t - 0.5) * 2.0)
+        };
+        let mix = |x: f64, y: f64| (x + (y - x) * u).round() as u8;
+        RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+    } else {
+        let RGBColor(r, g, b) = PALETTE[i % PALETTE.len()];
+        // Grids of compared suspensions: the suspension's hue, darker to lighter with steer.
+        let light = if n > 1 { 0.55 * t } else { 0.0 };
+        let mix = |c: u8| (f64::from(c) + (255.0 - f64::from(c)) * light).round() as u8;
+        RGBColor(mix(r), mix(g), mix(b))
+    }
+}
+
+fn axis_label(along: Variable, at: TravelAt) -> String {
+    match (along, at) {
+        (Variable::Travel, TravelAt::WheelCentre) => "wheel-centre travel (mm, bump +)".into(),
+        (Variable::Travel, TravelAt::Lca3) => "travel at LCA3 (mm, bump +)".into(),
+        (Variable::Steer, _) => "rack displacement (mm, + towards the right)".into(),
+    }
+}
+
+/// Decimal places for ticks spanning `range`.
+fn tick_decimals(range: f64) -> usize {
+    if range.is_nan() || range <= 0.0 {
+        return 2;
+    }
+    (-(range / 8.0).log10()).ceil().clamp(0.0, 7.0) as usize
+}
+
+fn tick(v: f64, d: usize) -> String {
+    output::fixed(v, d)
+}
+
+/// The index of the curve whose fixed value is nearest 0.
+fn central(grid: &Grid) -> usize {
+    (0..grid.curves.len())
+        .min_by(|&a, &b| {
+            grid.curves[a]
+                .fixed
+                .abs()
+                .total_cmp(&grid.curves[b].fixed.abs())
+        })
+        .unwrap_or(0)
+}
+
+/// Whether a curve gets its own legend entry (one suspension: a few steer values of a grid).
+fn labelled(j: usize, n: usize, centre: usize) -> bool {
+    n <= 7 || j == 0 || j + 1 == n || j == centre
+}
+
+fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, plot: &Plot) -> Result<(), String> {
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let charts = plot.keys.len().max(1);
+    let cols = columns(charts);
+    let rows = charts.div_ceil(cols);
+    let areas = root.split_evenly((rows, cols));
+    for (area, key) in areas.iter().zip(plot.keys) {
+        draw_chart(area, plot, *key)?;
+    }
+    Ok(())
+}
+
+/// The legend text of every curve (`None`: no entry of its own).
+fn legend_texts(plot: &Plot, along: Variable) -> Vec<Vec<Option<String>>> {
+    let inputs = plot.inputs.len();
+    plot.inputs
+        .iter()
+        .map(|inp| {
+            let n = inp.grid.curves.len();
+            let centre = central(inp.grid);
+            inp.grid
+                .curves
+                .iter()
+                .enumerate()
+                .map(|(j, curve)| {
+                    if inputs > 1 {
+                        (j == centre).then(|| {
+                            if n > 1 {
+                                format!(
+                                    "{} ({} {} … {} mm)",
+                                    inp.name,
+                                    along.other(),
+                                    fixed_mm(inp.grid.curves[0].fixed),
+                                    fixed_mm(inp.grid.curves[n - 1].fixed)
+                                )
+                            } else {
+                                inp.name.clone()
+                            }
+                        })
+                    } else if n > 1 {
+                        labelled(j, n, centre)
+                            .then(|| format!("{} {} mm", along.other(), fixed_mm(curve.fixed)))
+                    } else {
+                        Some(inp.name.clone())
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// The axis title of a key: `camber (deg)`, `toe (+ in, deg)`.
+fn value_label(label: &str, unit: &str) -> String {
+    match label.strip_suffix(')') {
+        Some(head) if head.contains('(') => format!("{head}, {unit})"),
+        _ => format!("{label} ({unit})"),
+    }
+}
+
+const END_LABEL: &str = "curve ends: pose does not assemble";
+
+fn draw_chart<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    plot: &Plot,
+    key: Key,
+) -> Result<(), String> {
+    let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
+    let Some(first) = plot.inputs.first() else {
+        return Ok(());
+    };
+    let along = first.grid.spec.along();
+    let mode = first.grid.spec.options.mode;
+    let series: Vec<Vec<Vec<(f64, f64)>>> = plot
+        .inputs
+        .iter()
+        .map(|inp| inp.grid.curves.iter().map(|c| c.series(key)).collect())
+        .collect();
+    let pts = || series.iter().flatten().flatten();
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for &(x, y) in pts() {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    let label = key.label(plot.axle);
+    let title = format!("{label} vs {along} ({mode} mode)");
+    if x0 > x1 {
+        // Nothing to draw: say so in the chart.
+        area.draw(&Text::new(
+            format!("{title}: no values (undefined, or no pose assembles)"),
+            (40, 40),
+            (FONT, 20).into_font(),
+        ))
+        .map_err(err)?;
+        return Ok(());
+    }
+    if x1 - x0 < 1e-9 {
+        x0 -= 1.0;
+        x1 += 1.0;
+    }
+    let span = y1 - y0;
+    let pad = if span > 1e-9 * y1.abs().max(y0.abs()).max(1e-9) {
+        0.06 * span
+    } else {
+        (0.05 * y1.abs()).max(1e-3)
+    };
+    let (y0, mut y1) = (y0 - pad, y1 + pad);
+
+    // The legend entries, to find room for the legend.
+    let texts = legend_texts(plot, along);
+    let has_end = plot.inputs.iter().zip(&series).any(|(inp, ser)| {
+        inp.grid.curves.iter().zip(ser).any(|(c, pts)| {
+            c.ends
+                .iter()
+                .any(|e| e.last.is_some_and(|l| pts.iter().any(|p| p.0 == l)))
+        })
+    });
+    let reference_text = first.grid.reference().map(|r| {
+        format!(
+            "reference (travel {} mm, steer {} mm)",
+            fixed_mm(r.position.travel),
+            fixed_mm(r.position.steer)
+        )
+    });
+    let mut entries: Vec<&str> = texts
+        .iter()
+        .flatten()
+        .flatten()
+        .map(String::as_str)
+        .collect();
+    if has_end {
+        entries.push(END_LABEL);
+    }
+    if let Some(t) = &reference_text {
+        entries.push(t);
+    }
+    let (aw, ah) = area.dim_in_pixel();
+    let plot_w = f64::from(aw.saturating_sub(86 + 32).max(100));
+    let plot_h = f64::from(ah.saturating_sub(56 + 40 + 32).max(100));
+    let chars = entries.iter().map(|e| e.chars().count()).max().unwrap_or(0);
+    let box_w = ((chars as f64 * 9.0 + 70.0) / plot_w).min(1.0);
+    let box_h = ((entries.len() as f64 * 21.0 + 36.0) / plot_h).min(0.9);
+    let (position, headroom) = legend_position(&series, (x0, x1), (y0, y1), (box_w, box_h));
+    if headroom {
+        // No corner is free: make room above the data.
+        y1 = y0 + (y1 - y0) / (1.0 - box_h);
+    }
+    let yd = tick_decimals(y1 - y0);
+    let xd = tick_decimals(x1 - x0).min(2);
+
+    let mut chart = ChartBuilder::on(area)
+        .caption(&title, (FONT, 22).into_font().style(FontStyle::Bold))
+        .margin(16)
+        .x_label_area_size(56)
+        .y_label_area_size(86)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(axis_label(along, plot.travel_at))
+        .y_desc(value_label(label, key.unit()))
+        .label_style((FONT, 16))
+        .axis_desc_style((FONT, 18))
+        .x_label_formatter(&|v| tick(*v, xd))
+        .y_label_formatter(&|v| tick(*v, yd))
+        .max_light_lines(1)
+        .bold_line_style(RGBColor(205, 205, 205))
+        .light_line_style(RGBColor(240, 240, 240))
+        .draw()
+        .map_err(err)?;
+
+    // The reference position: a dashed line at 0 and a dot on each suspension's curve.
+    let grey = RGBColor(110, 110, 110);
+    if x0 <= 0.0 && 0.0 <= x1 {
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(0.0, y0), (0.0, y1)],
+                8,
+                6,
+                grey.stroke_width(1),
+            ))
+            .map_err(err)?;
+    }
+    let inputs = plot.inputs.len();
+    for (i, inp) in plot.inputs.iter().enumerate() {
+        let n = inp.grid.curves.len();
+        let centre = central(inp.grid);
+        for (j, pts) in series[i].iter().enumerate() {
+            if pts.is_empty() {
+                continue;
+            }
+            let c = colour(i, inputs, j, n);
+            let width = if j == centre { 3 } else { 2 };
+            let drawn = chart
+                .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(width)))
+                .map_err(err)?;
+            if let Some(text) = &texts[i][j] {
+                drawn.label(text).legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 24, y)], c.stroke_width(3))
+                });
+            }
+        }
+    }
+    // Ends of curves that stop short.
+    let red = RGBColor(200, 0, 0);
+    let mut end_labelled = false;
+    for (i, inp) in plot.inputs.iter().enumerate() {
+        for (curve, pts) in inp.grid.curves.iter().zip(&series[i]) {
+            for end in &curve.ends {
+                let Some(last) = end.last else { continue };
+                let Some(&p) = pts.iter().find(|(x, _)| *x == last) else {
+                    continue;
+                };
+                let s = chart
+                    .draw_series(std::iter::once(Cross::new(p, 7, red.stroke_width(3))))
+                    .map_err(err)?;
+                if !end_labelled {
+                    s.label(END_LABEL)
+                        .legend(move |(x, y)| Cross::new((x + 12, y), 6, red.stroke_width(3)));
+                    end_labelled = true;
+                }
+            }
+        }
+    }
+    for (i, inp) in plot.inputs.iter().enumerate() {
+        let Some(r) = inp.grid.reference() else {
+            continue;
+        };
+        let Some(v) = key.of(r) else { continue };
+        let x = along.of(&r.position);
+        let c = colour(i, inputs, central(inp.grid), inp.grid.curves.len());
+        let s = chart
+            .draw_series([
+                Circle::new((x, v), 6, BLACK.filled()),
+                Circle::new((x, v), 4, c.filled()),
+            ])
+            .map_err(err)?;
+        if i == 0
+            && let Some(t) = &reference_text
+        {
+            s.label(t)
+                .legend(|(x, y)| Circle::new((x + 12, y), 5, BLACK.filled()));
+        }
+    }
+    chart
+        .configure_series_labels()
+        .position(position)
+        .margin(10)
+        .label_font((FONT, 16))
+        .background_style(WHITE.mix(0.92))
+        .border_style(RGBColor(150, 150, 150))
+        .draw()
+        .map_err(err)?;
+    Ok(())
+}
+
+fn fixed_mm(v: f64) -> String {
+    let s = output::fixed(v, 2);
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s.is_empty() || s == "-" {
+        "0".into()
+    } else {
+        s.to_string()
+    }
+}
+
+/// The chart corner for a legend box of `(w, h)` (fractions of the plot): the first corner
+/// with no data point under the box, else an upper corner with headroom added above the data
+/// (the `bool`).
+fn legend_position(
+    series: &[Vec<Vec<(f64, f64)>>],
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+    (w, h): (f64, f64),
+) -> (SeriesLabelPosition, bool) {
+    let mut counts = [0usize; 4];
+    for &(x, y) in series.iter().flatten().flatten() {
+        let u = (x - x0) / (x1 - x0);
+        let v = (y - y0) / (y1 - y0);
+        let (left, right) = (u <= w + 0.02, u >= 1.0 - w - 0.02);
+        let (upper, lower) = (v >= 1.0 - h - 0.03, v <= h + 0.03);
+        counts[0] += usize::from(upper && left);
+        counts[1] += usize::from(upper && right);
+        counts[2] += usize::from(lower && left);
+        counts[3] += usize::from(lower && right);
+    }
+    let corner = |k: usize| match k {
+        0 => SeriesLabelPosition::UpperLeft,
+        1 => SeriesLabelPosition::UpperRight,
+        2 => SeriesLabelPosition::LowerLeft,
+        _ => SeriesLabelPosition::LowerRight,
+    };
+    match (0..4).find(|&k| counts[k] == 0) {
+        Some(k) => (corner(k), false),
+        None => (corner(if counts[1] < counts[0] { 1 } else { 0 }), true),
+    }
+}
