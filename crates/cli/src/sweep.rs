@@ -64,7 +64,8 @@ pub struct Args {
     /// car), swept with the same settings.
     #[arg(long, num_args = 1..)]
     pub compare: Vec<PathBuf>,
-    /// Skip the gradients (each costs two extra solves per pose) for the fastest sweep.
+    /// Skip the gradients (travel and steer gradients each cost two extra positions per pose)
+    /// for the fastest sweep.
     #[arg(long)]
     pub no_gradients: bool,
 }
