@@ -648,10 +648,16 @@ impl Corner {
     }
 
     /// Finds the LCA3 travel that puts the wheel centre at `travel` above its reference height,
-    /// by a safeguarded secant iteration to [`TRAVEL_TOL`].
+    /// to [`TRAVEL_TOL`], on the branch continuous with the reference: the first such LCA3
+    /// travel met when moving away from the reference.
+    ///
+    /// The wheel-centre height is usually monotonic in LCA3 travel, and a secant iteration from
+    /// the reference finds the root in a few steps. Near the top of the lower arm's arc it can
+    /// peak and fall again; a root is then only accepted if the height still rises through it
+    /// in the reference's sense, and otherwise the first crossing is bracketed by marching
+    /// from the reference and refined by the Illinois method.
     fn solve_wheel_centre(&self, travel: f64, rack: f64) -> Result<Pose, PoseError> {
         let z_ref = self.reference[Hardpoint::Wcn].z;
-        let (lo, hi) = self.lca3_travel_range();
         let fail = PoseError::WheelCentreTravel {
             travel,
             steer: rack,
@@ -661,55 +667,140 @@ impl Corner {
             let r = p.wcn.z - z_ref - travel;
             Ok((p, r))
         };
-        // Start from the reference with the local wheel-centre/LCA3 motion ratio.
-        let (mut t0, mut r0) = (0.0, g(0.0)?.1);
+        let (p0, r0) = g(0.0)?;
         if r0.abs() <= TRAVEL_TOL {
-            return Ok(g(0.0)?.0);
+            return Ok(p0);
         }
-        let mut slope = {
+        let slope0 = {
             let d = 1e-3;
             let (_, rp) = g(d)?;
             let (_, rm) = g(-d)?;
             (rp - rm) / (2.0 * d)
         };
-        if slope.is_nan() || slope.abs() <= 1e-9 {
+        if slope0.is_nan() || slope0.abs() <= 1e-9 {
             return Err(fail);
         }
+        if let Some(pose) = self.wheel_centre_secant(&g, r0, slope0) {
+            return Ok(pose);
+        }
+        self.wheel_centre_bracketed(&g, r0, slope0)
+            .map_err(|e| match e {
+                PoseError::WheelCentreTravel { .. } => fail,
+                other => other,
+            })
+    }
+
+    /// The fast path: secant steps from the reference. `None` if it does not converge cleanly
+    /// to a root where the height rises in the reference's sense.
+    fn wheel_centre_secant(
+        &self,
+        g: &dyn Fn(f64) -> Result<(Pose, f64), PoseError>,
+        r0: f64,
+        slope0: f64,
+    ) -> Option<Pose> {
+        let (lo, hi) = self.lca3_travel_range();
+        let (mut t0, mut r0, mut slope) = (0.0, r0, slope0);
         let mut t1 = (t0 - r0 / slope).clamp(lo, hi);
-        let mut last_err = fail;
-        for _ in 0..100 {
-            match g(t1) {
-                Ok((pose, r1)) => {
-                    if r1.abs() <= TRAVEL_TOL {
+        for _ in 0..30 {
+            let (pose, r1) = g(t1).ok()?;
+            let dt = t1 - t0;
+            let s = if dt != 0.0 { (r1 - r0) / dt } else { slope };
+            if s.is_nan() || s.signum() != slope0.signum() || s.abs() <= 1e-9 {
+                return None;
+            }
+            if r1.abs() <= TRAVEL_TOL {
+                return Some(pose);
+            }
+            slope = s;
+            t0 = t1;
+            r0 = r1;
+            let next = (t1 - r1 / slope).clamp(lo, hi);
+            if next == t1 {
+                return None;
+            }
+            t1 = next;
+        }
+        None
+    }
+
+    /// The robust path: march from the reference towards the root in 64 steps up to the end
+    /// of the lower arm's range (or the first pose that does not assemble), take the first
+    /// sign change and refine it by the Illinois method.
+    fn wheel_centre_bracketed(
+        &self,
+        g: &dyn Fn(f64) -> Result<(Pose, f64), PoseError>,
+        r0: f64,
+        slope0: f64,
+    ) -> Result<Pose, PoseError> {
+        const STEPS: usize = 64;
+        let (lo, hi) = self.lca3_travel_range();
+        let end = if -r0 / slope0 > 0.0 { hi } else { lo };
+        // March in steps of `h`; where a pose does not assemble, go back to the last one that
+        // did and march on in steps eight times smaller, so a crossing just before the
+        // assembly limit is not missed.
+        let mut h = end / STEPS as f64;
+        let (mut a, mut fa) = (0.0, r0);
+        let mut bracket = None;
+        let mut blocked = None;
+        while bracket.is_none() && blocked.is_none() {
+            let t = if (a + h - end) * end.signum() >= 0.0 {
+                end
+            } else {
+                a + h
+            };
+            match g(t) {
+                Ok((pose, r)) => {
+                    if r.abs() <= TRAVEL_TOL {
                         return Ok(pose);
                     }
-                    let dt = t1 - t0;
-                    if dt != 0.0 {
-                        let s = (r1 - r0) / dt;
-                        if s.abs() > 1e-9 && s.signum() == slope.signum() {
-                            slope = s;
-                        }
+                    if r.signum() != fa.signum() {
+                        bracket = Some((a, fa, t, r));
+                    } else if t == end {
+                        blocked = Some(PoseError::WheelCentreTravel {
+                            travel: 0.0,
+                            steer: 0.0,
+                        });
+                    } else {
+                        (a, fa) = (t, r);
                     }
-                    t0 = t1;
-                    r0 = r1;
-                    let next = (t1 - r1 / slope).clamp(lo, hi);
-                    if next == t1 {
-                        // Pinned at the end of the arm's range: unreachable.
-                        return Err(fail);
-                    }
-                    t1 = next;
                 }
                 Err(e) => {
-                    // Overshot into a region that does not assemble: back off halfway.
-                    last_err = e;
-                    t1 = 0.5 * (t0 + t1);
-                    if (t1 - t0).abs() < 1e-12 {
-                        return Err(last_err);
+                    if h.abs() > 1e-9 * (1.0 + end.abs()) {
+                        h /= 8.0;
+                    } else {
+                        blocked = Some(e);
                     }
                 }
             }
         }
-        Err(last_err)
+        let Some((mut a, mut fa, mut b, mut fb)) = bracket else {
+            return Err(blocked.unwrap_or(PoseError::WheelCentreTravel {
+                travel: 0.0,
+                steer: 0.0,
+            }));
+        };
+        let mut side = 0;
+        for _ in 0..200 {
+            let c = (a * fb - b * fa) / (fb - fa);
+            let (pose, fc) = g(c)?;
+            if fc.abs() <= TRAVEL_TOL || (b - a).abs() <= 1e-13 {
+                return Ok(pose);
+            }
+            if fc.signum() == fb.signum() {
+                (b, fb) = (c, fc);
+                if side == -1 {
+                    fa *= 0.5;
+                }
+                side = -1;
+            } else {
+                (a, fa) = (c, fc);
+                if side == 1 {
+                    fb *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        g(0.5 * (a + b)).map(|(p, _)| p)
     }
 }
 

@@ -753,21 +753,7 @@ fn reach_limits_agree() {
                         count(3);
                     }
                 }
-                (Err(e), Some((q, t_newton))) => {
-                    // Known library limitation (see `wheel_centre_travel_near_its_peak`): where
-                    // the wheel-centre height turns over within the lower arm's range, the
-                    // library's secant can overshoot past the turning point and give up.
-                    let known = at_wc
-                        && matches!(e, PoseError::WheelCentreTravel { .. })
-                        && !wheel_centre_monotonic(&corner, steer, travel);
-                    if known {
-                        count(3);
-                        eprintln!(
-                            "reach limits: library misses the wheel-centre root at LCA3 travel {t_newton} (wheel-centre travel {travel}, steer {steer}, hardpoints {:?})",
-                            hp.to_arrays()
-                        );
-                        return Ok(());
-                    }
+                (Err(e), Some((q, _))) => {
                     prop_assert!(false, "Newton assembles ({q:?}) but the library says: {e}");
                 }
                 (Ok(p), None) => {
@@ -818,8 +804,10 @@ fn reach_limits_agree() {
 /// travel 161.75 mm, already past the peak, where the wheel centre is 0.03 mm short of the
 /// target; it keeps the positive slope and walks to the end of the arm's range, then reports
 /// `WheelCentreTravel` ("the wheel centre cannot move that far").
+///
+/// Regression test: the library now accepts a secant root only where the height still rises
+/// through it, and otherwise brackets the first crossing by marching from the reference.
 #[test]
-#[ignore = "library bug: the wheel-centre secant overshoots the turning point of the wheel-centre height"]
 fn wheel_centre_travel_near_its_peak() {
     let susp = vulpes();
     let base = susp.corner_hardpoints().unwrap();
