@@ -376,7 +376,7 @@ fn draw_chart<DB: DrawingBackend>(
     let xd = tick_decimals(x1 - x0).min(2);
 
     let mut chart = ChartBuilder::on(area)
-        .caption(&title, (FONT, 22).into_font().style(FontStyle::Bold))
+        .caption(&title, (FONT, 22, FontStyle::Bold))
         .margin(16)
         .x_label_area_size(56)
         .y_label_area_size(86)
