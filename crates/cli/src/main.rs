@@ -6,6 +6,7 @@ mod analyze;
 mod args;
 mod bench;
 mod error;
+mod optimize;
 mod output;
 mod plot;
 mod sweep;
@@ -28,6 +29,10 @@ enum Command {
     Analyze(analyze::Args),
     /// Time the core: N evaluations of the down/reference/up poses with every characteristic.
     Bench(bench::Args),
+    /// Optimise hardpoints: multi-start local search on a problem file.
+    Optimize(optimize::Args),
+    /// Run several backends on one problem with the same budget and seed.
+    Compare(optimize::CompareArgs),
     /// Curves over travel, steer or the roll+steer grid, their gradients, and plots.
     Sweep(sweep::Args),
 }
@@ -37,6 +42,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Analyze(a) => analyze::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Optimize(a) => optimize::run(a),
+        Command::Compare(a) => optimize::compare(a),
     }
 }
 

@@ -28,7 +28,9 @@ mod optimiser;
 mod problem;
 
 pub use backends::{Cobyla, NelderMead};
-pub use multistart::{MultiStart, Outcome, Progress, Run, StopReason, multistart, sort_runs, start_point};
+pub use multistart::{
+    MultiStart, Outcome, Progress, Run, StopReason, multistart, sort_runs, start_point,
+};
 pub use objective::{
     DesignError, Evaluation, FEASIBILITY_TOL, INFEASIBLE_CONSTRAINT, INFEASIBLE_OBJECTIVE,
     SuspensionProblem, bell,

@@ -186,7 +186,9 @@ pub fn multistart(
         (None, None) => 100,
     };
     let deadline = cfg.time_limit.map(|d| started + d);
-    let max_evals = cfg.max_evals.unwrap_or_else(|| optimiser.default_max_evals(problem.dim()));
+    let max_evals = cfg
+        .max_evals
+        .unwrap_or_else(|| optimiser.default_max_evals(problem.dim()));
     let threads = if cfg.threads == 0 {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     } else {
@@ -220,7 +222,11 @@ pub fn multistart(
             }
             let x0 = start_point(cfg.seed, i, problem.lower(), problem.upper());
             let t0 = Instant::now();
-            let budget = Budget { max_evals, deadline, stop: Some(stop) };
+            let budget = Budget {
+                max_evals,
+                deadline,
+                stop: Some(stop),
+            };
             let result = optimiser.minimise(problem, &x0, &budget);
             let max_violation = problem.max_violation(&result.x, &result.g);
             let feasible = max_violation <= tol
@@ -248,7 +254,10 @@ pub fn multistart(
             p.least_violation = p.least_violation.min(run.max_violation);
             if feasible {
                 p.feasible += 1;
-                p.best_feasible = Some(p.best_feasible.map_or(run.result.f, |b| b.min(run.result.f)));
+                p.best_feasible = Some(
+                    p.best_feasible
+                        .map_or(run.result.f, |b| b.min(run.result.f)),
+                );
             }
             p.elapsed_s = started.elapsed().as_secs_f64();
             let snapshot = p.clone();

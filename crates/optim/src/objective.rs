@@ -181,10 +181,18 @@ impl SuspensionProblem {
                 }),
                 (lo, hi) => {
                     if let Some(bound) = lo {
-                        limits.push(Limit::Lower { term, bound, scale: t.width.min(1.0) });
+                        limits.push(Limit::Lower {
+                            term,
+                            bound,
+                            scale: t.width.min(1.0),
+                        });
                     }
                     if let Some(bound) = hi {
-                        limits.push(Limit::Upper { term, bound, scale: t.width.min(1.0) });
+                        limits.push(Limit::Upper {
+                            term,
+                            bound,
+                            scale: t.width.min(1.0),
+                        });
                     }
                 }
             }

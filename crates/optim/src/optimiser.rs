@@ -63,7 +63,11 @@ pub struct Budget<'a> {
 impl Budget<'_> {
     /// A budget of `max_evals` evaluations and nothing else.
     pub fn evals(max_evals: usize) -> Budget<'static> {
-        Budget { max_evals, deadline: None, stop: None }
+        Budget {
+            max_evals,
+            deadline: None,
+            stop: None,
+        }
     }
 
     /// Whether the run should stop now (user stop or deadline passed).
@@ -174,7 +178,11 @@ impl<'a> Evaluator<'a> {
         let (lo, hi) = (self.problem.lower(), self.problem.upper());
         for (i, s) in self.scratch.iter_mut().enumerate() {
             let v = x[i];
-            *s = if v.is_nan() { 0.5 * (lo[i] + hi[i]) } else { v.clamp(lo[i], hi[i]) };
+            *s = if v.is_nan() {
+                0.5 * (lo[i] + hi[i])
+            } else {
+                v.clamp(lo[i], hi[i])
+            };
         }
         let f = self.problem.evaluate(&self.scratch, &mut self.g);
         self.evaluations += 1;
@@ -207,7 +215,13 @@ impl<'a> Evaluator<'a> {
     pub fn finish(self, status: LocalStatus) -> LocalResult {
         let evaluations = self.evaluations;
         match self.best {
-            Some((x, f, g, _)) => LocalResult { x, f, g, evaluations, status },
+            Some((x, f, g, _)) => LocalResult {
+                x,
+                f,
+                g,
+                evaluations,
+                status,
+            },
             None => {
                 // Nothing was evaluated: evaluate the centre of the box.
                 let mut ev = Evaluator::new(self.problem);
@@ -232,8 +246,14 @@ pub type Factory = Arc<dyn Fn() -> Box<dyn Optimiser> + Send + Sync>;
 
 #[cfg_attr(feature = "nlopt", allow(dead_code))]
 enum Entry {
-    Available { factory: Factory, about: String },
-    NeedsFeature { feature: &'static str, about: String },
+    Available {
+        factory: Factory,
+        about: String,
+    },
+    NeedsFeature {
+        feature: &'static str,
+        about: String,
+    },
 }
 
 /// Backends by name. [`Registry::builtin`] has the ones this build includes; other crates add
@@ -263,7 +283,9 @@ pub enum BackendError {
         available: String,
     },
     /// The backend exists but this build does not include it.
-    #[error("backend `{name}` is not in this build: rebuild with the cargo feature `{feature}` (e.g. `cargo build --release -p hardpoint-cli --features {feature}`; NLopt's build needs CMake)")]
+    #[error(
+        "backend `{name}` is not in this build: rebuild with the cargo feature `{feature}` (e.g. `cargo build --release -p hardpoint-cli --features {feature}`; NLopt's build needs CMake)"
+    )]
     NotBuilt {
         /// The name asked for.
         name: String,
@@ -275,7 +297,9 @@ pub enum BackendError {
 impl Registry {
     /// An empty registry.
     pub fn new() -> Self {
-        Registry { entries: BTreeMap::new() }
+        Registry {
+            entries: BTreeMap::new(),
+        }
     }
 
     /// The built-in backends: `cobyla`, `nelder-mead`, and `slsqp`, `isres` (feature `nlopt`).
@@ -284,14 +308,18 @@ impl Registry {
         r.register("cobyla", "COBYLA (pure-Rust port of NLopt's), linear approximations of objective and constraints", || {
             Box::new(crate::backends::Cobyla::default())
         });
-        r.register("nelder-mead", "Nelder–Mead simplex (argmin); constraints by an exact penalty, bounds by clamping", || {
-            Box::new(crate::backends::NelderMead::default())
-        });
+        r.register(
+            "nelder-mead",
+            "Nelder–Mead simplex (argmin); constraints by an exact penalty, bounds by clamping",
+            || Box::new(crate::backends::NelderMead::default()),
+        );
         #[cfg(feature = "nlopt")]
         {
-            r.register("slsqp", "NLopt SLSQP, gradients by central differences", || {
-                Box::new(crate::backends::nlopt::Slsqp::default())
-            });
+            r.register(
+                "slsqp",
+                "NLopt SLSQP, gradients by central differences",
+                || Box::new(crate::backends::nlopt::Slsqp::default()),
+            );
             r.register("isres", "NLopt ISRES, a global evolutionary method", || {
                 Box::new(crate::backends::nlopt::Isres::default())
             });
@@ -304,7 +332,10 @@ impl Registry {
             ] {
                 r.entries.insert(
                     name.into(),
-                    Entry::NeedsFeature { feature: "nlopt", about: about.into() },
+                    Entry::NeedsFeature {
+                        feature: "nlopt",
+                        about: about.into(),
+                    },
                 );
             }
         }
@@ -320,7 +351,10 @@ impl Registry {
     ) {
         self.entries.insert(
             name.to_string(),
-            Entry::Available { factory: Arc::new(factory), about: about.to_string() },
+            Entry::Available {
+                factory: Arc::new(factory),
+                about: about.to_string(),
+            },
         );
     }
 
@@ -328,9 +362,10 @@ impl Registry {
     pub fn create(&self, name: &str) -> Result<Box<dyn Optimiser>, BackendError> {
         match self.entries.get(name) {
             Some(Entry::Available { factory, .. }) => Ok(factory()),
-            Some(Entry::NeedsFeature { feature, .. }) => {
-                Err(BackendError::NotBuilt { name: name.to_string(), feature })
-            }
+            Some(Entry::NeedsFeature { feature, .. }) => Err(BackendError::NotBuilt {
+                name: name.to_string(),
+                feature,
+            }),
             None => Err(BackendError::Unknown {
                 name: name.to_string(),
                 available: self.available().join(", "),

@@ -191,7 +191,12 @@ impl Problem {
 
     /// Parses and validates a problem from text; `file` names it in errors and `dir` is the
     /// folder the suspension path is relative to.
-    pub fn from_toml_str(text: &str, file: &str, dir: &Path, name: &str) -> Result<Self, FileError> {
+    pub fn from_toml_str(
+        text: &str,
+        file: &str,
+        dir: &Path,
+        name: &str,
+    ) -> Result<Self, FileError> {
         let raw: RawProblem =
             toml::from_str(text).map_err(|e| FileError::from_toml(file, text, &e))?;
         let err = |span: std::ops::Range<usize>, key: String, msg: String| {
@@ -206,7 +211,11 @@ impl Problem {
             Some(t) => {
                 let v = *t.get_ref();
                 if !(v.is_finite() && v > 0.0) {
-                    return Err(err(t.span(), "travel".into(), format!("must be a finite number > 0 mm, got {v}")));
+                    return Err(err(
+                        t.span(),
+                        "travel".into(),
+                        format!("must be a finite number > 0 mm, got {v}"),
+                    ));
                 }
                 v
             }
@@ -217,19 +226,34 @@ impl Problem {
         let mut variables = Vec::new();
         let mut warnings = Vec::new();
         for (key, b) in &raw.bounds {
-            let hp: Hardpoint = key.get_ref().parse().map_err(|e: hardpoint_kinematics::UnknownHardpoint| {
-                err(key.span(), format!("bounds.{}", key.get_ref()), e.to_string())
-            })?;
+            let hp: Hardpoint =
+                key.get_ref()
+                    .parse()
+                    .map_err(|e: hardpoint_kinematics::UnknownHardpoint| {
+                        err(
+                            key.span(),
+                            format!("bounds.{}", key.get_ref()),
+                            e.to_string(),
+                        )
+                    })?;
             let b = b.get_ref();
             for (axis, range) in [&b.x, &b.y, &b.z].into_iter().enumerate() {
                 let Some(range) = range else { continue };
                 let [lo, hi] = *range.get_ref();
                 let label = format!("bounds.{hp}.{}", ["x", "y", "z"][axis]);
                 if !(lo.is_finite() && hi.is_finite()) {
-                    return Err(err(range.span(), label, format!("bounds must be finite numbers, got [{lo}, {hi}]")));
+                    return Err(err(
+                        range.span(),
+                        label,
+                        format!("bounds must be finite numbers, got [{lo}, {hi}]"),
+                    ));
                 }
                 if lo > hi {
-                    return Err(err(range.span(), label, format!("lower bound {lo} is greater than upper bound {hi}")));
+                    return Err(err(
+                        range.span(),
+                        label,
+                        format!("lower bound {lo} is greater than upper bound {hi}"),
+                    ));
                 }
                 let start = suspension.hardpoints[hp][axis];
                 if start < lo || start > hi {
@@ -238,7 +262,12 @@ impl Problem {
                         ["x", "y", "z"][axis]
                     ));
                 }
-                variables.push(Variable { hardpoint: hp, axis, lower: lo, upper: hi });
+                variables.push(Variable {
+                    hardpoint: hp,
+                    axis,
+                    lower: lo,
+                    upper: hi,
+                });
             }
         }
         variables.sort_by_key(|v| (v.hardpoint, v.axis));
@@ -250,12 +279,20 @@ impl Problem {
             let t = t.get_ref();
             let characteristic: Characteristic = t.characteristic.get_ref().parse().map_err(
                 |e: hardpoint_characteristics::UnknownCharacteristic| {
-                    err(t.characteristic.span(), key("characteristic"), e.to_string())
+                    err(
+                        t.characteristic.span(),
+                        key("characteristic"),
+                        e.to_string(),
+                    )
                 },
             )?;
             let position = match (&t.position, &t.travel) {
                 (Some(_), Some(tr)) => {
-                    return Err(err(tr.span(), key("travel"), "give either `position` or `travel`, not both".into()));
+                    return Err(err(
+                        tr.span(),
+                        key("travel"),
+                        "give either `position` or `travel`, not both".into(),
+                    ));
                 }
                 (None, None) => PositionSpec::Reference,
                 (Some(p), None) => match p.get_ref().to_ascii_lowercase().as_str() {
@@ -263,32 +300,62 @@ impl Problem {
                     "reference" | "ref" => PositionSpec::Reference,
                     "up" => PositionSpec::Up,
                     other => {
-                        return Err(err(p.span(), key("position"), format!("unknown position `{other}`: expected down, reference or up (or give `travel = mm`)")));
+                        return Err(err(
+                            p.span(),
+                            key("position"),
+                            format!(
+                                "unknown position `{other}`: expected down, reference or up (or give `travel = mm`)"
+                            ),
+                        ));
                     }
                 },
                 (None, Some(tr)) => {
                     let v = *tr.get_ref();
                     if !v.is_finite() {
-                        return Err(err(tr.span(), key("travel"), format!("must be a finite number, got {v}")));
+                        return Err(err(
+                            tr.span(),
+                            key("travel"),
+                            format!("must be a finite number, got {v}"),
+                        ));
                     }
                     PositionSpec::Travel(v)
                 }
             };
             let finite = |v: &Spanned<f64>, k: &str| -> Result<f64, FileError> {
                 let x = *v.get_ref();
-                if x.is_finite() { Ok(x) } else { Err(err(v.span(), key(k), format!("must be a finite number, got {x}"))) }
+                if x.is_finite() {
+                    Ok(x)
+                } else {
+                    Err(err(
+                        v.span(),
+                        key(k),
+                        format!("must be a finite number, got {x}"),
+                    ))
+                }
             };
             let (mut min, mut max) = (None, None);
             if let Some(l) = &t.limits {
                 if t.min.is_some() || t.max.is_some() {
-                    return Err(err(l.span(), key("limits"), "give either `limits` or `min`/`max`, not both".into()));
+                    return Err(err(
+                        l.span(),
+                        key("limits"),
+                        "give either `limits` or `min`/`max`, not both".into(),
+                    ));
                 }
                 let [lo, hi] = *l.get_ref();
                 if !(lo.is_finite() && hi.is_finite()) {
-                    return Err(err(l.span(), key("limits"), format!("limits must be finite numbers, got [{lo}, {hi}]")));
+                    return Err(err(
+                        l.span(),
+                        key("limits"),
+                        format!("limits must be finite numbers, got [{lo}, {hi}]"),
+                    ));
                 }
                 if lo > hi {
-                    return Err(err(l.span(), key("limits"), format!("lower limit {lo} is greater than upper limit {hi}")));
+                    return Err(err(
+                        l.span(),
+                        key("limits"),
+                        format!("lower limit {lo} is greater than upper limit {hi}"),
+                    ));
                 }
                 (min, max) = (Some(lo), Some(hi));
             }
@@ -301,28 +368,63 @@ impl Problem {
             if let (Some(lo), Some(hi), Some(v)) = (min, max, &t.max)
                 && lo > hi
             {
-                return Err(err(v.span(), key("max"), format!("min {lo} is greater than max {hi}")));
+                return Err(err(
+                    v.span(),
+                    key("max"),
+                    format!("min {lo} is greater than max {hi}"),
+                ));
             }
             let significance = finite(&t.significance, "significance")?;
             if significance < 0.0 {
-                return Err(err(t.significance.span(), key("significance"), format!("must be ≥ 0, got {significance}")));
+                return Err(err(
+                    t.significance.span(),
+                    key("significance"),
+                    format!("must be ≥ 0, got {significance}"),
+                ));
             }
             let width = finite(&t.width, "width")?;
             if width <= 0.0 {
-                return Err(err(t.width.span(), key("width"), format!("must be > 0, got {width}")));
+                return Err(err(
+                    t.width.span(),
+                    key("width"),
+                    format!("must be > 0, got {width}"),
+                ));
             }
             let flatness = finite(&t.flatness, "flatness")?;
             if flatness <= 0.0 {
-                return Err(err(t.flatness.span(), key("flatness"), format!("must be > 0, got {flatness}")));
+                return Err(err(
+                    t.flatness.span(),
+                    key("flatness"),
+                    format!("must be > 0, got {flatness}"),
+                ));
             }
             let target = t.target.as_ref().map(|v| finite(v, "target")).transpose()?;
             if significance > 0.0 && target.is_none() {
-                return Err(err(t.significance.span(), key("target"), "a term with significance > 0 needs a `target`".into()));
+                return Err(err(
+                    t.significance.span(),
+                    key("target"),
+                    "a term with significance > 0 needs a `target`".into(),
+                ));
             }
-            terms.push(Term { characteristic, position, target, min, max, significance, width, flatness });
+            terms.push(Term {
+                characteristic,
+                position,
+                target,
+                min,
+                max,
+                significance,
+                width,
+                flatness,
+            });
         }
         if terms.is_empty() {
-            return Err(FileError::at(file, text, None, Some("term".into()), "the problem has no [[term]]"));
+            return Err(FileError::at(
+                file,
+                text,
+                None,
+                Some("term".into()),
+                "the problem has no [[term]]",
+            ));
         }
         if terms.iter().all(|t| t.significance == 0.0) {
             return Err(FileError::at(
@@ -334,7 +436,13 @@ impl Problem {
             ));
         }
         if variables.is_empty() {
-            return Err(FileError::at(file, text, None, Some("bounds".into()), "no free coordinates: list at least one in [bounds]"));
+            return Err(FileError::at(
+                file,
+                text,
+                None,
+                Some("bounds".into()),
+                "no free coordinates: list at least one in [bounds]",
+            ));
         }
         Ok(Problem {
             name: name.to_string(),

@@ -40,7 +40,11 @@ pub struct Cobyla {
 
 impl Default for Cobyla {
     fn default() -> Self {
-        Cobyla { rho_begin: 0.1, x_tol: 1e-4, f_tol: 1e-9 }
+        Cobyla {
+            rho_begin: 0.1,
+            x_tol: 1e-4,
+            f_tol: 1e-9,
+        }
     }
 }
 
@@ -61,7 +65,10 @@ impl Optimiser for Cobyla {
         // largest relative excursion, and every point is clamped into the box before it is
         // evaluated, so the problem is never evaluated outside its bounds.
         let bounds = vec![(f64::NEG_INFINITY, f64::INFINITY); n];
-        let state = RefCell::new(State { ev: Evaluator::new(problem), excursion: 0.0 });
+        let state = RefCell::new(State {
+            ev: Evaluator::new(problem),
+            excursion: 0.0,
+        });
         // The objective evaluates the problem; the constraints (called right after, at the
         // same point) read the cached values. The port has no forced stop, so a run always
         // finishes (within its evaluation budget, a few milliseconds); the multi-start driver
@@ -78,7 +85,11 @@ impl Optimiser for Cobyla {
         let constraint = |i: usize| {
             move |_x: &[f64], s: &mut &RefCell<State>| -> f64 {
                 let st = s.borrow();
-                if i < m { st.ev.constraints()[i] } else { -st.excursion }
+                if i < m {
+                    st.ev.constraints()[i]
+                } else {
+                    -st.excursion
+                }
             }
         };
         let cons: Vec<_> = (0..=m).map(constraint).collect();
@@ -88,7 +99,11 @@ impl Optimiser for Cobyla {
             ..StopTols::default()
         };
         let max_evals = budget.max_evals.max(n + 2);
-        let x0: Vec<f64> = x0.iter().enumerate().map(|(i, x)| x.clamp(lo[i], hi[i])).collect();
+        let x0: Vec<f64> = x0
+            .iter()
+            .enumerate()
+            .map(|(i, x)| x.clamp(lo[i], hi[i]))
+            .collect();
         let out = minimize(
             objective,
             &x0,

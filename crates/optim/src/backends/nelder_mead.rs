@@ -1,15 +1,16 @@
 //! Nelder–Mead through argmin, with constraints as an exact penalty.
 
-use super::widths;
 use crate::optimiser::{Budget, Evaluator, LocalProblem, LocalResult, LocalStatus, Optimiser};
 use argmin::core::{CostFunction, Error, Executor};
 use std::cell::RefCell;
 
 /// The Nelder–Mead simplex method (argmin's), for problems with constraints by the exact
-/// penalty `f + penalty · Σ max(0, −g_i)`, with bounds by clamping every point into the box.
+/// penalty `f + penalty · Σ max(0, −g_i)`, with bounds by the transformation
+/// `x = l + (u − l)(1 + sin z)/2`: the simplex moves freely in `z` and every point it
+/// evaluates lies in the box (a clamped simplex would collapse onto the bound).
 ///
-/// The first simplex spans `initial_step` times each variable's bound width from the start
-/// point (reflected back into the box where it would leave it).
+/// The first simplex spans `initial_step` radians in each transformed variable from the start
+/// point.
 ///
 /// ```
 /// use hardpoint_optim::{Budget, LocalProblem, NelderMead, Optimiser};
@@ -39,12 +40,47 @@ pub struct NelderMead {
 
 impl Default for NelderMead {
     fn default() -> Self {
-        NelderMead { initial_step: 0.1, penalty: 100.0, sd_tolerance: 1e-10 }
+        NelderMead {
+            initial_step: 0.1,
+            penalty: 1000.0,
+            sd_tolerance: 1e-10,
+        }
+    }
+}
+
+/// The box transformation: `z ↦ x`, and its inverse for the start point.
+struct BoxMap<'a> {
+    lo: &'a [f64],
+    hi: &'a [f64],
+}
+
+impl BoxMap<'_> {
+    fn to_x(&self, z: &[f64], x: &mut [f64]) {
+        for i in 0..z.len() {
+            x[i] = self.lo[i] + (self.hi[i] - self.lo[i]) * 0.5 * (1.0 + z[i].sin());
+        }
+    }
+
+    fn to_z(&self, x: &[f64]) -> Vec<f64> {
+        (0..x.len())
+            .map(|i| {
+                let w = self.hi[i] - self.lo[i];
+                if w > 0.0 {
+                    (2.0 * (x[i] - self.lo[i]) / w - 1.0)
+                        .clamp(-1.0, 1.0)
+                        .asin()
+                } else {
+                    0.0
+                }
+            })
+            .collect()
     }
 }
 
 struct Penalised<'a, 'b> {
     ev: &'b RefCell<Evaluator<'a>>,
+    map: BoxMap<'b>,
+    x: RefCell<Vec<f64>>,
     penalty: f64,
     budget: &'b Budget<'b>,
 }
@@ -57,12 +93,14 @@ impl CostFunction for Penalised<'_, '_> {
     type Param = Vec<f64>;
     type Output = f64;
 
-    fn cost(&self, x: &Vec<f64>) -> Result<f64, Error> {
+    fn cost(&self, z: &Vec<f64>) -> Result<f64, Error> {
         let mut ev = self.ev.borrow_mut();
         if ev.evaluations >= self.budget.max_evals || self.budget.expired() {
             return Err(OutOfBudget.into());
         }
-        let f = ev.eval(x);
+        let mut x = self.x.borrow_mut();
+        self.map.to_x(z, &mut x);
+        let f = ev.eval(&x);
         let violation: f64 = ev.constraints().iter().map(|g| (-g).max(0.0)).sum();
         Ok(f + self.penalty * violation)
     }
@@ -71,19 +109,37 @@ impl CostFunction for Penalised<'_, '_> {
 impl Optimiser for NelderMead {
     fn minimise(&self, problem: &dyn LocalProblem, x0: &[f64], budget: &Budget) -> LocalResult {
         let (lo, hi) = (problem.lower(), problem.upper());
-        let w = widths(lo, hi);
-        let start: Vec<f64> = x0.iter().enumerate().map(|(i, x)| x.clamp(lo[i], hi[i])).collect();
+        let map = BoxMap { lo, hi };
+        let start = map.to_z(x0);
         let mut simplex = vec![start.clone()];
         for i in 0..start.len() {
             let mut p = start.clone();
-            let step = self.initial_step * w[i];
-            p[i] = if p[i] + step <= hi[i] { p[i] + step } else { p[i] - step };
+            // Step towards the middle of the box, where the map is not flat.
+            p[i] += if p[i] > 0.0 {
+                -self.initial_step
+            } else {
+                self.initial_step
+            };
             simplex.push(p);
         }
         let ev = RefCell::new(Evaluator::new(problem));
-        let cost = Penalised { ev: &ev, penalty: self.penalty, budget };
-        let solver = argmin::solver::neldermead::NelderMead::new(simplex);
-        let solver = match solver.with_sd_tolerance(self.sd_tolerance) {
+        let cost = Penalised {
+            ev: &ev,
+            map,
+            x: RefCell::new(vec![0.0; x0.len()]),
+            penalty: self.penalty,
+            budget,
+        };
+        // Adaptive coefficients for the dimension (Gao & Han 2012): the classic ones stall in
+        // 20 dimensions. argmin caps the contraction coefficient at 0.5.
+        let nf = start.len().max(2) as f64;
+        let solver = argmin::solver::neldermead::NelderMead::new(simplex)
+            .with_alpha(1.0)
+            .and_then(|s| s.with_gamma(1.0 + 2.0 / nf))
+            .and_then(|s| s.with_rho((0.75 - 1.0 / (2.0 * nf)).min(0.5)))
+            .and_then(|s| s.with_sigma(1.0 - 1.0 / nf))
+            .and_then(|s| s.with_sd_tolerance(self.sd_tolerance));
+        let solver = match solver {
             Ok(s) => s,
             Err(e) => return ev.into_inner().finish(LocalStatus::Failed(e.to_string())),
         };
@@ -95,14 +151,18 @@ impl Optimiser for NelderMead {
             Ok(res) => {
                 use argmin::core::TerminationStatus;
                 match res.state().termination_status {
-                    TerminationStatus::Terminated(argmin::core::TerminationReason::MaxItersReached) => {
-                        LocalStatus::MaxEvals
-                    }
+                    TerminationStatus::Terminated(
+                        argmin::core::TerminationReason::MaxItersReached,
+                    ) => LocalStatus::MaxEvals,
                     _ => LocalStatus::Converged,
                 }
             }
             Err(e) if e.is::<OutOfBudget>() || e.downcast_ref::<OutOfBudget>().is_some() => {
-                if budget.expired() { LocalStatus::Stopped } else { LocalStatus::MaxEvals }
+                if budget.expired() {
+                    LocalStatus::Stopped
+                } else {
+                    LocalStatus::MaxEvals
+                }
             }
             Err(e) => LocalStatus::Failed(e.to_string()),
         };

@@ -82,7 +82,11 @@ impl<'a> Cache<'a> {
     }
 }
 
-fn status_of(r: &Result<(SuccessState, f64), (FailState, f64)>, ev: &Evaluator, max: usize) -> LocalStatus {
+fn status_of(
+    r: &Result<(SuccessState, f64), (FailState, f64)>,
+    ev: &Evaluator,
+    max: usize,
+) -> LocalStatus {
     match r {
         _ if ev.evaluations >= max => LocalStatus::MaxEvals,
         Ok((SuccessState::MaxEvalReached, _)) => LocalStatus::MaxEvals,
@@ -118,23 +122,24 @@ fn run_nlopt(
     let mut opt = Nlopt::new(algorithm, n, objective, Target::Minimize, &cache);
     let _ = opt.set_lower_bounds(problem.lower());
     let _ = opt.set_upper_bounds(problem.upper());
-    let constraints = |out: &mut [f64], x: &[f64], grad: Option<&mut [f64]>, c: &mut &RefCell<Cache>| {
-        let mut c = c.borrow_mut();
-        c.at(x);
-        // NLopt wants fc(x) ≤ 0.
-        for (o, g) in out.iter_mut().zip(&c.g) {
-            *o = -g;
-        }
-        if let Some(grad) = grad {
-            if !c.jac_valid {
-                let mut gf = vec![0.0; x.len()];
-                c.differentiate(&mut gf);
+    let constraints =
+        |out: &mut [f64], x: &[f64], grad: Option<&mut [f64]>, c: &mut &RefCell<Cache>| {
+            let mut c = c.borrow_mut();
+            c.at(x);
+            // NLopt wants fc(x) ≤ 0.
+            for (o, g) in out.iter_mut().zip(&c.g) {
+                *o = -g;
             }
-            for (o, j) in grad.iter_mut().zip(&c.jac) {
-                *o = -j;
+            if let Some(grad) = grad {
+                if !c.jac_valid {
+                    let mut gf = vec![0.0; x.len()];
+                    c.differentiate(&mut gf);
+                }
+                for (o, j) in grad.iter_mut().zip(&c.jac) {
+                    *o = -j;
+                }
             }
-        }
-    };
+        };
     if m > 0 {
         let tol = vec![0.0; m];
         let _ = opt.add_inequality_mconstraint(m, constraints, &cache, &tol);
@@ -188,7 +193,11 @@ pub struct Slsqp {
 
 impl Default for Slsqp {
     fn default() -> Self {
-        Slsqp { fd_step: 1e-6, x_tol: 1e-6, f_tol: 1e-10 }
+        Slsqp {
+            fd_step: 1e-6,
+            x_tol: 1e-6,
+            f_tol: 1e-10,
+        }
     }
 }
 
@@ -211,17 +220,12 @@ impl Optimiser for Slsqp {
 /// "local run" of the multi-start driver is one ISRES population run from the start point.
 /// NLopt seeds it from its own generator (fixed by the driver's seed only when run on one
 /// thread), so its results are not bit-reproducible across thread counts.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Isres {
     /// Population size (0: NLopt's default, 20 (n + 1)).
     pub population: usize,
 }
 
-impl Default for Isres {
-    fn default() -> Self {
-        Isres { population: 0 }
-    }
-}
 
 impl Optimiser for Isres {
     fn minimise(&self, problem: &dyn LocalProblem, x0: &[f64], budget: &Budget) -> LocalResult {

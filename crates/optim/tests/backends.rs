@@ -1,0 +1,280 @@
+//! Every backend on problems with known optima; bounds are never left; multi-start is
+//! reproducible across thread counts.
+
+use hardpoint_optim::{
+    Budget, LocalProblem, MultiStart, Problem, Registry, SuspensionProblem, multistart,
+};
+use std::sync::Mutex;
+use std::sync::atomic::AtomicBool;
+
+/// min (x−1)² + (y−2)²  s.t.  x + y ≤ 2, 0 ≤ x, y ≤ 3: optimum (0.5, 1.5), f = 0.5.
+struct Toy;
+impl LocalProblem for Toy {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn n_constraints(&self) -> usize {
+        1
+    }
+    fn lower(&self) -> &[f64] {
+        &[0.0, 0.0]
+    }
+    fn upper(&self) -> &[f64] {
+        &[3.0, 3.0]
+    }
+    fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
+        g[0] = 2.0 - x[0] - x[1];
+        (x[0] - 1.0).powi(2) + (x[1] - 2.0).powi(2)
+    }
+}
+
+/// min (x+1)² + (y−0.25)² on [0, 1]²: optimum on the bound x = 0, y = 0.25.
+struct OnBound;
+impl LocalProblem for OnBound {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn n_constraints(&self) -> usize {
+        0
+    }
+    fn lower(&self) -> &[f64] {
+        &[0.0, 0.0]
+    }
+    fn upper(&self) -> &[f64] {
+        &[1.0, 1.0]
+    }
+    fn evaluate(&self, x: &[f64], _g: &mut [f64]) -> f64 {
+        (x[0] + 1.0).powi(2) + (x[1] - 0.25).powi(2)
+    }
+}
+
+/// Records every point a backend evaluates.
+struct Recorder<'a, P: LocalProblem> {
+    inner: &'a P,
+    seen: Mutex<Vec<Vec<f64>>>,
+}
+impl<P: LocalProblem> LocalProblem for Recorder<'_, P> {
+    fn dim(&self) -> usize {
+        self.inner.dim()
+    }
+    fn n_constraints(&self) -> usize {
+        self.inner.n_constraints()
+    }
+    fn lower(&self) -> &[f64] {
+        self.inner.lower()
+    }
+    fn upper(&self) -> &[f64] {
+        self.inner.upper()
+    }
+    fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
+        self.seen.lock().unwrap().push(x.to_vec());
+        self.inner.evaluate(x, g)
+    }
+    fn max_violation(&self, x: &[f64], g: &[f64]) -> f64 {
+        self.inner.max_violation(x, g)
+    }
+}
+
+fn backends() -> Vec<String> {
+    Registry::builtin().available()
+}
+
+#[test]
+fn builtin_backends_include_the_pure_rust_ones() {
+    let names = backends();
+    assert!(names.contains(&"cobyla".to_string()));
+    assert!(names.contains(&"nelder-mead".to_string()));
+    #[cfg(feature = "nlopt")]
+    {
+        assert!(names.contains(&"slsqp".to_string()));
+        assert!(names.contains(&"isres".to_string()));
+    }
+    #[cfg(not(feature = "nlopt"))]
+    {
+        let e = Registry::builtin()
+            .create("slsqp")
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains("feature `nlopt`"), "{e}");
+    }
+}
+
+#[test]
+fn every_backend_finds_the_constrained_toy_optimum() {
+    for name in backends() {
+        let b = Registry::builtin().create(&name).unwrap();
+        let evals = if name == "isres" { 20_000 } else { 4_000 };
+        let r = b.minimise(&Toy, &[2.5, 0.1], &Budget::evals(evals));
+        let tol = if name == "isres" { 5e-2 } else { 2e-3 };
+        assert!(
+            (r.x[0] - 0.5).abs() < tol && (r.x[1] - 1.5).abs() < tol,
+            "{name}: {:?}",
+            r.x
+        );
+        assert!((r.f - 0.5).abs() < 2.0 * tol, "{name}: f = {}", r.f);
+        assert!(Toy.max_violation(&r.x, &r.g) <= 1e-6, "{name}: {:?}", r.g);
+        assert!(
+            r.evaluations <= evals + 1,
+            "{name}: {} evaluations",
+            r.evaluations
+        );
+    }
+}
+
+#[test]
+fn every_backend_stops_at_the_bound_and_never_leaves_it() {
+    for name in backends() {
+        let b = Registry::builtin().create(&name).unwrap();
+        let rec = Recorder {
+            inner: &OnBound,
+            seen: Mutex::new(Vec::new()),
+        };
+        let evals = if name == "isres" { 20_000 } else { 3_000 };
+        let r = b.minimise(&rec, &[0.9, 0.9], &Budget::evals(evals));
+        assert!(r.x[0] >= 0.0 && r.x[0] < 1e-3, "{name}: {:?}", r.x);
+        assert!((r.x[1] - 0.25).abs() < 2e-2, "{name}: {:?}", r.x);
+        for x in rec.seen.lock().unwrap().iter() {
+            assert!(
+                x.iter().all(|v| (0.0..=1.0).contains(v)),
+                "{name} evaluated {x:?}"
+            );
+        }
+    }
+}
+
+fn wide() -> SuspensionProblem {
+    let p = Problem::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/vulpes-r/wide.toml"
+    ))
+    .unwrap();
+    SuspensionProblem::new(&p).unwrap()
+}
+
+#[test]
+fn suspension_bounds_are_never_left() {
+    let sp = wide();
+    for name in backends() {
+        let b = Registry::builtin().create(&name).unwrap();
+        let rec = Recorder {
+            inner: &sp,
+            seen: Mutex::new(Vec::new()),
+        };
+        let cfg = MultiStart {
+            max_starts: Some(3),
+            time_limit: None,
+            threads: 1,
+            seed: 3,
+            max_evals: Some(600),
+            ..Default::default()
+        };
+        let out = multistart(&rec, b.as_ref(), &cfg, &AtomicBool::new(false), &|_, _| {});
+        assert_eq!(out.runs.len(), 3);
+        let (lo, hi) = (sp.lower(), sp.upper());
+        let seen = rec.seen.lock().unwrap();
+        assert!(seen.len() > 100, "{name}: {} evaluations", seen.len());
+        for x in seen.iter().chain(out.runs.iter().map(|r| &r.result.x)) {
+            for i in 0..x.len() {
+                assert!(
+                    x[i] >= lo[i] && x[i] <= hi[i],
+                    "{name}: variable {i} = {} outside [{}, {}]",
+                    x[i],
+                    lo[i],
+                    hi[i]
+                );
+            }
+        }
+        // Fixed coordinates never move: the design's WCN is the file's.
+        let hp = sp.hardpoints(&out.runs[0].result.x);
+        assert_eq!(hp, sp.hardpoints(&out.runs[0].result.x));
+        assert_eq!(hp.0[8], sp.problem().suspension.hardpoints.0[8]);
+        assert_eq!(hp.0[0].x, sp.problem().suspension.hardpoints.0[0].x);
+    }
+}
+
+#[test]
+fn multistart_is_reproducible_across_thread_counts() {
+    let sp = wide();
+    let b = Registry::builtin().create("cobyla").unwrap();
+    let run = |threads| {
+        let cfg = MultiStart {
+            max_starts: Some(8),
+            time_limit: None,
+            threads,
+            seed: 42,
+            max_evals: Some(500),
+            ..Default::default()
+        };
+        multistart(&sp, b.as_ref(), &cfg, &AtomicBool::new(false), &|_, _| {})
+    };
+    let one = run(1);
+    let two = run(2);
+    let three = run(3);
+    assert_eq!(one.runs.len(), 8);
+    for (a, b) in one
+        .runs
+        .iter()
+        .zip(&two.runs)
+        .chain(one.runs.iter().zip(&three.runs))
+    {
+        assert_eq!(a.start, b.start);
+        assert_eq!(a.x0, b.x0);
+        assert_eq!(a.result.x, b.result.x);
+        assert_eq!(a.result.f, b.result.f);
+        assert_eq!(a.feasible, b.feasible);
+    }
+    // A different seed gives different starts.
+    let cfg = MultiStart {
+        max_starts: Some(2),
+        time_limit: None,
+        threads: 1,
+        seed: 43,
+        ..Default::default()
+    };
+    let other = multistart(&sp, b.as_ref(), &cfg, &AtomicBool::new(false), &|_, _| {});
+    assert_ne!(
+        other.runs[0].x0,
+        one.runs
+            .iter()
+            .find(|r| r.start == other.runs[0].start)
+            .unwrap()
+            .x0
+    );
+}
+
+#[test]
+fn the_wide_problem_has_feasible_designs_and_results_are_sorted() {
+    let sp = wide();
+    let b = Registry::builtin().create("cobyla").unwrap();
+    let cfg = MultiStart {
+        max_starts: Some(16),
+        time_limit: None,
+        threads: 2,
+        seed: 1,
+        ..Default::default()
+    };
+    let out = multistart(&sp, b.as_ref(), &cfg, &AtomicBool::new(false), &|_, _| {});
+    assert!(out.runs.iter().any(|r| r.feasible), "no feasible run in 16");
+    for w in out.runs.windows(2) {
+        assert!(w[0].feasible >= w[1].feasible);
+        if w[0].feasible == w[1].feasible {
+            assert!(w[0].result.f <= w[1].result.f);
+        }
+    }
+    // A run reported feasible meets every limit of the problem when re-evaluated.
+    for r in out.runs.iter().filter(|r| r.feasible) {
+        let e = sp.evaluate_design(&r.result.x);
+        assert!(e.feasible(), "{e:?}");
+        assert!((e.objective - r.result.f).abs() < 1e-12);
+        for (t, v) in sp.problem().terms.iter().zip(&e.values) {
+            let v = v.unwrap();
+            if let Some(lo) = t.min {
+                assert!(v >= lo - 1e-6, "{}: {v} < {lo}", t.label());
+            }
+            if let Some(hi) = t.max {
+                assert!(v <= hi + 1e-6, "{}: {v} > {hi}", t.label());
+            }
+        }
+    }
+}
