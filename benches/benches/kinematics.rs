@@ -1,1 +1,87 @@
-fn main() {}
+//! Criterion benchmarks of the pose solver and the characteristics (see BENCHMARKS.md).
+//!
+//! `cargo bench -p hardpoint-benches -- --measurement-time 3` runs them all.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use hardpoint_characteristics::{Analyzer, Params};
+use hardpoint_kinematics::{Corner, Mode, Suspension, TravelAt};
+use std::hint::black_box;
+
+fn vulpes() -> Suspension {
+    Suspension::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/vulpes-r/suspension.toml"
+    ))
+    .expect("the example loads")
+}
+
+fn benches(c: &mut Criterion) {
+    let susp = vulpes();
+    let hp = susp.corner_hardpoints().unwrap();
+    let side = susp.side().unwrap();
+    let radius = susp.wheel.radius;
+    let params = Params {
+        axle: susp.axle,
+        vehicle: susp.vehicle,
+    };
+    let corner = Corner::new(&hp, side, radius).unwrap();
+    let analyzer = Analyzer::from_corner(corner, params);
+
+    // One closed-form pose: 30 mm of LCA3 travel, 5 mm of rack.
+    c.bench_function("pose/solve_lca3", |b| {
+        b.iter(|| corner.solve_lca3(black_box(30.0), black_box(5.0)))
+    });
+
+    // One pose at a wheel-centre travel (secant iteration over closed-form poses).
+    c.bench_function("pose/wheel_centre", |b| {
+        b.iter(|| corner.solve(black_box(30.0), black_box(5.0), TravelAt::WheelCentre))
+    });
+
+    // One optimiser evaluation, as `hardpoint bench`: prepare the corner from its hardpoints,
+    // solve down and up in roll and compute every characteristic at down, reference and up.
+    c.bench_function("evaluation/prepare+roll3", |b| {
+        b.iter(|| {
+            let corner = Corner::new(black_box(&hp), side, radius).unwrap();
+            Analyzer::from_corner(corner, params)
+                .roll3(black_box(30.0), TravelAt::Lca3)
+                .unwrap()
+        })
+    });
+
+    // A 61-position travel sweep in roll, −30..30 mm step 1, on a prepared corner.
+    let travels: Vec<f64> = (-30..=30).map(f64::from).collect();
+    c.bench_function("sweep/61_roll", |b| {
+        b.iter(|| analyzer.sweep(black_box(&travels), 0.0, Mode::Roll, TravelAt::Lca3))
+    });
+
+    // A 41×41 grid, travel −30..30 mm × steer −20..20 mm (every characteristic at 1681
+    // positions), with Analyzer::grid and, for comparison, one Analyzer::position per point.
+    let grid_travels: Vec<f64> = (0..41).map(|i| -30.0 + 1.5 * f64::from(i)).collect();
+    let steers: Vec<f64> = (-20..=20).map(f64::from).collect();
+    c.bench_function("grid/41x41_roll", |b| {
+        b.iter(|| {
+            analyzer.grid(
+                black_box(&grid_travels),
+                black_box(&steers),
+                Mode::Roll,
+                TravelAt::Lca3,
+            )
+        })
+    });
+    c.bench_function("grid/41x41_roll_positions", |b| {
+        b.iter(|| {
+            let mut n = 0usize;
+            for &s in &steers {
+                for &t in &grid_travels {
+                    n += analyzer
+                        .position(black_box(t), black_box(s), Mode::Roll, TravelAt::Lca3)
+                        .is_ok() as usize;
+                }
+            }
+            n
+        })
+    });
+}
+
+criterion_group!(kinematics, benches);
+criterion_main!(kinematics);

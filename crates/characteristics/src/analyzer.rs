@@ -1,6 +1,6 @@
 //! Solving positions of the axle and computing their characteristics.
 
-use crate::compute::{Characteristics, Context};
+use crate::compute::{Characteristics, Context, PoseData};
 use hardpoint_kinematics::{
     Axle, Corner, GeometryError, Mode, Pose, PoseError, Suspension, TravelAt, Vehicle,
 };
@@ -145,47 +145,135 @@ impl Analyzer {
         at: TravelAt,
     ) -> Vec<Result<Position, PoseError>> {
         let c = &self.context;
-        let solved: Vec<Result<crate::PoseData, PoseError>> = travels
+        let solved: Vec<Result<PoseData, PoseError>> = travels
             .iter()
             .map(|&t| self.corner.solve(t, steer, at).map(|p| c.prepare(&p)))
             .collect();
-        let rack_other = -self.corner.rack_outboard(steer);
+        let index = ValueIndex::new(travels);
         travels
             .iter()
-            .zip(&solved)
-            .map(|(&travel, this)| {
-                let this = this.as_ref().map_err(|e| *e)?;
+            .enumerate()
+            .map(|(i, &travel)| {
+                let this = solved[i].as_ref().map_err(|e| *e)?;
                 let other_travel = match mode {
                     Mode::Roll => -travel,
                     Mode::Bump => travel,
                 };
                 let reuse = if steer == 0.0 {
-                    travels
-                        .iter()
-                        .position(|&t| t == other_travel)
+                    index
+                        .find(travels, i, other_travel)
                         .and_then(|j| solved[j].as_ref().ok())
-                        .copied()
                 } else {
                     None
                 };
-                let other = match reuse {
-                    Some(o) => o,
-                    None => c.prepare(
-                        &self
-                            .corner
-                            .solve_rack(other_travel, rack_other, at)
-                            .map_err(|e| opposite_error(e, other_travel, steer))?,
-                    ),
-                };
-                Ok(Position {
-                    travel,
-                    steer,
-                    pose: this.pose,
-                    other: other.pose,
-                    characteristics: c.characteristics(mode, this, &other),
-                })
+                self.position_from(travel, steer, mode, at, this, reuse)
             })
             .collect()
+    }
+
+    /// Solves a grid of positions: every travel of `travels` at every steer of `steers`.
+    /// Entry `[j][i]` is the position (or the error) at `travels[i]`, `steers[j]`, exactly as
+    /// [`Analyzer::position`] gives it.
+    ///
+    /// Every distinct pose is solved once: the opposite wheel of `(t, s)` is the pose at
+    /// `(−t, −s)` in roll and `(t, −s)` in bump (the one rack moves it the other way in its
+    /// own, mirrored, frame), which a grid symmetric in travel and steer already has.
+    ///
+    /// ```
+    /// # use hardpoint_characteristics::Analyzer;
+    /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
+    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// let travels: Vec<f64> = (-30..=30).step_by(3).map(f64::from).collect();
+    /// let steers: Vec<f64> = (-20..=20).step_by(2).map(f64::from).collect();
+    /// let grid = a.grid(&travels, &steers, Mode::Roll, TravelAt::Lca3);
+    /// let single = a.position(9.0, -4.0, Mode::Roll, TravelAt::Lca3)?;
+    /// assert_eq!(grid[8][13].as_ref().unwrap().characteristics, single.characteristics);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn grid(
+        &self,
+        travels: &[f64],
+        steers: &[f64],
+        mode: Mode,
+        at: TravelAt,
+    ) -> Vec<Vec<Result<Position, PoseError>>> {
+        let c = &self.context;
+        let n = travels.len();
+        let solved: Vec<Result<PoseData, PoseError>> = steers
+            .iter()
+            .flat_map(|&s| travels.iter().map(move |&t| (t, s)))
+            .map(|(t, s)| self.corner.solve(t, s, at).map(|p| c.prepare(&p)))
+            .collect();
+        let travel_index = ValueIndex::new(travels);
+        let steer_index = ValueIndex::new(steers);
+        steers
+            .iter()
+            .enumerate()
+            .map(|(j, &steer)| {
+                // The row of the opposite wheel: the opposite steer (the same row at 0).
+                let other_row = if steer == 0.0 {
+                    Some(j)
+                } else {
+                    steer_index.find(steers, j, -steer)
+                };
+                travels
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &travel)| {
+                        let this = solved[j * n + i].as_ref().map_err(|e| *e)?;
+                        let other_travel = match mode {
+                            Mode::Roll => -travel,
+                            Mode::Bump => travel,
+                        };
+                        let reuse = other_row
+                            .zip(travel_index.find(travels, i, other_travel))
+                            .and_then(|(jj, ii)| solved[jj * n + ii].as_ref().ok());
+                        self.position_from(travel, steer, mode, at, this, reuse)
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The position at `travel`, `steer` from its solved pose `this` and, where known, the
+    /// opposite wheel's (solved at the opposite wheel's travel and rack); otherwise it is
+    /// solved here, as [`Analyzer::position`] does.
+    #[inline(always)]
+    fn position_from(
+        &self,
+        travel: f64,
+        steer: f64,
+        mode: Mode,
+        at: TravelAt,
+        this: &PoseData,
+        other: Option<&PoseData>,
+    ) -> Result<Position, PoseError> {
+        let c = &self.context;
+        let solved;
+        let other = match other {
+            Some(o) => o,
+            None => {
+                let other_travel = match mode {
+                    Mode::Roll => -travel,
+                    Mode::Bump => travel,
+                };
+                let rack_other = -self.corner.rack_outboard(steer);
+                solved = c.prepare(
+                    &self
+                        .corner
+                        .solve_rack(other_travel, rack_other, at)
+                        .map_err(|e| opposite_error(e, other_travel, steer))?,
+                );
+                &solved
+            }
+        };
+        Ok(Position {
+            travel,
+            steer,
+            pose: this.pose,
+            other: other.pose,
+            characteristics: c.characteristics(mode, this, other),
+        })
     }
 
     /// The characteristics of `pose` with the opposite wheel at `other` (its own frame).
@@ -212,5 +300,90 @@ fn opposite_error(e: PoseError, travel: f64, steer: f64) -> PoseError {
             steer,
         },
         other => other,
+    }
+}
+
+/// Finds the index of a value in a list of travels or steers: the mirror-image entry of a
+/// symmetric list first (one comparison), else a binary search of the sorted values, so a
+/// sweep or grid costs O(n log n) lookups instead of O(n²).
+struct ValueIndex {
+    /// `(value, index)` sorted by value (−0 as +0; NaN left out, as it equals nothing).
+    sorted: Vec<(f64, usize)>,
+}
+
+impl ValueIndex {
+    fn new(values: &[f64]) -> Self {
+        let mut sorted = Vec::with_capacity(values.len());
+        sorted.extend(
+            values
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| !v.is_nan())
+                .map(|(i, &v)| (v + 0.0, i)),
+        );
+        sorted.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        ValueIndex { sorted }
+    }
+
+    /// An index `k` with `values[k] == v`, trying the mirror image of index `i` first.
+    #[inline]
+    fn find(&self, values: &[f64], i: usize, v: f64) -> Option<usize> {
+        let mirror = values.len() - 1 - i;
+        if values[mirror] == v {
+            return Some(mirror);
+        }
+        let key = v + 0.0;
+        let k = self
+            .sorted
+            .partition_point(|&(x, _)| x.total_cmp(&key).is_lt());
+        match self.sorted.get(k) {
+            Some(&(x, idx)) if x == key => Some(idx),
+            _ => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vulpes() -> Analyzer {
+        let s = Suspension::load(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/vulpes-r/suspension.toml"
+        ))
+        .unwrap();
+        Analyzer::new(&s).unwrap()
+    }
+
+    /// Sweeps and grids give exactly what single positions give, reused poses or not.
+    #[test]
+    fn sweep_and_grid_equal_single_positions() {
+        let a = vulpes();
+        // Symmetric, asymmetric and duplicated values, and travels beyond the reach.
+        let travel_sets: [Vec<f64>; 3] = [
+            (-6..=6).map(|i| 5.0 * f64::from(i)).collect(),
+            vec![-40.0, -12.5, 0.0, 3.0, 12.5, 12.5, 250.0],
+            vec![-0.0, 0.0, 7.0],
+        ];
+        let steer_sets: [Vec<f64>; 2] = [vec![-20.0, -7.5, 0.0, 7.5, 20.0], vec![-3.0, 0.0, 65.0]];
+        for travels in &travel_sets {
+            for steers in &steer_sets {
+                for mode in [Mode::Roll, Mode::Bump] {
+                    for at in [TravelAt::Lca3, TravelAt::WheelCentre] {
+                        let grid = a.grid(travels, steers, mode, at);
+                        for (j, &s) in steers.iter().enumerate() {
+                            let sweep = a.sweep(travels, s, mode, at);
+                            for (i, &t) in travels.iter().enumerate() {
+                                let single = a.position(t, s, mode, at);
+                                let what = format!("t {t} s {s} {mode} {at}");
+                                assert_eq!(grid[j][i], single, "grid {what}");
+                                assert_eq!(sweep[i], single, "sweep {what}");
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 }
