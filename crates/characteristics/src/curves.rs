@@ -605,13 +605,36 @@ impl Curve {
         let mut ends = Vec::new();
         let (lo, hi) = contiguous(values, &results, along, &mut ends);
         let basis = Basis::new(analyzer);
-        let samples = results
+        let positions: Vec<Position> = results
             .into_iter()
             .enumerate()
             .filter(|(i, _)| (lo..hi).contains(i))
             .filter_map(|(_, r)| r.ok())
-            .map(|position| Sample {
-                derived: basis.derive(analyzer, &position, opts),
+            .collect();
+        // Along travel, the positions the differences need are whole sweeps: one over
+        // every travel ± h, and one each at steer ± h.
+        let n = positions.len();
+        let (mut by_travel, mut by_steer): (Vec<Option<Pm>>, Vec<Option<Pm>>) =
+            (vec![None; n], vec![None; n]);
+        if along == Variable::Travel && n > 0 {
+            let (h, mode, at) = (opts.step, opts.mode, opts.at);
+            let xs: Vec<f64> = positions.iter().map(|p| p.travel).collect();
+            if opts.travel_gradients {
+                let around: Vec<f64> = xs.iter().flat_map(|&t| [t - h, t + h]).collect();
+                let r = analyzer.sweep(&around, fixed, mode, at);
+                by_travel = r.chunks(2).map(|c| Some((c[0], c[1]))).collect();
+            }
+            if opts.steer_gradients {
+                let minus = analyzer.sweep(&xs, fixed - h, mode, at);
+                let plus = analyzer.sweep(&xs, fixed + h, mode, at);
+                by_steer = minus.into_iter().zip(plus).map(Some).collect();
+            }
+        }
+        let samples = positions
+            .into_iter()
+            .zip(by_travel.into_iter().zip(by_steer))
+            .map(|(position, (t, s))| Sample {
+                derived: basis.derive_with(analyzer, &position, opts, t, s),
                 position,
             })
             .collect();
@@ -755,6 +778,19 @@ impl Basis {
     }
 
     fn derive(&self, analyzer: &Analyzer, p: &Position, opts: &Options) -> Derived {
+        self.derive_with(analyzer, p, opts, None, None)
+    }
+
+    /// The derived quantities of `p`, with the positions at travel ± h and steer ± h where
+    /// they are already solved.
+    fn derive_with(
+        &self,
+        analyzer: &Analyzer,
+        p: &Position,
+        opts: &Options,
+        by_travel: Option<Pm>,
+        by_steer: Option<Pm>,
+    ) -> Derived {
         let mut d = Derived {
             roll_angle: self.roll_angle(p, opts.mode),
             steer_angle: self.steer_angle(p),
@@ -768,6 +804,7 @@ impl Basis {
                 h,
                 |t| analyzer.position(t, p.steer, opts.mode, opts.at),
                 p.travel,
+                by_travel,
             );
             let ch =
                 |f: fn(&crate::Characteristics) -> Option<f64>| st.d(|q| f(&q.characteristics));
@@ -791,6 +828,7 @@ impl Basis {
                 h,
                 |s| analyzer.position(p.travel, s, opts.mode, opts.at),
                 p.steer,
+                by_steer,
             );
             d.toe_per_rack = st.d(|q| Some(q.characteristics.toe));
             d.steer_angle_per_rack = st.d(|q| Some(self.steer_angle(q)));
@@ -802,6 +840,9 @@ impl Basis {
         d
     }
 }
+
+/// The positions at `x − h` and `x + h`.
+type Pm = (Result<Position, PoseError>, Result<Position, PoseError>);
 
 /// The positions around a pose that a difference needs.
 enum Stencil<'a> {
@@ -819,9 +860,9 @@ impl<'a> Stencil<'a> {
         h: f64,
         solve: impl Fn(f64) -> Result<Position, PoseError>,
         x: f64,
+        solved: Option<Pm>,
     ) -> Self {
-        let plus = solve(x + h);
-        let minus = solve(x - h);
+        let (minus, plus) = solved.unwrap_or_else(|| (solve(x - h), solve(x + h)));
         match (minus, plus) {
             (Ok(m), Ok(p)) => Stencil::Central(m, p, h),
             (Ok(m), Err(_)) => match solve(x - 2.0 * h) {

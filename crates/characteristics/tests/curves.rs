@@ -310,7 +310,7 @@ fn curves_end_at_the_first_pose_that_does_not_assemble() {
     let o = Options::new(Mode::Bump, TravelAt::Lca3);
     let travels: Vec<f64> = range(-60.0, 300.0, 20.0);
     let c = Curve::travel(&a, &travels, 0.0, &o);
-    let last_ok = travels.iter().copied().filter(|&t| t <= hi).last().unwrap();
+    let last_ok = travels.iter().copied().rfind(|&t| t <= hi).unwrap();
     assert_eq!(c.samples.last().unwrap().position.travel, last_ok);
     assert_eq!(c.samples.first().unwrap().position.travel, -60.0);
     assert_eq!(c.ends.len(), 1);
