@@ -56,6 +56,10 @@ pub struct Run {
     pub feasible: bool,
     /// Largest violation at `result.x`, in the problem's units.
     pub max_violation: f64,
+    /// Largest violation of the constraints as the optimiser sees them (`max(0, −g_i)`, for
+    /// the suspension problem relative to each limit band): comparable across
+    /// characteristics, so it ranks infeasible designs.
+    pub scaled_violation: f64,
     /// Seconds from the start of the optimisation to the end of this run.
     pub found_at_s: f64,
     /// Seconds this run took.
@@ -132,13 +136,20 @@ pub fn start_point(seed: u64, index: usize, lower: &[f64], upper: &[f64]) -> Vec
         .collect()
 }
 
-/// Sorts runs: feasible first, then lower objective, then lower violation, then start.
+/// Sorts runs: feasible ones first, by objective; then the infeasible ones, least violating
+/// (by [`Run::scaled_violation`]) first; ties by objective, then start index.
 pub fn sort_runs(runs: &mut [Run]) {
     runs.sort_by(|a, b| {
         b.feasible
             .cmp(&a.feasible)
+            .then_with(|| {
+                if a.feasible {
+                    std::cmp::Ordering::Equal
+                } else {
+                    a.scaled_violation.total_cmp(&b.scaled_violation)
+                }
+            })
             .then(a.result.f.total_cmp(&b.result.f))
-            .then(a.max_violation.total_cmp(&b.max_violation))
             .then(a.start.cmp(&b.start))
     });
 }
@@ -229,6 +240,7 @@ pub fn multistart(
             };
             let result = optimiser.minimise(problem, &x0, &budget);
             let max_violation = problem.max_violation(&result.x, &result.g);
+            let scaled_violation = result.g.iter().map(|g| (-g).max(0.0)).fold(0.0, f64::max);
             let feasible = max_violation <= tol
                 && result
                     .x
@@ -240,6 +252,7 @@ pub fn multistart(
                 x0,
                 feasible,
                 max_violation,
+                scaled_violation,
                 found_at_s: started.elapsed().as_secs_f64(),
                 seconds: t0.elapsed().as_secs_f64(),
                 result,

@@ -186,22 +186,38 @@ impl<'a> Evaluator<'a> {
         }
         let f = self.problem.evaluate(&self.scratch, &mut self.g);
         self.evaluations += 1;
-        let viol = self.problem.max_violation(&self.scratch, &self.g);
-        let tol = self.problem.feasibility_tol();
+        // Feasibility in the problem's units; infeasible points ranked by the largest
+        // violation of the constraints as given (comparable across constraints).
+        let feasible =
+            self.problem.max_violation(&self.scratch, &self.g) <= self.problem.feasibility_tol();
+        let viol = if feasible {
+            0.0
+        } else {
+            self.g
+                .iter()
+                .map(|g| (-g).max(0.0))
+                .fold(0.0, f64::max)
+                .max(f64::MIN_POSITIVE)
+        };
         let better = match &self.best {
             None => true,
-            Some((_, bf, _, bv)) => {
-                let (feas, bfeas) = (viol <= tol, *bv <= tol);
-                match (feas, bfeas) {
-                    (true, false) => true,
-                    (false, true) => false,
-                    (true, true) => f < *bf,
-                    (false, false) => viol < *bv || (viol == *bv && f < *bf),
-                }
-            }
+            Some((_, bf, _, bv)) => match (viol == 0.0, *bv == 0.0) {
+                (true, false) => true,
+                (false, true) => false,
+                (true, true) => f < *bf,
+                (false, false) => viol < *bv || (viol == *bv && f < *bf),
+            },
         };
         if better {
-            self.best = Some((self.scratch.clone(), f, self.g.clone(), viol));
+            match &mut self.best {
+                Some((bx, bf, bg, bv)) => {
+                    bx.copy_from_slice(&self.scratch);
+                    bg.copy_from_slice(&self.g);
+                    *bf = f;
+                    *bv = viol;
+                }
+                None => self.best = Some((self.scratch.clone(), f, self.g.clone(), viol)),
+            }
         }
         f
     }

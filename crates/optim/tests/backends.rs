@@ -258,8 +258,11 @@ fn the_wide_problem_has_feasible_designs_and_results_are_sorted() {
     assert!(out.runs.iter().any(|r| r.feasible), "no feasible run in 16");
     for w in out.runs.windows(2) {
         assert!(w[0].feasible >= w[1].feasible);
-        if w[0].feasible == w[1].feasible {
+        if w[0].feasible && w[1].feasible {
             assert!(w[0].result.f <= w[1].result.f);
+        }
+        if !w[0].feasible && !w[1].feasible {
+            assert!(w[0].scaled_violation <= w[1].scaled_violation);
         }
     }
     // A run reported feasible meets every limit of the problem when re-evaluated.

@@ -226,7 +226,6 @@ pub struct Isres {
     pub population: usize,
 }
 
-
 impl Optimiser for Isres {
     fn minimise(&self, problem: &dyn LocalProblem, x0: &[f64], budget: &Budget) -> LocalResult {
         let pop = self.population;
