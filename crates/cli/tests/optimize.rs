@@ -1,0 +1,216 @@
+//! `hardpoint optimize` and `hardpoint compare` end to end.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn example(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/vulpes-r")
+        .join(name)
+}
+
+fn hardpoint(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args(args)
+        .output()
+        .expect("run hardpoint")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8(b.to_vec()).unwrap()
+}
+
+fn optimize_json(threads: &str, dir: &Path) -> serde_json::Value {
+    let out = dir.join(format!("r{threads}.json"));
+    let wide = example("wide.toml");
+    let o = hardpoint(&[
+        "optimize",
+        wide.to_str().unwrap(),
+        "--starts",
+        "6",
+        "--threads",
+        threads,
+        "--seed",
+        "5",
+        "--max-evals",
+        "400",
+        "--json",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    serde_json::from_str(&std::fs::read_to_string(out).unwrap()).unwrap()
+}
+
+#[test]
+fn json_results_have_the_documented_shape_and_do_not_depend_on_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let one = optimize_json("1", dir.path());
+    let two = optimize_json("2", dir.path());
+    for key in [
+        "problem",
+        "backend",
+        "seed",
+        "threads",
+        "elapsed_s",
+        "starts",
+        "results",
+    ] {
+        assert!(one.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(one["backend"], "cobyla");
+    assert_eq!(one["seed"], 5);
+    let r1 = one["results"].as_array().unwrap();
+    let r2 = two["results"].as_array().unwrap();
+    assert_eq!(r1.len(), 6);
+    for (a, b) in r1.iter().zip(r2) {
+        for key in [
+            "objective",
+            "feasible",
+            "max_violation",
+            "evaluations",
+            "hardpoints",
+            "terms",
+        ] {
+            assert_eq!(a[key], b[key], "{key} differs between 1 and 2 threads");
+        }
+    }
+    let first = &r1[0];
+    for key in [
+        "objective",
+        "feasible",
+        "max_violation",
+        "found_at_s",
+        "seconds",
+        "evaluations",
+        "backend",
+    ] {
+        assert!(first.get(key).is_some(), "missing results[0].{key}");
+    }
+    let hp = first["hardpoints"].as_object().unwrap();
+    assert_eq!(hp.len(), 10);
+    assert_eq!(hp["WCN"], serde_json::json!([-2143.6, -620.5, -220.07]));
+    let terms = first["terms"].as_array().unwrap();
+    assert_eq!(terms.len(), 21);
+    assert_eq!(terms[0]["characteristic"], "camber");
+    assert_eq!(terms[0]["position"], "down");
+}
+
+#[test]
+fn best_design_is_a_suspension_file_that_analyze_reads_and_matches() {
+    let dir = tempfile::tempdir().unwrap();
+    let best = dir.path().join("best.toml");
+    let csv = dir.path().join("runs.csv");
+    let wide = example("wide.toml");
+    let o = hardpoint(&[
+        "optimize",
+        wide.to_str().unwrap(),
+        "--starts",
+        "4",
+        "--seed",
+        "2",
+        "--best",
+        best.to_str().unwrap(),
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let summary = text(&o.stdout);
+    assert!(summary.contains("best design, term by term"), "{summary}");
+    // The CSV: a header and one row per run, hardpoints and term values as columns.
+    let c = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = c.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert!(
+        header.contains(&"objective")
+            && header.contains(&"LCA3_x")
+            && header.contains(&"camber_down")
+    );
+    assert_eq!(lines.count(), 4);
+    // The best design analyses, and its camber at +30 mm is the value the optimiser reported.
+    let o = hardpoint(&["analyze", best.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    let camber_up = v["positions"][2]["characteristics"]["camber"]
+        .as_f64()
+        .unwrap();
+    let row: Vec<&str> = c.lines().nth(1).unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == "camber_up").unwrap();
+    let reported: f64 = row[col].parse().unwrap();
+    assert!(
+        (camber_up - reported).abs() < 1e-9,
+        "{camber_up} vs {reported}"
+    );
+}
+
+#[test]
+fn narrow_problem_says_honestly_that_nothing_is_feasible() {
+    let narrow = example("narrow.toml");
+    let o = hardpoint(&[
+        "optimize",
+        narrow.to_str().unwrap(),
+        "--starts",
+        "4",
+        "--seed",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let s = text(&o.stdout);
+    assert!(s.contains("0 of 4 runs meet every limit"), "{s}");
+    assert!(s.contains("No design meets every limit"), "{s}");
+    assert!(s.contains("misses"), "{s}");
+}
+
+#[test]
+fn bad_requests_exit_2_with_a_message() {
+    let wide = example("wide.toml");
+    let w = wide.to_str().unwrap();
+    let o = hardpoint(&["optimize", w, "--backend", "simplex"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("unknown backend `simplex`"),
+        "{}",
+        text(&o.stderr)
+    );
+    if !cfg!(feature = "nlopt") {
+        let o = hardpoint(&["optimize", w, "--backend", "slsqp", "--starts", "1"]);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(text(&o.stderr).contains("nlopt"), "{}", text(&o.stderr));
+    }
+    let o = hardpoint(&["optimize", w, "--time", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = hardpoint(&["optimize", "nope.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("nope.toml"));
+}
+
+#[test]
+fn compare_gives_one_row_per_backend() {
+    let wide = example("wide.toml");
+    let o = hardpoint(&[
+        "compare",
+        wide.to_str().unwrap(),
+        "--backends",
+        "cobyla,nelder-mead",
+        "--starts",
+        "2",
+        "--max-evals",
+        "300",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    assert_eq!(rows[0]["backend"], "cobyla");
+    for key in [
+        "local_runs",
+        "evaluations_per_s",
+        "feasible_runs",
+        "best_feasible_objective",
+        "first_feasible_s",
+    ] {
+        assert!(rows[0].get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(rows[1]["local_runs"], 2);
+}
