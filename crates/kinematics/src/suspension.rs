@@ -216,12 +216,42 @@ impl FileError {
         }
     }
 
-    /// Converts a TOML parse or type error, keeping its location.
+    /// Converts a TOML parse or type error, keeping its location and naming the key found
+    /// there (serde's messages, e.g. "invalid length 2", do not).
     pub fn from_toml(file: &str, text: &str, e: &toml::de::Error) -> Self {
         let message = e.message().trim().to_string();
+        let key = e.span().and_then(|s| key_at(text, s.start));
         // serde's "unknown field `x`, expected one of …" already names the key.
-        FileError::at(file, text, e.span(), None, message)
+        let key =
+            key.filter(|k| !message.contains(&format!("`{}`", k.rsplit('.').next().unwrap_or(k))));
+        FileError::at(file, text, e.span(), key, message)
     }
+}
+
+/// The dotted key (`table.key`) whose value is at byte `offset` of a TOML text, found from the
+/// `key =` on that line and the nearest `[table]` header above it.
+pub fn key_at(text: &str, offset: usize) -> Option<String> {
+    let offset = offset.min(text.len());
+    let start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let line = &text[start..];
+    let line = &line[..line.find('\n').unwrap_or(line.len())];
+    let eq = line.find('=')?;
+    if start + eq > offset {
+        return None;
+    }
+    let key = line[..eq].trim().trim_matches('"');
+    if key.is_empty() || key.starts_with('[') || key.starts_with('#') {
+        return None;
+    }
+    let table = text[..start].lines().rev().find_map(|l| {
+        let l = l.trim();
+        (l.starts_with('[') && !l.starts_with("[["))
+            .then(|| l.trim_matches(['[', ']']).trim().to_string())
+    });
+    Some(match table {
+        Some(t) if !t.is_empty() => format!("{t}.{key}"),
+        _ => key.to_string(),
+    })
 }
 
 /// 1-based (line, column) of a byte offset.
@@ -276,29 +306,29 @@ struct RawAnalysis {
 #[serde(deny_unknown_fields)]
 struct RawHardpoints {
     #[serde(rename = "LCA1", alias = "lca1")]
-    lca1: Spanned<[f64; 3]>,
+    lca1: Spanned<Vec<f64>>,
     #[serde(rename = "LCA2", alias = "lca2")]
-    lca2: Spanned<[f64; 3]>,
+    lca2: Spanned<Vec<f64>>,
     #[serde(rename = "LCA3", alias = "lca3")]
-    lca3: Spanned<[f64; 3]>,
+    lca3: Spanned<Vec<f64>>,
     #[serde(rename = "UCA1", alias = "uca1")]
-    uca1: Spanned<[f64; 3]>,
+    uca1: Spanned<Vec<f64>>,
     #[serde(rename = "UCA2", alias = "uca2")]
-    uca2: Spanned<[f64; 3]>,
+    uca2: Spanned<Vec<f64>>,
     #[serde(rename = "UCA3", alias = "uca3")]
-    uca3: Spanned<[f64; 3]>,
+    uca3: Spanned<Vec<f64>>,
     #[serde(rename = "TR1", alias = "tr1")]
-    tr1: Spanned<[f64; 3]>,
+    tr1: Spanned<Vec<f64>>,
     #[serde(rename = "TR2", alias = "tr2")]
-    tr2: Spanned<[f64; 3]>,
+    tr2: Spanned<Vec<f64>>,
     #[serde(rename = "WCN", alias = "wcn")]
-    wcn: Spanned<[f64; 3]>,
+    wcn: Spanned<Vec<f64>>,
     #[serde(rename = "SPN", alias = "spn")]
-    spn: Spanned<[f64; 3]>,
+    spn: Spanned<Vec<f64>>,
 }
 
 impl RawHardpoints {
-    fn all(&self) -> [&Spanned<[f64; 3]>; 10] {
+    fn all(&self) -> [&Spanned<Vec<f64>>; 10] {
         [
             &self.lca1, &self.lca2, &self.lca3, &self.uca1, &self.uca2, &self.uca3, &self.tr1,
             &self.tr2, &self.wcn, &self.spn,
@@ -403,6 +433,15 @@ impl Suspension {
         let mut hardpoints = Hardpoints::default();
         for (h, sp) in Hardpoint::ALL.into_iter().zip(raw.hardpoints.all()) {
             let p = sp.get_ref();
+            if p.len() != 3 {
+                return Err(FileError::at(
+                    file,
+                    text,
+                    Some(sp.span()),
+                    Some(format!("hardpoints.{h}")),
+                    format!("expected 3 coordinates [x, y, z] (mm), found {}", p.len()),
+                ));
+            }
             if let Some(i) = p.iter().position(|c| !c.is_finite()) {
                 return Err(FileError::at(
                     file,
@@ -416,7 +455,7 @@ impl Suspension {
                     ),
                 ));
             }
-            hardpoints[h] = Point::from(*p);
+            hardpoints[h] = Point::new(p[0], p[1], p[2]);
         }
         let s = Suspension {
             name: raw.name,

@@ -151,9 +151,9 @@ struct RawProblem {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawBounds {
-    x: Option<Spanned<[f64; 2]>>,
-    y: Option<Spanned<[f64; 2]>>,
-    z: Option<Spanned<[f64; 2]>>,
+    x: Option<Spanned<Vec<f64>>>,
+    y: Option<Spanned<Vec<f64>>>,
+    z: Option<Spanned<Vec<f64>>>,
 }
 
 #[derive(Deserialize)]
@@ -163,7 +163,7 @@ struct RawTerm {
     position: Option<Spanned<String>>,
     travel: Option<Spanned<f64>>,
     target: Option<Spanned<f64>>,
-    limits: Option<Spanned<[f64; 2]>>,
+    limits: Option<Spanned<Vec<f64>>>,
     min: Option<Spanned<f64>>,
     max: Option<Spanned<f64>>,
     significance: Spanned<f64>,
@@ -239,8 +239,17 @@ impl Problem {
             let b = b.get_ref();
             for (axis, range) in [&b.x, &b.y, &b.z].into_iter().enumerate() {
                 let Some(range) = range else { continue };
-                let [lo, hi] = *range.get_ref();
                 let label = format!("bounds.{hp}.{}", ["x", "y", "z"][axis]);
+                let &[lo, hi] = range.get_ref().as_slice() else {
+                    return Err(err(
+                        range.span(),
+                        label,
+                        format!(
+                            "expected [lower, upper], found {} numbers",
+                            range.get_ref().len()
+                        ),
+                    ));
+                };
                 if !(lo.is_finite() && hi.is_finite()) {
                     return Err(err(
                         range.span(),
@@ -342,7 +351,16 @@ impl Problem {
                         "give either `limits` or `min`/`max`, not both".into(),
                     ));
                 }
-                let [lo, hi] = *l.get_ref();
+                let &[lo, hi] = l.get_ref().as_slice() else {
+                    return Err(err(
+                        l.span(),
+                        key("limits"),
+                        format!(
+                            "expected [lower, upper], found {} numbers",
+                            l.get_ref().len()
+                        ),
+                    ));
+                };
                 if !(lo.is_finite() && hi.is_finite()) {
                     return Err(err(
                         l.span(),

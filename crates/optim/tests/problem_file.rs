@@ -106,6 +106,14 @@ fn every_validation_error_names_what_is_wrong() {
         &["bounds", "no free coordinates"],
     );
     rejects(HEAD, &["term"]);
+    rejects(
+        &format!("{HEAD}UCA3 = {{ z = [1.0, 2.0, 3.0] }}\n[[term]]\n{GOOD}\n"),
+        &["bounds.UCA3.z", "found 3"],
+    );
+    rejects(
+        &with_term(&GOOD.replace("[-1.5, -0.5]", "[-1.5]")),
+        &["term[1].limits", "found 1"],
+    );
     // The suspension it names.
     let e = parse(&with_term(GOOD).replace("suspension.toml", "missing.toml")).unwrap_err();
     assert!(e.contains("missing.toml") && e.contains("p.toml"), "{e}");
