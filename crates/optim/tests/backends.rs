@@ -281,3 +281,37 @@ fn the_wide_problem_has_feasible_designs_and_results_are_sorted() {
         }
     }
 }
+
+#[test]
+fn the_target_and_the_stop_flag_end_the_search() {
+    let sp = wide();
+    let b = Registry::builtin().create("cobyla").unwrap();
+    // Any feasible design meets a target of 1: the search ends at the first one.
+    let cfg = MultiStart {
+        max_starts: Some(64),
+        time_limit: None,
+        threads: 1,
+        seed: 1,
+        target: Some(1.0),
+        ..Default::default()
+    };
+    let out = multistart(&sp, b.as_ref(), &cfg, &AtomicBool::new(false), &|_, _| {});
+    assert_eq!(out.stop_reason, hardpoint_optim::StopReason::Target);
+    assert!(out.runs.len() < 64);
+    assert_eq!(out.runs.iter().filter(|r| r.feasible).count(), 1);
+    // A stop raised by the observer (as Ctrl-C does) ends it after the run under way, and
+    // the finished runs are kept.
+    let stop = AtomicBool::new(false);
+    let cfg = MultiStart {
+        target: None,
+        max_evals: Some(300),
+        ..cfg
+    };
+    let out = multistart(&sp, b.as_ref(), &cfg, &stop, &|p, _| {
+        if p.runs == 3 {
+            stop.store(true, std::sync::atomic::Ordering::Relaxed);
+        }
+    });
+    assert_eq!(out.stop_reason, hardpoint_optim::StopReason::User);
+    assert_eq!(out.runs.len(), 3);
+}
