@@ -144,11 +144,7 @@ impl Analyzer {
         mode: Mode,
         at: TravelAt,
     ) -> Vec<Result<Position, PoseError>> {
-        let c = &self.context;
-        let solved: Vec<Result<PoseData, PoseError>> = travels
-            .iter()
-            .map(|&t| self.corner.solve(t, steer, at).map(|p| c.prepare(&p)))
-            .collect();
+        let solved = self.solve_all(travels.len(), travels.iter().map(|&t| (t, steer)), at);
         let index = ValueIndex::new(travels);
         travels
             .iter()
@@ -197,13 +193,14 @@ impl Analyzer {
         mode: Mode,
         at: TravelAt,
     ) -> Vec<Vec<Result<Position, PoseError>>> {
-        let c = &self.context;
         let n = travels.len();
-        let solved: Vec<Result<PoseData, PoseError>> = steers
-            .iter()
-            .flat_map(|&s| travels.iter().map(move |&t| (t, s)))
-            .map(|(t, s)| self.corner.solve(t, s, at).map(|p| c.prepare(&p)))
-            .collect();
+        let solved = self.solve_all(
+            n * steers.len(),
+            steers
+                .iter()
+                .flat_map(|&s| travels.iter().map(move |&t| (t, s))),
+            at,
+        );
         let travel_index = ValueIndex::new(travels);
         let steer_index = ValueIndex::new(steers);
         steers
@@ -233,6 +230,35 @@ impl Analyzer {
                     .collect()
             })
             .collect()
+    }
+
+    /// Solves and prepares the poses at `(travel, steer)`, two at a time
+    /// ([`Corner::solve_rack_pair`]; the same poses as one [`Corner::solve`] each).
+    fn solve_all(
+        &self,
+        count: usize,
+        points: impl Iterator<Item = (f64, f64)>,
+        at: TravelAt,
+    ) -> Vec<Result<PoseData, PoseError>> {
+        let c = &self.context;
+        let corner = &self.corner;
+        let mut out = Vec::with_capacity(count);
+        let mut points = points;
+        while let Some((t0, s0)) = points.next() {
+            let prepared = |r: Result<Pose, PoseError>, s| {
+                r.map(|p| c.prepare(&p)).map_err(|e| fix_steer(e, s))
+            };
+            match points.next() {
+                Some((t1, s1)) => {
+                    let rack = [corner.rack_outboard(s0), corner.rack_outboard(s1)];
+                    let [p0, p1] = corner.solve_rack_pair([t0, t1], rack, at);
+                    out.push(prepared(p0, s0));
+                    out.push(prepared(p1, s1));
+                }
+                None => out.push(corner.solve(t0, s0, at).map(|p| c.prepare(&p))),
+            }
+        }
+        out
     }
 
     /// The position at `travel`, `steer` from its solved pose `this` and, where known, the
@@ -340,6 +366,27 @@ impl ValueIndex {
             Some(&(x, idx)) if x == key => Some(idx),
             _ => None,
         }
+    }
+}
+
+/// An error of a pose solved with a corner-frame rack displacement, reported with the user's
+/// steer instead (as [`Corner::solve`] does).
+fn fix_steer(e: PoseError, steer: f64) -> PoseError {
+    match e {
+        PoseError::Unreachable { joint, travel, .. } => PoseError::Unreachable {
+            joint,
+            travel,
+            steer,
+        },
+        PoseError::NotFinite { travel, .. } => PoseError::NotFinite { travel, steer },
+        PoseError::WheelCentreTravel { travel, .. } => {
+            PoseError::WheelCentreTravel { travel, steer }
+        }
+        PoseError::OppositeWheel { joint, travel, .. } => PoseError::OppositeWheel {
+            joint,
+            travel,
+            steer,
+        },
     }
 }
 

@@ -444,10 +444,7 @@ impl Context {
         at: TravelAt,
     ) -> Result<[Characteristics; 3], PoseError> {
         // Borrowed from the results rather than moved out of them: no copies of the poses.
-        let (up, down) = (
-            corner.solve_rack(travel, 0.0, at),
-            corner.solve_rack(-travel, 0.0, at),
-        );
+        let [up, down] = corner.solve_rack_pair([travel, -travel], [0.0, 0.0], at);
         let (up, down) = match (&up, &down) {
             (Ok(u), Ok(d)) => (u, d),
             (Err(e), _) | (_, Err(e)) => return Err(*e),

@@ -30,6 +30,7 @@
 pub mod frame;
 pub mod hardpoints;
 mod io;
+pub mod lanes;
 pub mod solver;
 pub mod suspension;
 

@@ -20,6 +20,7 @@
 //! never flips branch. Where the circles no longer meet the pose is an error naming the joint.
 
 use crate::hardpoints::{Hardpoint, Hardpoints, Point};
+use crate::lanes::{F64x2, Lane, V3};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -327,6 +328,35 @@ fn contact_patch_axis(wcn: &Point, a: &Point, radius: f64) -> Point {
     wcn + d * (radius / (1.0 - a.z * a.z).sqrt())
 }
 
+/// The moving points of a pose in every lane.
+struct PoseLanes<T> {
+    lca3: V3<T>,
+    uca3: V3<T>,
+    tr1: V3<T>,
+    tr2: V3<T>,
+    wcn: V3<T>,
+    spn: V3<T>,
+    cp: V3<T>,
+}
+
+impl<T: Lane> PoseLanes<T> {
+    /// Lane `i` as a pose.
+    #[inline(always)]
+    fn get(&self, i: usize, t: f64, rack: f64) -> Pose {
+        Pose {
+            lca3: self.lca3.get(i),
+            uca3: self.uca3.get(i),
+            tr1: self.tr1.get(i),
+            tr2: self.tr2.get(i),
+            wcn: self.wcn.get(i),
+            spn: self.spn.get(i),
+            cp: self.cp.get(i),
+            lca3_travel: t,
+            rack_outboard: rack,
+        }
+    }
+}
+
 /// The coordinates of `d` in the orthonormal basis `(e1, e2, e3)`.
 #[inline(always)]
 fn local_coords(d: &Point, e1: &Point, e2: &Point, e3: &Point) -> Point {
@@ -557,86 +587,137 @@ impl Corner {
             // Exactly the input, not merely to rounding.
             return Ok(self.reference_pose());
         }
-        let err = |joint| PoseError::Unreachable {
-            joint,
-            travel: t,
-            steer: rack,
-        };
+        match self.pose_lanes(t, rack) {
+            Ok(p) => Ok(p.get(0, t, rack)),
+            Err(joint) => Err(PoseError::Unreachable {
+                joint,
+                travel: t,
+                steer: rack,
+            }),
+        }
+    }
+
+    /// Two closed-form poses at once, `[solve_lca3(t[0], rack[0]), solve_lca3(t[1], rack[1])]`
+    /// bit for bit, for about the price of one: the two are solved in the two lanes of
+    /// [`F64x2`](crate::lanes::F64x2).
+    ///
+    /// ```
+    /// # use hardpoint_kinematics::Suspension;
+    /// # let corner = Suspension::load("../../examples/vulpes-r/suspension.toml")?.corner()?;
+    /// let [up, down] = corner.solve_lca3_pair([30.0, -30.0], [0.0, 0.0]);
+    /// assert_eq!(up?, corner.solve_lca3(30.0, 0.0)?);
+    /// assert_eq!(down?, corner.solve_lca3(-30.0, 0.0)?);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn solve_lca3_pair(&self, t: [f64; 2], rack: [f64; 2]) -> [Result<Pose, PoseError>; 2] {
+        let single = || [0, 1].map(|i| self.solve_lca3(t[i], rack[i]));
+        if (t[0] == 0.0 && rack[0] == 0.0) || (t[1] == 0.0 && rack[1] == 0.0) {
+            return single();
+        }
+        match self.pose_lanes(F64x2(t), F64x2(rack)) {
+            Ok(p) => [Ok(p.get(0, t[0], rack[0])), Ok(p.get(1, t[1], rack[1]))],
+            // One lane does not assemble: let the single solve say which joint, for each.
+            Err(_) => single(),
+        }
+    }
+
+    /// [`Corner::solve_rack`] of two positions, as [`Corner::solve_lca3_pair`] (travel at
+    /// LCA3) or one after the other (at the wheel centre).
+    pub fn solve_rack_pair(
+        &self,
+        travel: [f64; 2],
+        rack_outboard: [f64; 2],
+        at: TravelAt,
+    ) -> [Result<Pose, PoseError>; 2] {
+        let finite = travel.iter().chain(&rack_outboard).all(|x| x.is_finite());
+        match at {
+            TravelAt::Lca3 if finite => self.solve_lca3_pair(travel, rack_outboard),
+            _ => [0, 1].map(|i| self.solve_rack(travel[i], rack_outboard[i], at)),
+        }
+    }
+
+    /// The closed-form pose in every lane of `t` and `rack`, or the first joint that does
+    /// not assemble in some lane.
+    #[inline(always)]
+    fn pose_lanes<T: Lane>(&self, t: T, rack: T) -> Result<PoseLanes<T>, Joint> {
         let hp = &self.reference;
+        let c = T::splat;
+        let v = V3::<T>::splat;
         // 1. Lower arm: z(θ) = c_z + a cosθ + b sinθ with (a, b) = (e1.z, e2.z).
         let lo = &self.lower;
         let (a, b) = (lo.e1.z, lo.e2.z);
-        let s = (hp[Hardpoint::Lca3].z + t) - lo.centre.z;
-        let disc = (a * a + b * b) - s * s;
-        if disc.is_nan() || disc < 0.0 {
-            return Err(err(Joint::Lca3));
+        let s = (c(hp[Hardpoint::Lca3].z) + t) - c(lo.centre.z);
+        let disc = c(a * a + b * b) - s * s;
+        if disc.any_negative_or_nan() {
+            return Err(Joint::Lca3);
         }
-        let root = self.lower_sign * disc.sqrt();
-        let inv = self.lower_inv_r2z;
-        let cos = (s * a - root * b) * inv;
-        let sin = (s * b + root * a) * inv;
-        let lca3 = lo.centre + lo.e1 * cos + lo.e2 * sin;
+        let root = c(self.lower_sign) * disc.sqrt();
+        let inv = c(self.lower_inv_r2z);
+        let cos = (s * c(a) - root * c(b)) * inv;
+        let sin = (s * c(b) + root * c(a)) * inv;
+        let lca3 = v(&lo.centre) + v(&lo.e1).scale(cos) + v(&lo.e2).scale(sin);
 
         // 2. Upper arm: circle (radius r_u about its centre) ∩ sphere(LCA3, kingpin length).
         // In-plane coordinates in units of r_u (e1, e2 have length r_u): the unit circle meets
         // the circle about (qx, qy) where |p − q|² = (L² − distance of LCA3 from the plane)/r_u².
         let up = &self.upper;
-        let q = lca3 - up.centre;
-        let inv_r2u = self.upper_inv_r2;
-        let qx = q.dot(&up.e1) * inv_r2u;
-        let qy = q.dot(&up.e2) * inv_r2u;
+        let q = lca3 - v(&up.centre);
+        let inv_r2u = c(self.upper_inv_r2);
+        let qx = q.dot(&v(&up.e1)) * inv_r2u;
+        let qy = q.dot(&v(&up.e2)) * inv_r2u;
         let q2 = qx * qx + qy * qy;
         // k = (1 − ρ² + |q|²)/2 with ρ² = (L² − |q_3d|²)/r_u² + |q|²: the |q|² cancel.
-        let k = 0.5 * (1.0 - (self.kingpin_len2 - q.norm_squared()) * inv_r2u);
+        let k = c(0.5) * (c(1.0) - (c(self.kingpin_len2) - q.norm_squared()) * inv_r2u);
         let disc = q2 - k * k;
-        if disc.is_nan() || disc < 0.0 || q2 == 0.0 {
-            return Err(err(Joint::Uca3));
+        if disc.any_negative_or_nan() || q2.any_zero() {
+            return Err(Joint::Uca3);
         }
-        let root = self.upper_sign * disc.sqrt();
-        let inv = 1.0 / q2;
+        let root = c(self.upper_sign) * disc.sqrt();
+        let inv = c(1.0) / q2;
         let u = (k * qx - root * qy) * inv;
-        let v = (k * qy + root * qx) * inv;
-        let uca3 = up.centre + up.e1 * u + up.e2 * v;
+        let w = (k * qy + root * qx) * inv;
+        let uca3 = v(&up.centre) + v(&up.e1).scale(u) + v(&up.e2).scale(w);
 
         // 3. Tie rod: steering-arm circle about the kingpin axis ∩ sphere(TR1, tie-rod length).
-        let kp = (uca3 - lca3) * self.kingpin_inv_len;
-        let c = lca3 + kp * self.steer_arm_offset;
-        let mut tr1 = hp[Hardpoint::Tr1];
-        tr1.y += rack;
-        let w = tr1 - c;
+        let kp = (uca3 - lca3).scale(c(self.kingpin_inv_len));
+        let centre = lca3 + kp.scale(c(self.steer_arm_offset));
+        let tr1_ref = &hp[Hardpoint::Tr1];
+        let tr1 = V3::new(c(tr1_ref.x), c(tr1_ref.y) + rack, c(tr1_ref.z));
+        let w = tr1 - centre;
         let h = w.dot(&kp);
-        let w_perp = w - kp * h;
+        let w_perp = w - kp.scale(h);
         let p2 = w_perp.norm_squared();
-        let rs2 = self.steer_arm_radius2;
-        // In the plane ⟂ kp through c, with b1 = w⊥/|w⊥| and b2 = kp × b1, TR2 − c = x b1 + y b2
-        // with x = k/|w⊥|, y = ±√(rs² |w⊥|² − k²)/|w⊥|.
-        let k = 0.5 * (rs2 - (self.tie_rod_len2 - h * h) + p2);
+        let rs2 = c(self.steer_arm_radius2);
+        // In the plane ⟂ kp through the centre, with b1 = w⊥/|w⊥| and b2 = kp × b1,
+        // TR2 − centre = x b1 + y b2 with x = k/|w⊥|, y = ±√(rs² |w⊥|² − k²)/|w⊥|.
+        let k = c(0.5) * (rs2 - (c(self.tie_rod_len2) - h * h) + p2);
         let disc = rs2 * p2 - k * k;
-        if disc.is_nan() || disc < 0.0 || p2 == 0.0 {
-            return Err(err(Joint::Tr2));
+        if disc.any_negative_or_nan() || p2.any_zero() {
+            return Err(Joint::Tr2);
         }
-        let root = self.tie_rod_sign * disc.sqrt();
-        // TR2 − c = (k w⊥ + root (kp × w⊥)) / |w⊥|², of length rs.
-        let arm = (w_perp * k + kp.cross(&w_perp) * root) * (1.0 / p2);
-        let tr2 = c + arm;
-        let m = arm * self.steer_arm_inv_radius;
+        let root = c(self.tie_rod_sign) * disc.sqrt();
+        // TR2 − centre = (k w⊥ + root (kp × w⊥)) / |w⊥|², of length rs.
+        let arm = (w_perp.scale(k) + kp.cross(&w_perp).scale(root)).scale(c(1.0) / p2);
+        let tr2 = centre + arm;
+        let m = arm.scale(c(self.steer_arm_inv_radius));
 
         // 4. Upright frame carries WCN, SPN and the spin axis.
         let n = kp.cross(&m);
-        let carry = |l: &Point| kp * l.x + m * l.y + n * l.z;
+        let carry = |l: &Point| kp.scale(c(l.x)) + m.scale(c(l.y)) + n.scale(c(l.z));
         let wcn = lca3 + carry(&self.wcn_local);
         let spn = lca3 + carry(&self.spn_local);
         let axis = carry(&self.spin_local);
-        Ok(Pose {
+        // Contact patch: d = −ẑ + (ẑ·a) a, |d| = sqrt(1 − a_z²).
+        let d = V3::new(axis.z * axis.x, axis.z * axis.y, axis.z * axis.z - c(1.0));
+        let cp = wcn + d.scale(c(self.wheel_radius) / (c(1.0) - axis.z * axis.z).sqrt());
+        Ok(PoseLanes {
             lca3,
             uca3,
             tr1,
             tr2,
             wcn,
             spn,
-            cp: contact_patch_axis(&wcn, &axis, self.wheel_radius),
-            lca3_travel: t,
-            rack_outboard: rack,
+            cp,
         })
     }
 
@@ -860,4 +941,62 @@ fn arm_circle(
     }
     let e2 = axis.cross(&e1);
     Ok((Circle { centre, e1, e2 }, r2))
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{Suspension, TravelAt};
+
+    /// Two poses solved in the lanes of one pair are bit for bit the single solves, also when
+    /// one of them is the reference or does not assemble.
+    #[test]
+    fn pair_solves_equal_single_solves() {
+        let corner = Suspension::load(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/vulpes-r/suspension.toml"
+        ))
+        .unwrap()
+        .corner()
+        .unwrap();
+        let travels = [
+            -250.0,
+            -60.0,
+            -30.0,
+            -0.5,
+            0.0,
+            1e-9,
+            12.25,
+            30.0,
+            185.0,
+            f64::NAN,
+        ];
+        let racks = [-80.0, -10.0, 0.0, 3.5, 45.0, 70.0];
+        let points: Vec<(f64, f64)> = travels
+            .iter()
+            .flat_map(|&t| racks.iter().map(move |&r| (t, r)))
+            .collect();
+        for &(t0, r0) in &points {
+            for &(t1, r1) in &points {
+                let pair = corner.solve_lca3_pair([t0, t1], [r0, r1]);
+                // Debug text: exact for numbers (shortest round trip) and equal for NaN.
+                let same = |a: &Result<crate::Pose, crate::PoseError>, b| {
+                    format!("{a:?}") == format!("{b:?}")
+                };
+                assert!(same(&pair[0], corner.solve_lca3(t0, r0)), "{t0} {r0}");
+                assert!(same(&pair[1], corner.solve_lca3(t1, r1)), "{t1} {r1}");
+                for at in [TravelAt::Lca3, TravelAt::WheelCentre] {
+                    let pair = corner.solve_rack_pair([t0, t1], [r0, r1], at);
+                    assert!(same(&pair[0], corner.solve_rack(t0, r0, at)));
+                    assert!(same(&pair[1], corner.solve_rack(t1, r1, at)));
+                }
+                if let (Ok(a), Ok(b)) = (&pair[0], &corner.solve_lca3(t0, r0)) {
+                    let bits = |p: &crate::Pose| {
+                        [p.lca3, p.uca3, p.tr2, p.wcn, p.spn, p.cp]
+                            .map(|q| [q.x.to_bits(), q.y.to_bits(), q.z.to_bits()])
+                    };
+                    assert_eq!(bits(a), bits(b));
+                }
+            }
+        }
+    }
 }

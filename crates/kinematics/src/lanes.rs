@@ -1,0 +1,203 @@
+//! Arithmetic on one or two `f64` lanes, so that one generic routine solves one pose or two
+//! poses at once.
+//!
+//! [`F64x2`] is two `f64` side by side; its operations compile to packed SSE2 instructions
+//! on any x86-64 (and to NEON on aarch64), so two poses cost little more than one. Every
+//! operation is the IEEE operation of each lane — no FMA, no reassociation — so a lane gives
+//! bit for bit what the same routine gives on a plain `f64`.
+//!
+//! ```
+//! use hardpoint_kinematics::lanes::{F64x2, Lane, V3};
+//! let a = V3::<F64x2>::from_lanes([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]);
+//! let b = V3::<f64>::new(1.0, 2.0, 3.0);
+//! assert_eq!(a.dot(&a).get(0), b.dot(&b));
+//! ```
+
+use crate::hardpoints::Point;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// A lane type: `f64` (one lane) or [`F64x2`] (two).
+pub trait Lane:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// Number of lanes.
+    const LANES: usize;
+    /// Every lane `x`.
+    fn splat(x: f64) -> Self;
+    /// Lane-wise square root.
+    fn sqrt(self) -> Self;
+    /// Lane `i`.
+    fn get(self, i: usize) -> f64;
+    /// Whether some lane is negative or NaN (a discriminant without a real root).
+    fn any_negative_or_nan(self) -> bool;
+    /// Whether some lane is zero.
+    fn any_zero(self) -> bool;
+}
+
+impl Lane for f64 {
+    const LANES: usize = 1;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn get(self, _: usize) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn any_negative_or_nan(self) -> bool {
+        self.is_nan() || self < 0.0
+    }
+    #[inline(always)]
+    fn any_zero(self) -> bool {
+        self == 0.0
+    }
+}
+
+/// Two `f64` lanes.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct F64x2(pub [f64; 2]);
+
+macro_rules! binop {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl $tr for F64x2 {
+            type Output = F64x2;
+            #[inline(always)]
+            fn $f(self, o: F64x2) -> F64x2 {
+                F64x2([self.0[0] $op o.0[0], self.0[1] $op o.0[1]])
+            }
+        }
+    };
+}
+binop!(Add, add, +);
+binop!(Sub, sub, -);
+binop!(Mul, mul, *);
+binop!(Div, div, /);
+
+impl Neg for F64x2 {
+    type Output = F64x2;
+    #[inline(always)]
+    fn neg(self) -> F64x2 {
+        F64x2([-self.0[0], -self.0[1]])
+    }
+}
+
+impl Lane for F64x2 {
+    const LANES: usize = 2;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        F64x2([x, x])
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F64x2([self.0[0].sqrt(), self.0[1].sqrt()])
+    }
+    #[inline(always)]
+    fn get(self, i: usize) -> f64 {
+        self.0[i]
+    }
+    #[inline(always)]
+    fn any_negative_or_nan(self) -> bool {
+        self.0[0].any_negative_or_nan() | self.0[1].any_negative_or_nan()
+    }
+    #[inline(always)]
+    fn any_zero(self) -> bool {
+        (self.0[0] == 0.0) | (self.0[1] == 0.0)
+    }
+}
+
+/// A 3-vector of lanes (structure of arrays: `x` holds the x of every lane).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct V3<T> {
+    /// x.
+    pub x: T,
+    /// y.
+    pub y: T,
+    /// z.
+    pub z: T,
+}
+
+impl<T: Lane> V3<T> {
+    /// A vector from its components.
+    #[inline(always)]
+    pub fn new(x: T, y: T, z: T) -> Self {
+        V3 { x, y, z }
+    }
+
+    /// `p` in every lane.
+    #[inline(always)]
+    pub fn splat(p: &Point) -> Self {
+        V3::new(T::splat(p.x), T::splat(p.y), T::splat(p.z))
+    }
+
+    /// Lane `i` as a point.
+    #[inline(always)]
+    pub fn get(&self, i: usize) -> Point {
+        Point::new(self.x.get(i), self.y.get(i), self.z.get(i))
+    }
+
+    /// Dot product, `x x' + y y' + z z'` in that order.
+    #[inline(always)]
+    pub fn dot(&self, o: &Self) -> T {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    /// Squared length.
+    #[inline(always)]
+    pub fn norm_squared(&self) -> T {
+        self.dot(self)
+    }
+
+    /// Cross product.
+    #[inline(always)]
+    pub fn cross(&self, o: &Self) -> Self {
+        V3::new(
+            self.y * o.z - self.z * o.y,
+            self.z * o.x - self.x * o.z,
+            self.x * o.y - self.y * o.x,
+        )
+    }
+
+    /// Every component times `s`.
+    #[inline(always)]
+    pub fn scale(&self, s: T) -> Self {
+        V3::new(self.x * s, self.y * s, self.z * s)
+    }
+}
+
+impl V3<F64x2> {
+    /// Two points as lanes.
+    #[inline(always)]
+    pub fn from_lanes(p: [[f64; 3]; 2]) -> Self {
+        V3::new(
+            F64x2([p[0][0], p[1][0]]),
+            F64x2([p[0][1], p[1][1]]),
+            F64x2([p[0][2], p[1][2]]),
+        )
+    }
+}
+
+impl<T: Lane> Add for V3<T> {
+    type Output = V3<T>;
+    #[inline(always)]
+    fn add(self, o: Self) -> Self {
+        V3::new(self.x + o.x, self.y + o.y, self.z + o.z)
+    }
+}
+
+impl<T: Lane> Sub for V3<T> {
+    type Output = V3<T>;
+    #[inline(always)]
+    fn sub(self, o: Self) -> Self {
+        V3::new(self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+}
