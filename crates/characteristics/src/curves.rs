@@ -93,6 +93,10 @@ use hardpoint_kinematics::{Mode, PoseError, Side, TravelAt};
 use std::fmt;
 
 /// The default difference step of the gradients (mm of travel or rack).
+///
+/// ```
+/// assert_eq!(hardpoint_characteristics::curves::DEFAULT_STEP, 0.002);
+/// ```
 pub const DEFAULT_STEP: f64 = 0.002;
 
 /// The variable a curve runs along.
@@ -193,6 +197,12 @@ pub enum Quantity {
 }
 
 /// Error of parsing a [`Quantity`] key.
+///
+/// ```
+/// use hardpoint_characteristics::curves::Quantity;
+/// let e = "wobble".parse::<Quantity>().unwrap_err();
+/// assert!(e.to_string().starts_with("unknown derived quantity `wobble`; known: roll_angle,"));
+/// ```
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[error("unknown derived quantity `{0}`; known: {known}", known = Quantity::ALL.map(|q| q.key()).join(", "))]
 pub struct UnknownQuantity(pub String);
@@ -488,6 +498,17 @@ impl Options {
 }
 
 /// One pose of a curve: the position and its derived quantities.
+///
+/// ```
+/// # use hardpoint_characteristics::{Analyzer, curves::{Curve, Options}};
+/// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
+/// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+/// let c = Curve::travel(&a, &[-30.0, 0.0, 30.0], 0.0, &Options::new(Mode::Roll, TravelAt::Lca3));
+/// let up = &c.samples[2];
+/// assert_eq!(up.position.travel, 30.0);
+/// assert!(up.derived.roll_angle > 0.0 && up.derived.camber_gain.unwrap() > 0.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Sample {
     /// The solved position with every characteristic.
@@ -538,6 +559,18 @@ impl fmt::Display for CurveEnd {
 }
 
 /// Characteristics and derived quantities along one variable at a fixed value of the other.
+///
+/// ```
+/// # use hardpoint_characteristics::{Analyzer, curves::{Curve, Options, Variable}};
+/// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
+/// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+/// let c = Curve::travel(&a, &[-10.0, 0.0, 10.0], 5.0, &Options::new(Mode::Roll, TravelAt::Lca3));
+/// assert_eq!((c.along, c.fixed), (Variable::Travel, 5.0));
+/// assert_eq!(c.xs().collect::<Vec<_>>(), [-10.0, 0.0, 10.0]);
+/// assert_eq!(c.reference().unwrap().position.travel, 0.0);
+/// assert!(c.ends.is_empty());
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Curve {
     /// The variable the curve runs along.
@@ -1015,6 +1048,19 @@ impl SweepSpec {
 }
 
 /// The solved sweep: its curves (one per steer value for travel curves).
+///
+/// ```
+/// # use hardpoint_characteristics::{Analyzer, curves::SweepSpec};
+/// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
+/// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+/// let grid = SweepSpec::new(vec![-15.0, 0.0, 15.0], vec![-5.0, 0.0, 5.0], Mode::Roll, TravelAt::Lca3)
+///     .solve(&a);
+/// assert_eq!((grid.curves.len(), grid.solved()), (3, 9));
+/// assert_eq!(grid.ends().count(), 0);
+/// let r = grid.reference().unwrap();
+/// assert_eq!((r.position.travel, r.position.steer), (0.0, 0.0));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Grid {
     /// What was swept.
@@ -1042,6 +1088,16 @@ pub struct CamberPeak {
 }
 
 /// The largest camber of the outer wheel over a roll grid ([`Grid::outer_wheel_camber`]).
+///
+/// ```
+/// use hardpoint_characteristics::curves::{CamberPeak, OuterWheelCamber};
+/// let o = OuterWheelCamber {
+///     max: CamberPeak { camber: 0.3, travel: 30.0, steer: 0.0 },
+///     poses: 12,
+///     countersteer: None,
+/// };
+/// assert!(o.is_positive()); // flagged: the outer wheel leans out at full bump
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OuterWheelCamber {
     /// The largest camber of the outer wheel: travel ≥ 0, steered into the turn (or steer 0).
