@@ -37,6 +37,16 @@ use std::ops::Range;
 use std::path::Path;
 use toml::Spanned;
 
+/// Largest length or coordinate magnitude (mm) a suspension file may give: 1 km, far beyond
+/// any vehicle, and small enough that no product in the solver or the characteristics can
+/// overflow to infinity (a file with a wheel radius of 1e200 mm loaded, and its
+/// characteristics were NaN).
+pub const MAX_LENGTH: f64 = 1e6;
+
+/// Smallest length (mm) a suspension file may give (wheel radius, wheelbase, CG height …): a
+/// CG height of 1e-300 mm made the anti-features infinite.
+pub const MIN_LENGTH: f64 = 1e-6;
+
 /// Front or rear axle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -379,20 +389,29 @@ impl Suspension {
             check_number(file, text, key, v, ok, exp)
         };
         let positive: fn(f64) -> bool = |x| x > 0.0;
+        let length = |key: &str, v: &Spanned<f64>| {
+            num(key, v, positive, "> 0 mm")?;
+            num(
+                key,
+                v,
+                |x| (MIN_LENGTH..=MAX_LENGTH).contains(&x),
+                "between 1e-6 mm and 1e6 mm (1 km)",
+            )
+        };
         let unit: fn(f64) -> bool = |x| (0.0..=1.0).contains(&x);
         let wheel = Wheel {
-            radius: num("wheel.radius", &raw.wheel.radius, positive, "> 0 mm")?,
+            radius: length("wheel.radius", &raw.wheel.radius)?,
             width: raw
                 .wheel
                 .width
                 .as_ref()
-                .map(|w| num("wheel.width", w, positive, "> 0 mm"))
+                .map(|w| length("wheel.width", w))
                 .transpose()?,
             rim_radius: raw
                 .wheel
                 .rim_radius
                 .as_ref()
-                .map(|w| num("wheel.rim_radius", w, positive, "> 0 mm"))
+                .map(|w| length("wheel.rim_radius", w))
                 .transpose()?,
         };
         if let (Some(rim), Some(spanned)) = (wheel.rim_radius, raw.wheel.rim_radius.as_ref())
@@ -411,8 +430,8 @@ impl Suspension {
         }
         let v = &raw.vehicle;
         let vehicle = Vehicle {
-            wheelbase: num("vehicle.wheelbase", &v.wheelbase, positive, "> 0 mm")?,
-            cg_height: num("vehicle.cg_height", &v.cg_height, positive, "> 0 mm")?,
+            wheelbase: length("vehicle.wheelbase", &v.wheelbase)?,
+            cg_height: length("vehicle.cg_height", &v.cg_height)?,
             drive_bias: num("vehicle.drive_bias", &v.drive_bias, unit, "between 0 and 1")?,
             drive_inboard: v.drive_inboard,
             brake_bias: num("vehicle.brake_bias", &v.brake_bias, unit, "between 0 and 1")?,
@@ -421,7 +440,7 @@ impl Suspension {
         let mut analysis = Analysis::default();
         if let Some(a) = &raw.analysis {
             if let Some(t) = &a.travel {
-                analysis.travel = num("analysis.travel", t, positive, "> 0 mm")?;
+                analysis.travel = length("analysis.travel", t)?;
             }
             if let Some(t) = a.travel_at {
                 analysis.travel_at = t;
@@ -450,6 +469,19 @@ impl Suspension {
                     Some(format!("hardpoints.{h}")),
                     format!(
                         "coordinate {} is {}, expected a finite number (mm)",
+                        ["x", "y", "z"][i],
+                        p[i]
+                    ),
+                ));
+            }
+            if let Some(i) = p.iter().position(|c| c.abs() > MAX_LENGTH) {
+                return Err(FileError::at(
+                    file,
+                    text,
+                    Some(sp.span()),
+                    Some(format!("hardpoints.{h}")),
+                    format!(
+                        "coordinate {} is {} mm, beyond the ±1e6 mm (1 km) a suspension may span",
                         ["x", "y", "z"][i],
                         p[i]
                     ),

@@ -171,28 +171,25 @@ impl SuspensionProblem {
             }
             travels = vec![-problem.travel, 0.0, problem.travel];
         }
+        // Scales below this would overflow the scaled constraints of an ordinary value to
+        // infinity (a file may give any width > 0 and limits any distance apart).
+        const MIN_SCALE: f64 = 1e-9;
         let mut limits = Vec::new();
         for (term, t) in problem.terms.iter().enumerate() {
+            let scale = t.width.clamp(MIN_SCALE, 1.0);
             match (t.min, t.max) {
-                (Some(lo), Some(hi)) if hi > lo => limits.push(Limit::Band {
+                (Some(lo), Some(hi)) if 0.5 * (hi - lo) >= MIN_SCALE => limits.push(Limit::Band {
                     term,
-                    mid: 0.5 * (lo + hi),
+                    // Halves first: no overflow for limits near ±f64::MAX.
+                    mid: 0.5 * lo + 0.5 * hi,
                     half: 0.5 * (hi - lo),
                 }),
                 (lo, hi) => {
                     if let Some(bound) = lo {
-                        limits.push(Limit::Lower {
-                            term,
-                            bound,
-                            scale: t.width.min(1.0),
-                        });
+                        limits.push(Limit::Lower { term, bound, scale });
                     }
                     if let Some(bound) = hi {
-                        limits.push(Limit::Upper {
-                            term,
-                            bound,
-                            scale: t.width.min(1.0),
-                        });
+                        limits.push(Limit::Upper { term, bound, scale });
                     }
                 }
             }
@@ -286,10 +283,17 @@ impl SuspensionProblem {
             .terms
             .iter()
             .zip(&self.term_travel)
-            .map(|(t, &i)| {
-                ch[i].get(t.characteristic).ok_or_else(|| {
-                    DesignError(format!("{} is undefined for this design", t.label()))
-                })
+            .map(|(t, &i)| match ch[i].get(t.characteristic) {
+                Some(v) if v.is_finite() => Ok(v),
+                // A NaN value would make its bell term NaN and the objective 0, the best.
+                Some(v) => Err(DesignError(format!(
+                    "{} is {v} for this design (a degenerate geometry)",
+                    t.label()
+                ))),
+                None => Err(DesignError(format!(
+                    "{} is undefined for this design",
+                    t.label()
+                ))),
             })
             .collect()
     }

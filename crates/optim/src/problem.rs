@@ -21,12 +21,18 @@
 //! ```
 
 use hardpoint_characteristics::Characteristic;
+use hardpoint_kinematics::suspension::MAX_LENGTH;
 use hardpoint_kinematics::{FileError, Hardpoint, Mode, Suspension, TravelAt};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
+
+/// Largest magnitude of a target, limit, significance, width or flatness: far beyond any
+/// characteristic (degrees, millimetres, percent), and small enough that the scaled
+/// constraints and the weights stay finite.
+const MAX_VALUE: f64 = 1e12;
 
 /// Where along the stroke a term is evaluated.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -257,6 +263,15 @@ impl Problem {
                         format!("bounds must be finite numbers, got [{lo}, {hi}]"),
                     ));
                 }
+                if lo.abs() > MAX_LENGTH || hi.abs() > MAX_LENGTH {
+                    return Err(err(
+                        range.span(),
+                        label,
+                        format!(
+                            "bounds must lie within ±1e6 mm (1 km), as hardpoints do, got [{lo}, {hi}]"
+                        ),
+                    ));
+                }
                 if lo > hi {
                     return Err(err(
                         range.span(),
@@ -332,14 +347,20 @@ impl Problem {
             };
             let finite = |v: &Spanned<f64>, k: &str| -> Result<f64, FileError> {
                 let x = *v.get_ref();
-                if x.is_finite() {
-                    Ok(x)
-                } else {
+                if !x.is_finite() {
                     Err(err(
                         v.span(),
                         key(k),
                         format!("must be a finite number, got {x}"),
                     ))
+                } else if x.abs() > MAX_VALUE {
+                    Err(err(
+                        v.span(),
+                        key(k),
+                        format!("must lie within ±1e12, got {x}"),
+                    ))
+                } else {
+                    Ok(x)
                 }
             };
             let (mut min, mut max) = (None, None);
@@ -366,6 +387,13 @@ impl Problem {
                         l.span(),
                         key("limits"),
                         format!("limits must be finite numbers, got [{lo}, {hi}]"),
+                    ));
+                }
+                if lo.abs() > MAX_VALUE || hi.abs() > MAX_VALUE {
+                    return Err(err(
+                        l.span(),
+                        key("limits"),
+                        format!("limits must lie within ±1e12, got [{lo}, {hi}]"),
                     ));
                 }
                 if lo > hi {
@@ -475,10 +503,28 @@ impl Problem {
         })
     }
 
-    /// Weights `w_i = s_i / Σ s_j` of the terms (thesis eq. 165).
+    /// Weights `w_i = s_i / Σ s_j` of the terms (thesis eq. 165): they sum to 1 when some
+    /// significance is positive (as in every problem that loads), and are all 0 otherwise.
     pub fn weights(&self) -> Vec<f64> {
         let sum: f64 = self.terms.iter().map(|t| t.significance).sum();
-        self.terms.iter().map(|t| t.significance / sum).collect()
+        if sum.is_finite() && sum > 0.0 {
+            return self.terms.iter().map(|t| t.significance / sum).collect();
+        }
+        // Significances near f64::MAX overflow the sum (and made every weight 0): scale by
+        // the largest first.
+        let max = self
+            .terms
+            .iter()
+            .map(|t| t.significance)
+            .fold(0.0, f64::max);
+        if !(max > 0.0 && max.is_finite()) {
+            return vec![0.0; self.terms.len()];
+        }
+        let sum: f64 = self.terms.iter().map(|t| t.significance / max).sum();
+        self.terms
+            .iter()
+            .map(|t| t.significance / max / sum)
+            .collect()
     }
 
     /// Lower bounds of the free coordinates.

@@ -1,0 +1,131 @@
+//! Inputs found by the fuzz targets in `fuzz/` (cargo-fuzz), kept as regression tests.
+//!
+//! Each test names the target and what went wrong. Tests marked `#[ignore]` reproduce a
+//! finding whose fix belongs in the solver's formulas (see the reason); run them with
+//! `cargo test -p hardpoint-kinematics --test fuzz_regressions -- --ignored`.
+
+use hardpoint_kinematics::{Corner, Hardpoints, Side, Suspension, TravelAt};
+
+const VULPES: &str = include_str!("../../../examples/vulpes-r/suspension.toml");
+
+/// VulpesR rear left in the corner frame.
+const VULPES_CORNER: [[f64; 3]; 10] = [
+    [-2038.67, 411.71, 132.32],
+    [-2241.15, 408.20, 126.21],
+    [-2135.0, 600.0, 140.0],
+    [-2040.56, 416.25, 275.20],
+    [-2241.48, 417.31, 270.74],
+    [-2153.0, 578.0, 315.0],
+    [-2234.8, 411.45, 194.6],
+    [-2225.0, 582.0, 220.0],
+    [-2143.6, 620.5, 220.07],
+    [-2143.6, 595.5, 219.34],
+];
+
+fn load(text: &str) -> Result<Suspension, String> {
+    Suspension::from_toml_str(text, "fuzz.toml").map_err(|e| e.to_string())
+}
+
+/// `pose_solver`, first run: a wheel radius of 5.17e199 mm was accepted, and every
+/// characteristic computed from its contact patch overflowed (caster trail NaN). Suspension
+/// files now keep lengths and coordinates within 1e-6 ..= 1e6 mm.
+#[test]
+fn absurd_lengths_and_coordinates_are_rejected_by_the_file_parser() {
+    let cases = [
+        (
+            "radius = 210.0",
+            "radius = 5.16866709591796e199",
+            "wheel.radius",
+        ),
+        ("radius = 210.0", "radius = 1e-300", "wheel.radius"),
+        (
+            "wheelbase = 1530.0",
+            "wheelbase = 1e300",
+            "vehicle.wheelbase",
+        ),
+        (
+            "cg_height = 300.0",
+            "cg_height = 4.9e-324",
+            "vehicle.cg_height",
+        ),
+        ("width = 180.0", "width = 1.5e6", "wheel.width"),
+        ("travel = 30.0", "travel = 1e7", "analysis.travel"),
+        (
+            "LCA1 = [-2038.67, -411.71, -132.32]",
+            "LCA1 = [-2038.67, -411.71, -1.3e300]",
+            "hardpoints.LCA1",
+        ),
+        (
+            "WCN  = [-2143.6, -620.5, -220.07]",
+            "WCN  = [-2143.6, -620.5e4, -220.07]",
+            "hardpoints.WCN",
+        ),
+    ];
+    for (from, to, key) in cases {
+        assert!(VULPES.contains(from), "{from}");
+        let e = load(&VULPES.replacen(from, to, 1)).expect_err(to);
+        assert!(e.contains(key), "{to}: {e}");
+        assert!(e.contains("1e6 mm"), "{to}: {e}");
+    }
+    // The limits themselves are fine.
+    let edge = VULPES.replacen("wheelbase = 1530.0", "wheelbase = 1e6", 1);
+    load(&edge).unwrap();
+    // Non-positive lengths keep their message.
+    let e = load(&VULPES.replacen("radius = 210.0", "radius = -5.0", 1)).unwrap_err();
+    assert!(e.contains("must be > 0 mm, got -5"), "{e}");
+}
+
+/// `pose_solver`, first run: `Corner::new` itself still accepts the 5e199 mm wheel (the
+/// file parser no longer lets it through). Fix: `Corner::new` should reject coordinates and
+/// wheel radii beyond `suspension::MAX_LENGTH`.
+#[test]
+#[ignore = "Corner::new does not bound magnitudes yet (solver owner): see the doc comment"]
+fn corner_rejects_a_wheel_radius_of_5e199_mm() {
+    let hp = Hardpoints::from_arrays(VULPES_CORNER);
+    assert!(Corner::new(&hp, Side::Left, 5.16866709591796e199).is_err());
+}
+
+/// `pose_solver`, second run: a near-vertical spin axis (WCN 25 mm outboard of SPN and
+/// 1011 m above it) solved at a tiny rack displacement gave a contact patch of NaN.
+///
+/// The carried unit spin axis has `|a.z|` within rounding of 1, and `1 − a.z²` (in
+/// `contact_patch_axis`) came out ≤ 0, so its square root was NaN. Fix: compute
+/// `1 − a.z²` as `a.x² + a.y²` (exact for a unit vector, never negative, no cancellation), and
+/// report a pose whose spin axis is exactly vertical as an error.
+#[test]
+#[ignore = "contact_patch_axis cancels in 1 − a.z² (solver owner): see the doc comment"]
+fn near_vertical_spin_axis_gives_a_finite_contact_patch() {
+    let d: [[i16; 3]; 10] = [
+        [16191, 16191, 16191],
+        [16191, 16191, 16191],
+        [16191, 16191, -25793],
+        [-25701, -20479, 0],
+        [-25856, -25701, 16191],
+        [16191, 16191, -25793],
+        [0, 31232, 16191],
+        [16191, 16191, 16191],
+        [16191, 16191, 16191],
+        [16191, 16191, -15423],
+    ];
+    let mut p = VULPES_CORNER;
+    for (pt, di) in p.iter_mut().zip(&d) {
+        for (c, &o) in pt.iter_mut().zip(di) {
+            *c += f64::from(o) * 32.0;
+        }
+    }
+    let corner = Corner::new(
+        &Hardpoints::from_arrays(p),
+        Side::Right,
+        0.0004767922794117647,
+    )
+    .expect("the corner assembles");
+    for steer in [-2.6922502071341245e-199, 1e-3] {
+        if let Ok(pose) = corner.solve(0.0, steer, TravelAt::Lca3) {
+            let cp = pose.cp;
+            assert!(
+                cp.x.is_finite() && cp.y.is_finite() && cp.z.is_finite(),
+                "steer {steer}: {cp:?}"
+            );
+        }
+    }
+}
