@@ -3,21 +3,38 @@
 use crate::error::CliError;
 use hardpoint_characteristics::{Analyzer, Params};
 use hardpoint_kinematics::{Corner, Suspension};
+use hardpoint_optim::{LocalProblem, Problem, SuspensionProblem};
 use std::hint::black_box;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Arguments of `hardpoint bench`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Suspension file (TOML).
+    /// Suspension file (TOML), or a problem file (one with a `suspension = …` key): then each
+    /// evaluation is one objective-and-constraints evaluation of the problem at its start
+    /// point, what an optimiser pays per candidate design.
     pub file: PathBuf,
     /// Number of evaluations.
     #[arg(long, default_value_t = 1_000_000)]
     pub evals: u64,
 }
 
+/// Whether the file is a problem file: a top-level `suspension = …` key.
+fn is_problem_file(path: &Path) -> bool {
+    std::fs::read_to_string(path).is_ok_and(|text| {
+        text.lines().any(|l| {
+            l.trim_start()
+                .strip_prefix("suspension")
+                .is_some_and(|rest| rest.trim_start().starts_with('='))
+        })
+    })
+}
+
 pub fn run(args: Args) -> Result<(), CliError> {
+    if is_problem_file(&args.file) {
+        return run_problem(&args);
+    }
     let susp = Suspension::load(&args.file)?;
     let file = args.file.display().to_string();
     let hp = susp
@@ -37,9 +54,12 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let eval = |hp| -> Result<f64, CliError> {
         let corner = Corner::new(hp, side, susp.wheel.radius)
             .map_err(|e| CliError::input(format!("{file}: {e}")))?;
-        let [d, r, u] = Analyzer::from_corner(corner, params)
+        let all = Analyzer::from_corner(corner, params)
             .roll3(travel, at)
             .map_err(|e| CliError::input(format!("{file}: {e}")))?;
+        // Every characteristic is used (an optimiser reads any of them): without this the
+        // compiler, which sees the whole evaluation inlined, would drop the unused ones.
+        let [d, r, u] = black_box(all);
         Ok(d.camber + r.caster + u.toe)
     };
     eval(&hp)?;
@@ -56,6 +76,41 @@ pub fn run(args: Args) -> Result<(), CliError> {
         file,
         args.evals,
         at,
+        elapsed.as_secs_f64()
+    );
+    Ok(())
+}
+
+/// `hardpoint bench PROBLEM.toml`: N evaluations of the objective and every constraint
+/// ([`SuspensionProblem::evaluate`]) at the problem's start point.
+fn run_problem(args: &Args) -> Result<(), CliError> {
+    let file = args.file.display().to_string();
+    let problem = Problem::load(&args.file)?;
+    let sp =
+        SuspensionProblem::new(&problem).map_err(|e| CliError::input(format!("{file}: {e}")))?;
+    let x = sp.start_point();
+    let mut g = vec![0.0; sp.n_constraints()];
+    let f = sp.evaluate(&x, &mut g);
+    if g[0] < 0.0 {
+        let why = sp.evaluate_design(&x).failure.unwrap_or_default();
+        return Err(CliError::input(format!(
+            "{file}: the start point cannot be evaluated: {why}"
+        )));
+    }
+    let start = Instant::now();
+    let mut acc = 0.0;
+    for _ in 0..args.evals {
+        acc += sp.evaluate(black_box(&x), black_box(&mut g));
+    }
+    let elapsed = start.elapsed();
+    black_box(acc);
+    let ns = elapsed.as_secs_f64() * 1e9 / args.evals.max(1) as f64;
+    println!(
+        "{file}: {} evaluations of the objective ({f:.6} at the start point) and {} constraints ({} terms, {} free coordinates) in {:.3} s: {ns:.1} ns per evaluation",
+        args.evals,
+        sp.n_constraints(),
+        problem.terms.len(),
+        sp.dim(),
         elapsed.as_secs_f64()
     );
     Ok(())

@@ -17,7 +17,13 @@ use std::process::ExitCode;
 
 /// hardpoint — find and check suspension hardpoints for double-wishbone corners.
 #[derive(Parser, Debug)]
-#[command(name = "hardpoint", version, about, long_about = None)]
+#[command(
+    name = "hardpoint",
+    version,
+    about,
+    long_about = None,
+    after_help = "Exit codes: 0 success; 2 bad input or usage (the message names the file, key or argument); 1 internal error (a bug: please report it)."
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -27,7 +33,8 @@ struct Cli {
 enum Command {
     /// Characteristics of a suspension at a few positions (default −T, 0, +T).
     Analyze(analyze::Args),
-    /// Time the core: N evaluations of the down/reference/up poses with every characteristic.
+    /// Time the core: N evaluations of the down/reference/up poses with every characteristic
+    /// (a suspension file), or of a problem's objective and constraints (a problem file).
     Bench(bench::Args),
     /// Optimise hardpoints: multi-start local search on a problem file.
     Optimize(optimize::Args),

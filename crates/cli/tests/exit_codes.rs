@@ -1,0 +1,136 @@
+//! The documented exit codes: 0 success (and `--help`, `--version`), 2 bad input or usage,
+//! 1 internal error. No panic message ever reaches the user for bad input.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn hardpoint(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args(args)
+        .output()
+        .expect("run hardpoint")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+#[test]
+fn help_and_version_exit_0_and_help_documents_the_exit_codes() {
+    for args in [
+        &["--help"][..],
+        &["-h"],
+        &["--version"],
+        &["help"],
+        &["analyze", "--help"],
+        &["bench", "--help"],
+        &["optimize", "--help"],
+        &["sweep", "--help"],
+    ] {
+        let o = hardpoint(args);
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {}", text(&o.stderr));
+        assert!(!o.stdout.is_empty(), "{args:?} printed nothing");
+    }
+    let help = text(&hardpoint(&["--help"]).stdout);
+    assert!(
+        help.contains("Exit codes: 0 success; 2 bad input or usage")
+            && help.contains("1 internal error"),
+        "{help}"
+    );
+}
+
+#[test]
+fn usage_errors_exit_2() {
+    for args in [
+        &[][..],
+        &["frobnicate"],
+        &["analyze"],
+        &["analyze", "a.toml", "--no-such-flag"],
+        &["optimize", "p.toml", "--starts", "many"],
+        &["sweep", "s.toml", "--format", "xml"],
+        &["bench", "s.toml", "--evals", "-1"],
+    ] {
+        let o = hardpoint(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", text(&o.stderr));
+        let e = text(&o.stderr);
+        assert!(!e.is_empty() && !e.contains("panicked"), "{args:?}: {e}");
+    }
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_file_without_a_panic() {
+    let tmp = tempfile::tempdir().unwrap();
+    let cases: [(&str, &str); 5] = [
+        ("empty.toml", ""),
+        ("binary.toml", "\u{0}\u{1}\u{2}garbage = = ="),
+        ("huge.toml", &huge_radius()),
+        ("problem.toml", "suspension = \"nowhere.toml\"\n"),
+        ("not-utf8.toml", ""),
+    ];
+    for (name, content) in cases {
+        let p = tmp.path().join(name);
+        if name == "not-utf8.toml" {
+            std::fs::write(&p, [0xff, 0xfe, 0x00, 0x41]).unwrap();
+        } else {
+            std::fs::write(&p, content).unwrap();
+        }
+        let ps = p.to_str().unwrap();
+        for cmd in ["analyze", "sweep", "bench", "optimize"] {
+            let mut args = vec![cmd, ps];
+            if cmd == "bench" {
+                args.extend(["--evals", "1"]);
+            }
+            if cmd == "optimize" {
+                args.extend(["--starts", "1"]);
+            }
+            let o = hardpoint(&args);
+            let e = text(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{cmd} {name}: {e}");
+            assert!(
+                e.contains(name),
+                "{cmd} {name}: the message does not name the file: {e}"
+            );
+            assert!(
+                !e.contains("panicked") && !e.contains("internal error"),
+                "{e}"
+            );
+        }
+    }
+    // A missing file.
+    let o = hardpoint(&["analyze", "/nonexistent/hardpoint.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+/// The VulpesR file with a wheel radius of 5e199 mm (a fuzzing find: it loaded, and its
+/// characteristics were NaN).
+fn huge_radius() -> String {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/suspension.toml");
+    std::fs::read_to_string(p)
+        .unwrap()
+        .replace("radius = 210.0", "radius = 5.16866709591796e199")
+}
+
+#[test]
+fn bench_times_a_problem_file_and_a_suspension_file() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r");
+    let o = hardpoint(&[
+        "bench",
+        root.join("wide.toml").to_str().unwrap(),
+        "--evals",
+        "20",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(
+        out.contains("20 evaluations of the objective") && out.contains("22 constraints"),
+        "{out}"
+    );
+    let o = hardpoint(&[
+        "bench",
+        root.join("suspension.toml").to_str().unwrap(),
+        "--evals",
+        "20",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("20 evaluations (prepare corner"));
+}
