@@ -1,0 +1,57 @@
+//! Criterion benchmarks of the optimisation problem (see BENCHMARKS.md, "Optimisation").
+//!
+//! `cargo bench -p hardpoint-benches --bench optim` runs them; with `--features nlopt` (NLopt
+//! builds with CMake) SLSQP is timed too.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use hardpoint_optim::{
+    Budget, Cobyla, LocalProblem, Optimiser, Problem, SuspensionProblem, start_point,
+};
+use std::hint::black_box;
+
+fn wide() -> SuspensionProblem {
+    let p = Problem::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/vulpes-r/wide.toml"
+    ))
+    .expect("the example problem loads");
+    SuspensionProblem::new(&p).expect("the example problem prepares")
+}
+
+fn benches(c: &mut Criterion) {
+    let sp = wide();
+    let x = sp.start_point();
+    let mut g = vec![0.0; sp.n_constraints()];
+
+    // One objective + constraints evaluation of the wide problem (18 free coordinates,
+    // 21 terms, 22 constraints) at its start point: the corner prepared from the design's
+    // hardpoints, two poses solved and the characteristics at down, reference and up.
+    c.bench_function("objective/wide_start", |b| {
+        b.iter(|| sp.evaluate(black_box(&x), black_box(&mut g)))
+    });
+
+    // One local COBYLA run from a fixed random start (seed 1, start 0), with the default
+    // budget of 100 (n + 1) evaluations.
+    let x0 = start_point(1, 0, sp.lower(), sp.upper());
+    let cobyla = Cobyla::default();
+    let budget = Budget::evals(cobyla.default_max_evals(sp.dim()));
+    let mut group = c.benchmark_group("local");
+    group.sample_size(20);
+    group.bench_function("cobyla/wide_seed1_start0", |b| {
+        b.iter(|| cobyla.minimise(&sp, black_box(&x0), &budget))
+    });
+    #[cfg(feature = "nlopt")]
+    {
+        let slsqp = hardpoint_optim::Registry::builtin()
+            .create("slsqp")
+            .expect("built with the nlopt feature");
+        let budget = Budget::evals(slsqp.default_max_evals(sp.dim()));
+        group.bench_function("slsqp/wide_seed1_start0", |b| {
+            b.iter(|| slsqp.minimise(&sp, black_box(&x0), &budget))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(optim, benches);
+criterion_main!(optim);
