@@ -144,27 +144,21 @@ impl Analyzer {
         mode: Mode,
         at: TravelAt,
     ) -> Vec<Result<Position, PoseError>> {
-        let solved = self.solve_all(travels.len(), travels.iter().map(|&t| (t, steer)), at);
+        let points: Vec<(f64, f64)> = travels.iter().map(|&t| (t, steer)).collect();
+        let solved = self.solve_all(&points, at);
         let index = ValueIndex::new(travels);
-        travels
-            .iter()
-            .enumerate()
-            .map(|(i, &travel)| {
-                let this = solved[i].as_ref().map_err(|e| *e)?;
-                let other_travel = match mode {
-                    Mode::Roll => -travel,
-                    Mode::Bump => travel,
-                };
-                let reuse = if steer == 0.0 {
-                    index
-                        .find(travels, i, other_travel)
-                        .and_then(|j| solved[j].as_ref().ok())
-                } else {
-                    None
-                };
-                self.position_from(travel, steer, mode, at, this, reuse)
-            })
-            .collect()
+        let reuse = |i: usize| {
+            let other_travel = match mode {
+                Mode::Roll => -travels[i],
+                Mode::Bump => travels[i],
+            };
+            if steer == 0.0 {
+                index.find(travels, i, other_travel)
+            } else {
+                None
+            }
+        };
+        self.positions(&points, &solved, reuse, mode, at)
     }
 
     /// Solves a grid of positions: every travel of `travels` at every steer of `steers`.
@@ -194,112 +188,159 @@ impl Analyzer {
         at: TravelAt,
     ) -> Vec<Vec<Result<Position, PoseError>>> {
         let n = travels.len();
-        let solved = self.solve_all(
-            n * steers.len(),
-            steers
-                .iter()
-                .flat_map(|&s| travels.iter().map(move |&t| (t, s))),
-            at,
-        );
+        let points: Vec<(f64, f64)> = steers
+            .iter()
+            .flat_map(|&s| travels.iter().map(move |&t| (t, s)))
+            .collect();
+        let solved = self.solve_all(&points, at);
         let travel_index = ValueIndex::new(travels);
         let steer_index = ValueIndex::new(steers);
-        steers
+        // The row of the opposite wheel: the opposite steer (the same row at 0).
+        let other_rows: Vec<Option<usize>> = steers
             .iter()
             .enumerate()
-            .map(|(j, &steer)| {
-                // The row of the opposite wheel: the opposite steer (the same row at 0).
-                let other_row = if steer == 0.0 {
+            .map(|(j, &s)| {
+                if s == 0.0 {
                     Some(j)
                 } else {
-                    steer_index.find(steers, j, -steer)
-                };
-                travels
-                    .iter()
-                    .enumerate()
-                    .map(|(i, &travel)| {
-                        let this = solved[j * n + i].as_ref().map_err(|e| *e)?;
-                        let other_travel = match mode {
-                            Mode::Roll => -travel,
-                            Mode::Bump => travel,
-                        };
-                        let reuse = other_row
-                            .zip(travel_index.find(travels, i, other_travel))
-                            .and_then(|(jj, ii)| solved[jj * n + ii].as_ref().ok());
-                        self.position_from(travel, steer, mode, at, this, reuse)
-                    })
-                    .collect()
+                    steer_index.find(steers, j, -s)
+                }
             })
+            .collect();
+        let reuse = |k: usize| {
+            let (j, i) = (k / n, k % n);
+            let other_travel = match mode {
+                Mode::Roll => -travels[i],
+                Mode::Bump => travels[i],
+            };
+            other_rows[j]
+                .zip(travel_index.find(travels, i, other_travel))
+                .map(|(jj, ii)| jj * n + ii)
+        };
+        let mut all = self
+            .positions(&points, &solved, reuse, mode, at)
+            .into_iter();
+        steers
+            .iter()
+            .map(|_| all.by_ref().take(n).collect())
             .collect()
     }
 
     /// Solves and prepares the poses at `(travel, steer)`, two at a time
     /// ([`Corner::solve_rack_pair`]; the same poses as one [`Corner::solve`] each).
-    fn solve_all(
-        &self,
-        count: usize,
-        points: impl Iterator<Item = (f64, f64)>,
-        at: TravelAt,
-    ) -> Vec<Result<PoseData, PoseError>> {
+    fn solve_all(&self, points: &[(f64, f64)], at: TravelAt) -> Vec<Result<PoseData, PoseError>> {
         let c = &self.context;
         let corner = &self.corner;
-        let mut out = Vec::with_capacity(count);
-        let mut points = points;
-        while let Some((t0, s0)) = points.next() {
+        let mut out = Vec::with_capacity(points.len());
+        for chunk in points.chunks(2) {
             let prepared = |r: Result<Pose, PoseError>, s| {
                 r.map(|p| c.prepare(&p)).map_err(|e| fix_steer(e, s))
             };
-            match points.next() {
-                Some((t1, s1)) => {
+            match *chunk {
+                [(t0, s0), (t1, s1)] => {
                     let rack = [corner.rack_outboard(s0), corner.rack_outboard(s1)];
                     let [p0, p1] = corner.solve_rack_pair([t0, t1], rack, at);
                     out.push(prepared(p0, s0));
                     out.push(prepared(p1, s1));
                 }
-                None => out.push(corner.solve(t0, s0, at).map(|p| c.prepare(&p))),
+                [(t0, s0)] => out.push(corner.solve(t0, s0, at).map(|p| c.prepare(&p))),
+                _ => unreachable!("chunks of one or two"),
             }
         }
         out
     }
 
-    /// The position at `travel`, `steer` from its solved pose `this` and, where known, the
-    /// opposite wheel's (solved at the opposite wheel's travel and rack); otherwise it is
-    /// solved here, as [`Analyzer::position`] does.
-    #[inline(always)]
-    fn position_from(
+    /// The positions at `points` (travel, steer) from their solved poses `solved`; the
+    /// opposite wheel of point `i` is `solved[reuse(i)]` where that is given and assembles,
+    /// else it is solved here, as [`Analyzer::position`] does. Characteristics are computed
+    /// two positions at a time ([`Context::characteristics_pair`]).
+    fn positions(
         &self,
-        travel: f64,
-        steer: f64,
+        points: &[(f64, f64)],
+        solved: &[Result<PoseData, PoseError>],
+        reuse: impl Fn(usize) -> Option<usize>,
         mode: Mode,
         at: TravelAt,
-        this: &PoseData,
-        other: Option<&PoseData>,
-    ) -> Result<Position, PoseError> {
+    ) -> Vec<Result<Position, PoseError>> {
         let c = &self.context;
-        let solved;
-        let other = match other {
-            Some(o) => o,
-            None => {
-                let other_travel = match mode {
-                    Mode::Roll => -travel,
-                    Mode::Bump => travel,
-                };
-                let rack_other = -self.corner.rack_outboard(steer);
-                solved = c.prepare(
-                    &self
-                        .corner
-                        .solve_rack(other_travel, rack_other, at)
-                        .map_err(|e| opposite_error(e, other_travel, steer))?,
-                );
-                &solved
-            }
+        let other_travel = |t: f64| match mode {
+            Mode::Roll => -t,
+            Mode::Bump => t,
         };
-        Ok(Position {
-            travel,
-            steer,
-            pose: this.pose,
-            other: other.pose,
-            characteristics: c.characteristics(mode, this, other),
-        })
+        // The opposite wheels: reused, or to be solved (two at a time) into `extra`.
+        let reused: Vec<Option<usize>> = (0..points.len())
+            .map(|i| reuse(i).filter(|&k| solved[i].is_ok() && solved[k].is_ok()))
+            .collect();
+        let missing: Vec<usize> = (0..points.len())
+            .filter(|&i| solved[i].is_ok() && reused[i].is_none())
+            .collect();
+        let mut extra: Vec<Result<PoseData, PoseError>> = Vec::with_capacity(missing.len());
+        for chunk in missing.chunks(2) {
+            let want = |i: usize| {
+                let (t, s) = points[i];
+                (other_travel(t), -self.corner.rack_outboard(s), s)
+            };
+            let solved_other = |r: Result<Pose, PoseError>, (t, _, s): (f64, f64, f64)| {
+                r.map(|p| c.prepare(&p))
+                    .map_err(|e| opposite_error(e, t, s))
+            };
+            match *chunk {
+                [i0, i1] => {
+                    let (w0, w1) = (want(i0), want(i1));
+                    let [p0, p1] = self.corner.solve_rack_pair([w0.0, w1.0], [w0.1, w1.1], at);
+                    extra.push(solved_other(p0, w0));
+                    extra.push(solved_other(p1, w1));
+                }
+                [i0] => {
+                    let w0 = want(i0);
+                    extra.push(solved_other(self.corner.solve_rack(w0.0, w0.1, at), w0));
+                }
+                _ => unreachable!("chunks of one or two"),
+            }
+        }
+        let mut next_extra = 0;
+        let wheels: Vec<Result<(&PoseData, &PoseData), PoseError>> = (0..points.len())
+            .map(|i| {
+                let this = solved[i].as_ref().map_err(|e| *e)?;
+                let other = match reused[i] {
+                    Some(k) => solved[k].as_ref().map_err(|e| *e)?,
+                    None => {
+                        next_extra += 1;
+                        extra[next_extra - 1].as_ref().map_err(|e| *e)?
+                    }
+                };
+                Ok((this, other))
+            })
+            .collect();
+        let position =
+            |i: usize, (this, other): (&PoseData, &PoseData), characteristics| Position {
+                travel: points[i].0,
+                steer: points[i].1,
+                pose: this.pose,
+                other: other.pose,
+                characteristics,
+            };
+        let mut out = Vec::with_capacity(points.len());
+        let mut i = 0;
+        while i < points.len() {
+            match (&wheels[i], wheels.get(i + 1)) {
+                (Ok(a), Some(Ok(b))) => {
+                    let [ca, cb] = c.characteristics_pair(mode, [*a, *b]);
+                    out.push(Ok(position(i, *a, ca)));
+                    out.push(Ok(position(i + 1, *b, cb)));
+                    i += 2;
+                }
+                (Ok(a), _) => {
+                    out.push(Ok(position(i, *a, c.characteristics(mode, a.0, a.1))));
+                    i += 1;
+                }
+                (Err(e), _) => {
+                    out.push(Err(*e));
+                    i += 1;
+                }
+            }
+        }
+        out
     }
 
     /// The characteristics of `pose` with the opposite wheel at `other` (its own frame).

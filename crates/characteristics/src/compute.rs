@@ -1,5 +1,6 @@
 //! The formulas.
 
+use hardpoint_kinematics::lanes::{F64x2, Lane, V3};
 use hardpoint_kinematics::{
     Axle, Corner, Hardpoint, Mode, Point, Pose, PoseError, TravelAt, Vehicle,
 };
@@ -97,13 +98,6 @@ pub struct Characteristics {
     pub lca3_travel: f64,
 }
 
-/// The homogeneous 2-D line `(n_a, n_b, −(d − n_fixed·fixed))` in which the plane `n·p = d`
-/// cuts the plane where the third coordinate equals `fixed`.
-#[inline(always)]
-fn plane_line(na: f64, nb: f64, n_fixed: f64, d: f64, fixed: f64) -> Vector3<f64> {
-    Vector3::new(na, nb, -(d - n_fixed * fixed))
-}
-
 /// The plane through three points: normal and offset.
 #[inline(always)]
 fn plane(a: &Point, b: &Point, c: &Point) -> (Vector3<f64>, f64) {
@@ -111,67 +105,11 @@ fn plane(a: &Point, b: &Point, c: &Point) -> (Vector3<f64>, f64) {
     (n, n.dot(a))
 }
 
-/// A finite 2-D point from homogeneous coordinates, or `None` at infinity.
-#[inline(always)]
-fn dehomogenise(h: &Vector3<f64>) -> Option<(f64, f64)> {
-    let scale = h.x.abs().max(h.y.abs());
-    if h.z.abs() <= PARALLEL_EPS * scale || h.z == 0.0 {
-        None
-    } else {
-        let inv = 1.0 / h.z;
-        Some((h.x * inv, h.y * inv))
-    }
-}
-
 /// The planes of the lower (LCA1, LCA2, LCA3) and upper (UCA1, UCA2, UCA3) arms of a pose.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct ArmPlanes {
     lower: (Vector3<f64>, f64),
     upper: (Vector3<f64>, f64),
-}
-
-impl ArmPlanes {
-    /// Front-view (body y–z) homogeneous instant centre at the plane `x = x_m`.
-    #[inline(always)]
-    fn front_ic(&self, x_m: f64) -> Vector3<f64> {
-        let ((nl, dl), (nu, du)) = (self.lower, self.upper);
-        plane_line(nl.y, nl.z, nl.x, dl, x_m).cross(&plane_line(nu.y, nu.z, nu.x, du, x_m))
-    }
-
-    /// Side-view (body x–z) homogeneous instant centre at the plane `y = y0`.
-    #[inline(always)]
-    fn side_ic(&self, y0: f64) -> Vector3<f64> {
-        let ((nl, dl), (nu, du)) = (self.lower, self.upper);
-        plane_line(nl.x, nl.z, nl.y, dl, y0).cross(&plane_line(nu.x, nu.z, nu.y, du, y0))
-    }
-}
-
-/// `atan2(y, x)` in degrees. For the small angles of suspension geometry (|y| < x) it is
-/// `atan(y / x)` (fdlibm's, as the pure-Rust `libm` computes it, within an ulp of `atan2`);
-/// elsewhere it is `atan2` itself.
-#[inline(always)]
-fn angle_deg(y: f64, x: f64) -> f64 {
-    if x > 0.0 && y.abs() < x {
-        fdlibm::atan(y / x).to_degrees()
-    } else {
-        y.atan2(x).to_degrees()
-    }
-}
-
-/// [`angle_deg`] with `inv_x = 1 / x` given (one division shared by angles over one `x`).
-#[inline(always)]
-fn angle_deg_inv(y: f64, x: f64, inv_x: f64) -> f64 {
-    if x > 0.0 && y.abs() < x {
-        fdlibm::atan(y * inv_x).to_degrees()
-    } else {
-        y.atan2(x).to_degrees()
-    }
-}
-
-/// `−asin(s)` in degrees: a camber angle from the sine `s` of the spin axis' elevation.
-#[inline(always)]
-fn camber_deg(s: f64) -> f64 {
-    -fdlibm::asin(s).to_degrees()
 }
 
 /// The small-argument branches of fdlibm's `asin` and `atan` — the arguments suspension angles
@@ -209,55 +147,83 @@ mod fdlibm {
         1.628_582_011_536_578_236_23e-02,
     ];
 
-    /// `asin(x)`.
+    use hardpoint_kinematics::lanes::Lane;
+
+    /// [`asin`] in every lane: the polynomial in all lanes, `libm` for a lane outside its range.
     #[inline(always)]
-    pub fn asin(x: f64) -> f64 {
+    pub fn asin_lanes<T: Lane>(x: T) -> T {
+        let z = x * x;
+        let c = T::splat;
+        let p = z
+            * (c(P_S0)
+                + z * (c(P_S1) + z * (c(P_S2) + z * (c(P_S3) + z * (c(P_S4) + z * c(P_S5))))));
+        let q = c(1.0) + z * (c(Q_S1) + z * (c(Q_S2) + z * (c(Q_S3) + z * c(Q_S4))));
+        let r = x + x * (p / q);
         let ax = x.abs();
-        // 2^-26 ≤ |x| < 0.5: x + x R(x²).
-        if (1.490_116_119_384_765_6e-8..0.5).contains(&ax) {
-            let z = x * x;
-            let p = z * (P_S0 + z * (P_S1 + z * (P_S2 + z * (P_S3 + z * (P_S4 + z * P_S5)))));
-            let q = 1.0 + z * (Q_S1 + z * (Q_S2 + z * (Q_S3 + z * Q_S4)));
-            x + x * (p / q)
-        } else {
-            libm::asin(x)
-        }
+        T::from_fn(|i| {
+            if (1.490_116_119_384_765_6e-8..0.5).contains(&ax.get(i)) {
+                r.get(i)
+            } else {
+                libm::asin(x.get(i))
+            }
+        })
     }
 
-    /// `atan(x)`.
+    /// [`atan`] in every lane: the polynomial in all lanes, `libm` for a lane outside its range.
     #[inline(always)]
-    pub fn atan(x: f64) -> f64 {
+    pub fn atan_lanes<T: Lane>(x: T) -> T {
+        let c = T::splat;
+        let z = x * x;
+        let w = z * z;
+        let s1 = z
+            * (c(AT[0])
+                + w * (c(AT[2])
+                    + w * (c(AT[4]) + w * (c(AT[6]) + w * (c(AT[8]) + w * c(AT[10]))))));
+        let s2 = w * (c(AT[1]) + w * (c(AT[3]) + w * (c(AT[5]) + w * (c(AT[7]) + w * c(AT[9])))));
+        let r = x - x * (s1 + s2);
         let ax = x.abs();
-        // 2^-27 ≤ |x| < 7/16: x − x (s1 + s2).
-        if (7.450_580_596_923_828e-9..0.4375).contains(&ax) {
-            let z = x * x;
-            let w = z * z;
-            let s1 =
-                z * (AT[0] + w * (AT[2] + w * (AT[4] + w * (AT[6] + w * (AT[8] + w * AT[10])))));
-            let s2 = w * (AT[1] + w * (AT[3] + w * (AT[5] + w * (AT[7] + w * AT[9]))));
-            x - x * (s1 + s2)
-        } else {
-            libm::atan(x)
-        }
+        T::from_fn(|i| {
+            if (7.450_580_596_923_828e-9..0.4375).contains(&ax.get(i)) {
+                r.get(i)
+            } else {
+                libm::atan(x.get(i))
+            }
+        })
     }
 
     #[cfg(test)]
     mod tests {
+        use hardpoint_kinematics::lanes::{F64x2, Lane};
+
+        #[test]
+        fn lanes_bit_identical_to_scalar() {
+            let mut x = -1.0f64;
+            while x <= 1.0 {
+                let v = F64x2::new([x, x * 0.3]);
+                for (i, y) in [x, x * 0.3].into_iter().enumerate() {
+                    assert_eq!(
+                        super::asin_lanes(v).get(i).to_bits(),
+                        libm::asin(y).to_bits()
+                    );
+                    assert_eq!(
+                        super::atan_lanes(v).get(i).to_bits(),
+                        libm::atan(y).to_bits()
+                    );
+                    assert_eq!(super::asin_lanes(y).to_bits(), libm::asin(y).to_bits());
+                    assert_eq!(super::atan_lanes(y).to_bits(), libm::atan(y).to_bits());
+                }
+                x += 1.0 / 1024.0 + 1e-9;
+            }
+        }
+
         #[test]
         fn bit_identical_to_libm() {
             let mut x = -1.0f64;
             while x <= 1.0 {
                 for y in [x, x * 1e-3, x * 1e-8, x * 0.4375, x * 0.5] {
-                    assert_eq!(
-                        super::asin(y).to_bits(),
-                        libm::asin(y).to_bits(),
-                        "asin {y}"
-                    );
-                    assert_eq!(
-                        super::atan(y).to_bits(),
-                        libm::atan(y).to_bits(),
-                        "atan {y}"
-                    );
+                    let (asin, atan) = (super::asin_lanes::<f64>, super::atan_lanes::<f64>);
+                    assert_eq!(asin(y).to_bits(), libm::asin(y).to_bits(), "asin {y}");
+                    assert_eq!(atan(y).to_bits(), libm::atan(y).to_bits(), "atan {y}");
                 }
                 x += 1.0 / 4096.0 + 1e-9;
             }
@@ -271,16 +237,9 @@ mod fdlibm {
                 3.0,
                 f64::NAN,
             ] {
-                assert_eq!(
-                    super::asin(y).to_bits(),
-                    libm::asin(y).to_bits(),
-                    "asin {y}"
-                );
-                assert_eq!(
-                    super::atan(y).to_bits(),
-                    libm::atan(y).to_bits(),
-                    "atan {y}"
-                );
+                let (asin, atan) = (super::asin_lanes::<f64>, super::atan_lanes::<f64>);
+                assert_eq!(asin(y).to_bits(), libm::asin(y).to_bits(), "asin {y}");
+                assert_eq!(atan(y).to_bits(), libm::atan(y).to_bits(), "atan {y}");
             }
         }
     }
@@ -297,21 +256,6 @@ fn anti_factor(axle: Axle, vehicle: &Vehicle, bias: f64) -> Option<f64> {
         Axle::Front => -1.0,
     };
     Some(s * vehicle.wheelbase / vehicle.cg_height * bias * 100.0)
-}
-
-/// One anti-feature from the side-view instant centre `ic` (homogeneous x, z, w).
-#[inline(always)]
-fn anti(ic: &Vector3<f64>, from: &Point, factor: Option<f64>) -> Option<f64> {
-    let Some(factor) = factor else {
-        return Some(0.0);
-    };
-    // Direction from `from` to the IC, scaled by w (its sign cancels in the ratio).
-    let dx = ic.x - ic.z * from.x;
-    let dz = ic.y - ic.z * from.z;
-    if dx.abs() <= PARALLEL_EPS * dz.abs() || dx == 0.0 {
-        return None;
-    }
-    Some(dz / dx * factor)
 }
 
 /// What the characteristics of one corner need besides its poses, computed once per corner.
@@ -451,10 +395,27 @@ impl Context {
         };
         let (du, dd) = (derive(&self.pivots, up), derive(&self.pivots, down));
         let r = &self.reference;
+        let [d, u] = self.eval2(
+            Mode::Roll,
+            [
+                Wheels {
+                    pose: down,
+                    this: &dd,
+                    other_pose: up,
+                    other: &du,
+                },
+                Wheels {
+                    pose: up,
+                    this: &du,
+                    other_pose: down,
+                    other: &dd,
+                },
+            ],
+        );
         Ok([
-            self.eval(Mode::Roll, down, &dd, up, &du),
+            d,
             self.eval(Mode::Roll, &r.pose, &r.derived, &r.pose, &r.derived),
-            self.eval(Mode::Roll, up, &du, down, &dd),
+            u,
         ])
     }
 
@@ -470,6 +431,40 @@ impl Context {
         self.eval(mode, &this.pose, &this.derived, &other.pose, &other.derived)
     }
 
+    /// [`Context::characteristics`] of two positions at once (`[(this, other); 2]`), bit for
+    /// bit what two calls give, for a little more than the price of one: the two are
+    /// computed in the two lanes of [`F64x2`].
+    ///
+    /// ```
+    /// use hardpoint_characteristics::Context;
+    /// use hardpoint_kinematics::{Mode, Suspension};
+    /// let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
+    /// let corner = susp.corner()?;
+    /// let ctx = Context::new(&corner, susp.axle, &susp.vehicle);
+    /// let up = ctx.prepare(&corner.solve_lca3(30.0, 0.0)?);
+    /// let down = ctx.prepare(&corner.solve_lca3(-30.0, 0.0)?);
+    /// let [u, d] = ctx.characteristics_pair(Mode::Roll, [(&up, &down), (&down, &up)]);
+    /// assert_eq!(u, ctx.characteristics(Mode::Roll, &up, &down));
+    /// assert_eq!(d, ctx.characteristics(Mode::Roll, &down, &up));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[inline]
+    pub fn characteristics_pair(
+        &self,
+        mode: Mode,
+        positions: [(&PoseData, &PoseData); 2],
+    ) -> [Characteristics; 2] {
+        self.eval2(
+            mode,
+            positions.map(|(this, other)| Wheels {
+                pose: &this.pose,
+                this: &this.derived,
+                other_pose: &other.pose,
+                other: &other.derived,
+            }),
+        )
+    }
+
     /// [`Context::characteristics`] of a pose and the opposite one, each with its [`Derived`].
     #[inline]
     fn eval(
@@ -480,88 +475,292 @@ impl Context {
         other_pose: &Pose,
         other: &Derived,
     ) -> Characteristics {
-        let a = this.axis;
-        let cp = pose.cp;
-        let cpo = Point::new(other_pose.cp.x, -other_pose.cp.y, other_pose.cp.z);
+        let w = Wheels {
+            pose,
+            this,
+            other_pose,
+            other,
+        };
+        self.finish(&self.eval_lanes::<f64, 1>(mode, [w]), 0)
+    }
+
+    /// Two evaluations at once, in the two lanes of [`F64x2`]: bit for bit two [`Context::eval`].
+    #[inline]
+    fn eval2(&self, mode: Mode, w: [Wheels<'_>; 2]) -> [Characteristics; 2] {
+        let r = self.eval_lanes::<F64x2, 2>(mode, w);
+        [self.finish(&r, 0), self.finish(&r, 1)]
+    }
+
+    /// The characteristics of `N` = `T::LANES` positions, one per lane.
+    #[inline(always)]
+    fn eval_lanes<T: Lane, const N: usize>(&self, mode: Mode, w: [Wheels<'_>; N]) -> Raw<T> {
+        let c = T::splat;
+        let pt = |f: &dyn Fn(&Wheels<'_>) -> Point| V3::<T>::from_fn(|i| f(&w[i]));
+        let a = pt(&|w| w.this.axis);
+        let cp = pt(&|w| w.pose.cp);
+        let ocp = pt(&|w| w.other_pose.cp);
+        let cpo = V3::new(ocp.x, -ocp.y, ocp.z);
+        let lca3 = pt(&|w| w.pose.lca3);
+        let uca3 = pt(&|w| w.pose.uca3);
+        let wcn = pt(&|w| w.pose.wcn);
 
         // Ground frame: x_g = x, z_g = n = (0, ny, nz), y_g = n × x = (0, nz, −ny).
         let (ny, nz) = match mode {
             Mode::Roll => {
                 // n ∝ (0, −d_z, d_y), d = CP − CP_other.
                 let (dy, dz) = (cp.y - cpo.y, cp.z - cpo.z);
-                let inv = 1.0 / (dz * dz + dy * dy).sqrt();
+                let inv = c(1.0) / (dz * dz + dy * dy).sqrt();
                 (-dz * inv, dy * inv)
             }
-            Mode::Bump => (0.0, 1.0),
+            Mode::Bump => (c(0.0), c(1.0)),
         };
         // v·n and v·y_g of a vector v.
-        let dot_n = |v: &Point| v.y * ny + v.z * nz;
-        let dot_yg = |v: &Point| v.y * nz - v.z * ny;
+        let dot_n = |v: &V3<T>| v.y * ny + v.z * nz;
+        let dot_yg = |v: &V3<T>| v.y * nz - v.z * ny;
+        let deg = c(DEGREES);
 
         let a_n = dot_n(&a);
-        let camber = camber_deg(a_n);
-        // With a level ground (always in bump, at the reference in roll) the two cambers agree.
-        let camber_body = if a_n == a.z { camber } else { camber_deg(a.z) };
-        let toe = angle_deg(a.x, dot_yg(&a));
-        let k = pose.uca3 - pose.lca3;
+        let camber = -fdlibm::asin_lanes(a_n) * deg;
+        let camber_body = -fdlibm::asin_lanes(a.z) * deg;
+        let a_yg = dot_yg(&a);
+        let toe = angle_lanes(a.x, a_yg, a.x / a_yg);
+        let k = uca3 - lca3;
         let k_n = dot_n(&k);
         let k_y = dot_yg(&k);
-        let inv_kn = 1.0 / k_n;
-        let caster = angle_deg_inv(-k.x, k_n, inv_kn);
-        let kingpin = angle_deg_inv(-k_y, k_n, inv_kn);
+        let inv_kn = c(1.0) / k_n;
+        let caster = angle_lanes(-k.x, k_n, -k.x * inv_kn);
+        let kingpin = angle_lanes(-k_y, k_n, -k_y * inv_kn);
         // Kingpin axis ∩ ground plane (relative to the CP), and the axis at the wheel centre's
         // height.
-        let lca3_cp = pose.lca3 - cp;
-        let gc = lca3_cp + k * (-dot_n(&lca3_cp) * inv_kn);
-        let wcn_lca3 = pose.wcn - pose.lca3;
-        let wcn_kp = wcn_lca3 - k * (dot_n(&wcn_lca3) * inv_kn);
+        let lca3_cp = lca3 - cp;
+        let gc = lca3_cp + k.scale(-dot_n(&lca3_cp) * inv_kn);
+        let wcn_lca3 = wcn - lca3;
+        let wcn_kp = wcn_lca3 - k.scale(dot_n(&wcn_lca3) * inv_kn);
 
         // Front view: roll centre and front-view swing arm.
-        let x_m = 0.5 * (cp.x + cpo.x);
-        let ic = this.planes.front_ic(x_m);
+        let x_m = c(0.5) * (cp.x + cpo.x);
+        let planes_this = PlaneLanes::<T>::new(&w, |w| &w.this.planes);
+        let planes_other = PlaneLanes::<T>::new(&w, |w| &w.other.planes);
+        let ic = planes_this.front_ic(x_m);
         let ic_o = {
-            let h = other.planes.front_ic(x_m);
-            Vector3::new(-h.x, h.y, h.z)
+            let h = planes_other.front_ic(x_m);
+            V3::new(-h.x, h.y, h.z)
         };
-        let line_this = Vector3::new(cp.y, cp.z, 1.0).cross(&ic);
-        let line_other = Vector3::new(cpo.y, cpo.z, 1.0).cross(&ic_o);
-        let rc = dehomogenise(&line_this.cross(&line_other));
-        let height = |(y, z): (f64, f64)| (y - cp.y) * ny + (z - cp.z) * nz;
-        let fv = dehomogenise(&ic);
+        let line_this = V3::new(cp.y, cp.z, c(1.0)).cross(&ic);
+        let line_other = V3::new(cpo.y, cpo.z, c(1.0)).cross(&ic_o);
+        let rc = Dehomogenised::new(&line_this.cross(&line_other));
+        let fv = Dehomogenised::new(&ic);
 
         // Side view: anti-features and side-view swing arm.
-        let sic = this.planes.side_ic(cp.y);
-        let drive_from = if self.drive_inboard { &pose.wcn } else { &cp };
-        let brake_from = if self.brake_inboard { &pose.wcn } else { &cp };
-        let sv = dehomogenise(&sic);
-
-        Characteristics {
+        let sic = planes_this.side_ic(cp.y);
+        let sv = Dehomogenised::new(&sic);
+        let anti = |inboard: bool| {
+            let from = if inboard { &wcn } else { &cp };
+            // Direction from `from` to the IC, scaled by w (its sign cancels in the ratio).
+            let dx = sic.x - sic.z * from.x;
+            let dz = sic.y - sic.z * from.z;
+            (dx, dz, dz / dx)
+        };
+        let drive = anti(self.drive_inboard);
+        let brake = anti(self.brake_inboard);
+        Raw {
             camber,
             toe,
             caster,
             kingpin,
+            camber_body,
             caster_trail: gc.x,
-            scrub_radius: -dot_yg(&gc),
+            scrub: -dot_yg(&gc),
+            offset: dot_yg(&wcn_kp),
+            half_track: cp.y - c(self.reference_cp.y),
+            wheelbase: c(self.wheelbase_sign) * (cp.x - c(self.reference_cp.x)),
+            wc_travel: wcn.z - c(self.reference_wcn_z),
+            lca3_travel: lca3.z - c(self.reference_lca3_z),
+            cp,
+            ny,
+            nz,
+            rc,
+            fv,
+            sv,
+            drive,
+            brake,
+        }
+    }
+
+    /// The characteristics of lane `i` of `r`: the per-lane decisions (points at infinity,
+    /// vertical side-view lines).
+    #[inline(always)]
+    fn finish<T: Lane>(&self, r: &Raw<T>, i: usize) -> Characteristics {
+        let (cp_x, cp_y, cp_z) = (r.cp.x.get(i), r.cp.y.get(i), r.cp.z.get(i));
+        let (ny, nz) = (r.ny.get(i), r.nz.get(i));
+        let height = |(y, z): (f64, f64)| (y - cp_y) * ny + (z - cp_z) * nz;
+        let anti = |(dx, dz, ratio): (T, T, T), factor: Option<f64>| {
+            let factor = factor?;
+            let (dx, dz) = (dx.get(i), dz.get(i));
+            if dx.abs() <= PARALLEL_EPS * dz.abs() || dx == 0.0 {
+                None
+            } else {
+                Some(ratio.get(i) * factor)
+            }
+        };
+        let anti = |d, factor: Option<f64>| match factor {
+            None => Some(0.0),
+            f => anti(d, f),
+        };
+        let (rc, fv, sv) = (r.rc.get(i), r.fv.get(i), r.sv.get(i));
+        Characteristics {
+            camber: r.camber.get(i),
+            toe: r.toe.get(i),
+            caster: r.caster.get(i),
+            kingpin: r.kingpin.get(i),
+            caster_trail: r.caster_trail.get(i),
+            scrub_radius: r.scrub.get(i),
             roll_centre_height: rc.map(height),
             roll_centre_lateral: rc.map(|(y, _)| y),
-            anti_drive: anti(&sic, drive_from, self.drive_factor),
-            anti_brake: anti(&sic, brake_from, self.brake_factor),
-            half_track_change: cp.y - self.reference_cp.y,
-            wheelbase_change: self.wheelbase_sign * (cp.x - self.reference_cp.x),
+            anti_drive: anti(r.drive, self.drive_factor),
+            anti_brake: anti(r.brake, self.brake_factor),
+            half_track_change: r.half_track.get(i),
+            wheelbase_change: r.wheelbase.get(i),
             lca3_free_radius: self.free[0],
             uca3_free_radius: self.free[1],
             tr2_free_radius: self.free[2],
             lca3_wcn_distance: self.depth[0],
             uca3_wcn_distance: self.depth[1],
             tr2_wcn_distance: self.depth[2],
-            camber_body,
-            kingpin_offset: dot_yg(&wcn_kp),
-            fvsa_length: fv.map(|(y, _)| cp.y - y),
+            camber_body: r.camber_body.get(i),
+            kingpin_offset: r.offset.get(i),
+            fvsa_length: fv.map(|(y, _)| cp_y - y),
             fvsa_height: fv.map(height),
-            svsa_length: sv.map(|(x, _)| x - cp.x),
-            svsa_height: sv.map(|(_, z)| z - cp.z),
-            wheel_centre_travel: pose.wcn.z - self.reference_wcn_z,
-            lca3_travel: pose.lca3.z - self.reference_lca3_z,
+            svsa_length: sv.map(|(x, _)| x - cp_x),
+            svsa_height: sv.map(|(_, z)| z - cp_z),
+            wheel_centre_travel: r.wc_travel.get(i),
+            lca3_travel: r.lca3_travel.get(i),
+        }
+    }
+}
+
+/// The characteristics of every lane before the per-lane decisions of [`Context::finish`].
+struct Raw<T> {
+    camber: T,
+    toe: T,
+    caster: T,
+    kingpin: T,
+    camber_body: T,
+    caster_trail: T,
+    scrub: T,
+    offset: T,
+    half_track: T,
+    wheelbase: T,
+    wc_travel: T,
+    lca3_travel: T,
+    cp: V3<T>,
+    ny: T,
+    nz: T,
+    rc: Dehomogenised<T>,
+    fv: Dehomogenised<T>,
+    sv: Dehomogenised<T>,
+    /// `(dx, dz, dz/dx)` of the side-view line to the IC, for drive and brake.
+    drive: (T, T, T),
+    brake: (T, T, T),
+}
+
+/// `180/π`, as `f64::to_degrees` multiplies by it.
+const DEGREES: f64 = 57.295_779_513_082_32;
+
+/// The two wheels of one position: the modelled pose and the opposite one (its own frame),
+/// each with its [`Derived`].
+#[derive(Clone, Copy)]
+struct Wheels<'a> {
+    pose: &'a Pose,
+    this: &'a Derived,
+    other_pose: &'a Pose,
+    other: &'a Derived,
+}
+
+/// `atan2(y, x)` in degrees in every lane, given `ratio = y / x` (or `y · (1/x)`): for the small
+/// angles of suspension geometry (0 < |y| < x) `atan(ratio)` (fdlibm's, within an ulp of
+/// `atan2`), elsewhere `atan2` itself.
+#[inline(always)]
+fn angle_lanes<T: Lane>(y: T, x: T, ratio: T) -> T {
+    let fast = fdlibm::atan_lanes(ratio) * T::splat(DEGREES);
+    T::from_fn(|i| {
+        let (y, x) = (y.get(i), x.get(i));
+        if x > 0.0 && y.abs() < x {
+            fast.get(i)
+        } else {
+            y.atan2(x) * DEGREES
+        }
+    })
+}
+
+/// The arm planes of every lane.
+struct PlaneLanes<T> {
+    lower: (V3<T>, T),
+    upper: (V3<T>, T),
+}
+
+impl<T: Lane> PlaneLanes<T> {
+    #[inline(always)]
+    fn new<'a, const N: usize>(
+        w: &[Wheels<'a>; N],
+        f: impl Fn(&Wheels<'a>) -> &'a ArmPlanes,
+    ) -> Self {
+        let v = |g: &dyn Fn(&ArmPlanes) -> Vector3<f64>| V3::<T>::from_fn(|i| g(f(&w[i])));
+        let s = |g: &dyn Fn(&ArmPlanes) -> f64| T::from_fn(|i| g(f(&w[i])));
+        PlaneLanes {
+            lower: (v(&|p| p.lower.0), s(&|p| p.lower.1)),
+            upper: (v(&|p| p.upper.0), s(&|p| p.upper.1)),
+        }
+    }
+
+    /// Front-view (body y–z) homogeneous instant centre at the plane `x = x_m`: the lines
+    /// `(n_y, n_z, −(d − n_x x_m))` of the two planes, crossed.
+    #[inline(always)]
+    fn front_ic(&self, x_m: T) -> V3<T> {
+        let ((nl, dl), (nu, du)) = (&self.lower, &self.upper);
+        let l = V3::new(nl.y, nl.z, -(*dl - nl.x * x_m));
+        let u = V3::new(nu.y, nu.z, -(*du - nu.x * x_m));
+        l.cross(&u)
+    }
+
+    /// Side-view (body x–z) homogeneous instant centre at the plane `y = y0`.
+    #[inline(always)]
+    fn side_ic(&self, y0: T) -> V3<T> {
+        let ((nl, dl), (nu, du)) = (&self.lower, &self.upper);
+        let l = V3::new(nl.x, nl.z, -(*dl - nl.y * y0));
+        let u = V3::new(nu.x, nu.z, -(*du - nu.y * y0));
+        l.cross(&u)
+    }
+}
+
+/// Homogeneous 2-D points of every lane with their finite coordinates (computed in all
+/// lanes; a lane at infinity gives `None`).
+struct Dehomogenised<T> {
+    h: V3<T>,
+    x: T,
+    y: T,
+}
+
+impl<T: Lane> Dehomogenised<T> {
+    #[inline(always)]
+    fn new(h: &V3<T>) -> Self {
+        let inv = T::splat(1.0) / h.z;
+        Dehomogenised {
+            h: *h,
+            x: h.x * inv,
+            y: h.y * inv,
+        }
+    }
+
+    /// Lane `i`, or `None` when it is at infinity.
+    #[inline(always)]
+    fn get(&self, i: usize) -> Option<(f64, f64)> {
+        let (hx, hy, hz) = (self.h.x.get(i), self.h.y.get(i), self.h.z.get(i));
+        let scale = hx.abs().max(hy.abs());
+        if hz.abs() <= PARALLEL_EPS * scale || hz == 0.0 {
+            None
+        } else {
+            Some((self.x.get(i), self.y.get(i)))
         }
     }
 }

@@ -33,6 +33,10 @@ pub trait Lane:
     fn sqrt(self) -> Self;
     /// Lane `i`.
     fn get(self, i: usize) -> f64;
+    /// Lane `i` is `f(i)`.
+    fn from_fn(f: impl FnMut(usize) -> f64) -> Self;
+    /// Lane-wise absolute value.
+    fn abs(self) -> Self;
     /// Whether some lane is negative or NaN (a discriminant without a real root).
     fn any_negative_or_nan(self) -> bool;
     /// Whether some lane is zero.
@@ -54,6 +58,14 @@ impl Lane for f64 {
         self
     }
     #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        f(0)
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        f64::abs(self)
+    }
+    #[inline(always)]
     fn any_negative_or_nan(self) -> bool {
         self.is_nan() || self < 0.0
     }
@@ -63,9 +75,24 @@ impl Lane for f64 {
     }
 }
 
-/// Two `f64` lanes.
+/// Two `f64` lanes, in one SSE2 register on x86-64 (`wide::f64x2`, which nalgebra already
+/// depends on; NEON on aarch64, plain arrays elsewhere).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct F64x2(pub [f64; 2]);
+pub struct F64x2(wide::f64x2);
+
+impl F64x2 {
+    /// Lanes from an array.
+    #[inline(always)]
+    pub fn new(a: [f64; 2]) -> Self {
+        F64x2(wide::f64x2::new(a))
+    }
+
+    /// The lanes as an array.
+    #[inline(always)]
+    pub fn to_array(self) -> [f64; 2] {
+        self.0.to_array()
+    }
+}
 
 macro_rules! binop {
     ($tr:ident, $f:ident, $op:tt) => {
@@ -73,7 +100,7 @@ macro_rules! binop {
             type Output = F64x2;
             #[inline(always)]
             fn $f(self, o: F64x2) -> F64x2 {
-                F64x2([self.0[0] $op o.0[0], self.0[1] $op o.0[1]])
+                F64x2(self.0 $op o.0)
             }
         }
     };
@@ -85,9 +112,10 @@ binop!(Div, div, /);
 
 impl Neg for F64x2 {
     type Output = F64x2;
+    /// The sign bit flipped, exactly as scalar negation (also for zeros and NaN).
     #[inline(always)]
     fn neg(self) -> F64x2 {
-        F64x2([-self.0[0], -self.0[1]])
+        F64x2(self.0 ^ wide::f64x2::splat(-0.0))
     }
 }
 
@@ -95,23 +123,34 @@ impl Lane for F64x2 {
     const LANES: usize = 2;
     #[inline(always)]
     fn splat(x: f64) -> Self {
-        F64x2([x, x])
+        F64x2(wide::f64x2::splat(x))
     }
     #[inline(always)]
     fn sqrt(self) -> Self {
-        F64x2([self.0[0].sqrt(), self.0[1].sqrt()])
+        F64x2(self.0.sqrt())
     }
     #[inline(always)]
     fn get(self, i: usize) -> f64 {
-        self.0[i]
+        self.0.to_array()[i]
+    }
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        let a = f(0);
+        F64x2::new([a, f(1)])
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        F64x2(self.0.abs())
     }
     #[inline(always)]
     fn any_negative_or_nan(self) -> bool {
-        self.0[0].any_negative_or_nan() | self.0[1].any_negative_or_nan()
+        let [a, b] = self.to_array();
+        a.any_negative_or_nan() | b.any_negative_or_nan()
     }
     #[inline(always)]
     fn any_zero(self) -> bool {
-        (self.0[0] == 0.0) | (self.0[1] == 0.0)
+        let [a, b] = self.to_array();
+        (a == 0.0) | (b == 0.0)
     }
 }
 
@@ -137,6 +176,16 @@ impl<T: Lane> V3<T> {
     #[inline(always)]
     pub fn splat(p: &Point) -> Self {
         V3::new(T::splat(p.x), T::splat(p.y), T::splat(p.z))
+    }
+
+    /// Lane `i` is `f(i)` (`f` is called once per lane and component).
+    #[inline(always)]
+    pub fn from_fn(f: impl Fn(usize) -> Point) -> Self {
+        V3::new(
+            T::from_fn(|i| f(i).x),
+            T::from_fn(|i| f(i).y),
+            T::from_fn(|i| f(i).z),
+        )
     }
 
     /// Lane `i` as a point.
@@ -179,9 +228,9 @@ impl V3<F64x2> {
     #[inline(always)]
     pub fn from_lanes(p: [[f64; 3]; 2]) -> Self {
         V3::new(
-            F64x2([p[0][0], p[1][0]]),
-            F64x2([p[0][1], p[1][1]]),
-            F64x2([p[0][2], p[1][2]]),
+            F64x2::new([p[0][0], p[1][0]]),
+            F64x2::new([p[0][1], p[1][1]]),
+            F64x2::new([p[0][2], p[1][2]]),
         )
     }
 }

@@ -614,7 +614,7 @@ impl Corner {
         if (t[0] == 0.0 && rack[0] == 0.0) || (t[1] == 0.0 && rack[1] == 0.0) {
             return single();
         }
-        match self.pose_lanes(F64x2(t), F64x2(rack)) {
+        match self.pose_lanes(F64x2::new(t), F64x2::new(rack)) {
             Ok(p) => [Ok(p.get(0, t[0], rack[0])), Ok(p.get(1, t[1], rack[1]))],
             // One lane does not assemble: let the single solve say which joint, for each.
             Err(_) => single(),
