@@ -98,17 +98,18 @@ pub struct Play {
 }
 
 /// Frame-time statistics of [`HardpointApp::show`] (and of the whole frame under eframe).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct FrameStats {
     /// Last UI build time (ms).
     pub last_ms: f64,
     /// Exponential average of the UI build time (ms).
     pub avg_ms: f64,
-    /// Largest UI build time of the last ~2 s (ms).
+    /// Largest UI build time of the last 120 frames (ms).
     pub peak_ms: f64,
     /// eframe's CPU time of the last whole frame (ms: UI, tessellation, submission).
     pub cpu_ms: Option<f64>,
     frames: u64,
+    recent: std::collections::VecDeque<f64>,
 }
 
 impl FrameStats {
@@ -120,8 +121,16 @@ impl FrameStats {
         } else {
             0.9 * self.avg_ms + 0.1 * ms
         };
-        // Peak decays so a single slow frame does not stick.
-        self.peak_ms = (self.peak_ms * 0.99).max(ms);
+        if self.recent.len() == 120 {
+            self.recent.pop_front();
+        }
+        self.recent.push_back(ms);
+        self.peak_ms = self.recent.iter().copied().fold(0.0, f64::max);
+    }
+
+    /// Forgets the history (e.g. the slow first frames that build the font atlas).
+    pub fn reset(&mut self) {
+        *self = FrameStats::default();
     }
 }
 
@@ -188,6 +197,8 @@ pub struct HardpointApp {
     pub recent: RecentFiles,
     /// UI timings.
     pub stats: FrameStats,
+    /// Show the frame-time counter in the menu bar (off for reproducible snapshots).
+    pub show_frame_time: bool,
     pub(crate) dialog: Option<Dialog>,
     pub(crate) messages: Vec<Message>,
     pub(crate) allow_close: bool,
@@ -230,6 +241,7 @@ impl HardpointApp {
             baseline: None,
             recent,
             stats: FrameStats::default(),
+            show_frame_time: true,
             dialog: None,
             messages: vec![],
             allow_close: false,
@@ -542,6 +554,9 @@ impl HardpointApp {
                 ui.label(RichText::new("• unsaved changes").color(Color32::from_rgb(255, 200, 90)))
                     .on_hover_text("the editor differs from the file; Ctrl+S saves");
             }
+            if !self.show_frame_time {
+                return;
+            }
             ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                 let s = &self.stats;
                 let text = match s.cpu_ms {
@@ -639,6 +654,7 @@ impl HardpointApp {
             let travel = ui
                 .add(
                     egui::Slider::new(&mut self.motion.travel, -r..=r)
+                        .clamping(egui::SliderClamping::Edits)
                         .suffix(" mm")
                         .fixed_decimals(1),
                 )
@@ -663,6 +679,7 @@ impl HardpointApp {
                 let resp = ui
                     .add(
                         egui::Slider::new(&mut roll, lo..=hi)
+                            .clamping(egui::SliderClamping::Never)
                             .suffix("°")
                             .fixed_decimals(2),
                     )
@@ -689,6 +706,7 @@ impl HardpointApp {
             let steer = ui
                 .add(
                     egui::Slider::new(&mut self.motion.steer, -s..=s)
+                        .clamping(egui::SliderClamping::Edits)
                         .suffix(" mm")
                         .fixed_decimals(1),
                 )

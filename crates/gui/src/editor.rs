@@ -148,6 +148,13 @@ impl HardpointApp {
     }
 
     fn general(&mut self, ui: &mut Ui, changed: &mut bool) {
+        let error = self.doc.error.clone();
+        let err = |key: &str| {
+            error
+                .as_ref()
+                .filter(|e| e.key.as_deref() == Some(key))
+                .map(|e| e.message.clone())
+        };
         let d = &mut self.doc.draft;
         egui::Grid::new("general-grid")
             .num_columns(2)
@@ -169,7 +176,9 @@ impl HardpointApp {
                 ui.label("wheel radius (mm)");
                 number(ui, &mut d.wheel.radius, 0.5, "wheel radius", changed);
                 ui.end_row();
+                row_error(ui, err("wheel.radius"));
                 optional(ui, "tyre width (mm)", &mut d.wheel.width, 180.0, changed);
+                row_error(ui, err("wheel.width"));
                 optional(
                     ui,
                     "rim inner radius (mm)",
@@ -177,13 +186,16 @@ impl HardpointApp {
                     115.0,
                     changed,
                 );
+                row_error(ui, err("wheel.rim_radius"));
 
                 ui.label("wheelbase (mm)");
                 number(ui, &mut d.vehicle.wheelbase, 1.0, "wheelbase", changed);
                 ui.end_row();
+                row_error(ui, err("vehicle.wheelbase"));
                 ui.label("CG height (mm)");
                 number(ui, &mut d.vehicle.cg_height, 1.0, "CG height", changed);
                 ui.end_row();
+                row_error(ui, err("vehicle.cg_height"));
                 ui.label("drive bias (0..1)");
                 ui.horizontal(|ui| {
                     number(ui, &mut d.vehicle.drive_bias, 0.01, "drive bias", changed);
@@ -195,6 +207,7 @@ impl HardpointApp {
                         .changed();
                 });
                 ui.end_row();
+                row_error(ui, err("vehicle.drive_bias"));
                 ui.label("brake bias (0..1)");
                 ui.horizontal(|ui| {
                     number(ui, &mut d.vehicle.brake_bias, 0.01, "brake bias", changed);
@@ -204,20 +217,8 @@ impl HardpointApp {
                         .changed();
                 });
                 ui.end_row();
+                row_error(ui, err("vehicle.brake_bias"));
             });
-        for key in [
-            "wheel.radius",
-            "wheel.width",
-            "wheel.rim_radius",
-            "vehicle.wheelbase",
-            "vehicle.cg_height",
-            "vehicle.drive_bias",
-            "vehicle.brake_bias",
-        ] {
-            if let Some(m) = self.doc.error_for(key) {
-                error_line(ui, Some(&format!("{key}: {m}")));
-            }
-        }
     }
 
     fn frame(&mut self, ui: &mut Ui, changed: &mut bool) {
@@ -259,6 +260,7 @@ impl HardpointApp {
     }
 
     fn analysis_settings(&mut self, ui: &mut Ui, changed: &mut bool) {
+        let travel_error = self.doc.error_for("analysis.travel").map(str::to_string);
         let a = &mut self.doc.draft.analysis;
         egui::Grid::new("analysis-grid")
             .num_columns(2)
@@ -267,6 +269,7 @@ impl HardpointApp {
                 ui.label("travel ± (mm)");
                 number(ui, &mut a.travel, 0.5, "analysis travel", changed);
                 ui.end_row();
+                row_error(ui, travel_error.clone());
                 ui.label("travel measured at");
                 let before = a.travel_at;
                 egui::ComboBox::from_id_salt("travel-at")
@@ -298,9 +301,15 @@ impl HardpointApp {
                 *changed |= a.mode != before;
                 ui.end_row();
             });
-        if let Some(m) = self.doc.error_for("analysis.travel") {
-            error_line(ui, Some(&format!("analysis.travel: {m}")));
-        }
+    }
+}
+
+/// The library's error for the row above, in the value column.
+fn row_error(ui: &mut Ui, msg: Option<String>) {
+    if let Some(m) = msg {
+        ui.label("");
+        ui.label(RichText::new(format!("✖ {m}")).color(ERROR));
+        ui.end_row();
     }
 }
 

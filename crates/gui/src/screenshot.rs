@@ -67,6 +67,12 @@ pub fn settle(harness: &mut Harness<'_, HardpointApp>, frames: usize) {
 pub fn write(app: HardpointApp, size: Vec2, out: &Path) -> Result<(), String> {
     let mut h = harness(app, size, render_state()?);
     settle(&mut h, 8);
+    // The frame-time counter in the picture should show steady frames, not the first ones
+    // that lay out every font.
+    h.state_mut().stats.reset();
+    for _ in 0..20 {
+        h.step();
+    }
     let image = h.render()?;
     image
         .save(out)

@@ -1,0 +1,282 @@
+//! The real UI driven headless with egui_kittest: every expectation is the library's value.
+
+use eframe::egui::{self, Vec2, accesskit::Role};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use hardpoint_characteristics::curves::Key;
+use hardpoint_characteristics::{Analyzer, Characteristic};
+use hardpoint_gui::analysis::fmt_value;
+use hardpoint_gui::document::{Document, RecentFiles};
+use hardpoint_gui::files::{Dialog, PendingAction};
+use hardpoint_gui::{HardpointApp, View};
+use hardpoint_kinematics::{Hardpoint, Suspension};
+
+fn harness(app: HardpointApp) -> Harness<'static, HardpointApp> {
+    Harness::builder()
+        .with_size(Vec2::new(1600.0, 1000.0))
+        .build_ui_state(|ui, app: &mut HardpointApp| app.show(ui), app)
+}
+
+fn example() -> Harness<'static, HardpointApp> {
+    harness(HardpointApp::example())
+}
+
+fn library_kingpin(susp: &Suspension, travel: f64) -> f64 {
+    let a = &susp.analysis;
+    Analyzer::new(susp)
+        .unwrap()
+        .position(travel, 0.0, a.mode, a.travel_at)
+        .unwrap()
+        .characteristics
+        .kingpin
+}
+
+const CAMBER: Key = Key::Characteristic(Characteristic::Camber);
+const KINGPIN: Key = Key::Characteristic(Characteristic::Kingpin);
+
+#[test]
+fn editing_a_hardpoint_updates_the_table_with_the_library_value() {
+    let mut h = example();
+    h.run();
+    let before = library_kingpin(&hardpoint_gui::document::example(), 0.0);
+    assert!(
+        h.query_all_by_label(&fmt_value(KINGPIN, Some(before)))
+            .count()
+            >= 1
+    );
+
+    // Lower the upper ball joint by 10 mm (SAE: z down, so +10).
+    let z = hardpoint_gui::document::example().hardpoints[Hardpoint::Uca3].z + 10.0;
+    h.get_by_label("UCA3 z").set_value_accesskit(z);
+    h.run();
+
+    let app = h.state();
+    assert_eq!(app.doc.draft.hardpoints[Hardpoint::Uca3].z, z);
+    assert!(app.doc.error.is_none(), "{:?}", app.doc.error);
+    assert!(app.doc.is_dirty());
+    let mut want_susp = hardpoint_gui::document::example();
+    want_susp.hardpoints[Hardpoint::Uca3].z = z;
+    let want = library_kingpin(&want_susp, 0.0);
+    assert!(
+        (want - before).abs() > 0.1,
+        "the edit changes the kingpin inclination"
+    );
+    let shown = app
+        .current()
+        .unwrap()
+        .as_ref()
+        .unwrap()
+        .position
+        .characteristics
+        .kingpin;
+    assert_eq!(shown, want);
+    // The table shows it (reference and now columns) and no longer the old value.
+    assert!(
+        h.query_all_by_label(&fmt_value(KINGPIN, Some(want)))
+            .count()
+            >= 2
+    );
+    assert!(
+        h.query_by_label(&fmt_value(KINGPIN, Some(before)))
+            .is_none()
+    );
+}
+
+#[test]
+fn moving_the_travel_slider_moves_the_3d_pose_and_the_table() {
+    let mut h = example();
+    h.run();
+    h.get_by_role_and_label(Role::Slider, "travel")
+        .set_value_accesskit(17.5);
+    h.run();
+    let app = h.state();
+    assert_eq!(app.motion.travel, 17.5);
+    let susp = hardpoint_gui::document::example();
+    let a = &susp.analysis;
+    let lib = Analyzer::new(&susp)
+        .unwrap()
+        .position(17.5, 0.0, a.mode, a.travel_at)
+        .unwrap();
+    // The 3D view's LCA3 and WCN are the library's pose (file frame).
+    for (hp, p) in [
+        (Hardpoint::Lca3, lib.pose.lca3),
+        (Hardpoint::Wcn, lib.pose.wcn),
+    ] {
+        let m = app
+            .scene()
+            .markers
+            .iter()
+            .find(|m| m.hardpoint == Some(hp))
+            .unwrap();
+        assert_eq!(m.file, susp.to_file_frame(&p), "{hp}");
+    }
+    // The opposite corner is drawn at the opposite travel (roll mode).
+    let other = app
+        .scene()
+        .markers
+        .iter()
+        .find(|m| m.name == "LCA3 (opposite)")
+        .unwrap();
+    let mirrored =
+        hardpoint_kinematics::Point::new(lib.other.lca3.x, -lib.other.lca3.y, lib.other.lca3.z);
+    assert_eq!(other.file, susp.to_file_frame(&mirrored));
+    // The "now" column shows the library's camber at 17.5 mm.
+    h.get_by_label(&fmt_value(CAMBER, Some(lib.characteristics.camber)));
+}
+
+#[test]
+fn an_invalid_entry_shows_the_library_error_and_the_app_keeps_running() {
+    let mut h = example();
+    h.run();
+    h.get_by_label("wheel radius").set_value_accesskit(-5.0);
+    h.run();
+    {
+        let app = h.state();
+        let e = app.doc.error.as_ref().expect("negative radius is an error");
+        assert_eq!(e.key.as_deref(), Some("wheel.radius"));
+    }
+    // In the banner (with the key) and next to the field.
+    h.get_by_label_contains("✖ wheel.radius: must be > 0 mm, got -5");
+    h.get_by_label("✖ must be > 0 mm, got -5");
+
+    // A geometry error: SPN outboard of WCN. The library names WCN; its row shows it.
+    h.get_by_label("wheel radius").set_value_accesskit(210.0);
+    h.run();
+    assert!(h.state().doc.error.is_none());
+    h.get_by_label("SPN y").set_value_accesskit(-650.0);
+    h.run();
+    let msg = h.state().doc.error.as_ref().unwrap().message.clone();
+    assert!(msg.contains("SPN must be inboard of WCN"), "{msg}");
+    assert_eq!(h.query_all_by_label_contains(&msg).count(), 2);
+    assert_eq!(h.query_all_by_label(&format!("✖ {msg}")).count(), 1);
+    // The views keep the last valid geometry and the sliders keep working.
+    h.get_by_role_and_label(Role::Slider, "travel")
+        .set_value_accesskit(10.0);
+    h.run();
+    assert!(matches!(h.state().current(), Some(Ok(_))));
+    // Fixing the entry clears the error.
+    h.get_by_label("SPN y").set_value_accesskit(-595.5);
+    h.run();
+    assert!(h.state().doc.error.is_none());
+    assert!(!h.state().doc.is_dirty());
+}
+
+#[test]
+fn unsaved_changes_are_not_lost_silently() {
+    let mut h = example();
+    h.run();
+    h.get_by_label("LCA3 x").set_value_accesskit(-2130.0);
+    h.run();
+    assert!(h.state().doc.is_dirty());
+    h.state_mut().request(PendingAction::Example);
+    h.run();
+    h.get_by_label("Unsaved changes");
+    h.get_by_label("Cancel").click();
+    h.run();
+    assert!(h.state().dialog().is_none());
+    assert_eq!(h.state().doc.draft.hardpoints[Hardpoint::Lca3].x, -2130.0);
+
+    // Closing the window asks too.
+    h.input_mut()
+        .viewports
+        .entry(egui::ViewportId::ROOT)
+        .or_default()
+        .events
+        .push(egui::ViewportEvent::Close);
+    h.run();
+    assert!(matches!(
+        h.state().dialog(),
+        Some(Dialog::Unsaved {
+            action: PendingAction::Quit,
+            ..
+        })
+    ));
+    assert!(!h.state().is_closing());
+    h.get_by_label("Discard changes").click();
+    h.run();
+    assert!(h.state().is_closing());
+}
+
+#[test]
+fn save_as_and_open_through_the_dialogs() {
+    let dir = std::env::temp_dir().join(format!("hardpoint-gui-ui-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("edited.toml");
+    let _ = std::fs::remove_file(&file);
+    let mut app = HardpointApp::new(
+        Document::example(),
+        RecentFiles {
+            store: Some(dir.join("recent.txt")),
+            files: vec![],
+        },
+    );
+    app.view = View::Analysis;
+    let mut h = harness(app);
+    h.run();
+    h.get_by_label("wheelbase").set_value_accesskit(1600.0);
+    h.run();
+    h.state_mut().save_as_dialog(None);
+    h.run();
+    let path = h.get_by_label("path");
+    path.focus();
+    path.set_text_value_accesskit(&file.display().to_string());
+    h.run();
+    h.get_by_label("Save").click();
+    h.run();
+    assert!(h.state().dialog().is_none(), "{:?}", h.state().dialog());
+    assert!(!h.state().doc.is_dirty());
+    let back = Suspension::load(&file).unwrap();
+    assert_eq!(back.vehicle.wheelbase, 1600.0);
+    assert_eq!(h.state().recent.files.len(), 1);
+
+    // Opening a broken file shows the library's message with line and key, and keeps the
+    // document.
+    let bad = dir.join("bad.toml");
+    let text = std::fs::read_to_string(&file)
+        .unwrap()
+        .replace("radius = 210.0", "radius = -1.0");
+    std::fs::write(&bad, text).unwrap();
+    h.state_mut().request(PendingAction::OpenDialog);
+    h.run();
+    let path = h.get_by_label("path");
+    path.focus();
+    path.set_text_value_accesskit(&bad.display().to_string());
+    h.run();
+    h.get_by_label("Open").click();
+    h.run();
+    h.get_by_label_contains("wheel.radius: must be > 0 mm");
+    assert_eq!(h.state().doc.path.as_deref(), Some(file.as_path()));
+    h.get_by_label("Cancel").click();
+    h.run();
+    assert!(h.state().dialog().is_none());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn curves_view_plots_and_checks_the_outer_wheel() {
+    let mut app = HardpointApp::example();
+    app.view = View::Curves;
+    let mut h = harness(app);
+    h.run();
+    // The camber grid runs in the background; wait for it (bounded).
+    let t = std::time::Instant::now();
+    while h.state().camber_check().is_none() && t.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+    let check = h
+        .state()
+        .camber_check()
+        .expect("the check finishes")
+        .clone();
+    assert!(!check.is_positive());
+    h.get_by_label_contains("The outer wheel keeps negative camber");
+    // Pin a baseline, edit, and the baseline column appears in the analysis view.
+    h.get_by_label("📌 Pin current").click();
+    h.run();
+    assert!(h.state().baseline.is_some());
+    h.state_mut().view = View::Analysis;
+    h.run();
+    h.get_by_label("baseline");
+}
