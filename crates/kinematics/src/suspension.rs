@@ -498,7 +498,7 @@ impl Suspension {
             hardpoints,
             analysis,
         };
-        s.corner().map_err(|e| {
+        let corner = s.corner().map_err(|e| {
             let hp = geometry_hardpoint(&e);
             FileError::at(
                 file,
@@ -508,6 +508,15 @@ impl Suspension {
                 e.to_string(),
             )
         })?;
+        if let Some((h, msg)) = implausible(&corner) {
+            return Err(FileError::at(
+                file,
+                text,
+                Some(raw.hardpoints.all()[h.index()].span()),
+                Some(format!("hardpoints.{h}")),
+                msg,
+            ));
+        }
         Ok(s)
     }
 
@@ -652,6 +661,49 @@ fn toml_quote(s: &str) -> String {
     }
     out.push('"');
     out
+}
+
+/// Reference geometries the solver assembles but whose characteristics are not defined (found
+/// by fuzzing suspension files): a spin axis far from lateral (a wheel lying flat gave an
+/// infinite contact patch, one facing forward a contact patch on the centreline and NaN
+/// camber), a kingpin axis far from vertical (one parallel to the ground gave an infinite
+/// trail), a contact patch on or beyond the centreline (no roll ground plane). Real corners are
+/// nowhere near these limits (VulpesR: spin axis 1.7° from lateral, kingpin 11° from vertical).
+fn implausible(corner: &Corner) -> Option<(Hardpoint, String)> {
+    use Hardpoint::*;
+    let hp = corner.reference();
+    let spin = (hp[Wcn] - hp[Spn]).normalize();
+    // Within 60° of the lateral axis, outboard.
+    if !(spin.y >= 0.5) {
+        return Some((
+            Spn,
+            format!(
+                "the spin axis SPN → WCN is {:.1}° from the lateral axis (at most 60°): the wheel must stand roughly upright and face sideways",
+                spin.y.clamp(-1.0, 1.0).acos().to_degrees()
+            ),
+        ));
+    }
+    let k = (hp[Uca3] - hp[Lca3]).normalize();
+    if !(k.z >= 0.5) {
+        return Some((
+            Uca3,
+            format!(
+                "the kingpin axis LCA3 → UCA3 is {:.1}° from the vertical (at most 60°): UCA3 must lie above LCA3",
+                k.z.clamp(-1.0, 1.0).acos().to_degrees()
+            ),
+        ));
+    }
+    let cp = corner.reference_pose().cp;
+    if !(cp.y >= MIN_LENGTH && cp.x.is_finite() && cp.z.is_finite()) {
+        return Some((
+            Wcn,
+            format!(
+                "the contact patch is {} mm from the vehicle centreline, on or beyond it: the wheel must be outboard of the centreline",
+                cp.y
+            ),
+        ));
+    }
+    None
 }
 
 /// The first hardpoint a geometry error names, to point the user at its line.

@@ -129,3 +129,58 @@ fn near_vertical_spin_axis_gives_a_finite_contact_patch() {
         }
     }
 }
+
+/// `pose_solver` (and the same geometries in files): corners that assemble at the reference
+/// but whose characteristics are undefined there. A spin axis far from lateral (a flat wheel:
+/// infinite contact patch; a wheel facing forward with its contact patch on the centreline:
+/// NaN camber), a kingpin axis far from vertical (parallel to the ground: infinite trail), a
+/// contact patch beyond the centreline. Suspension files reject them, naming the hardpoint.
+#[test]
+fn files_with_undefined_reference_characteristics_are_rejected() {
+    let cases = [
+        // SPN below WCN: the spin axis is vertical, the wheel lies flat.
+        (
+            "SPN  = [-2143.6, -595.5, -219.34]",
+            "SPN  = [-2143.6, -620.49, -20.0]",
+            "hardpoints.SPN",
+            "spin axis",
+        ),
+        // SPN ahead of WCN: the wheel faces forward.
+        (
+            "SPN  = [-2143.6, -595.5, -219.34]",
+            "SPN  = [-2043.6, -620.0, -220.07]",
+            "hardpoints.SPN",
+            "spin axis",
+        ),
+        // UCA3 below LCA3 (SAE: z down): the kingpin points down.
+        (
+            "UCA3 = [-2153.0, -578.0, -315.0]",
+            "UCA3 = [-2153.0, -578.0, 35.0]",
+            "hardpoints.UCA3",
+            "kingpin axis",
+        ),
+    ];
+    for (from, to, key, what) in cases {
+        assert!(VULPES.contains(from), "{from}");
+        let text = VULPES
+            .replacen(from, to, 1)
+            .replacen("rim_radius = 115.0", "", 1);
+        let e = load(&text).expect_err(to);
+        assert!(e.contains(key) && e.contains(what), "{to}: {e}");
+    }
+    // A wheel so large, with 22° of positive camber, that its contact patch is beyond the
+    // centreline.
+    let text = VULPES
+        .replacen(
+            "SPN  = [-2143.6, -595.5, -219.34]",
+            "SPN  = [-2143.6, -595.5, -230.0]",
+            1,
+        )
+        .replacen("radius = 210.0", "radius = 5000.0", 1)
+        .replacen("rim_radius = 115.0", "", 1);
+    let e = load(&text).unwrap_err();
+    assert!(
+        e.contains("hardpoints.WCN") && e.contains("contact patch"),
+        "{e}"
+    );
+}
