@@ -674,7 +674,7 @@ fn implausible(corner: &Corner) -> Option<(Hardpoint, String)> {
     let hp = corner.reference();
     let spin = (hp[Wcn] - hp[Spn]).normalize();
     // Within 60° of the lateral axis, outboard.
-    if !(spin.y >= 0.5) {
+    if spin.y.is_nan() || spin.y < 0.5 {
         return Some((
             Spn,
             format!(
@@ -684,7 +684,7 @@ fn implausible(corner: &Corner) -> Option<(Hardpoint, String)> {
         ));
     }
     let k = (hp[Uca3] - hp[Lca3]).normalize();
-    if !(k.z >= 0.5) {
+    if k.z.is_nan() || k.z < 0.5 {
         return Some((
             Uca3,
             format!(
