@@ -160,6 +160,9 @@ mod fdlibm {
         let q = c(1.0) + z * (c(Q_S1) + z * (c(Q_S2) + z * (c(Q_S3) + z * c(Q_S4))));
         let r = x + x * (p / q);
         let ax = x.abs();
+        if ax.all_ge(c(1.490_116_119_384_765_6e-8)) && ax.all_lt(c(0.5)) {
+            return r;
+        }
         T::from_fn(|i| {
             if (1.490_116_119_384_765_6e-8..0.5).contains(&ax.get(i)) {
                 r.get(i)
@@ -182,6 +185,9 @@ mod fdlibm {
         let s2 = w * (c(AT[1]) + w * (c(AT[3]) + w * (c(AT[5]) + w * (c(AT[7]) + w * c(AT[9])))));
         let r = x - x * (s1 + s2);
         let ax = x.abs();
+        if ax.all_ge(c(7.450_580_596_923_828e-9)) && ax.all_lt(c(0.4375)) {
+            return r;
+        }
         T::from_fn(|i| {
             if (7.450_580_596_923_828e-9..0.4375).contains(&ax.get(i)) {
                 r.get(i)
@@ -554,15 +560,23 @@ impl Context {
         // Side view: anti-features and side-view swing arm.
         let sic = planes_this.side_ic(cp.y);
         let sv = Dehomogenised::new(&sic);
-        let anti = |inboard: bool| {
+        let anti = |inboard: bool, factor: Option<f64>| {
             let from = if inboard { &wcn } else { &cp };
             // Direction from `from` to the IC, scaled by w (its sign cancels in the ratio).
             let dx = sic.x - sic.z * from.x;
             let dz = sic.y - sic.z * from.z;
-            (dx, dz, dz / dx)
+            // A vertical line (no anti-feature) where |dx| ≤ ε |dz|, decided lane by lane
+            // unless no lane comes near it.
+            let all_ok = (c(PARALLEL_EPS) * dz.abs()).all_lt(dx.abs());
+            Anti {
+                dx,
+                dz,
+                value: dz / dx * c(factor.unwrap_or(0.0)),
+                all_ok,
+            }
         };
-        let drive = anti(self.drive_inboard);
-        let brake = anti(self.brake_inboard);
+        let drive = anti(self.drive_inboard, self.drive_factor);
+        let brake = anti(self.brake_inboard, self.brake_factor);
         Raw {
             camber,
             toe,
@@ -594,18 +608,21 @@ impl Context {
         let (cp_x, cp_y, cp_z) = (r.cp.x.get(i), r.cp.y.get(i), r.cp.z.get(i));
         let (ny, nz) = (r.ny.get(i), r.nz.get(i));
         let height = |(y, z): (f64, f64)| (y - cp_y) * ny + (z - cp_z) * nz;
-        let anti = |(dx, dz, ratio): (T, T, T), factor: Option<f64>| {
-            let factor = factor?;
-            let (dx, dz) = (dx.get(i), dz.get(i));
+        let anti = |a: &Anti<T>, factor: Option<f64>| {
+            factor?;
+            if a.all_ok {
+                return Some(a.value.get(i));
+            }
+            let (dx, dz) = (a.dx.get(i), a.dz.get(i));
             if dx.abs() <= PARALLEL_EPS * dz.abs() || dx == 0.0 {
                 None
             } else {
-                Some(ratio.get(i) * factor)
+                Some(a.value.get(i))
             }
         };
-        let anti = |d, factor: Option<f64>| match factor {
+        let anti = |a, factor: Option<f64>| match factor {
             None => Some(0.0),
-            f => anti(d, f),
+            f => anti(a, f),
         };
         let (rc, fv, sv) = (r.rc.get(i), r.fv.get(i), r.sv.get(i));
         Characteristics {
@@ -617,8 +634,8 @@ impl Context {
             scrub_radius: r.scrub.get(i),
             roll_centre_height: rc.map(height),
             roll_centre_lateral: rc.map(|(y, _)| y),
-            anti_drive: anti(r.drive, self.drive_factor),
-            anti_brake: anti(r.brake, self.brake_factor),
+            anti_drive: anti(&r.drive, self.drive_factor),
+            anti_brake: anti(&r.brake, self.brake_factor),
             half_track_change: r.half_track.get(i),
             wheelbase_change: r.wheelbase.get(i),
             lca3_free_radius: self.free[0],
@@ -659,9 +676,18 @@ struct Raw<T> {
     rc: Dehomogenised<T>,
     fv: Dehomogenised<T>,
     sv: Dehomogenised<T>,
-    /// `(dx, dz, dz/dx)` of the side-view line to the IC, for drive and brake.
-    drive: (T, T, T),
-    brake: (T, T, T),
+    drive: Anti<T>,
+    brake: Anti<T>,
+}
+
+/// One anti-feature in every lane: the side-view line from the CP or WCN to the IC.
+struct Anti<T> {
+    dx: T,
+    dz: T,
+    /// `dz/dx · factor`.
+    value: T,
+    /// No lane is (near) vertical.
+    all_ok: bool,
 }
 
 /// `180/π`, as `f64::to_degrees` multiplies by it.
@@ -683,6 +709,9 @@ struct Wheels<'a> {
 #[inline(always)]
 fn angle_lanes<T: Lane>(y: T, x: T, ratio: T) -> T {
     let fast = fdlibm::atan_lanes(ratio) * T::splat(DEGREES);
+    if T::splat(0.0).all_lt(x) && y.abs().all_lt(x) {
+        return fast;
+    }
     T::from_fn(|i| {
         let (y, x) = (y.get(i), x.get(i));
         if x > 0.0 && y.abs() < x {
@@ -739,22 +768,31 @@ struct Dehomogenised<T> {
     h: V3<T>,
     x: T,
     y: T,
+    /// Every lane is finite (decided with vector compares; else lane by lane).
+    all_finite: bool,
 }
 
 impl<T: Lane> Dehomogenised<T> {
     #[inline(always)]
     fn new(h: &V3<T>) -> Self {
         let inv = T::splat(1.0) / h.z;
+        // |h_z| > ε max(|h_x|, |h_y|) in every lane (false for NaN, zeros: then lane by lane).
+        let (az, eps) = (h.z.abs(), T::splat(PARALLEL_EPS));
+        let all_finite = (eps * h.x.abs()).all_lt(az) && (eps * h.y.abs()).all_lt(az);
         Dehomogenised {
             h: *h,
             x: h.x * inv,
             y: h.y * inv,
+            all_finite,
         }
     }
 
     /// Lane `i`, or `None` when it is at infinity.
     #[inline(always)]
     fn get(&self, i: usize) -> Option<(f64, f64)> {
+        if self.all_finite {
+            return Some((self.x.get(i), self.y.get(i)));
+        }
         let (hx, hy, hz) = (self.h.x.get(i), self.h.y.get(i), self.h.z.get(i));
         let scale = hx.abs().max(hy.abs());
         if hz.abs() <= PARALLEL_EPS * scale || hz == 0.0 {

@@ -41,6 +41,10 @@ pub trait Lane:
     fn any_negative_or_nan(self) -> bool;
     /// Whether some lane is zero.
     fn any_zero(self) -> bool;
+    /// Whether `self < o` in every lane (false where either is NaN).
+    fn all_lt(self, o: Self) -> bool;
+    /// Whether `self >= o` in every lane (false where either is NaN).
+    fn all_ge(self, o: Self) -> bool;
 }
 
 impl Lane for f64 {
@@ -72,6 +76,14 @@ impl Lane for f64 {
     #[inline(always)]
     fn any_zero(self) -> bool {
         self == 0.0
+    }
+    #[inline(always)]
+    fn all_lt(self, o: Self) -> bool {
+        self < o
+    }
+    #[inline(always)]
+    fn all_ge(self, o: Self) -> bool {
+        self >= o
     }
 }
 
@@ -151,6 +163,14 @@ impl Lane for F64x2 {
     fn any_zero(self) -> bool {
         let [a, b] = self.to_array();
         (a == 0.0) | (b == 0.0)
+    }
+    #[inline(always)]
+    fn all_lt(self, o: Self) -> bool {
+        self.0.simd_lt(o.0).all()
+    }
+    #[inline(always)]
+    fn all_ge(self, o: Self) -> bool {
+        self.0.simd_ge(o.0).all()
     }
 }
 
