@@ -116,7 +116,8 @@ pub struct SuspensionProblem {
     base: Hardpoints,
     signs: AxisSigns,
     side: Side,
-    weights: Vec<f64>,
+    /// `(term, weight, bell)` of the terms that have a weight and a target.
+    bells: Vec<(usize, f64, Bell)>,
     lower: Vec<f64>,
     upper: Vec<f64>,
     /// Distinct travels needed, and for each term the index of its travel.
@@ -125,6 +126,15 @@ pub struct SuspensionProblem {
     /// Fast path: the travels are exactly {−T, 0, +T} in roll mode.
     roll3: bool,
     limits: Vec<Limit>,
+}
+
+/// Why a design cannot be evaluated (cheap to create: messages are made only when asked).
+#[derive(Clone, Copy, Debug)]
+enum Failure {
+    Geometry(hardpoint_kinematics::GeometryError),
+    Pose(hardpoint_kinematics::PoseError),
+    NotFinite(usize),
+    Undefined(usize),
 }
 
 /// A design that does not assemble or whose characteristics are undefined.
@@ -198,7 +208,17 @@ impl SuspensionProblem {
             base: s.hardpoints,
             signs,
             side,
-            weights: problem.weights(),
+            bells: problem
+                .weights()
+                .into_iter()
+                .zip(&problem.terms)
+                .enumerate()
+                .filter_map(|(k, (w, t))| {
+                    t.target
+                        .filter(|_| w > 0.0)
+                        .map(|target| (k, w, Bell::new(target, t.width, t.flatness)))
+                })
+                .collect(),
             lower: problem.lower(),
             upper: problem.upper(),
             travels,
@@ -237,33 +257,33 @@ impl SuspensionProblem {
         self.problem.suspension.with_hardpoints(self.hardpoints(x))
     }
 
-    /// The characteristics at each distinct travel of the problem.
-    fn characteristics(&self, x: &[f64]) -> Result<Vec<Characteristics>, DesignError> {
+    /// Calls `f` with the characteristics at each distinct travel of the problem (on the
+    /// stack for the usual down/reference/up in roll: no allocation per evaluation).
+    fn with_characteristics<R>(
+        &self,
+        x: &[f64],
+        f: impl FnOnce(&[Characteristics]) -> R,
+    ) -> Result<R, Failure> {
         let hp = self.hardpoints(x).map(|p| self.signs.apply(p));
         let s = &self.problem.suspension;
-        let corner =
-            Corner::new(&hp, self.side, s.wheel.radius).map_err(|e| DesignError(e.to_string()))?;
+        let corner = Corner::new(&hp, self.side, s.wheel.radius).map_err(Failure::Geometry)?;
         let ctx = Context::new(&corner, s.axle, &s.vehicle);
         let at = self.problem.travel_at;
-        let solve = |t: f64| -> Result<PoseData, DesignError> {
+        if self.roll3 {
+            let ch = ctx
+                .roll3(&corner, self.problem.travel, at)
+                .map_err(Failure::Pose)?;
+            return Ok(f(&ch));
+        }
+        let solve = |t: f64| -> Result<PoseData, Failure> {
             corner
                 .solve_rack(t, 0.0, at)
                 .map(|p| ctx.prepare(&p))
-                .map_err(|e| DesignError(e.to_string()))
+                .map_err(Failure::Pose)
         };
-        if self.roll3 {
-            let t = self.problem.travel;
-            let up = solve(t)?;
-            let down = solve(-t)?;
-            let r = ctx.prepare(&corner.reference_pose());
-            return Ok(vec![
-                ctx.characteristics(Mode::Roll, &down, &up),
-                ctx.characteristics(Mode::Roll, &r, &r),
-                ctx.characteristics(Mode::Roll, &up, &down),
-            ]);
-        }
         let mode = self.problem.mode;
-        self.travels
+        let ch = self
+            .travels
             .iter()
             .map(|&t| {
                 let this = solve(t)?;
@@ -273,41 +293,56 @@ impl SuspensionProblem {
                 };
                 Ok(ctx.characteristics(mode, &this, &other))
             })
-            .collect()
+            .collect::<Result<Vec<_>, Failure>>()?;
+        Ok(f(&ch))
+    }
+
+    /// The value of term `k` from the characteristics at the problem's travels.
+    #[inline]
+    fn term_value(&self, ch: &[Characteristics], k: usize) -> Result<f64, Failure> {
+        match ch[self.term_travel[k]].get(self.problem.terms[k].characteristic) {
+            Some(v) if v.is_finite() => Ok(v),
+            // A NaN value would make its bell term NaN and the objective 0, the best.
+            Some(_) => Err(Failure::NotFinite(k)),
+            None => Err(Failure::Undefined(k)),
+        }
     }
 
     /// The value of each term, or why the design cannot be evaluated.
     pub fn values(&self, x: &[f64]) -> Result<Vec<f64>, DesignError> {
-        let ch = self.characteristics(x)?;
-        self.problem
-            .terms
-            .iter()
-            .zip(&self.term_travel)
-            .map(|(t, &i)| match ch[i].get(t.characteristic) {
-                Some(v) if v.is_finite() => Ok(v),
-                // A NaN value would make its bell term NaN and the objective 0, the best.
-                Some(v) => Err(DesignError(format!(
-                    "{} is {v} for this design (a degenerate geometry)",
-                    t.label()
-                ))),
-                None => Err(DesignError(format!(
+        self.with_characteristics(x, |ch| {
+            (0..self.problem.terms.len())
+                .map(|k| self.term_value(ch, k))
+                .collect::<Result<Vec<f64>, Failure>>()
+        })
+        .and_then(|r| r)
+        .map_err(|f| DesignError(self.describe(f)))
+    }
+
+    fn describe(&self, f: Failure) -> String {
+        match f {
+            Failure::Geometry(e) => e.to_string(),
+            Failure::Pose(e) => e.to_string(),
+            Failure::NotFinite(k) => format!(
+                "{} is not a finite number for this design (a degenerate geometry)",
+                self.problem.terms[k].label()
+            ),
+            Failure::Undefined(k) => {
+                format!(
                     "{} is undefined for this design",
-                    t.label()
-                ))),
-            })
-            .collect()
+                    self.problem.terms[k].label()
+                )
+            }
+        }
     }
 
     /// The objective for term values (thesis eq. 164).
     pub fn objective_of(&self, values: &[f64]) -> f64 {
-        let mut sum = 0.0;
-        for ((t, &w), &v) in self.problem.terms.iter().zip(&self.weights).zip(values) {
-            if w > 0.0
-                && let Some(target) = t.target
-            {
-                sum += w * bell(v, target, t.width, t.flatness);
-            }
-        }
+        let sum: f64 = self
+            .bells
+            .iter()
+            .map(|(k, w, b)| w * b.at(values[*k]))
+            .sum();
         (1.0 - sum).max(0.0)
     }
 
@@ -352,16 +387,63 @@ impl SuspensionProblem {
     }
 }
 
-/// One bell-shaped objective term `exp(−|x − t|^k / m)`; integer flatness uses `powi`.
+/// One bell-shaped objective term `exp(−|x − t|^k / m)` (thesis eq. 164).
+///
+/// ```
+/// use hardpoint_optim::bell;
+/// assert_eq!(bell(2.0, 2.0, 0.5, 1.0), 1.0);
+/// assert!((bell(3.0, 2.0, 0.5, 2.0) - (-2.0f64).exp()).abs() < 1e-15);
+/// ```
 #[inline]
 pub fn bell(x: f64, target: f64, width: f64, flatness: f64) -> f64 {
-    let d = (x - target).abs();
-    let p = if flatness.fract() == 0.0 && flatness <= 16.0 {
-        d.powi(flatness as i32)
-    } else {
-        d.powf(flatness)
-    };
-    (-p / width).exp()
+    Bell::new(target, width, flatness).at(x)
+}
+
+/// A bell-shaped term with its constants prepared: the flatness as a small integer power
+/// where it is one (the usual case), and the reciprocal width.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Bell {
+    target: f64,
+    inv_width: f64,
+    power: Power,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Power {
+    Int(u32),
+    Real(f64),
+}
+
+impl Bell {
+    fn new(target: f64, width: f64, flatness: f64) -> Self {
+        let power = if flatness.fract() == 0.0 && (1.0..=16.0).contains(&flatness) {
+            Power::Int(flatness as u32)
+        } else {
+            Power::Real(flatness)
+        };
+        Bell {
+            target,
+            inv_width: 1.0 / width,
+            power,
+        }
+    }
+
+    #[inline]
+    fn at(&self, x: f64) -> f64 {
+        let d = (x - self.target).abs();
+        let p = match self.power {
+            Power::Int(1) => d,
+            Power::Int(2) => d * d,
+            Power::Int(3) => d * d * d,
+            Power::Int(4) => {
+                let d2 = d * d;
+                d2 * d2
+            }
+            Power::Int(k) => d.powi(k as i32),
+            Power::Real(k) => d.powf(k),
+        };
+        libm::exp(-p * self.inv_width)
+    }
 }
 
 impl LocalProblem for SuspensionProblem {
@@ -383,15 +465,30 @@ impl LocalProblem for SuspensionProblem {
     }
 
     fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
-        match self.values(x) {
-            Ok(values) => {
+        let n = self.problem.terms.len();
+        let mut stack = [0.0; 64];
+        let mut heap = Vec::new();
+        let values: &mut [f64] = if n <= stack.len() {
+            &mut stack[..n]
+        } else {
+            heap.resize(n, 0.0);
+            &mut heap
+        };
+        let result = self.with_characteristics(x, |ch| -> Result<(), Failure> {
+            for (k, v) in values.iter_mut().enumerate() {
+                *v = self.term_value(ch, k)?;
+            }
+            Ok(())
+        });
+        match result {
+            Ok(Ok(())) => {
                 g[0] = 1.0;
                 for (gi, l) in g[1..].iter_mut().zip(&self.limits) {
-                    *gi = l.g(&values);
+                    *gi = l.g(values);
                 }
-                self.objective_of(&values)
+                self.objective_of(values)
             }
-            Err(_) => {
+            _ => {
                 g[0] = -1.0;
                 g[1..].fill(INFEASIBLE_CONSTRAINT);
                 INFEASIBLE_OBJECTIVE
