@@ -753,9 +753,14 @@ impl Corner {
             return Ok(p0);
         }
         let slope0 = {
+            // Both probes in one two-lane solve (bit for bit the two single solves).
             let d = 1e-3;
-            let (_, rp) = g(d)?;
-            let (_, rm) = g(-d)?;
+            let [pp, pm] = self.solve_lca3_pair([d, -d], [rack, rack]);
+            let height = |p: Result<Pose, PoseError>| -> Result<f64, PoseError> {
+                Ok(p.map_err(|e| retravel(e, travel))?.wcn.z - z_ref - travel)
+            };
+            let rp = height(pp)?;
+            let rm = height(pm)?;
             (rp - rm) / (2.0 * d)
         };
         if slope0.is_nan() || slope0.abs() <= 1e-9 {
