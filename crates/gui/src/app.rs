@@ -205,6 +205,8 @@ pub struct HardpointApp {
     pub(crate) quit_requested: bool,
     pub(crate) baseline_counter: u64,
     current: Option<Result<Current, PoseError>>,
+    hovered: Option<scene::Marker>,
+    view_rect: Option<egui::Rect>,
     last_good: Option<Current>,
     scene: Scene,
     table_cache: Option<((u64, u64), [Column; 3])>,
@@ -248,6 +250,8 @@ impl HardpointApp {
             quit_requested: false,
             baseline_counter: 0,
             current: None,
+            hovered: None,
+            view_rect: None,
             last_good: None,
             scene: Scene::default(),
             table_cache: None,
@@ -293,6 +297,17 @@ impl HardpointApp {
     /// The current position as last drawn, or why it does not assemble.
     pub fn current(&self) -> Option<&Result<Current, PoseError>> {
         self.current.as_ref()
+    }
+
+    /// The point under the pointer in the 3D view (its name and file-frame coordinates are
+    /// shown next to it).
+    pub fn hovered(&self) -> Option<&scene::Marker> {
+        self.hovered.as_ref()
+    }
+
+    /// Where the 3D view was drawn last frame (screen points).
+    pub fn view_rect(&self) -> Option<egui::Rect> {
+        self.view_rect
     }
 
     /// The 3D scene as last drawn.
@@ -950,6 +965,8 @@ impl HardpointApp {
             overlay.as_deref(),
             self.scene_options.labels,
         );
+        self.hovered = r.hovered;
+        self.view_rect = Some(r.rect);
         if let Some(h) = r.clicked {
             self.selected = if self.selected == Some(h) {
                 None

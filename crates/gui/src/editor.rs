@@ -17,11 +17,24 @@ fn error_line(ui: &mut Ui, msg: Option<&str>) {
     }
 }
 
+/// egui's number parsing (whitespace ignored, `−` read as `-`), finite numbers only.
+fn parse_finite(text: &str) -> Option<f64> {
+    let t: String = text
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .map(|c| if c == '\u{2212}' { '-' } else { c })
+        .collect();
+    t.parse::<f64>().ok().filter(|x| x.is_finite())
+}
+
 /// A number field: drag or type; `changed` is set when it was edited.
 fn number(ui: &mut Ui, v: &mut f64, speed: f64, name: &str, changed: &mut bool) {
     let r = ui
         .add(
             egui::DragValue::new(v)
+                // Only finite numbers: a typed "nan" or "inf" is refused and the field keeps
+                // its value.
+                .custom_parser(parse_finite)
                 .speed(speed)
                 .max_decimals(4)
                 .min_decimals(2),
@@ -341,4 +354,15 @@ fn optional(ui: &mut Ui, label: &str, v: &mut Option<f64>, default: f64, changed
         }
     });
     ui.end_row();
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn typed_numbers_must_be_finite() {
+        assert_eq!(super::parse_finite(" \u{2212}1 234.5 "), Some(-1234.5));
+        assert_eq!(super::parse_finite("nan"), None);
+        assert_eq!(super::parse_finite("inf"), None);
+        assert_eq!(super::parse_finite("abc"), None);
+    }
 }

@@ -20,6 +20,12 @@ impl Cancel {
         self.0.load(Ordering::Relaxed)
     }
 
+    /// The flag itself, for APIs that take an `&AtomicBool` stop flag (the optimiser's
+    /// `multistart`).
+    pub fn as_atomic(&self) -> &AtomicBool {
+        &self.0
+    }
+
     fn cancel(&self) {
         self.0.store(true, Ordering::Relaxed);
     }

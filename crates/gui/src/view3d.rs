@@ -173,12 +173,14 @@ impl Camera {
 }
 
 /// What happened in the view this frame.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct ViewResponse {
     /// A hardpoint was clicked.
     pub clicked: Option<Hardpoint>,
     /// The marker under the pointer.
     pub hovered: Option<Marker>,
+    /// Where the view is on screen.
+    pub rect: Rect,
 }
 
 /// Draws the scene and handles the camera.
@@ -335,7 +337,11 @@ pub fn show(
         );
     }
 
-    let mut out = ViewResponse::default();
+    let mut out = ViewResponse {
+        clicked: None,
+        hovered: None,
+        rect,
+    };
     if let Some((_, m, p)) = hovered {
         painter.circle_stroke(p, 7.0, Stroke::new(1.5, Color32::WHITE));
         let text = format!(

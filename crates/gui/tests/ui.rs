@@ -280,3 +280,50 @@ fn curves_view_plots_and_checks_the_outer_wheel() {
     h.run();
     h.get_by_label("baseline");
 }
+
+#[test]
+fn hovering_a_point_names_it_and_clicking_selects_it() {
+    let mut h = example();
+    h.run();
+    let app = h.state();
+    let rect = app.view_rect().expect("the 3D view was drawn");
+    let lca3 = app
+        .scene()
+        .markers
+        .iter()
+        .find(|m| m.hardpoint == Some(Hardpoint::Lca3))
+        .unwrap()
+        .clone();
+    let (at, _) = app.camera.project(&lca3.pos, &rect);
+    h.hover_at(at);
+    h.run();
+    let hovered = h
+        .state()
+        .hovered()
+        .expect("a point under the pointer")
+        .clone();
+    assert_eq!(hovered.name, "LCA3");
+    assert_eq!(
+        hovered.file,
+        hardpoint_gui::document::example().hardpoints[Hardpoint::Lca3]
+    );
+    h.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.step();
+    h.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
+    h.run();
+    assert_eq!(h.state().selected, Some(Hardpoint::Lca3));
+    // The table row is selected too: clicking it again clears the selection.
+    h.get_by_label("LCA3").click();
+    h.run();
+    assert_eq!(h.state().selected, None);
+}
