@@ -112,142 +112,21 @@ struct ArmPlanes {
     upper: (Vector3<f64>, f64),
 }
 
-/// The small-argument branches of fdlibm's `asin` and `atan` — the arguments suspension angles
-/// have — inlined, with the same coefficients and operation order as the `libm` crate (so the
-/// results are bit-identical to `libm::asin` / `libm::atan`, within an ulp of the correctly
-/// rounded value), and `libm` itself for every other argument. No FMA, no tables, no call
-/// into the system library.
-// The coefficients are kept with fdlibm's published digits.
-#[allow(clippy::excessive_precision)]
+/// `asin` and `atan` of every lane, from the `libm` crate (pure Rust, no call into the
+/// system library, the same results on every platform).
 mod fdlibm {
-    // Coefficients of fdlibm's e_asin.c and s_atan.c (Sun Microsystems, freely
-    // redistributable), as in the `libm` crate.
-    const P_S0: f64 = 1.666_666_666_666_666_574_15e-01;
-    const P_S1: f64 = -3.255_658_186_224_009_154_05e-01;
-    const P_S2: f64 = 2.012_125_321_348_629_258_81e-01;
-    const P_S3: f64 = -4.005_553_450_067_941_140_27e-02;
-    const P_S4: f64 = 7.915_349_942_898_145_321_76e-04;
-    const P_S5: f64 = 3.479_331_075_960_211_675_70e-05;
-    const Q_S1: f64 = -2.403_394_911_734_414_218_78e+00;
-    const Q_S2: f64 = 2.020_945_760_233_505_694_71e+00;
-    const Q_S3: f64 = -6.882_839_716_054_532_930_30e-01;
-    const Q_S4: f64 = 7.703_815_055_590_193_527_91e-02;
-
-    const AT: [f64; 11] = [
-        3.333_333_333_333_293_180_27e-01,
-        -1.999_999_999_987_648_324_76e-01,
-        1.428_571_427_250_346_637_11e-01,
-        -1.111_111_040_546_235_578_80e-01,
-        9.090_887_133_436_506_561_96e-02,
-        -7.691_876_205_044_829_994_95e-02,
-        6.661_073_137_387_531_206_69e-02,
-        -5.833_570_133_790_573_486_45e-02,
-        4.976_877_994_615_932_360_17e-02,
-        -3.653_157_274_421_691_552_70e-02,
-        1.628_582_011_536_578_236_23e-02,
-    ];
-
     use hardpoint_kinematics::lanes::Lane;
 
-    /// [`asin`] in every lane: the polynomial in all lanes, `libm` for a lane outside its range.
+    /// `libm::asin` in every lane.
     #[inline(always)]
     pub fn asin_lanes<T: Lane>(x: T) -> T {
-        let z = x * x;
-        let c = T::splat;
-        let p = z
-            * (c(P_S0)
-                + z * (c(P_S1) + z * (c(P_S2) + z * (c(P_S3) + z * (c(P_S4) + z * c(P_S5))))));
-        let q = c(1.0) + z * (c(Q_S1) + z * (c(Q_S2) + z * (c(Q_S3) + z * c(Q_S4))));
-        let r = x + x * (p / q);
-        let ax = x.abs();
-        if ax.all_ge(c(1.490_116_119_384_765_6e-8)) && ax.all_lt(c(0.5)) {
-            return r;
-        }
-        T::from_fn(|i| {
-            if (1.490_116_119_384_765_6e-8..0.5).contains(&ax.get(i)) {
-                r.get(i)
-            } else {
-                libm::asin(x.get(i))
-            }
-        })
+        T::from_fn(|i| libm::asin(x.get(i)))
     }
 
-    /// [`atan`] in every lane: the polynomial in all lanes, `libm` for a lane outside its range.
+    /// `libm::atan` in every lane.
     #[inline(always)]
     pub fn atan_lanes<T: Lane>(x: T) -> T {
-        let c = T::splat;
-        let z = x * x;
-        let w = z * z;
-        let s1 = z
-            * (c(AT[0])
-                + w * (c(AT[2])
-                    + w * (c(AT[4]) + w * (c(AT[6]) + w * (c(AT[8]) + w * c(AT[10]))))));
-        let s2 = w * (c(AT[1]) + w * (c(AT[3]) + w * (c(AT[5]) + w * (c(AT[7]) + w * c(AT[9])))));
-        let r = x - x * (s1 + s2);
-        let ax = x.abs();
-        if ax.all_ge(c(7.450_580_596_923_828e-9)) && ax.all_lt(c(0.4375)) {
-            return r;
-        }
-        T::from_fn(|i| {
-            if (7.450_580_596_923_828e-9..0.4375).contains(&ax.get(i)) {
-                r.get(i)
-            } else {
-                libm::atan(x.get(i))
-            }
-        })
-    }
-
-    #[cfg(test)]
-    mod tests {
-        use hardpoint_kinematics::lanes::{F64x2, Lane};
-
-        #[test]
-        fn lanes_bit_identical_to_scalar() {
-            let mut x = -1.0f64;
-            while x <= 1.0 {
-                let v = F64x2::new([x, x * 0.3]);
-                for (i, y) in [x, x * 0.3].into_iter().enumerate() {
-                    assert_eq!(
-                        super::asin_lanes(v).get(i).to_bits(),
-                        libm::asin(y).to_bits()
-                    );
-                    assert_eq!(
-                        super::atan_lanes(v).get(i).to_bits(),
-                        libm::atan(y).to_bits()
-                    );
-                    assert_eq!(super::asin_lanes(y).to_bits(), libm::asin(y).to_bits());
-                    assert_eq!(super::atan_lanes(y).to_bits(), libm::atan(y).to_bits());
-                }
-                x += 1.0 / 1024.0 + 1e-9;
-            }
-        }
-
-        #[test]
-        fn bit_identical_to_libm() {
-            let mut x = -1.0f64;
-            while x <= 1.0 {
-                for y in [x, x * 1e-3, x * 1e-8, x * 0.4375, x * 0.5] {
-                    let (asin, atan) = (super::asin_lanes::<f64>, super::atan_lanes::<f64>);
-                    assert_eq!(asin(y).to_bits(), libm::asin(y).to_bits(), "asin {y}");
-                    assert_eq!(atan(y).to_bits(), libm::atan(y).to_bits(), "atan {y}");
-                }
-                x += 1.0 / 4096.0 + 1e-9;
-            }
-            for y in [
-                0.0,
-                -0.0,
-                0.5,
-                -0.5,
-                0.4375,
-                1.490_116_119_384_765_6e-8,
-                3.0,
-                f64::NAN,
-            ] {
-                let (asin, atan) = (super::asin_lanes::<f64>, super::atan_lanes::<f64>);
-                assert_eq!(asin(y).to_bits(), libm::asin(y).to_bits(), "asin {y}");
-                assert_eq!(atan(y).to_bits(), libm::atan(y).to_bits(), "atan {y}");
-            }
-        }
+        T::from_fn(|i| libm::atan(x.get(i)))
     }
 }
 
