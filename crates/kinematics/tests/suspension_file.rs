@@ -70,7 +70,12 @@ fn missing_tables_keys_and_coordinates() {
     rejects(&edit("frame", "# no frame"), &["frame"]);
     rejects(
         &edit("LCA3", "LCA3 = [-2135.0, -600.0]"),
-        &["car.toml:23:", "hardpoints.LCA3", "expected 3 coordinates", "found 2"],
+        &[
+            "car.toml:23:",
+            "hardpoints.LCA3",
+            "expected 3 coordinates",
+            "found 2",
+        ],
     );
     rejects(
         &edit("LCA3", "LCA3 = [-2135.0, -600.0, -140.0, 1.0]"),
