@@ -366,6 +366,9 @@ fn opposite_error(e: PoseError, travel: f64, steer: f64) -> PoseError {
             travel,
             steer,
         },
+        // Report the user's steer, not the mirrored corner's rack displacement.
+        PoseError::WheelCentreTravel { .. } => PoseError::WheelCentreTravel { travel, steer },
+        PoseError::NotFinite { .. } => PoseError::NotFinite { travel, steer },
         other => other,
     }
 }
