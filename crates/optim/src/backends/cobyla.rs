@@ -42,7 +42,9 @@ impl Default for Cobyla {
     fn default() -> Self {
         Cobyla {
             rho_begin: 0.1,
-            x_tol: 1e-4,
+            // 0.1 mm on a 100 mm bound: finer than hardpoints are built, and it halves the
+            // evaluations of a run compared with 1e-4 (measured on the wide problem).
+            x_tol: 1e-3,
             f_tol: 1e-9,
         }
     }

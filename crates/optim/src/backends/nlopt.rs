@@ -195,8 +195,8 @@ impl Default for Slsqp {
     fn default() -> Self {
         Slsqp {
             fd_step: 1e-6,
-            x_tol: 1e-6,
-            f_tol: 1e-10,
+            x_tol: 1e-4,
+            f_tol: 1e-8,
         }
     }
 }
