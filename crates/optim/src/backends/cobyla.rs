@@ -25,7 +25,9 @@ use std::cell::RefCell;
 ///         (x[0] - 1.0).powi(2) + (x[1] - 2.0).powi(2)
 ///     }
 /// }
-/// let r = Cobyla::default().minimise(&Toy, &[0.0, 0.0], &Budget::evals(500));
+/// // A finer final step than the default 1e-3 of the bound width.
+/// let cobyla = Cobyla { x_tol: 1e-6, ..Cobyla::default() };
+/// let r = cobyla.minimise(&Toy, &[0.0, 0.0], &Budget::evals(500));
 /// assert!((r.x[0] - 0.5).abs() < 1e-4 && (r.x[1] - 1.5).abs() < 1e-4);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
