@@ -116,7 +116,9 @@ impl Analyzer {
             steer,
             pose,
             other,
-            characteristics: self.characteristics(&pose, &other, mode),
+            characteristics: self
+                .characteristics(&pose, &other, mode)
+                .checked(travel, steer)?,
         })
     }
 
@@ -234,7 +236,7 @@ impl Analyzer {
         let mut out = Vec::with_capacity(points.len());
         for chunk in points.chunks(2) {
             let prepared = |r: Result<Pose, PoseError>, s| {
-                r.map(|p| c.prepare(&p)).map_err(|e| fix_steer(e, s))
+                r.map(|p| c.prepare(&p)).map_err(|e| e.with_steer(s))
             };
             match *chunk {
                 [(t0, s0), (t1, s1)] => {
@@ -313,12 +315,14 @@ impl Analyzer {
             })
             .collect();
         let position =
-            |i: usize, (this, other): (&PoseData, &PoseData), characteristics| Position {
-                travel: points[i].0,
-                steer: points[i].1,
-                pose: this.pose,
-                other: other.pose,
-                characteristics,
+            |i: usize, (this, other): (&PoseData, &PoseData), characteristics: Characteristics| {
+                Ok(Position {
+                    travel: points[i].0,
+                    steer: points[i].1,
+                    pose: this.pose,
+                    other: other.pose,
+                    characteristics: characteristics.checked(points[i].0, points[i].1)?,
+                })
             };
         let mut out = Vec::with_capacity(points.len());
         let mut i = 0;
@@ -326,12 +330,12 @@ impl Analyzer {
             match (&wheels[i], wheels.get(i + 1)) {
                 (Ok(a), Some(Ok(b))) => {
                     let [ca, cb] = c.characteristics_pair(mode, [*a, *b]);
-                    out.push(Ok(position(i, *a, ca)));
-                    out.push(Ok(position(i + 1, *b, cb)));
+                    out.push(position(i, *a, ca));
+                    out.push(position(i + 1, *b, cb));
                     i += 2;
                 }
                 (Ok(a), _) => {
-                    out.push(Ok(position(i, *a, c.characteristics(mode, a.0, a.1))));
+                    out.push(position(i, *a, c.characteristics(mode, a.0, a.1)));
                     i += 1;
                 }
                 (Err(e), _) => {
@@ -410,27 +414,6 @@ impl ValueIndex {
             Some(&(x, idx)) if x == key => Some(idx),
             _ => None,
         }
-    }
-}
-
-/// An error of a pose solved with a corner-frame rack displacement, reported with the user's
-/// steer instead (as [`Corner::solve`] does).
-fn fix_steer(e: PoseError, steer: f64) -> PoseError {
-    match e {
-        PoseError::Unreachable { joint, travel, .. } => PoseError::Unreachable {
-            joint,
-            travel,
-            steer,
-        },
-        PoseError::NotFinite { travel, .. } => PoseError::NotFinite { travel, steer },
-        PoseError::WheelCentreTravel { travel, .. } => {
-            PoseError::WheelCentreTravel { travel, steer }
-        }
-        PoseError::OppositeWheel { joint, travel, .. } => PoseError::OppositeWheel {
-            joint,
-            travel,
-            steer,
-        },
     }
 }
 

@@ -220,6 +220,28 @@ impl Characteristics {
         }
     }
 
+    /// `Ok(self)` if every defined value is a finite number, else the first that is not, as
+    /// [`PoseError::Undefined`] at `travel` and `steer` (never a NaN or an infinity
+    /// passed on silently).
+    ///
+    /// [`PoseError::Undefined`]: hardpoint_kinematics::PoseError::Undefined
+    pub fn checked(self, travel: f64, steer: f64) -> Result<Self, hardpoint_kinematics::PoseError> {
+        // One sum on the fast path; the search only when it is not finite.
+        let sum: f64 = self.iter().filter_map(|(_, v)| v).sum();
+        if sum.is_finite() {
+            return Ok(self);
+        }
+        let bad = self
+            .iter()
+            .find(|(_, v)| v.is_some_and(|v| !v.is_finite()))
+            .map_or("a characteristic", |(c, _)| c.key());
+        Err(hardpoint_kinematics::PoseError::Undefined {
+            characteristic: bad,
+            travel,
+            steer,
+        })
+    }
+
     /// `(characteristic, value)` for every characteristic, in table order.
     pub fn iter(&self) -> impl Iterator<Item = (Characteristic, Option<f64>)> + '_ {
         Characteristic::ALL.into_iter().map(|c| (c, self.get(c)))

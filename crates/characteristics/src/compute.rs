@@ -117,10 +117,12 @@ struct ArmPlanes {
 mod fdlibm {
     use hardpoint_kinematics::lanes::Lane;
 
-    /// `libm::asin` in every lane.
+    /// `libm::asin` in every lane, of the sine clamped into [−1, 1]: a sine computed as the
+    /// dot product of unit vectors can exceed 1 by a rounding (a wheel lying flat), and its
+    /// arcsine would be NaN.
     #[inline(always)]
     pub fn asin_lanes<T: Lane>(x: T) -> T {
-        T::from_fn(|i| libm::asin(x.get(i)))
+        T::from_fn(|i| libm::asin(x.get(i).clamp(-1.0, 1.0)))
     }
 
     /// `libm::atan` in every lane.
@@ -298,9 +300,10 @@ impl Context {
             ],
         );
         Ok([
-            d,
-            self.eval(Mode::Roll, &r.pose, &r.derived, &r.pose, &r.derived),
-            u,
+            d.checked(-travel, 0.0)?,
+            self.eval(Mode::Roll, &r.pose, &r.derived, &r.pose, &r.derived)
+                .checked(0.0, 0.0)?,
+            u.checked(travel, 0.0)?,
         ])
     }
 

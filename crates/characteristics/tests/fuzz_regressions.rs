@@ -39,10 +39,9 @@ fn assert_finite(a: &Analyzer, travel: f64, mode: Mode, at: TravelAt) {
 
 /// A wheel lying flat: SPN 1.34 km below WCN (VulpesR with offsets), so the spin axis is
 /// within 2e-5 of vertical. `camber = −asin(a·n)` with `a·n` a rounding above 1 is NaN.
-/// Fix (`compute.rs`, `camber_deg`): clamp the sine into [−1, 1] before `asin`; and the
+/// Fixed: the sine is clamped into [−1, 1] before `asin`; and the
 /// contact patch fix of `crates/kinematics/tests/fuzz_regressions.rs`.
 #[test]
-#[ignore = "camber_deg takes asin of a sine a rounding above 1 (characteristics owner)"]
 fn flat_wheel_has_finite_camber() {
     let base: [[f64; 3]; 10] = [
         [-2038.67, 411.71, 132.32],
@@ -97,12 +96,13 @@ fn flat_wheel_has_finite_camber() {
 
 /// A kingpin axis parallel to the ground (LCA3 and UCA3 both at height ~1e-307): the axis
 /// never meets the ground, and `caster_trail`, `scrub_radius`, `kingpin_offset` divide by
-/// `k·n = 0` (infinite). Fix (`compute.rs`, `Context::eval`): these three become `None` (as the
+/// `k·n = 0` (infinite). Fixed: a position whose characteristics are not all finite is the
+/// error `PoseError::Undefined` naming the first such characteristic. (Considered: these
+/// three becoming `None` (as the
 /// roll centre is for parallel lines) when `|k·n| ≤ PARALLEL_EPS |k|`, which changes their type
-/// to `Option<f64>` — or `Corner::new` rejects a kingpin more than 60° from vertical, as
-/// suspension files now do.
+/// to `Option<f64>` — or `Corner::new` rejecting a kingpin more than 60° from vertical, as
+/// suspension files now do.)
 #[test]
-#[ignore = "trail divides by k·n = 0 for a horizontal kingpin (characteristics owner)"]
 fn horizontal_kingpin_has_finite_or_undefined_trail() {
     let p: [[f64; 3]; 10] = [
         [32.501960707645786, -8192.000000029919, 32.50196084415211],

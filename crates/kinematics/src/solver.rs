@@ -27,6 +27,10 @@ use std::fmt;
 /// Shortest length (mm) that is not treated as zero when checking the geometry.
 pub const LENGTH_EPS: f64 = 1e-6;
 
+/// Largest coordinate magnitude or wheel radius (mm) a corner may have: 1 km, far beyond any
+/// vehicle, small enough that nothing in the solver or the characteristics overflows.
+pub const MAX_LENGTH: f64 = 1e6;
+
 /// Tolerance (mm) of the wheel-centre travel solve.
 pub const TRAVEL_TOL: f64 = 1e-9;
 
@@ -129,6 +133,29 @@ pub enum PoseError {
         /// The rack displacement (mm, positive towards the vehicle's right).
         steer: f64,
     },
+    /// The pose assembles but is degenerate: a quantity every pose must have is undefined.
+    #[error("the pose at travel {travel} mm, steer {steer} mm is degenerate: {what}")]
+    Degenerate {
+        /// What is undefined.
+        what: &'static str,
+        /// Requested travel (mm).
+        travel: f64,
+        /// Requested steer (mm).
+        steer: f64,
+    },
+    /// The pose solves, but one of its characteristics is not a finite number (e.g. a
+    /// kingpin axis parallel to the ground never meets it, so the trail is undefined).
+    #[error(
+        "{characteristic} is undefined at travel {travel} mm, steer {steer} mm (the geometry is degenerate there)"
+    )]
+    Undefined {
+        /// The characteristic's key.
+        characteristic: &'static str,
+        /// Requested travel (mm).
+        travel: f64,
+        /// Requested steer (mm).
+        steer: f64,
+    },
     /// The wheel-centre travel solve did not converge.
     #[error(
         "no pose has wheel-centre travel {travel} mm at steer {steer} mm: the wheel centre cannot move that far"
@@ -139,6 +166,43 @@ pub enum PoseError {
         /// Requested steer.
         steer: f64,
     },
+}
+
+impl PoseError {
+    /// The same error with `steer` as its steer: errors of poses solved with a corner-frame
+    /// rack displacement report the user's steer instead.
+    pub fn with_steer(self, steer: f64) -> PoseError {
+        match self {
+            PoseError::Unreachable { joint, travel, .. } => PoseError::Unreachable {
+                joint,
+                travel,
+                steer,
+            },
+            PoseError::NotFinite { travel, .. } => PoseError::NotFinite { travel, steer },
+            PoseError::WheelCentreTravel { travel, .. } => {
+                PoseError::WheelCentreTravel { travel, steer }
+            }
+            PoseError::OppositeWheel { joint, travel, .. } => PoseError::OppositeWheel {
+                joint,
+                travel,
+                steer,
+            },
+            PoseError::Degenerate { what, travel, .. } => PoseError::Degenerate {
+                what,
+                travel,
+                steer,
+            },
+            PoseError::Undefined {
+                characteristic,
+                travel,
+                ..
+            } => PoseError::Undefined {
+                characteristic,
+                travel,
+                steer,
+            },
+        }
+    }
 }
 
 /// A corner whose hardpoints do not form a working double wishbone.
@@ -194,8 +258,11 @@ pub enum GeometryError {
     /// The corner does not assemble, or assembles at a dead point, in the reference position.
     #[error("the corner does not assemble at the reference position: {0}")]
     Reference(&'static str),
+    /// A hardpoint lies further than [`MAX_LENGTH`] from the origin.
+    #[error("{0} lies more than 1e6 mm (1 km) from the origin")]
+    TooFar(Hardpoint),
     /// The wheel radius is not positive.
-    #[error("wheel radius must be positive, got {0} mm")]
+    #[error("wheel radius must be positive and at most 1e6 mm, got {0} mm")]
     WheelRadius(f64),
 }
 
@@ -323,9 +390,12 @@ fn sign(x: f64) -> f64 {
 /// The contact patch of a wheel of radius `radius` with centre `wcn` and unit spin axis `a`.
 #[inline(always)]
 fn contact_patch_axis(wcn: &Point, a: &Point, radius: f64) -> Point {
-    // d = −ẑ + (ẑ·a) a, |d| = sqrt(1 − a_z²)
-    let d = Point::new(a.z * a.x, a.z * a.y, a.z * a.z - 1.0);
-    wcn + d * (radius / (1.0 - a.z * a.z).sqrt())
+    // d = −ẑ + (ẑ·a) a, |d| = sqrt(1 − a_z²) = sqrt(a_x² + a_y²) for a unit a (the second
+    // form never cancels to a negative number; it is 0 only for a vertical spin axis, whose
+    // wheel has no lowest point, and the pose is then reported degenerate).
+    let h2 = a.x * a.x + a.y * a.y;
+    let d = Point::new(a.z * a.x, a.z * a.y, -h2);
+    wcn + d * (radius / h2.sqrt())
 }
 
 /// The moving points of a pose in every lane.
@@ -380,8 +450,15 @@ impl Corner {
                 }
             }
         }
-        if !(wheel_radius.is_finite() && wheel_radius > 0.0) {
+        if !(wheel_radius.is_finite() && wheel_radius > 0.0 && wheel_radius <= MAX_LENGTH) {
             return Err(GeometryError::WheelRadius(wheel_radius));
+        }
+        // Beyond 1 km products in the solver and the characteristics could overflow.
+        if let Some((h, _)) = hp
+            .iter()
+            .find(|(_, p)| p.x.abs().max(p.y.abs()).max(p.z.abs()) > MAX_LENGTH)
+        {
+            return Err(GeometryError::TooFar(h));
         }
         const EPS2: f64 = LENGTH_EPS * LENGTH_EPS;
         let coincident = |a: Hardpoint, b: Hardpoint, what| {
@@ -553,7 +630,7 @@ impl Corner {
     #[inline]
     pub fn solve(&self, travel: f64, steer: f64, at: TravelAt) -> Result<Pose, PoseError> {
         self.solve_rack(travel, self.rack_outboard(steer), at)
-            .map_err(|e| fix_steer(e, steer))
+            .map_err(|e| e.with_steer(steer))
     }
 
     /// Like [`Corner::solve`], but with the rack displacement given in this corner's frame
@@ -572,10 +649,11 @@ impl Corner {
                 steer: rack_outboard,
             });
         }
-        match at {
+        let pose = match at {
             TravelAt::Lca3 => self.solve_lca3(travel, rack_outboard),
             TravelAt::WheelCentre => self.solve_wheel_centre(travel, rack_outboard),
-        }
+        }?;
+        check_finite(pose, travel, rack_outboard)
     }
 
     /// Closed-form pose at LCA3 travel `t` (mm, up positive) and corner-frame rack
@@ -631,7 +709,13 @@ impl Corner {
     ) -> [Result<Pose, PoseError>; 2] {
         let finite = travel.iter().chain(&rack_outboard).all(|x| x.is_finite());
         match at {
-            TravelAt::Lca3 if finite => self.solve_lca3_pair(travel, rack_outboard),
+            TravelAt::Lca3 if finite => {
+                let [a, b] = self.solve_lca3_pair(travel, rack_outboard);
+                [
+                    a.and_then(|p| check_finite(p, travel[0], rack_outboard[0])),
+                    b.and_then(|p| check_finite(p, travel[1], rack_outboard[1])),
+                ]
+            }
             _ => [0, 1].map(|i| self.solve_rack(travel[i], rack_outboard[i], at)),
         }
     }
@@ -707,9 +791,10 @@ impl Corner {
         let wcn = lca3 + carry(&self.wcn_local);
         let spn = lca3 + carry(&self.spn_local);
         let axis = carry(&self.spin_local);
-        // Contact patch: d = −ẑ + (ẑ·a) a, |d| = sqrt(1 − a_z²).
-        let d = V3::new(axis.z * axis.x, axis.z * axis.y, axis.z * axis.z - c(1.0));
-        let cp = wcn + d.scale(c(self.wheel_radius) / (c(1.0) - axis.z * axis.z).sqrt());
+        // Contact patch: d = −ẑ + (ẑ·a) a, |d| = sqrt(a_x² + a_y²) (see `contact_patch_axis`).
+        let h2 = axis.x * axis.x + axis.y * axis.y;
+        let d = V3::new(axis.z * axis.x, axis.z * axis.y, -h2);
+        let cp = wcn + d.scale(c(self.wheel_radius) / h2.sqrt());
         Ok(PoseLanes {
             lca3,
             uca3,
@@ -890,6 +975,25 @@ impl Corner {
     }
 }
 
+/// A pose whose points are not all finite is degenerate (in practice: a spin axis so close
+/// to vertical that the wheel has no lowest point, and the contact patch is at infinity).
+#[inline]
+fn check_finite(pose: Pose, travel: f64, steer: f64) -> Result<Pose, PoseError> {
+    let sum = [pose.lca3, pose.uca3, pose.tr2, pose.wcn, pose.spn, pose.cp]
+        .iter()
+        .map(|p| p.x + p.y + p.z)
+        .sum::<f64>();
+    if sum.is_finite() {
+        Ok(pose)
+    } else {
+        Err(PoseError::Degenerate {
+            what: "the spin axis is vertical, so the wheel has no lowest point (contact patch)",
+            travel,
+            steer,
+        })
+    }
+}
+
 /// Reports the user's travel (not the internal LCA3 travel) in errors of a wheel-centre solve.
 fn retravel(e: PoseError, travel: f64) -> PoseError {
     match e {
@@ -899,26 +1003,6 @@ fn retravel(e: PoseError, travel: f64) -> PoseError {
             steer,
         },
         other => other,
-    }
-}
-
-/// Reports the user's steer (not the corner-frame rack displacement) in errors.
-fn fix_steer(e: PoseError, steer: f64) -> PoseError {
-    match e {
-        PoseError::Unreachable { joint, travel, .. } => PoseError::Unreachable {
-            joint,
-            travel,
-            steer,
-        },
-        PoseError::NotFinite { travel, .. } => PoseError::NotFinite { travel, steer },
-        PoseError::WheelCentreTravel { travel, .. } => {
-            PoseError::WheelCentreTravel { travel, steer }
-        }
-        PoseError::OppositeWheel { joint, travel, .. } => PoseError::OppositeWheel {
-            joint,
-            travel,
-            steer,
-        },
     }
 }
 

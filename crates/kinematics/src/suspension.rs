@@ -40,8 +40,8 @@ use toml::Spanned;
 /// Largest length or coordinate magnitude (mm) a suspension file may give: 1 km, far beyond
 /// any vehicle, and small enough that no product in the solver or the characteristics can
 /// overflow to infinity (a file with a wheel radius of 1e200 mm loaded, and its
-/// characteristics were NaN).
-pub const MAX_LENGTH: f64 = 1e6;
+/// characteristics were NaN). The solver's own bound, re-exported.
+pub use crate::solver::MAX_LENGTH;
 
 /// Smallest length (mm) a suspension file may give (wheel radius, wheelbase, CG height …): a
 /// CG height of 1e-300 mm made the anti-features infinite.
@@ -709,7 +709,7 @@ fn implausible(corner: &Corner) -> Option<(Hardpoint, String)> {
 /// The first hardpoint a geometry error names, to point the user at its line.
 fn geometry_hardpoint(e: &GeometryError) -> Option<Hardpoint> {
     match e {
-        GeometryError::NotFinite(h) => Some(*h),
+        GeometryError::NotFinite(h) | GeometryError::TooFar(h) => Some(*h),
         GeometryError::Coincident { a, .. } => Some(*a),
         GeometryError::OnAxis { point, .. } => Some(*point),
         GeometryError::Side(_) => Some(Hardpoint::Wcn),

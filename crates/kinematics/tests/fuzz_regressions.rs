@@ -75,11 +75,10 @@ fn absurd_lengths_and_coordinates_are_rejected_by_the_file_parser() {
     assert!(e.contains("must be > 0 mm, got -5"), "{e}");
 }
 
-/// `pose_solver`, first run: `Corner::new` itself still accepts the 5e199 mm wheel (the
-/// file parser no longer lets it through). Fix: `Corner::new` should reject coordinates and
-/// wheel radii beyond `suspension::MAX_LENGTH`.
+/// `pose_solver`, first run: `Corner::new` itself accepted the 5e199 mm wheel (the file
+/// parser no longer let it through). Fixed: `Corner::new` rejects coordinates and wheel radii
+/// beyond `MAX_LENGTH`.
 #[test]
-#[ignore = "Corner::new does not bound magnitudes yet (solver owner): see the doc comment"]
 fn corner_rejects_a_wheel_radius_of_5e199_mm() {
     let hp = Hardpoints::from_arrays(VULPES_CORNER);
     assert!(Corner::new(&hp, Side::Left, 5.16866709591796e199).is_err());
@@ -89,11 +88,10 @@ fn corner_rejects_a_wheel_radius_of_5e199_mm() {
 /// 1011 m above it) solved at a tiny rack displacement gave a contact patch of NaN.
 ///
 /// The carried unit spin axis has `|a.z|` within rounding of 1, and `1 − a.z²` (in
-/// `contact_patch_axis`) came out ≤ 0, so its square root was NaN. Fix: compute
-/// `1 − a.z²` as `a.x² + a.y²` (exact for a unit vector, never negative, no cancellation), and
-/// report a pose whose spin axis is exactly vertical as an error.
+/// `contact_patch_axis`) came out ≤ 0, so its square root was NaN. Fixed: `1 − a.z²` is
+/// computed as `a.x² + a.y²` (never negative, no cancellation), and a pose whose contact
+/// patch is still not finite is reported as `PoseError::Degenerate`.
 #[test]
-#[ignore = "contact_patch_axis cancels in 1 − a.z² (solver owner): see the doc comment"]
 fn near_vertical_spin_axis_gives_a_finite_contact_patch() {
     let d: [[i16; 3]; 10] = [
         [16191, 16191, 16191],
