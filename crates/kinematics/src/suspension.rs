@@ -226,6 +226,16 @@ impl FileError {
         }
     }
 
+    /// Reads a text file; a failure is an error naming the file.
+    pub fn read(path: &Path) -> Result<String, FileError> {
+        std::fs::read_to_string(path).map_err(|e| FileError {
+            file: path.display().to_string(),
+            location: None,
+            key: None,
+            message: format!("cannot read the file: {e}"),
+        })
+    }
+
     /// Converts a TOML parse or type error, keeping its location and naming the key found
     /// there (serde's messages, e.g. "invalid length 2", do not).
     pub fn from_toml(file: &str, text: &str, e: &toml::de::Error) -> Self {
@@ -523,14 +533,8 @@ impl Suspension {
     /// Reads and validates a suspension file.
     pub fn load(path: impl AsRef<Path>) -> Result<Self, FileError> {
         let path = path.as_ref();
-        let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| FileError {
-            file: shown.clone(),
-            location: None,
-            key: None,
-            message: format!("cannot read the file: {e}"),
-        })?;
-        Suspension::from_toml_str(&text, &shown)
+        let text = FileError::read(path)?;
+        Suspension::from_toml_str(&text, &path.display().to_string())
     }
 
     /// The side of the vehicle the corner is on, from the lateral coordinate of the wheel

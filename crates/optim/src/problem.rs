@@ -182,12 +182,7 @@ impl Problem {
     pub fn load(path: impl AsRef<Path>) -> Result<Self, FileError> {
         let path = path.as_ref();
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| FileError {
-            file: shown.clone(),
-            location: None,
-            key: None,
-            message: format!("cannot read the file: {e}"),
-        })?;
+        let text = FileError::read(path)?;
         let dir = path.parent().unwrap_or(Path::new("."));
         let name = path
             .file_stem()
