@@ -214,6 +214,8 @@ pub struct HardpointApp {
     sweep_cache: Option<(SweepKey, Curve)>,
     baseline_sweep_cache: Option<(SweepKey, Curve)>,
     pub(crate) camber: Worker<CamberKey, CamberCheck>,
+    /// The Optimise view.
+    pub optim: crate::optimise::OptimiseState,
     title: String,
 }
 
@@ -259,6 +261,7 @@ impl HardpointApp {
             sweep_cache: None,
             baseline_sweep_cache: None,
             camber: Worker::default(),
+            optim: Default::default(),
             title: String::new(),
         }
     }
@@ -437,6 +440,7 @@ impl HardpointApp {
         let t0 = Instant::now();
         let ctx = ui.ctx().clone();
         self.camber.poll(&ctx);
+        self.poll_optimisation(&ctx);
         self.handle_close(&ctx);
         self.shortcuts(&ctx);
         self.animate(&ctx);
@@ -974,23 +978,6 @@ impl HardpointApp {
                 Some(h)
             };
         }
-    }
-
-    fn optimise(&mut self, ui: &mut Ui) {
-        ui.heading("Optimise");
-        ui.add_space(8.0);
-        ui.label(
-            "The optimiser (crates/optim) is not part of this build yet. When it lands, this \
-             panel will let you choose targets and weights for the characteristics at down, \
-             reference and up, the hardpoints that may move and their bounds, start the \
-             optimisation in the background with progress and a stop button, and read the \
-             result back into the editor — with the starting design pinned as the baseline so \
-             the curves show before and after.",
-        );
-        ui.add_space(8.0);
-        ui.label(
-            "Until then: pin a baseline in the Curves view, edit hardpoints by hand and compare.",
-        );
     }
 }
 

@@ -40,6 +40,8 @@ pub enum Purpose {
     Baseline,
     /// Save under a new name.
     SaveAs,
+    /// Load an optimisation problem.
+    Problem,
 }
 
 /// A modal dialog.
@@ -305,6 +307,7 @@ impl HardpointApp {
             Purpose::Open => ("Open a suspension file", "Open"),
             Purpose::Baseline => ("Load a baseline suspension file", "Load"),
             Purpose::SaveAs => ("Save the suspension as", "Save"),
+            Purpose::Problem => ("Open an optimisation problem", "Open"),
         };
         let mut go = false;
         let mut cancel = false;
@@ -407,6 +410,10 @@ impl HardpointApp {
                         Err(e) => error = Some(e),
                     },
                     Purpose::Baseline => match self.load_baseline(&target) {
+                        Ok(()) => return None,
+                        Err(e) => error = Some(e),
+                    },
+                    Purpose::Problem => match self.load_problem_file(&target) {
                         Ok(()) => return None,
                         Err(e) => error = Some(e),
                     },

@@ -21,6 +21,7 @@ pub mod document;
 mod editor;
 pub mod files;
 pub mod jobs;
+pub mod optimise;
 mod plots;
 pub mod scene;
 pub mod screenshot;

@@ -1,0 +1,1160 @@
+//! The Optimise view: the problem as editable tables (bounds, terms with their bell curves),
+//! the multi-start optimiser of [`hardpoint_optim`] on a background [`Worker`] with live
+//! progress and a Stop button, a sortable results table, a preview of the selected design,
+//! "Apply" into the editor and export as CSV / JSON / best TOML.
+
+use crate::analysis::{self, Motion};
+use crate::app::{HardpointApp, Level};
+use crate::document::Model;
+use crate::jobs::Worker;
+use crate::scene::{self, Scene, SceneOptions};
+use crate::view3d::{self, Camera, Preset};
+use eframe::egui::{self, Color32, RichText, Ui};
+use egui_plot::{Line, Plot, PlotPoints};
+use hardpoint_characteristics::curves::Key;
+use hardpoint_kinematics::{Hardpoint, Suspension};
+use hardpoint_optim::{
+    Evaluation, MultiStart, Outcome, Problem, Registry, SuspensionProblem, Term, Variable, bell,
+    multistart,
+};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{Receiver, channel};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+/// The bundled VulpesR problem with wide bounds (thesis §5.1.1).
+pub const WIDE_TOML: &str = include_str!("../../../examples/vulpes-r/wide.toml");
+/// The bundled VulpesR problem with narrow bounds.
+pub const NARROW_TOML: &str = include_str!("../../../examples/vulpes-r/narrow.toml");
+
+/// Live progress of a run, sent after every finished start.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tick {
+    /// Seconds since the start.
+    pub elapsed_s: f64,
+    /// Finished starts.
+    pub runs: usize,
+    /// Feasible ones.
+    pub feasible: usize,
+    /// Best feasible objective so far.
+    pub best_feasible: Option<f64>,
+    /// Least violation so far.
+    pub least_violation: f64,
+}
+
+/// A finished optimisation.
+#[derive(Clone, Debug)]
+pub struct Finished {
+    /// The problem it solved.
+    pub problem: Problem,
+    /// The backend's name.
+    pub backend: String,
+    /// The runs (sorted feasible first, by objective).
+    pub outcome: Outcome,
+    /// The full evaluation of each run's design (same order as `outcome.runs`).
+    pub evaluations: Vec<Evaluation>,
+    /// Why it could not run, if it could not.
+    pub error: Option<String>,
+}
+
+/// Column the results table is sorted by.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SortBy {
+    /// Feasible first, by objective (the optimiser's order).
+    Objective,
+    /// Feasible first, then by objective.
+    Feasible,
+    /// By largest limit violation.
+    Violation,
+}
+
+/// State of the Optimise view.
+pub struct OptimiseState {
+    /// The problem being edited (its suspension is the document's when loaded).
+    pub problem: Option<Problem>,
+    /// Where it came from (shown).
+    pub source: String,
+    /// Why loading failed.
+    pub load_error: Option<String>,
+    /// Backend name.
+    pub backend: String,
+    /// Time limit (s).
+    pub time_s: f64,
+    /// Worker threads of the multi-start (0 = all cores).
+    pub threads: usize,
+    /// Seed of the start points.
+    pub seed: u64,
+    /// Fixed number of starts instead of a time limit (deterministic).
+    pub max_starts: Option<usize>,
+    /// Evaluations per local run (`None`: the backend's default).
+    pub max_evals: Option<usize>,
+    /// The term whose bell curve is plotted.
+    pub selected_term: usize,
+    /// Progress of the running (or last) optimisation.
+    pub ticks: Vec<Tick>,
+    /// The last result.
+    pub finished: Option<Finished>,
+    /// Sort order of the results table.
+    pub sort: SortBy,
+    /// Descending order.
+    pub descending: bool,
+    /// Selected run (index into `finished.outcome.runs`) and its model.
+    pub preview: Option<(usize, Model)>,
+    /// Export folder/prefix.
+    pub export_path: String,
+    pub(crate) worker: Worker<u64, Finished>,
+    runs_started: u64,
+    stop: Arc<AtomicBool>,
+    progress: Option<Receiver<Tick>>,
+    camera: Camera,
+    scene: Scene,
+}
+
+impl Default for OptimiseState {
+    fn default() -> Self {
+        let available = Registry::builtin().available();
+        let backend = if available.iter().any(|b| b == "cobyla") {
+            "cobyla".to_string()
+        } else {
+            available.first().cloned().unwrap_or_default()
+        };
+        OptimiseState {
+            problem: None,
+            source: String::new(),
+            load_error: None,
+            backend,
+            time_s: 5.0,
+            threads: 0,
+            seed: 1,
+            max_starts: None,
+            max_evals: None,
+            selected_term: 0,
+            ticks: vec![],
+            finished: None,
+            sort: SortBy::Objective,
+            descending: false,
+            preview: None,
+            export_path: std::env::temp_dir()
+                .join("hardpoint-optimise")
+                .display()
+                .to_string(),
+            worker: Worker::default(),
+            runs_started: 0,
+            stop: Arc::new(AtomicBool::new(false)),
+            progress: None,
+            camera: Camera::default(),
+            scene: Scene::default(),
+        }
+    }
+}
+
+impl OptimiseState {
+    /// Whether an optimisation is running.
+    pub fn is_running(&self) -> bool {
+        self.worker.is_busy()
+    }
+
+    /// Row order of the results table (indices into the runs).
+    pub fn order(&self) -> Vec<usize> {
+        let Some(f) = &self.finished else {
+            return vec![];
+        };
+        let runs = &f.outcome.runs;
+        let mut idx: Vec<usize> = (0..runs.len()).collect();
+        match self.sort {
+            SortBy::Objective => {}
+            SortBy::Feasible => idx.sort_by(|&a, &b| {
+                runs[b]
+                    .feasible
+                    .cmp(&runs[a].feasible)
+                    .then(runs[a].result.f.total_cmp(&runs[b].result.f))
+            }),
+            SortBy::Violation => idx.sort_by(|&a, &b| {
+                runs[a]
+                    .max_violation
+                    .total_cmp(&runs[b].max_violation)
+                    .then(runs[a].result.f.total_cmp(&runs[b].result.f))
+            }),
+        }
+        if self.descending {
+            idx.reverse();
+        }
+        idx
+    }
+}
+
+/// Parses a problem text naming `suspension = "suspension.toml"` with `susp` (the current
+/// document) as its suspension: it is written to a private temporary folder so the library's
+/// parser and validation run unchanged.
+pub fn problem_with_suspension(
+    text: &str,
+    file: &str,
+    name: &str,
+    susp: &Suspension,
+) -> Result<Problem, String> {
+    let dir = std::env::temp_dir().join(format!("hardpoint-gui-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    let spath = dir.join("suspension.toml");
+    hardpoint_kinematics::write_atomic(&spath, susp.to_toml_string().as_bytes())
+        .map_err(|e| format!("cannot write {}: {e}", spath.display()))?;
+    let mut p = Problem::from_toml_str(text, file, &dir, name).map_err(|e| e.to_string())?;
+    p.suspension = susp.clone();
+    Ok(p)
+}
+
+/// Why the problem cannot run, one message per problem found.
+pub fn validate(p: &Problem) -> Vec<String> {
+    let mut out = vec![];
+    if p.variables.is_empty() {
+        out.push("no free coordinate: tick 'free' for at least one".into());
+    }
+    for v in &p.variables {
+        if v.lower > v.upper || v.lower.is_nan() || v.upper.is_nan() {
+            out.push(format!(
+                "{}: lower {} > upper {}",
+                v.label(),
+                v.lower,
+                v.upper
+            ));
+        }
+    }
+    if !p.terms.iter().any(|t| t.significance > 0.0) {
+        out.push("no term has a significance > 0: nothing to optimise".into());
+    }
+    for t in &p.terms {
+        let l = t.label();
+        if t.significance < 0.0 {
+            out.push(format!("{l}: significance must be ≥ 0"));
+        }
+        if t.significance > 0.0 && t.target.is_none() {
+            out.push(format!("{l}: a target is needed when significance > 0"));
+        }
+        if t.width.is_nan() || t.width <= 0.0 {
+            out.push(format!("{l}: width must be > 0"));
+        }
+        if t.flatness.is_nan() || t.flatness <= 0.0 {
+            out.push(format!("{l}: flatness must be > 0"));
+        }
+        if let (Some(a), Some(b)) = (t.min, t.max)
+            && a > b
+        {
+            out.push(format!("{l}: lower limit {a} > upper limit {b}"));
+        }
+    }
+    out
+}
+
+fn fmt_opt(v: Option<f64>) -> String {
+    v.map_or("—".into(), |v| format!("{v:.4}"))
+}
+
+fn csv_num(v: Option<f64>) -> String {
+    v.filter(|v| v.is_finite())
+        .map_or(String::new(), |v| format!("{v}"))
+}
+
+/// The CSV of a result: one row per run with its hardpoints and term values.
+pub fn csv_text(sp: &SuspensionProblem, f: &Finished) -> String {
+    let mut header: Vec<String> = [
+        "start",
+        "objective",
+        "feasible",
+        "max_violation",
+        "found_at_s",
+        "seconds",
+        "evaluations",
+        "backend",
+        "status",
+    ]
+    .map(String::from)
+    .to_vec();
+    header.extend(
+        Hardpoint::ALL
+            .iter()
+            .flat_map(|h| ["x", "y", "z"].map(move |a| format!("{}_{a}", h.name()))),
+    );
+    header.extend(f.problem.terms.iter().map(|t| t.label().replace(' ', "_")));
+    let mut out = header.join(",");
+    out.push('\n');
+    for (r, e) in f.outcome.runs.iter().zip(&f.evaluations) {
+        let mut row = vec![
+            r.start.to_string(),
+            csv_num(Some(r.result.f)),
+            r.feasible.to_string(),
+            csv_num(Some(r.max_violation)),
+            csv_num(Some(r.found_at_s)),
+            csv_num(Some(r.seconds)),
+            r.result.evaluations.to_string(),
+            f.backend.clone(),
+            r.result.status.name().to_string(),
+        ];
+        for (_, p) in sp.hardpoints(&r.result.x).iter() {
+            row.extend([p.x, p.y, p.z].map(|v| csv_num(Some(v))));
+        }
+        row.extend(e.values.iter().map(|v| csv_num(*v)));
+        out.push_str(&row.join(","));
+        out.push('\n');
+    }
+    out
+}
+
+/// The JSON of a result.
+pub fn json_value(sp: &SuspensionProblem, f: &Finished) -> serde_json::Value {
+    use serde_json::json;
+    let runs: Vec<_> = f
+        .outcome
+        .runs
+        .iter()
+        .zip(&f.evaluations)
+        .map(|(r, e)| {
+            let hp: serde_json::Map<String, serde_json::Value> = sp
+                .hardpoints(&r.result.x)
+                .iter()
+                .map(|(h, p)| (h.name().to_string(), json!([p.x, p.y, p.z])))
+                .collect();
+            let terms: serde_json::Map<String, serde_json::Value> = f
+                .problem
+                .terms
+                .iter()
+                .zip(&e.values)
+                .map(|(t, v)| (t.label(), json!(v.filter(|v| v.is_finite()))))
+                .collect();
+            json!({
+                "start": r.start,
+                "objective": r.result.f,
+                "feasible": r.feasible,
+                "max_violation": if r.max_violation.is_finite() { json!(r.max_violation) } else { json!(null) },
+                "found_at_s": r.found_at_s,
+                "seconds": r.seconds,
+                "evaluations": r.result.evaluations,
+                "status": r.result.status.name(),
+                "hardpoints": hp,
+                "terms": terms,
+            })
+        })
+        .collect();
+    json!({
+        "problem": f.problem.name,
+        "backend": f.backend,
+        "elapsed_s": f.outcome.elapsed_s,
+        "evaluations": f.outcome.evaluations,
+        "threads": f.outcome.threads,
+        "runs": runs,
+    })
+}
+
+/// "no design meets camber up [−1.0, −0.9]; closest: −1.12" for each limit the least
+/// violating design misses.
+pub fn infeasible_messages(sp: &SuspensionProblem, x: &[f64]) -> Vec<String> {
+    sp.missed_limits(x)
+        .into_iter()
+        .map(|(t, v, _)| {
+            format!(
+                "no design meets {} [{}, {}]; closest: {v:.3}",
+                t.label(),
+                t.min.map_or("−∞".into(), |m| format!("{m}")),
+                t.max.map_or("∞".into(), |m| format!("{m}")),
+            )
+        })
+        .collect()
+}
+
+impl HardpointApp {
+    /// Loads a bundled problem (`wide` or `narrow`) with the current document as its suspension.
+    pub fn load_bundled_problem(&mut self, which: &str) {
+        let text = if which == "narrow" {
+            NARROW_TOML
+        } else {
+            WIDE_TOML
+        };
+        let file = format!("{which}.toml (bundled)");
+        match problem_with_suspension(text, &file, which, &self.doc.model.susp) {
+            Ok(p) => self.set_problem(p, file),
+            Err(e) => self.optim.load_error = Some(e),
+        }
+    }
+
+    /// Loads a problem file (with the suspension it names).
+    pub fn load_problem_file(&mut self, path: &Path) -> Result<(), String> {
+        let p = Problem::load(path).map_err(|e| e.to_string())?;
+        self.set_problem(p, path.display().to_string());
+        Ok(())
+    }
+
+    fn set_problem(&mut self, p: Problem, source: String) {
+        self.message(
+            Level::Info,
+            format!(
+                "problem {}: {} free coordinates, {} terms",
+                p.name,
+                p.variables.len(),
+                p.terms.len()
+            ),
+        );
+        for w in &p.warnings {
+            self.message(Level::Warning, w.clone());
+        }
+        let o = &mut self.optim;
+        o.problem = Some(p);
+        o.source = source;
+        o.load_error = None;
+        o.selected_term = 0;
+    }
+
+    /// Starts the optimisation of the current problem in the background.
+    pub fn start_optimisation(&mut self, ctx: &egui::Context) {
+        let Some(problem) = self.optim.problem.clone() else {
+            return;
+        };
+        let errors = validate(&problem);
+        if let Some(e) = errors.first() {
+            self.message(Level::Error, format!("cannot optimise: {e}"));
+            return;
+        }
+        let o = &mut self.optim;
+        o.runs_started += 1;
+        o.ticks.clear();
+        o.preview = None;
+        o.stop = Arc::new(AtomicBool::new(false));
+        let stop = o.stop.clone();
+        let (tx, rx) = channel();
+        o.progress = Some(rx);
+        let cfg = MultiStart {
+            seed: o.seed,
+            threads: o.threads,
+            max_starts: o.max_starts,
+            time_limit: if o.max_starts.is_some() {
+                None
+            } else {
+                Some(Duration::from_secs_f64(o.time_s.max(0.1)))
+            },
+            target: None,
+            max_evals: o.max_evals,
+        };
+        let backend = o.backend.clone();
+        let repaint = ctx.clone();
+        o.worker.request(o.runs_started, ctx, move |_cancel| {
+            let fail = |e: String| Finished {
+                problem: problem.clone(),
+                backend: backend.clone(),
+                outcome: Outcome {
+                    runs: vec![],
+                    elapsed_s: 0.0,
+                    stop_reason: hardpoint_optim::StopReason::User,
+                    evaluations: 0,
+                    threads: 0,
+                },
+                evaluations: vec![],
+                error: Some(e),
+            };
+            let sp = match SuspensionProblem::new(&problem) {
+                Ok(sp) => sp,
+                Err(e) => return fail(e.0),
+            };
+            let opt = match Registry::builtin().create(&backend) {
+                Ok(o) => o,
+                Err(e) => return fail(e.to_string()),
+            };
+            let tx = Mutex::new(tx);
+            let outcome = multistart(&sp, opt.as_ref(), &cfg, &stop, &|p, _run| {
+                if let Ok(tx) = tx.lock() {
+                    let _ = tx.send(Tick {
+                        elapsed_s: p.elapsed_s,
+                        runs: p.runs,
+                        feasible: p.feasible,
+                        best_feasible: p.best_feasible,
+                        least_violation: p.least_violation,
+                    });
+                }
+                repaint.request_repaint();
+            });
+            let evaluations = outcome
+                .runs
+                .iter()
+                .map(|r| sp.evaluate_design(&r.result.x))
+                .collect();
+            Finished {
+                problem: problem.clone(),
+                backend: backend.clone(),
+                outcome,
+                evaluations,
+                error: None,
+            }
+        });
+    }
+
+    /// Asks the running optimisation to stop (it keeps the runs finished so far).
+    pub fn stop_optimisation(&mut self) {
+        self.optim.stop.store(true, Ordering::Relaxed);
+    }
+
+    /// Selects run `i` of the result (index into the runs) and previews its design.
+    pub fn select_run(&mut self, i: usize) {
+        let Some(f) = &self.optim.finished else {
+            return;
+        };
+        let Some(run) = f.outcome.runs.get(i) else {
+            return;
+        };
+        let Ok(sp) = SuspensionProblem::new(&f.problem) else {
+            return;
+        };
+        let susp = sp.suspension(&run.result.x);
+        match Model::new(susp) {
+            Ok(m) => {
+                self.optim.preview = Some((i, m));
+                self.optim.camera.needs_fit = true;
+            }
+            Err(e) => self.message(Level::Error, format!("the design does not assemble: {e}")),
+        }
+    }
+
+    /// Writes the selected design's hardpoints into the editor (the document becomes
+    /// modified) and pins the design it replaces as the baseline.
+    pub fn apply_selected(&mut self) {
+        let Some((i, m)) = &self.optim.preview else {
+            return;
+        };
+        let (i, hp) = (*i, m.susp.hardpoints);
+        self.pin_baseline();
+        self.doc.draft.hardpoints = hp;
+        self.doc.draft_changed();
+        self.message(
+            Level::Info,
+            format!("applied design #{i} to the editor; the previous design is the baseline"),
+        );
+    }
+
+    fn export(&mut self, what: &str) {
+        let Some(f) = &self.optim.finished else {
+            return;
+        };
+        let Ok(sp) = SuspensionProblem::new(&f.problem) else {
+            return;
+        };
+        let base = PathBuf::from(self.optim.export_path.trim());
+        let (path, bytes) = match what {
+            "csv" => (base.with_extension("csv"), csv_text(&sp, f).into_bytes()),
+            "json" => (
+                base.with_extension("json"),
+                serde_json::to_string_pretty(&json_value(&sp, f))
+                    .unwrap_or_default()
+                    .into_bytes(),
+            ),
+            _ => {
+                let Some(best) = f.outcome.best() else {
+                    return;
+                };
+                let mut s = sp.suspension(&best.result.x);
+                s.name = Some(format!(
+                    "{} (optimised, {})",
+                    s.name.clone().unwrap_or_default(),
+                    f.problem.name
+                ));
+                (
+                    PathBuf::from(format!("{}-best.toml", base.display())),
+                    s.to_toml_string().into_bytes(),
+                )
+            }
+        };
+        if let Some(d) = path.parent()
+            && !d.as_os_str().is_empty()
+        {
+            let _ = std::fs::create_dir_all(d);
+        }
+        match hardpoint_kinematics::write_atomic(&path, &bytes) {
+            Ok(()) => self.message(Level::Info, format!("wrote {}", path.display())),
+            Err(e) => self.message(
+                Level::Error,
+                format!("cannot write {}: {e}", path.display()),
+            ),
+        }
+    }
+
+    /// Collects progress and results of the background optimisation. Call once a frame.
+    pub(crate) fn poll_optimisation(&mut self, ctx: &egui::Context) {
+        if let Some(rx) = &self.optim.progress {
+            self.optim.ticks.extend(rx.try_iter());
+        }
+        let was = self.optim.worker.is_busy();
+        self.optim.worker.poll(ctx);
+        if was
+            && !self.optim.worker.is_busy()
+            && let Some((_, f)) = self.optim.worker.result()
+        {
+            let f = f.clone();
+            if let Some(e) = &f.error {
+                self.message(Level::Error, format!("optimisation failed: {e}"));
+            } else {
+                let feasible = f.outcome.runs.iter().filter(|r| r.feasible).count();
+                self.message(
+                    Level::Info,
+                    format!(
+                        "optimisation done: {} runs, {feasible} feasible, {:.1} s",
+                        f.outcome.runs.len(),
+                        f.outcome.elapsed_s
+                    ),
+                );
+            }
+            self.optim.finished = Some(f);
+            self.optim.progress = None;
+            if self
+                .optim
+                .finished
+                .as_ref()
+                .is_some_and(|f| !f.outcome.runs.is_empty())
+            {
+                self.select_run(0);
+            }
+        }
+        if self.optim.worker.is_busy() {
+            ctx.request_repaint_after(Duration::from_millis(100));
+        }
+    }
+
+    pub(crate) fn optimise(&mut self, ui: &mut Ui) {
+        if self.optim.problem.is_none() && self.optim.load_error.is_none() {
+            self.load_bundled_problem("wide");
+        }
+        ui.horizontal(|ui| {
+            ui.heading("Optimise");
+            ui.separator();
+            if ui.button("Open problem…").clicked() {
+                self.dialog = Some(crate::files::Dialog::File {
+                    purpose: crate::files::Purpose::Problem,
+                    path: self.optim.source.clone(),
+                    error: None,
+                    then: None,
+                    confirm_overwrite: false,
+                });
+            }
+            if ui
+                .button("VulpesR wide")
+                .on_hover_text("the bundled wide problem, with the current suspension")
+                .clicked()
+            {
+                self.load_bundled_problem("wide");
+            }
+            if ui
+                .button("VulpesR narrow")
+                .on_hover_text("the bundled narrow problem, with the current suspension")
+                .clicked()
+            {
+                self.load_bundled_problem("narrow");
+            }
+            ui.label(RichText::new(&self.optim.source).small().weak());
+        });
+        if let Some(e) = &self.optim.load_error {
+            ui.colored_label(Color32::from_rgb(255, 110, 100), format!("✖ {e}"));
+        }
+        if self.optim.problem.is_none() {
+            return;
+        }
+        let ctx = ui.ctx().clone();
+        self.run_bar(ui, &ctx);
+        egui::Panel::right("optimise-right")
+            .resizable(true)
+            .default_size(560.0)
+            .show(ui, |ui| self.results_panel(ui));
+        egui::CentralPanel::default().show(ui, |ui| {
+            egui::ScrollArea::vertical()
+                .id_salt("optimise-setup")
+                .show(ui, |ui| self.problem_tables(ui));
+        });
+    }
+
+    fn run_bar(&mut self, ui: &mut Ui, ctx: &egui::Context) {
+        let running = self.optim.is_running();
+        ui.horizontal_wrapped(|ui| {
+            let o = &mut self.optim;
+            ui.label("Backend");
+            egui::ComboBox::from_id_salt("backend")
+                .selected_text(o.backend.clone())
+                .show_ui(ui, |ui| {
+                    for b in Registry::builtin().available() {
+                        ui.selectable_value(&mut o.backend, b.clone(), b);
+                    }
+                })
+                .response
+                .accessible_name("backend");
+            let mut fixed = o.max_starts.is_some();
+            if ui
+                .checkbox(&mut fixed, "fixed starts")
+                .on_hover_text("a fixed number of starts (reproducible) instead of a time limit")
+                .changed()
+            {
+                o.max_starts = if fixed { Some(8) } else { None };
+            }
+            if let Some(n) = &mut o.max_starts {
+                ui.add(egui::DragValue::new(n).range(1..=100_000))
+                    .accessible_name("starts");
+            } else {
+                ui.label("Time");
+                ui.add(
+                    egui::DragValue::new(&mut o.time_s)
+                        .range(0.1..=3600.0)
+                        .speed(0.2)
+                        .suffix(" s"),
+                )
+                .accessible_name("time");
+            }
+            ui.label("Threads");
+            ui.add(egui::DragValue::new(&mut o.threads).range(0..=256))
+                .accessible_name("threads")
+                .on_hover_text("0 = all cores");
+            ui.label("Seed");
+            ui.add(egui::DragValue::new(&mut o.seed))
+                .accessible_name("seed");
+            ui.separator();
+            if running {
+                if ui.button(RichText::new("■ Stop").strong()).clicked() {
+                    self.stop_optimisation();
+                }
+                ui.spinner();
+            } else if ui.button(RichText::new("▶ Run").strong()).clicked() {
+                self.start_optimisation(ctx);
+            }
+            if let Some(t) = self.optim.ticks.last() {
+                ui.label(format!(
+                    "{} runs · {} feasible · best {} · least violation {:.3} · {:.1} s",
+                    t.runs,
+                    t.feasible,
+                    fmt_opt(t.best_feasible),
+                    t.least_violation,
+                    t.elapsed_s
+                ));
+            } else if running {
+                ui.label("starting…");
+            }
+        });
+        if let Some(f) = self.optim.worker.failure() {
+            ui.colored_label(Color32::from_rgb(255, 110, 100), f);
+        }
+    }
+
+    fn problem_tables(&mut self, ui: &mut Ui) {
+        let Some(p) = &mut self.optim.problem else {
+            return;
+        };
+        let errors = validate(p);
+        for e in &errors {
+            ui.colored_label(Color32::from_rgb(255, 200, 90), format!("⚠ {e}"));
+        }
+        ui.label(RichText::new("Bounds (mm, the suspension's frame)").strong());
+        let start = p.suspension.hardpoints;
+        let mut changed: Option<(Hardpoint, usize, bool)> = None;
+        egui::Grid::new("bounds-grid")
+            .striped(true)
+            .num_columns(6)
+            .spacing([8.0, 2.0])
+            .show(ui, |ui| {
+                for h in ["coordinate", "start", "free", "lower", "upper", ""] {
+                    ui.label(RichText::new(h).strong());
+                }
+                ui.end_row();
+                for hp in Hardpoint::ALL {
+                    for axis in 0..3 {
+                        let name = format!("{}.{}", hp.name(), ["x", "y", "z"][axis]);
+                        ui.label(&name);
+                        let s = start[hp][axis];
+                        ui.label(RichText::new(format!("{s:.2}")).monospace());
+                        let k = p
+                            .variables
+                            .iter()
+                            .position(|v| v.hardpoint == hp && v.axis == axis);
+                        let mut free = k.is_some();
+                        if ui
+                            .checkbox(&mut free, "")
+                            .accessible_name(format!("{name} free"))
+                            .changed()
+                        {
+                            changed = Some((hp, axis, free));
+                        }
+                        if let Some(k) = k {
+                            let v = &mut p.variables[k];
+                            ui.add(egui::DragValue::new(&mut v.lower).speed(0.5))
+                                .accessible_name(format!("{name} lower"));
+                            ui.add(egui::DragValue::new(&mut v.upper).speed(0.5))
+                                .accessible_name(format!("{name} upper"));
+                            if s < v.lower || s > v.upper {
+                                ui.label(
+                                    RichText::new("start outside")
+                                        .small()
+                                        .color(Color32::from_rgb(255, 200, 90)),
+                                );
+                            } else {
+                                ui.label("");
+                            }
+                        } else {
+                            ui.label(RichText::new("fixed").weak());
+                            ui.label("");
+                            ui.label("");
+                        }
+                        ui.end_row();
+                    }
+                }
+            });
+        if let Some((hp, axis, free)) = changed {
+            if free {
+                let s = start[hp][axis];
+                p.variables.push(Variable {
+                    hardpoint: hp,
+                    axis,
+                    lower: s - 50.0,
+                    upper: s + 50.0,
+                });
+                let order = |v: &Variable| {
+                    (
+                        Hardpoint::ALL.iter().position(|h| *h == v.hardpoint),
+                        v.axis,
+                    )
+                };
+                p.variables.sort_by_key(order);
+            } else {
+                p.variables
+                    .retain(|v| !(v.hardpoint == hp && v.axis == axis));
+            }
+        }
+        ui.add_space(8.0);
+        ui.label(RichText::new("Terms").strong());
+        let weights = p.weights();
+        let axle = p.suspension.axle;
+        let mut select = None;
+        egui::Grid::new("terms-grid")
+            .striped(true)
+            .num_columns(9)
+            .spacing([6.0, 2.0])
+            .show(ui, |ui| {
+                for h in [
+                    "term",
+                    "target",
+                    "min",
+                    "max",
+                    "significance",
+                    "weight",
+                    "width",
+                    "flatness",
+                    "",
+                ] {
+                    ui.label(RichText::new(h).strong());
+                }
+                ui.end_row();
+                for (k, t) in p.terms.iter_mut().enumerate() {
+                    let label = format!(
+                        "{} {}",
+                        Key::Characteristic(t.characteristic).label(axle),
+                        t.position
+                    );
+                    if ui
+                        .selectable_label(self.optim.selected_term == k, &label)
+                        .on_hover_text(t.label())
+                        .clicked()
+                    {
+                        select = Some(k);
+                    }
+                    let name = t.label();
+                    opt_value(ui, &mut t.target, &format!("{name} target"));
+                    opt_value(ui, &mut t.min, &format!("{name} min"));
+                    opt_value(ui, &mut t.max, &format!("{name} max"));
+                    ui.add(
+                        egui::DragValue::new(&mut t.significance)
+                            .range(0.0..=1e6)
+                            .speed(1.0),
+                    )
+                    .accessible_name(format!("{name} significance"));
+                    ui.label(RichText::new(format!("{:.3}", weights[k])).monospace());
+                    ui.add(
+                        egui::DragValue::new(&mut t.width)
+                            .range(1e-6..=1e6)
+                            .speed(0.01),
+                    )
+                    .accessible_name(format!("{name} width"));
+                    ui.add(
+                        egui::DragValue::new(&mut t.flatness)
+                            .range(1e-3..=100.0)
+                            .speed(0.05),
+                    )
+                    .accessible_name(format!("{name} flatness"));
+                    if t.significance == 0.0 {
+                        ui.label(RichText::new("constraint only").small().weak());
+                    } else {
+                        ui.label("");
+                    }
+                    ui.end_row();
+                }
+            });
+        if let Some(k) = select {
+            self.optim.selected_term = k;
+        }
+        if let Some(t) = p.terms.get(self.optim.selected_term) {
+            ui.add_space(6.0);
+            bell_plot(ui, t);
+        }
+    }
+
+    fn results_panel(&mut self, ui: &mut Ui) {
+        ui.label(RichText::new("Best feasible objective over time").strong());
+        let pts: Vec<[f64; 2]> = self
+            .optim
+            .ticks
+            .iter()
+            .filter_map(|t| t.best_feasible.map(|b| [t.elapsed_s, b]))
+            .collect();
+        Plot::new("best-over-time")
+            .height(120.0)
+            .x_axis_label("s")
+            .allow_scroll(false)
+            .allow_zoom(false)
+            .allow_drag(false)
+            .show(ui, |pu| {
+                if !pts.is_empty() {
+                    pu.line(Line::new("best", PlotPoints::from(pts)));
+                }
+            });
+        let Some(f) = &self.optim.finished else {
+            ui.label(RichText::new("Run the optimiser to see results here.").weak());
+            return;
+        };
+        if let Some(e) = &f.error {
+            ui.colored_label(Color32::from_rgb(255, 110, 100), format!("✖ {e}"));
+            return;
+        }
+        let Ok(sp) = SuspensionProblem::new(&f.problem) else {
+            return;
+        };
+        let runs = &f.outcome.runs;
+        if runs.is_empty() {
+            ui.label("no run finished");
+            return;
+        }
+        if !runs.iter().any(|r| r.feasible) {
+            ui.colored_label(
+                Color32::from_rgb(255, 200, 90),
+                "⚠ no run is feasible; the least violating design misses:",
+            );
+            let msgs = infeasible_messages(&sp, &runs[0].result.x);
+            if msgs.is_empty()
+                && let Some(e) = &f.evaluations[0].failure
+            {
+                ui.label(format!("  it cannot be evaluated: {e}"));
+            }
+            for m in msgs {
+                ui.colored_label(Color32::from_rgb(255, 200, 90), format!("  {m}"));
+            }
+        }
+        let order = self.optim.order();
+        let mut click = None;
+        let mut sort = None;
+        let terms = f.problem.terms.clone();
+        egui::ScrollArea::both()
+            .id_salt("results-scroll")
+            .max_height(260.0)
+            .show(ui, |ui| {
+                egui::Grid::new("results-grid")
+                    .striped(true)
+                    .num_columns(5 + terms.len())
+                    .show(ui, |ui| {
+                        ui.label(RichText::new("start").strong());
+                        for (s, name) in [
+                            (SortBy::Objective, "objective"),
+                            (SortBy::Feasible, "feasible"),
+                            (SortBy::Violation, "violation"),
+                        ] {
+                            let arrow = if self.optim.sort == s {
+                                if self.optim.descending {
+                                    " ⏷"
+                                } else {
+                                    " ⏶"
+                                }
+                            } else {
+                                ""
+                            };
+                            if ui.button(format!("{name}{arrow}")).clicked() {
+                                sort = Some(s);
+                            }
+                        }
+                        for t in &terms {
+                            ui.label(RichText::new(t.label()).strong().small());
+                        }
+                        ui.end_row();
+                        for &i in &order {
+                            let r = &runs[i];
+                            let sel = self.optim.preview.as_ref().is_some_and(|(j, _)| *j == i);
+                            if ui
+                                .selectable_label(sel, format!("#{}", r.start))
+                                .on_hover_text("show this design")
+                                .clicked()
+                            {
+                                click = Some(i);
+                            }
+                            ui.label(RichText::new(format!("{:.5}", r.result.f)).monospace());
+                            ui.label(if r.feasible { "✔" } else { "✖" });
+                            ui.label(RichText::new(format!("{:.3e}", r.max_violation)).monospace());
+                            for v in &f.evaluations[i].values {
+                                ui.label(RichText::new(fmt_opt(*v)).monospace().small());
+                            }
+                            ui.end_row();
+                        }
+                    });
+            });
+        if let Some(s) = sort {
+            if self.optim.sort == s {
+                self.optim.descending = !self.optim.descending;
+            } else {
+                self.optim.sort = s;
+                self.optim.descending = false;
+            }
+        }
+        ui.horizontal(|ui| {
+            if ui
+                .add_enabled(self.optim.preview.is_some(), egui::Button::new("Apply"))
+                .on_hover_text(
+                    "write the selected design into the editor (the current design becomes the baseline)",
+                )
+                .clicked()
+            {
+                self.apply_selected();
+            }
+            ui.separator();
+            ui.label("Export");
+            ui.add(egui::TextEdit::singleline(&mut self.optim.export_path).desired_width(180.0))
+                .accessible_name("export path");
+            for (what, label) in [("csv", "CSV"), ("json", "JSON"), ("toml", "best TOML")] {
+                if ui.button(label).clicked() {
+                    self.export(what);
+                }
+            }
+        });
+        if let Some(i) = click {
+            self.select_run(i);
+        }
+        self.preview(ui);
+    }
+
+    fn preview(&mut self, ui: &mut Ui) {
+        let Some((i, model)) = &self.optim.preview else {
+            return;
+        };
+        let i = *i;
+        let travel = model.susp.analysis.travel;
+        let design = analysis::table(model, travel);
+        let start = analysis::table(&self.doc.model, travel);
+        ui.label(RichText::new(format!("Design of run #{i} against the current design")).strong());
+        egui::ScrollArea::vertical()
+            .id_salt("preview-table")
+            .max_height(150.0)
+            .show(ui, |ui| {
+                egui::Grid::new("preview-grid")
+                    .striped(true)
+                    .num_columns(7)
+                    .show(ui, |ui| {
+                        for h in ["", "down", "ref", "up", "now down", "now ref", "now up"] {
+                            ui.label(RichText::new(h).strong().small());
+                        }
+                        ui.end_row();
+                        for c in hardpoint_characteristics::Characteristic::thesis() {
+                            let k = Key::Characteristic(*c);
+                            ui.label(RichText::new(k.label(model.susp.axle)).small());
+                            for col in &design {
+                                ui.label(
+                                    RichText::new(analysis::fmt_value(
+                                        k,
+                                        analysis::column_value(col, k),
+                                    ))
+                                    .monospace()
+                                    .small()
+                                    .color(scene::colors::SELECTED),
+                                );
+                            }
+                            for col in &start {
+                                ui.label(
+                                    RichText::new(analysis::fmt_value(
+                                        k,
+                                        analysis::column_value(col, k),
+                                    ))
+                                    .monospace()
+                                    .small()
+                                    .weak(),
+                                );
+                            }
+                            ui.end_row();
+                        }
+                    });
+            });
+        if let Ok(cur) = analysis::current(model, Motion::default()) {
+            let opts = SceneOptions {
+                labels: false,
+                ..SceneOptions::default()
+            };
+            self.optim.scene = scene::build(model, &cur, &opts);
+        }
+        if self.optim.camera.needs_fit {
+            self.optim.camera.preset(Preset::Iso, model.side);
+            self.optim.camera.needs_fit = true;
+        }
+        let frame = (model.susp.frame, model.signs, model.side);
+        let o = &mut self.optim;
+        view3d::show(ui, &mut o.camera, &o.scene, None, frame, None, false);
+    }
+}
+
+fn opt_value(ui: &mut Ui, v: &mut Option<f64>, name: &str) {
+    ui.horizontal(|ui| {
+        let mut on = v.is_some();
+        if ui
+            .checkbox(&mut on, "")
+            .accessible_name(format!("{name} set"))
+            .changed()
+        {
+            *v = if on { Some(0.0) } else { None };
+        }
+        if let Some(x) = v {
+            ui.add(egui::DragValue::new(x).speed(0.01).max_decimals(4))
+                .accessible_name(name.to_string());
+        }
+    });
+}
+
+/// The bell of a term (thesis Fig. 25) with its limits.
+fn bell_plot(ui: &mut Ui, t: &Term) {
+    let Some(target) = t.target else {
+        ui.label(RichText::new(format!("{}: no target (constraint only)", t.label())).weak());
+        return;
+    };
+    let span = (t.width.max(1e-6)).powf(1.0 / t.flatness.max(1e-3)) * 3.0;
+    let lo = t.min.map_or(target - span, |m| m.min(target - span));
+    let hi = t.max.map_or(target + span, |m| m.max(target + span));
+    let pts: Vec<[f64; 2]> = (0..=200)
+        .map(|i| {
+            let x = lo + (hi - lo) * f64::from(i) / 200.0;
+            [x, bell(x, target, t.width, t.flatness)]
+        })
+        .collect();
+    ui.label(
+        RichText::new(format!(
+            "{}: exp(−|x − {target}|^{} / {})",
+            t.label(),
+            t.flatness,
+            t.width
+        ))
+        .small(),
+    );
+    Plot::new("bell-plot")
+        .height(140.0)
+        .allow_scroll(false)
+        .allow_zoom(false)
+        .allow_drag(false)
+        .include_y(0.0)
+        .include_y(1.05)
+        .show(ui, |pu| {
+            pu.line(Line::new("bell", PlotPoints::from(pts)));
+            for (m, name) in [(t.min, "min"), (t.max, "max")] {
+                if let Some(m) = m {
+                    pu.vline(
+                        egui_plot::VLine::new(name, m).color(Color32::from_rgb(255, 110, 100)),
+                    );
+                }
+            }
+        });
+}

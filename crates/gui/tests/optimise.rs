@@ -1,0 +1,129 @@
+//! The Optimise view driven headless: a short optimisation of the bundled wide problem.
+
+use eframe::egui::Vec2;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use hardpoint_gui::{HardpointApp, View};
+use hardpoint_optim::SuspensionProblem;
+use std::time::{Duration, Instant};
+
+fn harness() -> Harness<'static, HardpointApp> {
+    let mut app = HardpointApp::example();
+    app.view = View::Optimise;
+    Harness::builder()
+        .with_size(Vec2::new(1800.0, 1100.0))
+        .build_ui_state(|ui, app: &mut HardpointApp| app.show(ui), app)
+}
+
+#[test]
+fn optimise_view_loads_the_bundled_wide_problem_with_its_tables() {
+    let mut h = harness();
+    h.run();
+    let p = h
+        .state()
+        .optim
+        .problem
+        .clone()
+        .expect("the wide problem loads");
+    assert_eq!(p.name, "wide");
+    assert_eq!(p.suspension, h.state().doc.model.susp);
+    assert!(!p.variables.is_empty() && !p.terms.is_empty());
+    // Bounds and terms are tables with their editable fields.
+    h.get_by_label("LCA3.y free");
+    h.get_by_label("LCA3.y lower");
+    h.get_by_label(&format!("{} significance", p.terms[0].label()));
+    // Weights are the library's.
+    let w = p.weights();
+    assert!(h.query_all_by_label(&format!("{:.3}", w[0])).count() >= 1);
+}
+
+#[test]
+fn a_short_optimisation_fills_the_results_and_selecting_a_row_loads_it() {
+    let mut h = harness();
+    h.run();
+    {
+        let o = &mut h.state_mut().optim;
+        o.max_starts = Some(4);
+        o.max_evals = Some(300);
+        o.threads = 2;
+    }
+    // The run bar's layout changed (a starts field instead of the time): draw it first.
+    h.run();
+    h.get_by_label("▶ Run").click();
+    h.step();
+    let t = Instant::now();
+    while (h.state().optim.is_running() || h.state().optim.finished.is_none())
+        && t.elapsed() < Duration::from_secs(120)
+    {
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+    let f = h.state().optim.finished.clone().expect("finished");
+    assert!(f.error.is_none(), "{:?}", f.error);
+    assert_eq!(f.outcome.runs.len(), 4);
+    assert!(!h.state().optim.ticks.is_empty(), "progress streamed");
+    // One row per run, labelled by its start index.
+    for r in &f.outcome.runs {
+        h.get_by_label(&format!("#{}", r.start));
+    }
+    // The best run is previewed first; clicking another row shows that one.
+    assert_eq!(h.state().optim.preview.as_ref().map(|p| p.0), Some(0));
+    let other = &f.outcome.runs[1];
+    h.get_by_label(&format!("#{}", other.start)).click();
+    h.run();
+    let sp = SuspensionProblem::new(&f.problem).unwrap();
+    let (i, model) = h.state().optim.preview.clone().expect("a preview");
+    assert_eq!(i, 1);
+    assert_eq!(model.susp.hardpoints, sp.hardpoints(&other.result.x));
+    assert_ne!(model.susp.hardpoints, h.state().doc.model.susp.hardpoints);
+
+    // Apply: the editor gets the design, the document is modified, the old design is the
+    // baseline.
+    let before = h.state().doc.model.susp.hardpoints;
+    h.get_by_label("Apply").click();
+    h.run();
+    let app = h.state();
+    assert_eq!(app.doc.draft.hardpoints, sp.hardpoints(&other.result.x));
+    assert!(app.doc.is_dirty());
+    assert_eq!(app.baseline.as_ref().unwrap().model.susp.hardpoints, before);
+}
+
+#[test]
+fn exports_write_csv_json_and_the_best_toml() {
+    let mut h = harness();
+    h.run();
+    let dir = std::env::temp_dir().join(format!("hardpoint-gui-export-{}", std::process::id()));
+    {
+        let o = &mut h.state_mut().optim;
+        o.max_starts = Some(2);
+        o.max_evals = Some(200);
+        o.threads = 1;
+        o.export_path = dir.join("result").display().to_string();
+    }
+    // The run bar's layout changed (a starts field instead of the time): draw it first.
+    h.run();
+    h.get_by_label("▶ Run").click();
+    let t = Instant::now();
+    while (h.state().optim.is_running() || h.state().optim.finished.is_none())
+        && t.elapsed() < Duration::from_secs(120)
+    {
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+    for b in ["CSV", "JSON", "best TOML"] {
+        h.get_by_label(b).click();
+        h.run();
+    }
+    let csv = std::fs::read_to_string(dir.join("result.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 3);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("result.json")).unwrap()).unwrap();
+    assert_eq!(json["runs"].as_array().unwrap().len(), 2);
+    let best = hardpoint_kinematics::Suspension::load(dir.join("result-best.toml")).unwrap();
+    let f = h.state().optim.finished.clone().unwrap();
+    let sp = SuspensionProblem::new(&f.problem).unwrap();
+    assert_eq!(best.hardpoints, sp.hardpoints(&f.outcome.runs[0].result.x));
+    let _ = std::fs::remove_dir_all(&dir);
+}
