@@ -550,10 +550,19 @@ impl Corner {
 
         let spin = hp[Wcn] - hp[Spn];
         let spin_inv_len = 1.0 / spin.norm();
+        // As `contact_patch` computes it, so that the reference pose is reproducible.
+        let reference_cp = contact_patch_axis(&hp[Wcn], &(spin / spin.norm()), wheel_radius);
+        // Not finite only when a_x² + a_y² is 0: a spin axis vertical to within 1e-154 (a
+        // fuzz finding: its reference contact patch was infinite).
+        if !(reference_cp.x.is_finite() && reference_cp.y.is_finite() && reference_cp.z.is_finite())
+        {
+            return Err(GeometryError::Reference(
+                "the spin axis is vertical: the wheel lies flat and has no contact patch",
+            ));
+        }
         Ok(Corner {
             reference: *hp,
-            // As `contact_patch` computes it, so that the reference pose is reproducible.
-            reference_cp: contact_patch_axis(&hp[Wcn], &(spin / spin.norm()), wheel_radius),
+            reference_cp,
             side,
             wheel_radius,
             lower,

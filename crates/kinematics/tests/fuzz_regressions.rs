@@ -182,3 +182,72 @@ fn files_with_undefined_reference_characteristics_are_rejected() {
         "{e}"
     );
 }
+
+/// `pose_solver`, after the fixes of the poses: a spin axis vertical to within 1e-171 (WCN and
+/// SPN 8e-5 mm apart, almost straight above each other) made `a_x² + a_y²` underflow to 0, and
+/// the reference contact patch `Corner::new` stores was infinite. It is now a geometry error.
+#[test]
+fn spin_axis_vertical_to_rounding_is_a_geometry_error() {
+    let p: [[f64; 3]; 10] = [
+        [
+            -1.067707530207584e-175,
+            -4.360286346222955e-175,
+            -2.8239374824612602e-176,
+        ],
+        [
+            -1.0900713805232566e-175,
+            0.026960784313725488,
+            32.50193014705882,
+        ],
+        [32.501960759168014, 32.501960784313724, 32.501960784313724],
+        [
+            32.501960784313724,
+            32.501960784313724,
+            -1.9277544393068848e-177,
+        ],
+        [
+            0.00047679227926383246,
+            -1.9277544392924642e-177,
+            -1.0900712217729467e-175,
+        ],
+        [
+            0.00047427918944439325,
+            0.0004767922794117647,
+            -1.090071586552422e-175,
+        ],
+        [
+            -1.0900715857099722e-175,
+            -1.0900713691904305e-175,
+            -1.3330731627135048e-177,
+        ],
+        [
+            0.00047679227926197284,
+            -1.9277544392924642e-177,
+            0.026960784313725488,
+        ],
+        [
+            -5.450357932778694e-176,
+            2.5404606860233813e-259,
+            -1.0900715856692855e-175,
+        ],
+        [
+            -1.0900715865557387e-175,
+            -1.0900715865511422e-175,
+            8.043060020243092e-5,
+        ],
+    ];
+    match Corner::new(
+        &Hardpoints::from_arrays(p),
+        Side::Right,
+        0.00047679227941141775,
+    ) {
+        Err(e) => assert!(e.to_string().contains("spin axis is vertical"), "{e}"),
+        Ok(c) => {
+            let cp = c.reference_pose().cp;
+            assert!(
+                cp.x.is_finite() && cp.y.is_finite() && cp.z.is_finite(),
+                "{cp:?}"
+            );
+        }
+    }
+}
