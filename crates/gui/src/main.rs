@@ -1,5 +1,5 @@
 //! `hardpoint-gui [FILE] [--screenshot OUT.png] [--view analysis|curves|optimise]
-//! [--size WxH]`: the desktop app, or with `--screenshot` a headless picture of it.
+//! [--size WxH] [--optimise SECONDS]`: the desktop app, or with `--screenshot` a headless picture of it.
 
 use eframe::egui;
 use hardpoint_gui::app::Level;
@@ -9,12 +9,13 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 const USAGE: &str = "\
-usage: hardpoint-gui [FILE] [--screenshot OUT.png] [--view analysis|curves|optimise] [--size WxH]
+usage: hardpoint-gui [FILE] [--screenshot OUT.png] [--view analysis|curves|optimise] [--size WxH] [--optimise SECONDS]
 
   FILE              a suspension file (TOML, as read by `hardpoint analyze`); without it the
                     bundled VulpesR example is shown
   --screenshot OUT  render the app headless (no window) after a few frames and write a PNG
   --view V          the view to show first: analysis (default), curves or optimise
+  --optimise S      open the Optimise view and run the bundled wide problem for S seconds
   --size WxH        window / picture size in pixels (default 1600x1000)
   -h, --help        this help";
 
@@ -23,6 +24,7 @@ struct Args {
     screenshot: Option<PathBuf>,
     view: View,
     size: [f32; 2],
+    optimise: Option<f64>,
 }
 
 fn parse_args() -> Result<Option<Args>, String> {
@@ -31,6 +33,7 @@ fn parse_args() -> Result<Option<Args>, String> {
         screenshot: None,
         view: View::Analysis,
         size: [1600.0, 1000.0],
+        optimise: None,
     };
     let mut it = std::env::args_os().skip(1);
     while let Some(a) = it.next() {
@@ -48,6 +51,15 @@ fn parse_args() -> Result<Option<Args>, String> {
                 args.view = View::from_key(&v).ok_or_else(|| {
                     format!("unknown view `{v}` (expected analysis, curves or optimise)")
                 })?;
+            }
+            "--optimise" => {
+                let v = value("--optimise")?;
+                let t: f64 = v
+                    .parse()
+                    .ok()
+                    .filter(|t: &f64| t.is_finite() && *t > 0.0)
+                    .ok_or_else(|| format!("--optimise needs seconds > 0, got `{v}`"))?;
+                args.optimise = Some(t);
             }
             "--size" => {
                 let v = value("--size")?;
@@ -111,6 +123,11 @@ fn main() -> ExitCode {
     };
     let mut app = HardpointApp::new(doc, recent);
     app.view = args.view;
+    if let Some(t) = args.optimise {
+        app.optim.time_s = t;
+        app.optim.run_on_start = true;
+        app.view = View::Optimise;
+    }
     if let (Some(f), None) = (&args.file, &startup_error)
         && !headless
         && let Err(e) = app.recent.add(f)

@@ -103,6 +103,8 @@ pub struct OptimiseState {
     pub preview: Option<(usize, Model)>,
     /// Export folder/prefix.
     pub export_path: String,
+    /// Start the optimiser as soon as a problem is loaded (`--optimise`).
+    pub run_on_start: bool,
     pub(crate) worker: Worker<u64, Finished>,
     runs_started: u64,
     stop: Arc<AtomicBool>,
@@ -139,6 +141,7 @@ impl Default for OptimiseState {
                 .join("hardpoint-optimise")
                 .display()
                 .to_string(),
+            run_on_start: false,
             worker: Worker::default(),
             runs_started: 0,
             stop: Arc::new(AtomicBool::new(false)),
@@ -652,6 +655,10 @@ impl HardpointApp {
             return;
         }
         let ctx = ui.ctx().clone();
+        if self.optim.run_on_start {
+            self.optim.run_on_start = false;
+            self.start_optimisation(&ctx);
+        }
         self.run_bar(ui, &ctx);
         egui::Panel::right("optimise-right")
             .resizable(true)
@@ -1036,11 +1043,21 @@ impl HardpointApp {
         let Some((i, model)) = &self.optim.preview else {
             return;
         };
-        let i = *i;
+        let start_no = self
+            .optim
+            .finished
+            .as_ref()
+            .and_then(|f| f.outcome.runs.get(*i))
+            .map_or(*i, |r| r.start);
         let travel = model.susp.analysis.travel;
         let design = analysis::table(model, travel);
         let start = analysis::table(&self.doc.model, travel);
-        ui.label(RichText::new(format!("Design of run #{i} against the current design")).strong());
+        ui.label(
+            RichText::new(format!(
+                "Design of start #{start_no} against the current design (grey)"
+            ))
+            .strong(),
+        );
         egui::ScrollArea::vertical()
             .id_salt("preview-table")
             .max_height(150.0)

@@ -54,7 +54,11 @@ pub fn settle(harness: &mut Harness<'_, HardpointApp>, frames: usize) {
     }
     // Wait (bounded) for background work such as the camber grid, then draw it.
     let t = std::time::Instant::now();
-    while harness.state().camber.is_busy() && t.elapsed() < std::time::Duration::from_secs(20) {
+    while (harness.state().camber.is_busy()
+        || harness.state().optim.is_running()
+        || harness.state().optim.run_on_start)
+        && t.elapsed() < std::time::Duration::from_secs(600)
+    {
         std::thread::sleep(std::time::Duration::from_millis(10));
         harness.step();
     }

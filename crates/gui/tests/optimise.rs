@@ -127,3 +127,39 @@ fn exports_write_csv_json_and_the_best_toml() {
     assert_eq!(best.hardpoints, sp.hardpoints(&f.outcome.runs[0].result.x));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn an_infeasible_problem_says_which_limits_the_closest_design_misses() {
+    let mut h = harness();
+    h.run();
+    {
+        let o = &mut h.state_mut().optim;
+        let p = o.problem.as_mut().unwrap();
+        // Camber up of +50..+60°: no design gets there.
+        let k = p
+            .terms
+            .iter()
+            .position(|t| t.label() == "camber up")
+            .unwrap();
+        p.terms[k].min = Some(50.0);
+        p.terms[k].max = Some(60.0);
+        o.max_starts = Some(2);
+        o.max_evals = Some(150);
+        o.threads = 1;
+    }
+    h.run();
+    h.get_by_label("▶ Run").click();
+    h.step();
+    let t = Instant::now();
+    while (h.state().optim.is_running() || h.state().optim.finished.is_none())
+        && t.elapsed() < Duration::from_secs(120)
+    {
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+    let f = h.state().optim.finished.clone().unwrap();
+    assert!(f.outcome.runs.iter().all(|r| !r.feasible));
+    h.get_by_label_contains("no run is feasible");
+    h.get_by_label_contains("no design meets camber up [50, 60]; closest: ");
+}
