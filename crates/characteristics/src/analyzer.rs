@@ -111,14 +111,14 @@ impl Analyzer {
                 .solve_rack(other_travel, rack, at)
                 .map_err(|e| opposite_error(e, other_travel, steer))?
         };
+        let characteristics = self.characteristics(&pose, &other, mode);
+        characteristics.check(travel, steer)?;
         Ok(Position {
             travel,
             steer,
             pose,
             other,
-            characteristics: self
-                .characteristics(&pose, &other, mode)
-                .checked(travel, steer)?,
+            characteristics,
         })
     }
 
@@ -316,12 +316,13 @@ impl Analyzer {
             .collect();
         let position =
             |i: usize, (this, other): (&PoseData, &PoseData), characteristics: Characteristics| {
+                characteristics.check(points[i].0, points[i].1)?;
                 Ok(Position {
                     travel: points[i].0,
                     steer: points[i].1,
                     pose: this.pose,
                     other: other.pose,
-                    characteristics: characteristics.checked(points[i].0, points[i].1)?,
+                    characteristics,
                 })
             };
         let mut out = Vec::with_capacity(points.len());

@@ -220,16 +220,44 @@ impl Characteristics {
         }
     }
 
-    /// `Ok(self)` if every defined value is a finite number, else the first that is not, as
+    /// `Ok(())` if every defined value is a finite number, else the first that is not, as
     /// [`PoseError::Undefined`] at `travel` and `steer` (never a NaN or an infinity
     /// passed on silently).
     ///
     /// [`PoseError::Undefined`]: hardpoint_kinematics::PoseError::Undefined
-    pub fn checked(self, travel: f64, steer: f64) -> Result<Self, hardpoint_kinematics::PoseError> {
-        // One sum on the fast path; the search only when it is not finite.
-        let sum: f64 = self.iter().filter_map(|(_, v)| v).sum();
+    #[inline]
+    pub fn check(&self, travel: f64, steer: f64) -> Result<(), hardpoint_kinematics::PoseError> {
+        // One sum of the fields on the fast path (a NaN or infinity makes it non-finite); the
+        // search only when it is not finite.
+        let o = |v: Option<f64>| v.unwrap_or(0.0);
+        let sum = self.camber
+            + self.toe
+            + self.caster
+            + self.kingpin
+            + self.caster_trail
+            + self.scrub_radius
+            + o(self.roll_centre_height)
+            + o(self.roll_centre_lateral)
+            + o(self.anti_drive)
+            + o(self.anti_brake)
+            + self.half_track_change
+            + self.wheelbase_change
+            + self.lca3_free_radius
+            + self.uca3_free_radius
+            + self.tr2_free_radius
+            + self.lca3_wcn_distance
+            + self.uca3_wcn_distance
+            + self.tr2_wcn_distance
+            + self.camber_body
+            + self.kingpin_offset
+            + o(self.fvsa_length)
+            + o(self.fvsa_height)
+            + o(self.svsa_length)
+            + o(self.svsa_height)
+            + self.wheel_centre_travel
+            + self.lca3_travel;
         if sum.is_finite() {
-            return Ok(self);
+            return Ok(());
         }
         let bad = self
             .iter()

@@ -299,12 +299,11 @@ impl Context {
                 },
             ],
         );
-        Ok([
-            d.checked(-travel, 0.0)?,
-            self.eval(Mode::Roll, &r.pose, &r.derived, &r.pose, &r.derived)
-                .checked(0.0, 0.0)?,
-            u.checked(travel, 0.0)?,
-        ])
+        let r = self.eval(Mode::Roll, &r.pose, &r.derived, &r.pose, &r.derived);
+        d.check(-travel, 0.0)?;
+        r.check(0.0, 0.0)?;
+        u.check(travel, 0.0)?;
+        Ok([d, r, u])
     }
 
     /// The characteristics of `this` pose with the opposite wheel at `other` (a pose of the
