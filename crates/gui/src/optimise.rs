@@ -654,6 +654,24 @@ impl HardpointApp {
         if self.optim.problem.is_none() {
             return;
         }
+        let stale = self
+            .optim
+            .problem
+            .as_ref()
+            .is_some_and(|p| p.suspension != self.doc.model.susp);
+        if stale {
+            ui.horizontal(|ui| {
+                ui.colored_label(
+                    Color32::from_rgb(255, 200, 90),
+                    "⚠ the problem starts from a suspension that differs from the editor's",
+                );
+                if ui.button("Use the editor's suspension").clicked()
+                    && let Some(p) = &mut self.optim.problem
+                {
+                    p.suspension = self.doc.model.susp.clone();
+                }
+            });
+        }
         let ctx = ui.ctx().clone();
         if self.optim.run_on_start {
             self.optim.run_on_start = false;
@@ -748,6 +766,81 @@ impl HardpointApp {
         for e in &errors {
             ui.colored_label(Color32::from_rgb(255, 200, 90), format!("⚠ {e}"));
         }
+        ui.label(RichText::new("Terms (click one to plot its bell)").strong());
+        let weights = p.weights();
+        let axle = p.suspension.axle;
+        let mut select = None;
+        egui::Grid::new("terms-grid")
+            .striped(true)
+            .num_columns(9)
+            .spacing([6.0, 2.0])
+            .show(ui, |ui| {
+                for h in [
+                    "term",
+                    "target",
+                    "min",
+                    "max",
+                    "significance",
+                    "weight",
+                    "width",
+                    "flatness",
+                    "",
+                ] {
+                    ui.label(RichText::new(h).strong());
+                }
+                ui.end_row();
+                for (k, t) in p.terms.iter_mut().enumerate() {
+                    let label = format!(
+                        "{} {}",
+                        Key::Characteristic(t.characteristic).label(axle),
+                        t.position
+                    );
+                    if ui
+                        .selectable_label(self.optim.selected_term == k, &label)
+                        .on_hover_text(t.label())
+                        .clicked()
+                    {
+                        select = Some(k);
+                    }
+                    let name = t.label();
+                    opt_value(ui, &mut t.target, &format!("{name} target"));
+                    opt_value(ui, &mut t.min, &format!("{name} min"));
+                    opt_value(ui, &mut t.max, &format!("{name} max"));
+                    ui.add(
+                        egui::DragValue::new(&mut t.significance)
+                            .range(0.0..=1e6)
+                            .speed(1.0),
+                    )
+                    .accessible_name(format!("{name} significance"));
+                    ui.label(RichText::new(format!("{:.3}", weights[k])).monospace());
+                    ui.add(
+                        egui::DragValue::new(&mut t.width)
+                            .range(1e-6..=1e6)
+                            .speed(0.01),
+                    )
+                    .accessible_name(format!("{name} width"));
+                    ui.add(
+                        egui::DragValue::new(&mut t.flatness)
+                            .range(1e-3..=100.0)
+                            .speed(0.05),
+                    )
+                    .accessible_name(format!("{name} flatness"));
+                    if t.significance == 0.0 {
+                        ui.label(RichText::new("constraint only").small().weak());
+                    } else {
+                        ui.label("");
+                    }
+                    ui.end_row();
+                }
+            });
+        if let Some(k) = select {
+            self.optim.selected_term = k;
+        }
+        if let Some(t) = p.terms.get(self.optim.selected_term) {
+            ui.add_space(6.0);
+            bell_plot(ui, t);
+        }
+        ui.add_space(8.0);
         ui.label(RichText::new("Bounds (mm, the suspension's frame)").strong());
         let start = p.suspension.hardpoints;
         let mut changed: Option<(Hardpoint, usize, bool)> = None;
@@ -823,100 +916,27 @@ impl HardpointApp {
                     .retain(|v| !(v.hardpoint == hp && v.axis == axis));
             }
         }
-        ui.add_space(8.0);
-        ui.label(RichText::new("Terms").strong());
-        let weights = p.weights();
-        let axle = p.suspension.axle;
-        let mut select = None;
-        egui::Grid::new("terms-grid")
-            .striped(true)
-            .num_columns(9)
-            .spacing([6.0, 2.0])
-            .show(ui, |ui| {
-                for h in [
-                    "term",
-                    "target",
-                    "min",
-                    "max",
-                    "significance",
-                    "weight",
-                    "width",
-                    "flatness",
-                    "",
-                ] {
-                    ui.label(RichText::new(h).strong());
-                }
-                ui.end_row();
-                for (k, t) in p.terms.iter_mut().enumerate() {
-                    let label = format!(
-                        "{} {}",
-                        Key::Characteristic(t.characteristic).label(axle),
-                        t.position
-                    );
-                    if ui
-                        .selectable_label(self.optim.selected_term == k, &label)
-                        .on_hover_text(t.label())
-                        .clicked()
-                    {
-                        select = Some(k);
-                    }
-                    let name = t.label();
-                    opt_value(ui, &mut t.target, &format!("{name} target"));
-                    opt_value(ui, &mut t.min, &format!("{name} min"));
-                    opt_value(ui, &mut t.max, &format!("{name} max"));
-                    ui.add(
-                        egui::DragValue::new(&mut t.significance)
-                            .range(0.0..=1e6)
-                            .speed(1.0),
-                    )
-                    .accessible_name(format!("{name} significance"));
-                    ui.label(RichText::new(format!("{:.3}", weights[k])).monospace());
-                    ui.add(
-                        egui::DragValue::new(&mut t.width)
-                            .range(1e-6..=1e6)
-                            .speed(0.01),
-                    )
-                    .accessible_name(format!("{name} width"));
-                    ui.add(
-                        egui::DragValue::new(&mut t.flatness)
-                            .range(1e-3..=100.0)
-                            .speed(0.05),
-                    )
-                    .accessible_name(format!("{name} flatness"));
-                    if t.significance == 0.0 {
-                        ui.label(RichText::new("constraint only").small().weak());
-                    } else {
-                        ui.label("");
-                    }
-                    ui.end_row();
-                }
-            });
-        if let Some(k) = select {
-            self.optim.selected_term = k;
-        }
-        if let Some(t) = p.terms.get(self.optim.selected_term) {
-            ui.add_space(6.0);
-            bell_plot(ui, t);
-        }
     }
 
     fn results_panel(&mut self, ui: &mut Ui) {
         ui.label(RichText::new("Best feasible objective over time").strong());
-        let pts: Vec<[f64; 2]> = self
-            .optim
-            .ticks
-            .iter()
-            .filter_map(|t| t.best_feasible.map(|b| [t.elapsed_s, b]))
-            .collect();
+        let pts = best_steps(&self.optim.ticks);
+        let ymax = pts.iter().map(|p| p[1]).fold(0.0, f64::max);
+        let xmax = pts.iter().map(|p| p[0]).fold(1.0, f64::max);
         Plot::new("best-over-time")
             .height(120.0)
+            .include_x(0.0)
+            .include_x(xmax)
+            .include_y(0.0)
+            .include_y(ymax * 1.05)
+            .auto_bounds(egui::Vec2b::TRUE)
             .x_axis_label("s")
             .allow_scroll(false)
             .allow_zoom(false)
             .allow_drag(false)
             .show(ui, |pu| {
                 if !pts.is_empty() {
-                    pu.line(Line::new("best", PlotPoints::from(pts)));
+                    pu.line(Line::new("best", PlotPoints::from(pts)).allow_band(false));
                 }
             });
         let Some(f) = &self.optim.finished else {
@@ -1114,6 +1134,30 @@ impl HardpointApp {
         let o = &mut self.optim;
         view3d::show(ui, &mut o.camera, &o.scene, None, frame, None, false);
     }
+}
+
+/// The best feasible objective over time as a staircase, without repeated points (a
+/// zero-length segment upsets the line tessellation).
+pub fn best_steps(ticks: &[Tick]) -> Vec<[f64; 2]> {
+    let mut pts: Vec<[f64; 2]> = vec![];
+    for t in ticks {
+        let Some(b) = t.best_feasible else { continue };
+        match pts.last().copied() {
+            None => pts.push([t.elapsed_s, b]),
+            Some([_, prev]) if b < prev => {
+                pts.push([t.elapsed_s, prev]);
+                pts.push([t.elapsed_s, b]);
+            }
+            Some(_) => {}
+        }
+    }
+    if let (Some(&[x, y]), Some(t)) = (pts.last(), ticks.last())
+        && t.elapsed_s > x
+    {
+        pts.push([t.elapsed_s, y]);
+    }
+    pts.dedup_by(|a, b| (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-12);
+    pts
 }
 
 fn opt_value(ui: &mut Ui, v: &mut Option<f64>, name: &str) {

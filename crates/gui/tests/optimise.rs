@@ -163,3 +163,41 @@ fn an_infeasible_problem_says_which_limits_the_closest_design_misses() {
     h.get_by_label_contains("no run is feasible");
     h.get_by_label_contains("no design meets camber up [50, 60]; closest: ");
 }
+
+#[test]
+fn stop_ends_a_long_run_early_and_keeps_its_finished_runs() {
+    let mut h = harness();
+    h.run();
+    {
+        let o = &mut h.state_mut().optim;
+        o.time_s = 600.0;
+        o.threads = 1;
+        o.max_evals = Some(100);
+    }
+    h.run();
+    h.get_by_label("▶ Run").click();
+    h.step();
+    // Wait for a few finished starts, then stop.
+    let t = Instant::now();
+    while h.state().optim.ticks.len() < 2 && t.elapsed() < Duration::from_secs(60) {
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    assert!(h.state().optim.is_running());
+    h.get_by_label("■ Stop").click();
+    h.step();
+    let t = Instant::now();
+    while h.state().optim.is_running() && t.elapsed() < Duration::from_secs(30) {
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    assert!(t.elapsed() < Duration::from_secs(30), "Stop ends the run");
+    let f = h
+        .state()
+        .optim
+        .finished
+        .clone()
+        .expect("the finished runs are kept");
+    assert_eq!(f.outcome.stop_reason, hardpoint_optim::StopReason::User);
+    assert!(f.outcome.runs.len() >= 2);
+}
