@@ -11,7 +11,8 @@ use crate::scene::{self, Scene, SceneOptions};
 use crate::view3d::{self, Camera, Preset};
 use eframe::egui::{self, Color32, RichText, Ui};
 use egui_plot::{Line, Plot, PlotPoints};
-use hardpoint_characteristics::curves::Key;
+use hardpoint_characteristics::Characteristic;
+use hardpoint_characteristics::curves::{Curve, Key};
 use hardpoint_kinematics::{Hardpoint, Suspension};
 use hardpoint_optim::{
     Evaluation, MultiStart, Outcome, Problem, Registry, SuspensionProblem, Term, Variable, bell,
@@ -111,6 +112,7 @@ pub struct OptimiseState {
     progress: Option<Receiver<Tick>>,
     camera: Camera,
     scene: Scene,
+    curves: Option<((usize, u64, u64), [Curve; 2])>,
 }
 
 impl Default for OptimiseState {
@@ -148,6 +150,7 @@ impl Default for OptimiseState {
             progress: None,
             camera: Camera::default(),
             scene: Scene::default(),
+            curves: None,
         }
     }
 }
@@ -1119,6 +1122,57 @@ impl HardpointApp {
                         }
                     });
             });
+        // Camber and toe against travel: the design and the editor's design.
+        let key = (*i, self.doc.revision, self.optim.runs_started);
+        if self.optim.curves.as_ref().is_none_or(|(k, _)| *k != key) {
+            let ranges = analysis::Ranges {
+                travel: model.susp.analysis.travel,
+                steer: 20.0,
+            };
+            let sweep = |m: &Model| {
+                analysis::sweep(
+                    m,
+                    analysis::XAxis::Travel,
+                    Motion::default(),
+                    ranges,
+                    (false, false),
+                )
+            };
+            self.optim.curves = Some((key, [sweep(model), sweep(&self.doc.model)]));
+        }
+        if let Some((_, [design, now])) = &self.optim.curves {
+            let axle = model.susp.axle;
+            ui.columns(2, |cols| {
+                for (ui, c) in cols
+                    .iter_mut()
+                    .zip([Characteristic::Camber, Characteristic::Toe])
+                {
+                    let k = Key::Characteristic(c);
+                    ui.label(
+                        RichText::new(format!("{} ({}) against travel", k.label(axle), k.unit()))
+                            .small(),
+                    );
+                    let pts = |cv: &Curve| -> Vec<[f64; 2]> {
+                        cv.series(k).into_iter().map(|(x, y)| [x, y]).collect()
+                    };
+                    Plot::new(("preview-curve", k.key()))
+                        .height(110.0)
+                        .allow_scroll(false)
+                        .allow_zoom(false)
+                        .allow_drag(false)
+                        .show(ui, |pu| {
+                            pu.line(
+                                Line::new("current", PlotPoints::from(pts(now)))
+                                    .color(Color32::from_gray(150)),
+                            );
+                            pu.line(
+                                Line::new("design", PlotPoints::from(pts(design)))
+                                    .color(scene::colors::SELECTED),
+                            );
+                        });
+                }
+            });
+        }
         if let Ok(cur) = analysis::current(model, Motion::default()) {
             let opts = SceneOptions {
                 labels: false,
