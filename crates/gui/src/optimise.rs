@@ -522,9 +522,14 @@ impl HardpointApp {
         let Some((i, m)) = &self.optim.preview else {
             return;
         };
-        let (i, hp) = (*i, m.susp.hardpoints);
+        let (i, susp) = (*i, m.susp.clone());
         self.pin_baseline();
-        self.doc.draft.hardpoints = hp;
+        if susp.frame == self.doc.draft.frame {
+            self.doc.draft.hardpoints = susp.hardpoints;
+        } else {
+            // Coordinates of another frame: take the problem's whole suspension.
+            self.doc.draft = susp;
+        }
         self.doc.draft_changed();
         self.message(
             Level::Info,
