@@ -201,3 +201,26 @@ fn stop_ends_a_long_run_early_and_keeps_its_finished_runs() {
     assert_eq!(f.outcome.stop_reason, hardpoint_optim::StopReason::User);
     assert!(f.outcome.runs.len() >= 2);
 }
+
+#[test]
+fn open_problem_loads_a_problem_file_through_the_file_dialog() {
+    let mut h = harness();
+    h.run();
+    h.get_by_label("Open problem…").click();
+    h.run();
+    h.get_by_label("Open an optimisation problem");
+    let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/vulpes-r/narrow.toml")
+        .canonicalize()
+        .unwrap();
+    h.get_by_label("path")
+        .set_text_value_accesskit(&file.display().to_string());
+    h.run();
+    h.get_by_label("Open").click();
+    h.run();
+    let app = h.state();
+    assert!(app.dialog().is_none());
+    let p = app.optim.problem.as_ref().unwrap();
+    assert_eq!(p.name, "narrow");
+    assert_eq!(p, &hardpoint_optim::Problem::load(&file).unwrap());
+}
