@@ -59,8 +59,8 @@ struct Input {
 }
 
 /// With `HARDPOINT_FUZZ_FILE_GEOMETRY` set, only corners a suspension file may hold are solved
-/// (the CI smoke run): `Corner::new` itself still accepts geometries whose characteristics are
-/// undefined (see `crates/kinematics/tests/fuzz_regressions.rs`), the file parser does not.
+/// (the parser also rejects geometries whose characteristics are undefined at the reference),
+/// to fuzz what users' files can reach.
 static FILE_GEOMETRY: OnceLock<bool> = OnceLock::new();
 
 /// Whether a suspension file with these corner-frame hardpoints (a left corner in the ISO
