@@ -1,6 +1,6 @@
 //! # hardpoint-gui
 //!
-//! A desktop app (eframe/egui + egui_plot) to edit, see, move and — in phase 2 — optimise a
+//! A desktop app (eframe/egui + egui_plot) to edit, see, move and optimise a
 //! double-wishbone suspension corner. Every number comes from
 //! [`hardpoint_kinematics`] and [`hardpoint_characteristics`]; the GUI has no kinematics of
 //! its own.
@@ -8,7 +8,8 @@
 //! * [`document`] — the edited suspension, the library's validation, saving, recent files.
 //! * [`analysis`] — current position, table, curves and the camber check (library calls).
 //! * [`scene`] and [`view3d`] — the 3D picture (nalgebra projection, egui painter).
-//! * [`jobs`] — background work off the UI thread (the optimiser will run there too).
+//! * [`jobs`] — background work off the UI thread (the camber grid, the optimiser).
+//! * [`optimise`] — the Optimise view: problem tables, background multi-start, results.
 //! * [`app`] — the application and its layout; [`screenshot`] renders it headless.
 //!
 //! The UI is drawn by [`HardpointApp::show`] into any [`eframe::egui::Ui`], so the same
