@@ -1,13 +1,12 @@
 //! `hardpoint optimize` and `hardpoint compare`.
 
 use crate::error::CliError;
-use crate::output::{self, csv_num, fixed, num};
-use hardpoint_kinematics::Hardpoint;
+use crate::output::{self, fixed, num};
 use hardpoint_optim::{
     MultiStart, Outcome, Problem, Progress, Registry, Run, StopReason, SuspensionProblem,
-    multistart,
+    multistart, report,
 };
-use serde_json::{Map, Value, json};
+use serde_json::{Value, json};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -159,10 +158,10 @@ pub fn run(args: Args) -> Result<(), CliError> {
 
     let file = args.problem.display().to_string();
     if let Some(p) = &args.out {
-        output::write_file(p, csv_text(&sp, &outcome, &args.backend)?.as_bytes())?;
+        output::write_file(p, report::csv(&sp, &outcome, &args.backend).as_bytes())?;
     }
     if let Some(p) = &args.json {
-        let v = json_value(&file, &sp, &outcome, &args.backend, &cfg);
+        let v = report::json(&file, &sp, &outcome, &args.backend, cfg.seed);
         let mut s =
             serde_json::to_string_pretty(&v).map_err(|e| CliError::Internal(e.to_string()))?;
         s.push('\n');
@@ -310,117 +309,6 @@ fn summary(
         );
     }
     s
-}
-
-fn hardpoint_columns() -> Vec<String> {
-    Hardpoint::ALL
-        .iter()
-        .flat_map(|h| ["x", "y", "z"].map(move |a| format!("{}_{a}", h.name())))
-        .collect()
-}
-
-fn csv_text(sp: &SuspensionProblem, out: &Outcome, backend: &str) -> Result<String, CliError> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    let internal = |e: csv::Error| CliError::Internal(e.to_string());
-    let mut header: Vec<String> = [
-        "start",
-        "objective",
-        "feasible",
-        "max_violation",
-        "found_at_s",
-        "seconds",
-        "evaluations",
-        "backend",
-        "status",
-    ]
-    .map(String::from)
-    .to_vec();
-    header.extend(hardpoint_columns());
-    header.extend(
-        sp.problem()
-            .terms
-            .iter()
-            .map(|t| t.label().replace(' ', "_")),
-    );
-    w.write_record(&header).map_err(internal)?;
-    for r in &out.runs {
-        let e = sp.evaluate_design(&r.result.x);
-        let mut row = vec![
-            r.start.to_string(),
-            csv_num(Some(r.result.f)),
-            r.feasible.to_string(),
-            csv_num(Some(r.max_violation)),
-            csv_num(Some(r.found_at_s)),
-            csv_num(Some(r.seconds)),
-            r.result.evaluations.to_string(),
-            backend.to_string(),
-            r.result.status.name().to_string(),
-        ];
-        for (_, p) in sp.hardpoints(&r.result.x).iter() {
-            row.extend([p.x, p.y, p.z].map(|v| csv_num(Some(v))));
-        }
-        row.extend(e.values.iter().map(|v| csv_num(*v)));
-        w.write_record(&row).map_err(internal)?;
-    }
-    let bytes = w
-        .into_inner()
-        .map_err(|e| CliError::Internal(e.to_string()))?;
-    String::from_utf8(bytes).map_err(|e| CliError::Internal(e.to_string()))
-}
-
-fn json_value(
-    file: &str,
-    sp: &SuspensionProblem,
-    out: &Outcome,
-    backend: &str,
-    cfg: &MultiStart,
-) -> Value {
-    let results: Vec<Value> = out
-        .runs
-        .iter()
-        .map(|r| {
-            let e = sp.evaluate_design(&r.result.x);
-            let mut hp = Map::new();
-            for (h, p) in sp.hardpoints(&r.result.x).iter() {
-                hp.insert(h.name().into(), json!([num(p.x), num(p.y), num(p.z)]));
-            }
-            let terms: Vec<Value> = sp
-                .problem()
-                .terms
-                .iter()
-                .zip(&e.values)
-                .map(|(t, v)| {
-                    json!({
-                        "characteristic": t.characteristic.key(),
-                        "position": t.position.to_string(),
-                        "value": v.map_or(Value::Null, num),
-                    })
-                })
-                .collect();
-            json!({
-                "start": r.start,
-                "objective": num(r.result.f),
-                "feasible": r.feasible,
-                "max_violation": num(r.max_violation),
-                "found_at_s": num(r.found_at_s),
-                "seconds": num(r.seconds),
-                "evaluations": r.result.evaluations,
-                "backend": backend,
-                "status": r.result.status.name(),
-                "hardpoints": hp,
-                "terms": terms,
-            })
-        })
-        .collect();
-    json!({
-        "problem": file,
-        "backend": backend,
-        "seed": cfg.seed,
-        "threads": out.threads,
-        "elapsed_s": num(out.elapsed_s),
-        "starts": out.runs.len(),
-        "results": results,
-    })
 }
 
 /// Output format of `compare`.

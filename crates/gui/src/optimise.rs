@@ -16,7 +16,7 @@ use hardpoint_characteristics::curves::{Curve, Key};
 use hardpoint_kinematics::{Hardpoint, Suspension};
 use hardpoint_optim::{
     Evaluation, MultiStart, Outcome, Problem, Registry, SuspensionProblem, Term, Variable, bell,
-    multistart,
+    multistart, report,
 };
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -255,101 +255,6 @@ fn fmt_opt(v: Option<f64>) -> String {
     v.map_or("—".into(), |v| format!("{v:.4}"))
 }
 
-fn csv_num(v: Option<f64>) -> String {
-    v.filter(|v| v.is_finite())
-        .map_or(String::new(), |v| format!("{v}"))
-}
-
-/// The CSV of a result: one row per run with its hardpoints and term values.
-pub fn csv_text(sp: &SuspensionProblem, f: &Finished) -> String {
-    let mut header: Vec<String> = [
-        "start",
-        "objective",
-        "feasible",
-        "max_violation",
-        "found_at_s",
-        "seconds",
-        "evaluations",
-        "backend",
-        "status",
-    ]
-    .map(String::from)
-    .to_vec();
-    header.extend(
-        Hardpoint::ALL
-            .iter()
-            .flat_map(|h| ["x", "y", "z"].map(move |a| format!("{}_{a}", h.name()))),
-    );
-    header.extend(f.problem.terms.iter().map(|t| t.label().replace(' ', "_")));
-    let mut out = header.join(",");
-    out.push('\n');
-    for (r, e) in f.outcome.runs.iter().zip(&f.evaluations) {
-        let mut row = vec![
-            r.start.to_string(),
-            csv_num(Some(r.result.f)),
-            r.feasible.to_string(),
-            csv_num(Some(r.max_violation)),
-            csv_num(Some(r.found_at_s)),
-            csv_num(Some(r.seconds)),
-            r.result.evaluations.to_string(),
-            f.backend.clone(),
-            r.result.status.name().to_string(),
-        ];
-        for (_, p) in sp.hardpoints(&r.result.x).iter() {
-            row.extend([p.x, p.y, p.z].map(|v| csv_num(Some(v))));
-        }
-        row.extend(e.values.iter().map(|v| csv_num(*v)));
-        out.push_str(&row.join(","));
-        out.push('\n');
-    }
-    out
-}
-
-/// The JSON of a result.
-pub fn json_value(sp: &SuspensionProblem, f: &Finished) -> serde_json::Value {
-    use serde_json::json;
-    let runs: Vec<_> = f
-        .outcome
-        .runs
-        .iter()
-        .zip(&f.evaluations)
-        .map(|(r, e)| {
-            let hp: serde_json::Map<String, serde_json::Value> = sp
-                .hardpoints(&r.result.x)
-                .iter()
-                .map(|(h, p)| (h.name().to_string(), json!([p.x, p.y, p.z])))
-                .collect();
-            let terms: serde_json::Map<String, serde_json::Value> = f
-                .problem
-                .terms
-                .iter()
-                .zip(&e.values)
-                .map(|(t, v)| (t.label(), json!(v.filter(|v| v.is_finite()))))
-                .collect();
-            json!({
-                "start": r.start,
-                "objective": r.result.f,
-                "feasible": r.feasible,
-                "max_violation": if r.max_violation.is_finite() { json!(r.max_violation) } else { json!(null) },
-                "found_at_s": r.found_at_s,
-                "seconds": r.seconds,
-                "evaluations": r.result.evaluations,
-                "status": r.result.status.name(),
-                "hardpoints": hp,
-                "terms": terms,
-            })
-        })
-        .collect();
-    json!({
-        "problem": f.problem.name,
-        "backend": f.backend,
-        "elapsed_s": f.outcome.elapsed_s,
-        "evaluations": f.outcome.evaluations,
-        "threads": f.outcome.threads,
-        "runs": runs,
-    })
-}
-
 /// "no design meets camber up [−1.0, −0.9]; closest: −1.12" for each limit the least
 /// violating design misses.
 pub fn infeasible_messages(sp: &SuspensionProblem, x: &[f64]) -> Vec<String> {
@@ -546,12 +451,21 @@ impl HardpointApp {
         };
         let base = PathBuf::from(self.optim.export_path.trim());
         let (path, bytes) = match what {
-            "csv" => (base.with_extension("csv"), csv_text(&sp, f).into_bytes()),
+            "csv" => (
+                base.with_extension("csv"),
+                report::csv(&sp, &f.outcome, &f.backend).into_bytes(),
+            ),
             "json" => (
                 base.with_extension("json"),
-                serde_json::to_string_pretty(&json_value(&sp, f))
-                    .unwrap_or_default()
-                    .into_bytes(),
+                serde_json::to_string_pretty(&report::json(
+                    &f.problem.name,
+                    &sp,
+                    &f.outcome,
+                    &f.backend,
+                    self.optim.seed,
+                ))
+                .unwrap_or_default()
+                .into_bytes(),
             ),
             _ => {
                 let Some(best) = f.outcome.best() else {

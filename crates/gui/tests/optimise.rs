@@ -120,7 +120,9 @@ fn exports_write_csv_json_and_the_best_toml() {
     assert_eq!(csv.lines().count(), 3);
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("result.json")).unwrap()).unwrap();
-    assert_eq!(json["runs"].as_array().unwrap().len(), 2);
+    // The same format as `hardpoint optimize --json`.
+    assert_eq!(json["results"].as_array().unwrap().len(), 2);
+    assert_eq!(json["starts"], 2);
     let best = hardpoint_kinematics::Suspension::load(dir.join("result-best.toml")).unwrap();
     let f = h.state().optim.finished.clone().unwrap();
     let sp = SuspensionProblem::new(&f.problem).unwrap();

@@ -26,6 +26,7 @@ mod multistart;
 mod objective;
 mod optimiser;
 mod problem;
+pub mod report;
 
 pub use backends::{Cobyla, NelderMead};
 pub use multistart::{
