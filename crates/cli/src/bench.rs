@@ -71,14 +71,16 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let elapsed = start.elapsed();
     black_box(acc);
     let ns = elapsed.as_secs_f64() * 1e9 / args.evals.max(1) as f64;
-    println!(
-        "{}: {} evaluations (prepare corner + 3 roll poses at ±{travel} mm ({}) + every characteristic) in {:.3} s: {ns:.1} ns per evaluation",
-        file,
-        args.evals,
-        at,
-        elapsed.as_secs_f64()
-    );
-    Ok(())
+    crate::output::emit(
+        None,
+        &format!(
+            "{}: {} evaluations (prepare corner + 3 roll poses at ±{travel} mm ({}) + every characteristic) in {:.3} s: {ns:.1} ns per evaluation\n",
+            file,
+            args.evals,
+            at,
+            elapsed.as_secs_f64()
+        ),
+    )
 }
 
 /// `hardpoint bench PROBLEM.toml`: N evaluations of the objective and every constraint
@@ -105,13 +107,15 @@ fn run_problem(args: &Args) -> Result<(), CliError> {
     let elapsed = start.elapsed();
     black_box(acc);
     let ns = elapsed.as_secs_f64() * 1e9 / args.evals.max(1) as f64;
-    println!(
-        "{file}: {} evaluations of the objective ({f:.6} at the start point) and {} constraints ({} terms, {} free coordinates) in {:.3} s: {ns:.1} ns per evaluation",
-        args.evals,
-        sp.n_constraints(),
-        problem.terms.len(),
-        sp.dim(),
-        elapsed.as_secs_f64()
-    );
-    Ok(())
+    crate::output::emit(
+        None,
+        &format!(
+            "{file}: {} evaluations of the objective ({f:.6} at the start point) and {} constraints ({} terms, {} free coordinates) in {:.3} s: {ns:.1} ns per evaluation\n",
+            args.evals,
+            sp.n_constraints(),
+            problem.terms.len(),
+            sp.dim(),
+            elapsed.as_secs_f64()
+        ),
+    )
 }
