@@ -462,39 +462,34 @@ impl Suspension {
         let mut hardpoints = Hardpoints::default();
         for (h, sp) in Hardpoint::ALL.into_iter().zip(raw.hardpoints.all()) {
             let p = sp.get_ref();
-            if p.len() != 3 {
-                return Err(FileError::at(
+            let bad = |message: String| {
+                Err(FileError::at(
                     file,
                     text,
                     Some(sp.span()),
                     Some(format!("hardpoints.{h}")),
-                    format!("expected 3 coordinates [x, y, z] (mm), found {}", p.len()),
+                    message,
+                ))
+            };
+            if p.len() != 3 {
+                return bad(format!(
+                    "expected 3 coordinates [x, y, z] (mm), found {}",
+                    p.len()
                 ));
             }
+            let axis = |i: usize| ["x", "y", "z"][i];
             if let Some(i) = p.iter().position(|c| !c.is_finite()) {
-                return Err(FileError::at(
-                    file,
-                    text,
-                    Some(sp.span()),
-                    Some(format!("hardpoints.{h}")),
-                    format!(
-                        "coordinate {} is {}, expected a finite number (mm)",
-                        ["x", "y", "z"][i],
-                        p[i]
-                    ),
+                return bad(format!(
+                    "coordinate {} is {}, expected a finite number (mm)",
+                    axis(i),
+                    p[i]
                 ));
             }
             if let Some(i) = p.iter().position(|c| c.abs() > MAX_LENGTH) {
-                return Err(FileError::at(
-                    file,
-                    text,
-                    Some(sp.span()),
-                    Some(format!("hardpoints.{h}")),
-                    format!(
-                        "coordinate {} is {} mm, beyond the ±1e6 mm (1 km) a suspension may span",
-                        ["x", "y", "z"][i],
-                        p[i]
-                    ),
+                return bad(format!(
+                    "coordinate {} is {} mm, beyond the ±1e6 mm (1 km) a suspension may span",
+                    axis(i),
+                    p[i]
                 ));
             }
             hardpoints[h] = Point::new(p[0], p[1], p[2]);
