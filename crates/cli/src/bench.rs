@@ -63,14 +63,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         Ok(d.camber + r.caster + u.toe)
     };
     eval(&hp)?;
-    let start = Instant::now();
-    let mut acc = 0.0;
-    for _ in 0..args.evals {
-        acc += eval(black_box(&hp))?;
-    }
-    let elapsed = start.elapsed();
-    black_box(acc);
-    let ns = elapsed.as_secs_f64() * 1e9 / args.evals.max(1) as f64;
+    let (elapsed, ns) = time(args.evals, || eval(black_box(&hp)))?;
     crate::output::emit(
         None,
         &format!(
@@ -99,14 +92,9 @@ fn run_problem(args: &Args) -> Result<(), CliError> {
             "{file}: the start point cannot be evaluated: {why}"
         )));
     }
-    let start = Instant::now();
-    let mut acc = 0.0;
-    for _ in 0..args.evals {
-        acc += sp.evaluate(black_box(&x), black_box(&mut g));
-    }
-    let elapsed = start.elapsed();
-    black_box(acc);
-    let ns = elapsed.as_secs_f64() * 1e9 / args.evals.max(1) as f64;
+    let (elapsed, ns) = time(args.evals, || {
+        Ok(sp.evaluate(black_box(&x), black_box(&mut g)))
+    })?;
     crate::output::emit(
         None,
         &format!(
@@ -118,4 +106,20 @@ fn run_problem(args: &Args) -> Result<(), CliError> {
             elapsed.as_secs_f64()
         ),
     )
+}
+
+/// Runs `eval` `n` times, summing its results into `black_box` so nothing is optimised away;
+/// returns the elapsed time and the nanoseconds per call.
+fn time(
+    n: u64,
+    mut eval: impl FnMut() -> Result<f64, CliError>,
+) -> Result<(std::time::Duration, f64), CliError> {
+    let start = Instant::now();
+    let mut acc = 0.0;
+    for _ in 0..n {
+        acc += eval()?;
+    }
+    let elapsed = start.elapsed();
+    black_box(acc);
+    Ok((elapsed, elapsed.as_secs_f64() * 1e9 / n.max(1) as f64))
 }
