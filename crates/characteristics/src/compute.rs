@@ -2,9 +2,8 @@
 
 use hardpoint_kinematics::lanes::{F64x2, Lane, V3};
 use hardpoint_kinematics::{
-    Axle, Corner, Hardpoint, Mode, Point, Pose, PoseError, TravelAt, Vehicle,
+    Axle, Corner, Hardpoint, Mode, Point, Pose, PoseError, PoseLanes, TravelAt, Vehicle,
 };
-use nalgebra::Vector3;
 
 /// Relative size below which a homogeneous point is taken to be at infinity.
 const PARALLEL_EPS: f64 = 1e-12;
@@ -98,20 +97,6 @@ pub struct Characteristics {
     pub lca3_travel: f64,
 }
 
-/// The plane through three points: normal and offset.
-#[inline(always)]
-fn plane(a: &Point, b: &Point, c: &Point) -> (Vector3<f64>, f64) {
-    let n = (b - a).cross(&(c - a));
-    (n, n.dot(a))
-}
-
-/// The planes of the lower (LCA1, LCA2, LCA3) and upper (UCA1, UCA2, UCA3) arms of a pose.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct ArmPlanes {
-    lower: (Vector3<f64>, f64),
-    upper: (Vector3<f64>, f64),
-}
-
 /// `asin` and `atan` of every lane, from the `libm` crate (pure Rust, no call into the
 /// system library, the same results on every platform).
 mod fdlibm {
@@ -169,32 +154,73 @@ pub struct Context {
     reference: PoseData,
 }
 
-/// What the characteristics need of one pose alone: the planes of its arms and its spin axis.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Derived {
-    planes: ArmPlanes,
-    /// Unit spin axis, outboard.
-    axis: Point,
-}
-
-/// A pose with what its characteristics need of it alone (the planes of its arms, its spin
-/// axis), ready to be used as either wheel of a position.
+/// A pose with what its characteristics need of it alone (the planes of its arms), ready to
+/// be used as either wheel of a position.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PoseData {
     /// The pose.
     pub pose: Pose,
-    derived: Derived,
+    planes: PlaneLanes<f64>,
 }
 
-#[inline(always)]
-fn derive(pivots: &[Point; 4], pose: &Pose) -> Derived {
-    let [l1, l2, u1, u2] = pivots;
-    Derived {
-        planes: ArmPlanes {
-            lower: plane(l1, l2, &pose.lca3),
-            upper: plane(u1, u2, &pose.uca3),
-        },
-        axis: pose.spin_axis(),
+/// What the characteristics read of one wheel of a position, in every lane.
+#[derive(Clone, Copy)]
+struct WheelLanes<T> {
+    lca3: V3<T>,
+    uca3: V3<T>,
+    wcn: V3<T>,
+    cp: V3<T>,
+    axis: V3<T>,
+    planes: PlaneLanes<T>,
+}
+
+impl<T: Lane> WheelLanes<T> {
+    /// Lane `i` is `w[i]`.
+    #[inline(always)]
+    fn gather(w: [&PoseData; 2]) -> Self {
+        let v = |f: fn(&PoseData) -> Point| V3::<T>::from_fn(|i| f(w[i]));
+        let s = |f: fn(&PoseData) -> f64| T::from_fn(|i| f(w[i]));
+        WheelLanes {
+            lca3: v(|w| w.pose.lca3),
+            uca3: v(|w| w.pose.uca3),
+            wcn: v(|w| w.pose.wcn),
+            cp: v(|w| w.pose.cp),
+            axis: v(|w| w.pose.axis),
+            planes: PlaneLanes {
+                lower: (v(|w| w.planes.lower.0.get(0)), s(|w| w.planes.lower.1)),
+                upper: (v(|w| w.planes.upper.0.get(0)), s(|w| w.planes.upper.1)),
+            },
+        }
+    }
+
+    /// The wheel of solved pose lanes, with the arm planes through `pivots`.
+    #[inline(always)]
+    fn of_poses(pivots: &[Point; 4], p: &PoseLanes<T>) -> Self {
+        WheelLanes {
+            lca3: p.lca3,
+            uca3: p.uca3,
+            wcn: p.wcn,
+            cp: p.cp,
+            axis: p.axis,
+            planes: PlaneLanes::new(pivots, &p.lca3, &p.uca3),
+        }
+    }
+
+    /// The same wheels with the lanes in reverse order.
+    #[inline(always)]
+    fn swap(&self) -> Self {
+        let (l, u) = (&self.planes.lower, &self.planes.upper);
+        WheelLanes {
+            lca3: self.lca3.swap(),
+            uca3: self.uca3.swap(),
+            wcn: self.wcn.swap(),
+            cp: self.cp.swap(),
+            axis: self.axis.swap(),
+            planes: PlaneLanes {
+                lower: (l.0.swap(), l.1.swap()),
+                upper: (u.0.swap(), u.1.swap()),
+            },
+        }
     }
 }
 
@@ -210,8 +236,7 @@ impl Context {
             hp[Hardpoint::Uca2],
         ];
         let r = corner.reference_pose();
-        let derived = derive(&pivots, &r);
-        let a = derived.axis;
+        let a = r.axis;
         let upright = [r.lca3, r.uca3, r.tr2];
         Context {
             axle,
@@ -229,7 +254,10 @@ impl Context {
             reference_lca3_z: r.lca3.z,
             free: upright.map(|p| (p - r.wcn).cross(&a).norm()),
             depth: upright.map(|p| (p - r.wcn).dot(&a)),
-            reference: PoseData { pose: r, derived },
+            reference: PoseData {
+                pose: r,
+                planes: PlaneLanes::new(&pivots, &V3::splat(&r.lca3), &V3::splat(&r.uca3)),
+            },
         }
     }
 
@@ -249,7 +277,7 @@ impl Context {
     pub fn prepare(&self, pose: &Pose) -> PoseData {
         PoseData {
             pose: *pose,
-            derived: derive(&self.pivots, pose),
+            planes: PlaneLanes::new(&self.pivots, &V3::splat(&pose.lca3), &V3::splat(&pose.uca3)),
         }
     }
 
@@ -274,32 +302,35 @@ impl Context {
         travel: f64,
         at: TravelAt,
     ) -> Result<[Characteristics; 3], PoseError> {
-        // Borrowed from the results rather than moved out of them: no copies of the poses.
-        let [up, down] = corner.solve_rack_pair([travel, -travel], [0.0, 0.0], at);
-        let (up, down) = match (&up, &down) {
-            (Ok(u), Ok(d)) => (u, d),
-            (Err(e), _) | (_, Err(e)) => return Err(*e),
-        };
-        let (du, dd) = (derive(&self.pivots, up), derive(&self.pivots, down));
         let r = &self.reference;
-        let [d, u] = self.eval2(
+        let r = self.eval(
             Mode::Roll,
-            [
-                Wheels {
-                    pose: down,
-                    this: &dd,
-                    other_pose: up,
-                    other: &du,
-                },
-                Wheels {
-                    pose: up,
-                    this: &du,
-                    other_pose: down,
-                    other: &dd,
-                },
-            ],
+            &WheelLanes::gather([r, r]),
+            &WheelLanes::gather([r, r]),
         );
-        let r = self.eval(Mode::Roll, &r.pose, &r.derived, &r.pose, &r.derived);
+        // Down and up in the two lanes, straight from the solver; each is the other's
+        // opposite wheel, its lanes swapped. Where that fast path does not apply (travel 0,
+        // wheel-centre travel) or some lane fails, the poses come from `solve_rack_pair`,
+        // which gives them, or the error, exactly as single solves do.
+        let fast = match at {
+            TravelAt::Lca3 if travel != 0.0 && travel.is_finite() => corner
+                .solve_lca3_lanes(F64x2::new([-travel, travel]), F64x2::splat(0.0))
+                .ok()
+                .filter(PoseLanes::all_finite),
+            _ => None,
+        };
+        let wheels = match fast {
+            Some(p) => WheelLanes::of_poses(&self.pivots, &p),
+            None => {
+                let [down, up] = corner.solve_rack_pair([-travel, travel], [0.0, 0.0], at);
+                let (down, up) = match (&down, &up) {
+                    (Ok(d), Ok(u)) => (self.prepare(d), self.prepare(u)),
+                    (Err(e), _) | (_, Err(e)) => return Err(*e),
+                };
+                WheelLanes::gather([&down, &up])
+            }
+        };
+        let [d, u] = self.eval2(Mode::Roll, &wheels, &wheels.swap());
         d.check(-travel, 0.0)?;
         r.check(0.0, 0.0)?;
         u.check(travel, 0.0)?;
@@ -315,7 +346,11 @@ impl Context {
         this: &PoseData,
         other: &PoseData,
     ) -> Characteristics {
-        self.eval(mode, &this.pose, &this.derived, &other.pose, &other.derived)
+        self.eval(
+            mode,
+            &WheelLanes::gather([this, this]),
+            &WheelLanes::gather([other, other]),
+        )
     }
 
     /// [`Context::characteristics`] of two positions at once (`[(this, other); 2]`), bit for
@@ -341,55 +376,40 @@ impl Context {
         mode: Mode,
         positions: [(&PoseData, &PoseData); 2],
     ) -> [Characteristics; 2] {
+        let [(a, oa), (b, ob)] = positions;
         self.eval2(
             mode,
-            positions.map(|(this, other)| Wheels {
-                pose: &this.pose,
-                this: &this.derived,
-                other_pose: &other.pose,
-                other: &other.derived,
-            }),
+            &WheelLanes::gather([a, b]),
+            &WheelLanes::gather([oa, ob]),
         )
     }
 
-    /// [`Context::characteristics`] of a pose and the opposite one, each with its [`Derived`].
+    /// The characteristics of one position: the wheel `w` with the opposite wheel `o`.
     #[inline]
-    fn eval(
-        &self,
-        mode: Mode,
-        pose: &Pose,
-        this: &Derived,
-        other_pose: &Pose,
-        other: &Derived,
-    ) -> Characteristics {
-        let w = Wheels {
-            pose,
-            this,
-            other_pose,
-            other,
-        };
-        self.finish(&self.eval_lanes::<f64, 1>(mode, [w]), 0)
+    fn eval(&self, mode: Mode, w: &WheelLanes<f64>, o: &WheelLanes<f64>) -> Characteristics {
+        self.finish(&self.eval_lanes(mode, w, o), 0)
     }
 
-    /// Two evaluations at once, in the two lanes of [`F64x2`]: bit for bit two [`Context::eval`].
+    /// Two positions at once, in the two lanes of [`F64x2`]: bit for bit two [`Context::eval`].
     #[inline]
-    fn eval2(&self, mode: Mode, w: [Wheels<'_>; 2]) -> [Characteristics; 2] {
-        let r = self.eval_lanes::<F64x2, 2>(mode, w);
+    fn eval2(
+        &self,
+        mode: Mode,
+        w: &WheelLanes<F64x2>,
+        o: &WheelLanes<F64x2>,
+    ) -> [Characteristics; 2] {
+        let r = self.eval_lanes(mode, w, o);
         [self.finish(&r, 0), self.finish(&r, 1)]
     }
 
-    /// The characteristics of `N` = `T::LANES` positions, one per lane.
+    /// The characteristics of the positions in the lanes of `T`: the wheel `w` with the
+    /// opposite wheel `o` (in its own, mirrored, corner frame).
     #[inline(always)]
-    fn eval_lanes<T: Lane, const N: usize>(&self, mode: Mode, w: [Wheels<'_>; N]) -> Raw<T> {
+    fn eval_lanes<T: Lane>(&self, mode: Mode, w: &WheelLanes<T>, o: &WheelLanes<T>) -> Raw<T> {
         let c = T::splat;
-        let pt = |f: &dyn Fn(&Wheels<'_>) -> Point| V3::<T>::from_fn(|i| f(&w[i]));
-        let a = pt(&|w| w.this.axis);
-        let cp = pt(&|w| w.pose.cp);
-        let ocp = pt(&|w| w.other_pose.cp);
+        let (a, cp, lca3, uca3, wcn) = (w.axis, w.cp, w.lca3, w.uca3, w.wcn);
+        let ocp = o.cp;
         let cpo = V3::new(ocp.x, -ocp.y, ocp.z);
-        let lca3 = pt(&|w| w.pose.lca3);
-        let uca3 = pt(&|w| w.pose.uca3);
-        let wcn = pt(&|w| w.pose.wcn);
 
         // Ground frame: x_g = x, z_g = n = (0, ny, nz), y_g = n × x = (0, nz, −ny).
         let (ny, nz) = match mode {
@@ -426,8 +446,7 @@ impl Context {
 
         // Front view: roll centre and front-view swing arm.
         let x_m = c(0.5) * (cp.x + cpo.x);
-        let planes_this = PlaneLanes::<T>::new(&w, |w| &w.this.planes);
-        let planes_other = PlaneLanes::<T>::new(&w, |w| &w.other.planes);
+        let (planes_this, planes_other) = (&w.planes, &o.planes);
         let ic = planes_this.front_ic(x_m);
         let ic_o = {
             let h = planes_other.front_ic(x_m);
@@ -574,16 +593,6 @@ struct Anti<T> {
 /// `180/π`, as `f64::to_degrees` multiplies by it.
 const DEGREES: f64 = 57.295_779_513_082_32;
 
-/// The two wheels of one position: the modelled pose and the opposite one (its own frame),
-/// each with its [`Derived`].
-#[derive(Clone, Copy)]
-struct Wheels<'a> {
-    pose: &'a Pose,
-    this: &'a Derived,
-    other_pose: &'a Pose,
-    other: &'a Derived,
-}
-
 /// `atan2(y, x)` in degrees in every lane, given `ratio = y / x` (or `y · (1/x)`): for the small
 /// angles of suspension geometry (0 < |y| < x) `atan(ratio)` (fdlibm's, within an ulp of
 /// `atan2`), elsewhere `atan2` itself.
@@ -603,23 +612,27 @@ fn angle_lanes<T: Lane>(y: T, x: T, ratio: T) -> T {
     })
 }
 
-/// The arm planes of every lane.
+/// The planes of the lower (LCA1, LCA2, LCA3) and upper (UCA1, UCA2, UCA3) arms in every
+/// lane: normal `n = (P2 − P1) × (P3 − P1)` and offset `n · P1`.
+#[derive(Clone, Copy, Debug, PartialEq)]
 struct PlaneLanes<T> {
     lower: (V3<T>, T),
     upper: (V3<T>, T),
 }
 
 impl<T: Lane> PlaneLanes<T> {
+    /// The arm planes of a pose with ball joints `lca3`, `uca3` and the inner pivots
+    /// `[LCA1, LCA2, UCA1, UCA2]`.
     #[inline(always)]
-    fn new<'a, const N: usize>(
-        w: &[Wheels<'a>; N],
-        f: impl Fn(&Wheels<'a>) -> &'a ArmPlanes,
-    ) -> Self {
-        let v = |g: &dyn Fn(&ArmPlanes) -> Vector3<f64>| V3::<T>::from_fn(|i| g(f(&w[i])));
-        let s = |g: &dyn Fn(&ArmPlanes) -> f64| T::from_fn(|i| g(f(&w[i])));
+    fn new(pivots: &[Point; 4], lca3: &V3<T>, uca3: &V3<T>) -> Self {
+        let [l1, l2, u1, u2] = pivots.map(|p| V3::<T>::splat(&p));
+        let plane = |a: &V3<T>, b: &V3<T>, c: &V3<T>| {
+            let n = (*b - *a).cross(&(*c - *a));
+            (n, n.dot(a))
+        };
         PlaneLanes {
-            lower: (v(&|p| p.lower.0), s(&|p| p.lower.1)),
-            upper: (v(&|p| p.upper.0), s(&|p| p.upper.1)),
+            lower: plane(&l1, &l2, lca3),
+            upper: plane(&u1, &u2, uca3),
         }
     }
 

@@ -1,7 +1,7 @@
 //! `hardpoint bench`: time the core from the command line.
 
 use crate::error::CliError;
-use hardpoint_characteristics::{Analyzer, Params};
+use hardpoint_characteristics::Context;
 use hardpoint_kinematics::{Corner, Suspension};
 use hardpoint_optim::{LocalProblem, Problem, SuspensionProblem};
 use std::hint::black_box;
@@ -43,24 +43,26 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let side = susp
         .side()
         .map_err(|e| CliError::input(format!("{file}: {e}")))?;
-    let params = Params {
-        axle: susp.axle,
-        vehicle: susp.vehicle,
-    };
     let travel = susp.analysis.travel;
     let at = susp.analysis.travel_at;
     // One evaluation = what an optimiser pays per candidate: prepare the corner from its
     // hardpoints, solve the down and up poses (roll), compute every characteristic at all three.
     let eval = |hp| -> Result<f64, CliError> {
-        let corner = Corner::new(hp, side, susp.wheel.radius)
-            .map_err(|e| CliError::input(format!("{file}: {e}")))?;
-        let all = Analyzer::from_corner(corner, params)
-            .roll3(travel, at)
-            .map_err(|e| CliError::input(format!("{file}: {e}")))?;
+        // As the optimiser does it (`SuspensionProblem::evaluate`): the results are borrowed
+        // where they were made, not moved.
+        let corner = Corner::new(hp, side, susp.wheel.radius);
+        let corner = match &corner {
+            Ok(c) => c,
+            Err(e) => return Err(CliError::input(format!("{file}: {e}"))),
+        };
+        let ctx = Context::new(corner, susp.axle, &susp.vehicle);
+        let all = ctx.roll3(corner, travel, at);
         // Every characteristic is used (an optimiser reads any of them): without this the
         // compiler, which sees the whole evaluation inlined, would drop the unused ones.
-        let [d, r, u] = black_box(all);
-        Ok(d.camber + r.caster + u.toe)
+        match black_box(&all) {
+            Ok([d, r, u]) => Ok(d.camber + r.caster + u.toe),
+            Err(e) => Err(CliError::input(format!("{file}: {e}"))),
+        }
     };
     eval(&hp)?;
     let (elapsed, ns) = time(args.evals, || eval(black_box(&hp)))?;

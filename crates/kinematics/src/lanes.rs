@@ -41,6 +41,10 @@ pub trait Lane:
     fn any_negative_or_nan(self) -> bool;
     /// Whether some lane is zero.
     fn any_zero(self) -> bool;
+    /// Whether every lane is zero (false where one is NaN).
+    fn all_eq_zero(self) -> bool;
+    /// The lanes in reverse order (`f64`: itself).
+    fn swap(self) -> Self;
     /// Whether `self < o` in every lane (false where either is NaN).
     fn all_lt(self, o: Self) -> bool;
     /// Whether `self >= o` in every lane (false where either is NaN).
@@ -76,6 +80,14 @@ impl Lane for f64 {
     #[inline(always)]
     fn any_zero(self) -> bool {
         self == 0.0
+    }
+    #[inline(always)]
+    fn all_eq_zero(self) -> bool {
+        self == 0.0
+    }
+    #[inline(always)]
+    fn swap(self) -> Self {
+        self
     }
     #[inline(always)]
     fn all_lt(self, o: Self) -> bool {
@@ -165,6 +177,15 @@ impl Lane for F64x2 {
         (a == 0.0) | (b == 0.0)
     }
     #[inline(always)]
+    fn all_eq_zero(self) -> bool {
+        self.0.simd_eq(wide::f64x2::ZERO).all()
+    }
+    #[inline(always)]
+    fn swap(self) -> Self {
+        let [a, b] = self.to_array();
+        F64x2::new([b, a])
+    }
+    #[inline(always)]
     fn all_lt(self, o: Self) -> bool {
         self.0.simd_lt(o.0).all()
     }
@@ -240,6 +261,12 @@ impl<T: Lane> V3<T> {
     #[inline(always)]
     pub fn scale(&self, s: T) -> Self {
         V3::new(self.x * s, self.y * s, self.z * s)
+    }
+
+    /// Every component with its lanes in reverse order.
+    #[inline(always)]
+    pub fn swap(&self) -> Self {
+        V3::new(self.x.swap(), self.y.swap(), self.z.swap())
     }
 }
 

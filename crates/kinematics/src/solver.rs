@@ -286,6 +286,9 @@ pub struct Pose {
     pub spn: Point,
     /// Contact patch: lowest point of the wheel circle w.r.t. the body vertical.
     pub cp: Point,
+    /// Unit spin axis, pointing outboard (from SPN towards WCN), carried by the upright frame
+    /// rather than recomputed from `wcn − spn` (which would lose digits to the subtraction).
+    pub axis: Point,
     /// Vertical displacement of LCA3 from the reference (mm, up positive).
     pub lca3_travel: f64,
     /// Rack displacement of this pose in the corner frame (mm, positive outboard).
@@ -306,10 +309,10 @@ impl Pose {
         }
     }
 
-    /// Unit spin axis, pointing outboard (from SPN towards WCN).
+    /// Unit spin axis, pointing outboard (from SPN towards WCN): [`Pose::axis`].
     #[inline]
     pub fn spin_axis(&self) -> Point {
-        (self.wcn - self.spn).normalize()
+        self.axis
     }
 }
 
@@ -378,6 +381,8 @@ pub struct Corner {
     spn_local: Point,
     /// The unit spin axis (SPN → WCN) in the upright frame.
     spin_local: Point,
+    /// The unit spin axis of the reference pose.
+    reference_axis: Point,
 }
 
 use crate::frame::Side;
@@ -398,21 +403,32 @@ fn contact_patch_axis(wcn: &Point, a: &Point, radius: f64) -> Point {
     wcn + d * (radius / h2.sqrt())
 }
 
-/// The moving points of a pose in every lane.
-struct PoseLanes<T> {
-    lca3: V3<T>,
-    uca3: V3<T>,
-    tr1: V3<T>,
-    tr2: V3<T>,
-    wcn: V3<T>,
-    spn: V3<T>,
-    cp: V3<T>,
+/// The moving points of one pose in each lane of `T` (corner frame, mm): what
+/// [`Corner::solve_lca3_lanes`] gives, before it is split into [`Pose`]s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PoseLanes<T> {
+    /// Lower ball joint.
+    pub lca3: V3<T>,
+    /// Upper ball joint.
+    pub uca3: V3<T>,
+    /// Tie-rod inner end.
+    pub tr1: V3<T>,
+    /// Tie-rod outer end.
+    pub tr2: V3<T>,
+    /// Wheel centre.
+    pub wcn: V3<T>,
+    /// Spin-axis point.
+    pub spn: V3<T>,
+    /// Unit spin axis, outboard.
+    pub axis: V3<T>,
+    /// Contact patch.
+    pub cp: V3<T>,
 }
 
 impl<T: Lane> PoseLanes<T> {
-    /// Lane `i` as a pose.
+    /// Lane `i` as a pose solved at LCA3 travel `t` and rack displacement `rack`.
     #[inline(always)]
-    fn get(&self, i: usize, t: f64, rack: f64) -> Pose {
+    pub fn get(&self, i: usize, t: f64, rack: f64) -> Pose {
         Pose {
             lca3: self.lca3.get(i),
             uca3: self.uca3.get(i),
@@ -421,10 +437,49 @@ impl<T: Lane> PoseLanes<T> {
             wcn: self.wcn.get(i),
             spn: self.spn.get(i),
             cp: self.cp.get(i),
+            axis: self.axis.get(i),
             lca3_travel: t,
             rack_outboard: rack,
         }
     }
+
+    /// Poses as lanes: lane `i` is `poses[i]`.
+    #[inline(always)]
+    pub fn from_poses(poses: [&Pose; 2]) -> Self {
+        let v = |f: fn(&Pose) -> Point| V3::<T>::from_fn(|i| f(poses[i]));
+        PoseLanes {
+            lca3: v(|p| p.lca3),
+            uca3: v(|p| p.uca3),
+            tr1: v(|p| p.tr1),
+            tr2: v(|p| p.tr2),
+            wcn: v(|p| p.wcn),
+            spn: v(|p| p.spn),
+            axis: v(|p| p.axis),
+            cp: v(|p| p.cp),
+        }
+    }
+
+    /// Whether every coordinate of every lane is finite (see [`Corner::solve_rack`]: a pose
+    /// that is not is degenerate).
+    #[inline(always)]
+    pub fn all_finite(&self) -> bool {
+        let s = |p: &V3<T>| p.x + p.y + p.z;
+        let sum = s(&self.lca3)
+            + s(&self.uca3)
+            + s(&self.tr2)
+            + s(&self.wcn)
+            + s(&self.spn)
+            + s(&self.cp)
+            + s(&self.axis);
+        // x − x is 0 for a finite x and NaN for ±∞ and NaN.
+        (sum - sum).all_eq_zero()
+    }
+}
+
+/// The vector with coordinates `l` in the basis `(e1, e2, e3)` of every lane.
+#[inline(always)]
+fn carry<T: Lane>(e1: &V3<T>, e2: &V3<T>, e3: &V3<T>, l: &Point) -> V3<T> {
+    e1.scale(T::splat(l.x)) + e2.scale(T::splat(l.y)) + e3.scale(T::splat(l.z))
 }
 
 /// The coordinates of `d` in the orthonormal basis `(e1, e2, e3)`.
@@ -440,25 +495,28 @@ impl Corner {
     #[inline]
     pub fn new(hp: &Hardpoints, side: Side, wheel_radius: f64) -> Result<Corner, GeometryError> {
         use Hardpoint::*;
-        // The sum of all 30 coordinates is finite unless one is not (or it overflows): one
-        // cheap test on the fast path, the search for the culprit only when it fails.
-        let all: f64 = hp.0.iter().map(|p| p.x + p.y + p.z).sum();
-        if !all.is_finite() {
+        // Every coordinate finite and within 1 km (beyond it products in the solver and the
+        // characteristics could overflow): one branch-free test on the fast path (`≤` is false
+        // for NaN and infinity), the search for the culprit only when it fails.
+        let within = |x: f64| x.abs() <= MAX_LENGTH;
+        let ok =
+            hp.0.iter()
+                .fold(true, |ok, p| ok & within(p.x) & within(p.y) & within(p.z));
+        if !ok {
             for (h, p) in hp.iter() {
                 if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
                     return Err(GeometryError::NotFinite(h));
                 }
             }
+            if let Some((h, _)) = hp
+                .iter()
+                .find(|(_, p)| !(within(p.x) && within(p.y) && within(p.z)))
+            {
+                return Err(GeometryError::TooFar(h));
+            }
         }
         if !(wheel_radius.is_finite() && wheel_radius > 0.0 && wheel_radius <= MAX_LENGTH) {
             return Err(GeometryError::WheelRadius(wheel_radius));
-        }
-        // Beyond 1 km products in the solver and the characteristics could overflow.
-        if let Some((h, _)) = hp
-            .iter()
-            .find(|(_, p)| p.x.abs().max(p.y.abs()).max(p.z.abs()) > MAX_LENGTH)
-        {
-            return Err(GeometryError::TooFar(h));
         }
         const EPS2: f64 = LENGTH_EPS * LENGTH_EPS;
         let coincident = |a: Hardpoint, b: Hardpoint, what| {
@@ -551,7 +609,8 @@ impl Corner {
         let spin = hp[Wcn] - hp[Spn];
         let spin_inv_len = 1.0 / spin.norm();
         // As `contact_patch` computes it, so that the reference pose is reproducible.
-        let reference_cp = contact_patch_axis(&hp[Wcn], &(spin / spin.norm()), wheel_radius);
+        let reference_axis = spin / spin.norm();
+        let reference_cp = contact_patch_axis(&hp[Wcn], &reference_axis, wheel_radius);
         // Not finite only when a_x² + a_y² is 0: a spin axis vertical to within 1e-154 (a
         // fuzz finding: its reference contact patch was infinite).
         if !(reference_cp.x.is_finite() && reference_cp.y.is_finite() && reference_cp.z.is_finite())
@@ -581,6 +640,7 @@ impl Corner {
             wcn_local: local(hp[Wcn] - hp[Lca3]),
             spn_local: local(hp[Spn] - hp[Lca3]),
             spin_local: local(spin) * spin_inv_len,
+            reference_axis,
         })
     }
 
@@ -621,6 +681,7 @@ impl Corner {
             wcn: hp[Hardpoint::Wcn],
             spn: hp[Hardpoint::Spn],
             cp: self.reference_cp,
+            axis: self.reference_axis,
             lca3_travel: 0.0,
             rack_outboard: 0.0,
         }
@@ -674,7 +735,7 @@ impl Corner {
             // Exactly the input, not merely to rounding.
             return Ok(self.reference_pose());
         }
-        match self.pose_lanes(t, rack) {
+        match self.solve_lca3_lanes(t, rack) {
             Ok(p) => Ok(p.get(0, t, rack)),
             Err(joint) => Err(PoseError::Unreachable {
                 joint,
@@ -701,7 +762,7 @@ impl Corner {
         if (t[0] == 0.0 && rack[0] == 0.0) || (t[1] == 0.0 && rack[1] == 0.0) {
             return single();
         }
-        match self.pose_lanes(F64x2::new(t), F64x2::new(rack)) {
+        match self.solve_lca3_lanes(F64x2::new(t), F64x2::new(rack)) {
             Ok(p) => [Ok(p.get(0, t[0], rack[0])), Ok(p.get(1, t[1], rack[1]))],
             // One lane does not assemble: let the single solve say which joint, for each.
             Err(_) => single(),
@@ -729,10 +790,25 @@ impl Corner {
         }
     }
 
-    /// The closed-form pose in every lane of `t` and `rack`, or the first joint that does
-    /// not assemble in some lane.
+    /// The closed-form pose at LCA3 travel `t` and corner-frame rack displacement `rack` in
+    /// every lane of `T`, or the first joint that does not assemble in some lane: the routine
+    /// behind [`Corner::solve_lca3`] (`T = f64`) and [`Corner::solve_lca3_pair`]
+    /// ([`F64x2`]), for callers that work on lanes themselves.
+    ///
+    /// Unlike [`Corner::solve_lca3`] it does not return the reference points exactly at
+    /// `t = rack = 0` (only to rounding), and it does not check that the points are finite
+    /// ([`PoseLanes::all_finite`]).
+    ///
+    /// ```
+    /// # use hardpoint_kinematics::Suspension;
+    /// use hardpoint_kinematics::lanes::{F64x2, Lane};
+    /// # let corner = Suspension::load("../../examples/vulpes-r/suspension.toml")?.corner()?;
+    /// let lanes = corner.solve_lca3_lanes(F64x2::new([-30.0, 30.0]), F64x2::splat(0.0)).unwrap();
+    /// assert_eq!(lanes.get(1, 30.0, 0.0), corner.solve_lca3(30.0, 0.0)?);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
     #[inline(always)]
-    fn pose_lanes<T: Lane>(&self, t: T, rack: T) -> Result<PoseLanes<T>, Joint> {
+    pub fn solve_lca3_lanes<T: Lane>(&self, t: T, rack: T) -> Result<PoseLanes<T>, Joint> {
         let hp = &self.reference;
         let c = T::splat;
         let v = V3::<T>::splat;
@@ -796,10 +872,9 @@ impl Corner {
 
         // 4. Upright frame carries WCN, SPN and the spin axis.
         let n = kp.cross(&m);
-        let carry = |l: &Point| kp.scale(c(l.x)) + m.scale(c(l.y)) + n.scale(c(l.z));
-        let wcn = lca3 + carry(&self.wcn_local);
-        let spn = lca3 + carry(&self.spn_local);
-        let axis = carry(&self.spin_local);
+        let wcn = lca3 + carry(&kp, &m, &n, &self.wcn_local);
+        let spn = lca3 + carry(&kp, &m, &n, &self.spn_local);
+        let axis = carry(&kp, &m, &n, &self.spin_local);
         // Contact patch: d = −ẑ + (ẑ·a) a, |d| = sqrt(a_x² + a_y²) (see `contact_patch_axis`).
         let h2 = axis.x * axis.x + axis.y * axis.y;
         let d = V3::new(axis.z * axis.x, axis.z * axis.y, -h2);
@@ -811,6 +886,7 @@ impl Corner {
             tr2,
             wcn,
             spn,
+            axis,
             cp,
         })
     }
@@ -988,10 +1064,12 @@ impl Corner {
 /// to vertical that the wheel has no lowest point, and the contact patch is at infinity).
 #[inline]
 fn check_finite(pose: Pose, travel: f64, steer: f64) -> Result<Pose, PoseError> {
-    let sum = [pose.lca3, pose.uca3, pose.tr2, pose.wcn, pose.spn, pose.cp]
-        .iter()
-        .map(|p| p.x + p.y + p.z)
-        .sum::<f64>();
+    let sum = [
+        pose.lca3, pose.uca3, pose.tr2, pose.wcn, pose.spn, pose.cp, pose.axis,
+    ]
+    .iter()
+    .map(|p| p.x + p.y + p.z)
+    .sum::<f64>();
     if sum.is_finite() {
         Ok(pose)
     } else {

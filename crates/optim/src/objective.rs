@@ -266,14 +266,19 @@ impl SuspensionProblem {
     ) -> Result<R, Failure> {
         let hp = self.hardpoints(x).map(|p| self.signs.apply(p));
         let s = &self.problem.suspension;
-        let corner = Corner::new(&hp, self.side, s.wheel.radius).map_err(Failure::Geometry)?;
-        let ctx = Context::new(&corner, s.axle, &s.vehicle);
+        // Results are borrowed where they were made: moving them out costs a copy each.
+        let corner = Corner::new(&hp, self.side, s.wheel.radius);
+        let corner = match &corner {
+            Ok(c) => c,
+            Err(e) => return Err(Failure::Geometry(*e)),
+        };
+        let ctx = Context::new(corner, s.axle, &s.vehicle);
         let at = self.problem.travel_at;
         if self.roll3 {
-            let ch = ctx
-                .roll3(&corner, self.problem.travel, at)
-                .map_err(Failure::Pose)?;
-            return Ok(f(&ch));
+            return match &ctx.roll3(corner, self.problem.travel, at) {
+                Ok(ch) => Ok(f(ch)),
+                Err(e) => Err(Failure::Pose(*e)),
+            };
         }
         let solve = |t: f64| -> Result<PoseData, Failure> {
             corner

@@ -1,0 +1,114 @@
+//! `Analyzer::roll3` (the optimiser's fast path: both poses in one two-lane solve, each the
+//! other's opposite wheel) gives bit for bit what three `Analyzer::position` calls give —
+//! values and errors — for random corners, travels and both travel measures.
+
+use hardpoint_characteristics::{Analyzer, Params};
+use hardpoint_kinematics::{Axle, Corner, Hardpoints, Mode, PoseError, Side, TravelAt, Vehicle};
+use proptest::prelude::*;
+
+/// VulpesR rear left in the corner frame (x forward, y outboard, z up).
+const VULPES: [[f64; 3]; 10] = [
+    [-2038.67, 411.71, 132.32],
+    [-2241.15, 408.20, 126.21],
+    [-2135.0, 600.0, 140.0],
+    [-2040.56, 416.25, 275.20],
+    [-2241.48, 417.31, 270.74],
+    [-2153.0, 578.0, 315.0],
+    [-2234.8, 411.45, 194.6],
+    [-2225.0, 582.0, 220.0],
+    [-2143.6, 620.5, 220.07],
+    [-2143.6, 595.5, 219.34],
+];
+
+fn params(axle: Axle, drive_inboard: bool) -> Params {
+    Params {
+        axle,
+        vehicle: Vehicle {
+            wheelbase: 1530.0,
+            cg_height: 300.0,
+            drive_bias: 1.0,
+            drive_inboard,
+            brake_bias: 0.4,
+            brake_inboard: !drive_inboard,
+        },
+    }
+}
+
+fn check(a: &Analyzer, travel: f64, at: TravelAt) {
+    let fast = a.roll3(travel, at);
+    let slow: Result<Vec<_>, _> = [-travel, 0.0, travel]
+        .iter()
+        .map(|&t| {
+            a.position(t, 0.0, Mode::Roll, at)
+                .map(|p| p.characteristics)
+        })
+        .collect();
+    match (fast, slow) {
+        (Ok(f), Ok(s)) => {
+            for (i, (f, s)) in f.iter().zip(&s).enumerate() {
+                // Debug text: exact (shortest round trip) and equal for NaN.
+                assert_eq!(
+                    format!("{f:?}"),
+                    format!("{s:?}"),
+                    "position {i}, travel {travel}"
+                );
+            }
+        }
+        (Err(f), Err(s)) => {
+            // roll3 reports a pose that does not close as that pose's own error; the positions
+            // report it as the opposite wheel of the position before it.
+            let s = match s {
+                PoseError::OppositeWheel {
+                    joint,
+                    travel,
+                    steer,
+                } => PoseError::Unreachable {
+                    joint,
+                    travel,
+                    steer,
+                },
+                e => e,
+            };
+            assert_eq!(format!("{f:?}"), format!("{s:?}"), "travel {travel}")
+        }
+        (f, s) => panic!("travel {travel}: roll3 {f:?}, positions {s:?}"),
+    }
+}
+
+#[test]
+fn vulpes_roll3_equals_positions() {
+    let hp = Hardpoints::from_arrays(VULPES);
+    let a = Analyzer::from_corner(
+        Corner::new(&hp, Side::Left, 210.0).unwrap(),
+        params(Axle::Rear, true),
+    );
+    for travel in [30.0, -30.0, 0.0, -0.0, 1e-12, 12.5, 90.0, 250.0, f64::NAN] {
+        for at in [TravelAt::Lca3, TravelAt::WheelCentre] {
+            check(&a, travel, at);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+    #[test]
+    fn random_corners_roll3_equals_positions(
+        offsets in prop::collection::vec(-40.0..40.0f64, 30),
+        travel in prop_oneof![Just(0.0), -80.0..80.0f64],
+        front in any::<bool>(),
+        inboard in any::<bool>(),
+        wheel_centre in any::<bool>(),
+    ) {
+        let mut p = VULPES;
+        for (k, d) in offsets.iter().enumerate() {
+            p[k / 3][k % 3] += d;
+        }
+        let Ok(corner) = Corner::new(&Hardpoints::from_arrays(p), Side::Left, 210.0) else {
+            return Ok(());
+        };
+        let axle = if front { Axle::Front } else { Axle::Rear };
+        let a = Analyzer::from_corner(corner, params(axle, inboard));
+        let at = if wheel_centre { TravelAt::WheelCentre } else { TravelAt::Lca3 };
+        check(&a, travel, at);
+    }
+}
