@@ -99,7 +99,7 @@ pub struct Characteristics {
 
 /// `asin` and `atan` of every lane, from the `libm` crate (pure Rust, no call into the
 /// system library, the same results on every platform).
-mod fdlibm {
+mod trig {
     use hardpoint_kinematics::lanes::Lane;
 
     /// `libm::asin` in every lane, of the sine clamped into [−1, 1]: a sine computed as the
@@ -252,8 +252,8 @@ impl Context {
             reference_cp: r.cp,
             reference_wcn_z: r.wcn.z,
             reference_lca3_z: r.lca3.z,
-            free: upright.map(|p| (p - r.wcn).cross(&a).norm()),
-            depth: upright.map(|p| (p - r.wcn).dot(&a)),
+            free: [0, 1, 2].map(|i| (upright[i] - r.wcn).cross(&a).norm()),
+            depth: [0, 1, 2].map(|i| (upright[i] - r.wcn).dot(&a)),
             reference: PoseData {
                 pose: r,
                 planes: PlaneLanes::new(&pivots, &V3::splat(&r.lca3), &V3::splat(&r.uca3)),
@@ -302,12 +302,6 @@ impl Context {
         travel: f64,
         at: TravelAt,
     ) -> Result<[Characteristics; 3], PoseError> {
-        let r = &self.reference;
-        let r = self.eval(
-            Mode::Roll,
-            &WheelLanes::gather([r, r]),
-            &WheelLanes::gather([r, r]),
-        );
         // Down and up in the two lanes, straight from the solver; each is the other's
         // opposite wheel, its lanes swapped. Where that fast path does not apply (travel 0,
         // wheel-centre travel) or some lane fails, the poses come from `solve_rack_pair`,
@@ -330,11 +324,21 @@ impl Context {
                 WheelLanes::gather([&down, &up])
             }
         };
-        let [d, u] = self.eval2(Mode::Roll, &wheels, &wheels.swap());
-        d.check(-travel, 0.0)?;
-        r.check(0.0, 0.0)?;
-        u.check(travel, 0.0)?;
-        Ok([d, r, u])
+        let pair = self.eval_lanes(Mode::Roll, &wheels, &wheels.swap());
+        let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
+        let single = self.eval_lanes(Mode::Roll, &r, &r);
+        if !(pair.all_finite(self) && single.all_finite(self)) {
+            // Some value may not be finite: the full check, in the order of the positions.
+            self.finish(&pair, 0).check(-travel, 0.0)?;
+            self.finish(&single, 0).check(0.0, 0.0)?;
+            self.finish(&pair, 1).check(travel, 0.0)?;
+        }
+        // Made in the result itself, not moved into it.
+        Ok([
+            self.finish(&pair, 0),
+            self.finish(&single, 0),
+            self.finish(&pair, 1),
+        ])
     }
 
     /// The characteristics of `this` pose with the opposite wheel at `other` (a pose of the
@@ -427,8 +431,8 @@ impl Context {
         let deg = c(DEGREES);
 
         let a_n = dot_n(&a);
-        let camber = -fdlibm::asin_lanes(a_n) * deg;
-        let camber_body = -fdlibm::asin_lanes(a.z) * deg;
+        let camber = -trig::asin_lanes(a_n) * deg;
+        let camber_body = -trig::asin_lanes(a.z) * deg;
         let a_yg = dot_yg(&a);
         let toe = angle_lanes(a.x, a_yg, a.x / a_yg);
         let k = uca3 - lca3;
@@ -580,6 +584,48 @@ struct Raw<T> {
     brake: Anti<T>,
 }
 
+impl<T: Lane> Raw<T> {
+    /// Whether every characteristic of every lane is certainly finite, so that
+    /// [`Characteristics::check`] would pass for each (a cheap test in the lanes; `false`
+    /// means "check each field", not "some field is not finite").
+    #[inline(always)]
+    fn all_finite(&self, ctx: &Context) -> bool {
+        // Every value `finish` reads is in the sum, so the sum is finite only if they all
+        // are (a NaN or infinity makes it NaN or infinite), and the values `finish` derives
+        // from them are bounded. Points at infinity or near-vertical side-view lines: the
+        // full check decides.
+        let flags =
+            self.rc.all_finite && self.fv.all_finite && self.sv.all_finite && self.drive.all_ok;
+        let sum = self.camber
+            + self.toe
+            + self.caster
+            + self.kingpin
+            + self.camber_body
+            + self.caster_trail
+            + self.scrub
+            + self.offset
+            + self.half_track
+            + self.wheelbase
+            + self.wc_travel
+            + self.lca3_travel
+            + self.cp.x
+            + self.cp.y
+            + self.cp.z
+            + self.ny
+            + self.nz
+            + self.rc.x
+            + self.rc.y
+            + self.fv.x
+            + self.fv.y
+            + self.sv.x
+            + self.sv.y
+            + self.drive.value
+            + self.brake.value
+            + T::splat(ctx.free.iter().chain(&ctx.depth).sum());
+        flags && self.brake.all_ok && (sum - sum).all_eq_zero()
+    }
+}
+
 /// One anti-feature in every lane: the side-view line from the CP or WCN to the IC.
 struct Anti<T> {
     dx: T,
@@ -594,11 +640,11 @@ struct Anti<T> {
 const DEGREES: f64 = 57.295_779_513_082_32;
 
 /// `atan2(y, x)` in degrees in every lane, given `ratio = y / x` (or `y · (1/x)`): for the small
-/// angles of suspension geometry (0 < |y| < x) `atan(ratio)` (fdlibm's, within an ulp of
+/// angles of suspension geometry (0 < |y| < x) `atan(ratio)` (`libm`'s, within an ulp of
 /// `atan2`), elsewhere `atan2` itself.
 #[inline(always)]
 fn angle_lanes<T: Lane>(y: T, x: T, ratio: T) -> T {
-    let fast = fdlibm::atan_lanes(ratio) * T::splat(DEGREES);
+    let fast = trig::atan_lanes(ratio) * T::splat(DEGREES);
     if T::splat(0.0).all_lt(x) && y.abs().all_lt(x) {
         return fast;
     }

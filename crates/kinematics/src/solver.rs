@@ -519,18 +519,21 @@ impl Corner {
             return Err(GeometryError::WheelRadius(wheel_radius));
         }
         const EPS2: f64 = LENGTH_EPS * LENGTH_EPS;
-        let coincident = |a: Hardpoint, b: Hardpoint, what| {
-            if (hp[a] - hp[b]).norm_squared() < EPS2 {
-                Err(GeometryError::Coincident { a, b, what })
-            } else {
-                Ok(())
+        const PAIRS: [(Hardpoint, Hardpoint, &str); 5] = [
+            (Lca1, Lca2, "the lower arm pivot axis is undefined"),
+            (Uca1, Uca2, "the upper arm pivot axis is undefined"),
+            (Lca3, Uca3, "the kingpin axis is undefined"),
+            (Tr1, Tr2, "the tie rod has zero length"),
+            (Wcn, Spn, "the spin axis is undefined"),
+        ];
+        // All five apart: one branch-free test, the culprit searched only when it fails.
+        let apart =
+            |&(a, b, _): &(Hardpoint, Hardpoint, &str)| (hp[a] - hp[b]).norm_squared() >= EPS2;
+        if !PAIRS.iter().fold(true, |ok, p| ok & apart(p)) {
+            if let Some(&(a, b, what)) = PAIRS.iter().find(|p| !apart(p)) {
+                return Err(GeometryError::Coincident { a, b, what });
             }
-        };
-        coincident(Lca1, Lca2, "the lower arm pivot axis is undefined")?;
-        coincident(Uca1, Uca2, "the upper arm pivot axis is undefined")?;
-        coincident(Lca3, Uca3, "the kingpin axis is undefined")?;
-        coincident(Tr1, Tr2, "the tie rod has zero length")?;
-        coincident(Wcn, Spn, "the spin axis is undefined")?;
+        }
         if hp[Wcn].y <= 0.0 {
             return Err(GeometryError::Inboard {
                 point: Wcn,
@@ -1095,6 +1098,7 @@ fn retravel(e: PoseError, travel: f64) -> PoseError {
 
 /// The circle that `outer` describes about the axis `inner1`–`inner2`; `e1` points to `outer`.
 /// Returns the circle and its radius squared.
+#[inline(always)]
 fn arm_circle(
     hp: &Hardpoints,
     inner1: Hardpoint,
