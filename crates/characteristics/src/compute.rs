@@ -1,5 +1,6 @@
 //! The formulas.
 
+use crate::Characteristic;
 use hardpoint_kinematics::lanes::{F64x2, Lane, V3};
 use hardpoint_kinematics::{
     Axle, Corner, Hardpoint, Mode, Point, Pose, PoseError, PoseLanes, TravelAt, Vehicle,
@@ -193,16 +194,25 @@ impl<T: Lane> WheelLanes<T> {
         }
     }
 
-    /// The wheel of solved pose lanes, with the arm planes through `pivots`.
+    /// The wheel of solved pose lanes, with the arm planes through `pivots` (zero unless
+    /// `planes`).
     #[inline(always)]
-    fn of_poses(pivots: &[Point; 4], p: &PoseLanes<T>) -> Self {
+    fn of_poses(pivots: &[Point; 4], p: &PoseLanes<T>, planes: bool) -> Self {
         WheelLanes {
             lca3: p.lca3,
             uca3: p.uca3,
             wcn: p.wcn,
             cp: p.cp,
             axis: p.axis,
-            planes: PlaneLanes::new(pivots, &p.lca3, &p.uca3),
+            planes: if planes {
+                PlaneLanes::new(pivots, &p.lca3, &p.uca3)
+            } else {
+                let z = V3::splat(&Point::zeros());
+                PlaneLanes {
+                    lower: (z, T::splat(0.0)),
+                    upper: (z, T::splat(0.0)),
+                }
+            },
         }
     }
 
@@ -302,31 +312,10 @@ impl Context {
         travel: f64,
         at: TravelAt,
     ) -> Result<[Characteristics; 3], PoseError> {
-        // Down and up in the two lanes, straight from the solver; each is the other's
-        // opposite wheel, its lanes swapped. Where that fast path does not apply (travel 0,
-        // wheel-centre travel) or some lane fails, the poses come from `solve_rack_pair`,
-        // which gives them, or the error, exactly as single solves do.
-        let fast = match at {
-            TravelAt::Lca3 if travel != 0.0 && travel.is_finite() => corner
-                .solve_lca3_lanes(F64x2::new([-travel, travel]), F64x2::splat(0.0))
-                .ok()
-                .filter(PoseLanes::all_finite),
-            _ => None,
-        };
-        let wheels = match fast {
-            Some(p) => WheelLanes::of_poses(&self.pivots, &p),
-            None => {
-                let [down, up] = corner.solve_rack_pair([-travel, travel], [0.0, 0.0], at);
-                let (down, up) = match (&down, &up) {
-                    (Ok(d), Ok(u)) => (self.prepare(d), self.prepare(u)),
-                    (Err(e), _) | (_, Err(e)) => return Err(*e),
-                };
-                WheelLanes::gather([&down, &up])
-            }
-        };
-        let pair = self.eval_lanes(Mode::Roll, &wheels, &wheels.swap());
+        let wheels = self.roll_wheels(corner, travel, at, true)?;
+        let pair = self.eval_lanes(Mode::Roll, &wheels, &wheels.swap(), Groups::ALL);
         let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
-        let single = self.eval_lanes(Mode::Roll, &r, &r);
+        let single = self.eval_lanes(Mode::Roll, &r, &r, Groups::ALL);
         if !(pair.all_finite(self) && single.all_finite(self)) {
             // Some value may not be finite: the full check, in the order of the positions.
             self.finish(&pair, 0).check(-travel, 0.0)?;
@@ -339,6 +328,113 @@ impl Context {
             self.finish(&single, 0),
             self.finish(&pair, 1),
         ])
+    }
+
+    /// The characteristics `request` asks for at the three positions of [`Context::roll3`],
+    /// into `out` (one value per slot, `out.len() == request.len()`), and nothing else: what
+    /// an optimiser needs of a design, for a fraction of the price of every characteristic.
+    /// Each value is bit for bit the one [`Context::roll3`] gives.
+    ///
+    /// Errors: a pose that does not assemble (down first, then up), else the first requested
+    /// value (down, reference, up) that is undefined or not finite, as
+    /// [`PoseError::Undefined`]. Characteristics that were not requested are not checked.
+    ///
+    /// ```
+    /// use hardpoint_characteristics::{Characteristic, Context, Roll3Position, Roll3Request};
+    /// use hardpoint_kinematics::{Suspension, TravelAt};
+    /// let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
+    /// let corner = susp.corner()?;
+    /// let ctx = Context::new(&corner, susp.axle, &susp.vehicle);
+    /// let request = Roll3Request::new([
+    ///     (Roll3Position::Up, Characteristic::Camber),
+    ///     (Roll3Position::Reference, Characteristic::RollCentreHeight),
+    /// ]);
+    /// let mut out = [0.0; 2];
+    /// ctx.roll3_values(&corner, 30.0, TravelAt::Lca3, &request, &mut out)?;
+    /// let [_, reference, up] = ctx.roll3(&corner, 30.0, TravelAt::Lca3)?;
+    /// assert_eq!(out, [up.camber, reference.roll_centre_height.unwrap()]);
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    #[inline]
+    pub fn roll3_values(
+        &self,
+        corner: &Corner,
+        travel: f64,
+        at: TravelAt,
+        request: &Roll3Request,
+        out: &mut [f64],
+    ) -> Result<(), PoseError> {
+        assert_eq!(out.len(), request.len(), "one output value per slot");
+        let [gd, gr, gu] = request.groups;
+        let gp = Groups(gd.0 | gu.0);
+        let wheels = self.roll_wheels(corner, travel, at, gp.planes())?;
+        let pair = self.eval_lanes(Mode::Roll, &wheels, &wheels.swap(), gp);
+        let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
+        let single = self.eval_lanes(Mode::Roll, &r, &r, gr);
+        let value = |(p, c): (Roll3Position, Characteristic)| match p {
+            Roll3Position::Down => self.value(&pair, 0, c),
+            Roll3Position::Reference => self.value(&single, 0, c),
+            Roll3Position::Up => self.value(&pair, 1, c),
+        };
+        let mut sum = 0.0;
+        for (o, &slot) in out.iter_mut().zip(&request.slots) {
+            *o = value(slot).unwrap_or(f64::NAN);
+            sum += *o;
+        }
+        if (sum - sum) == 0.0 {
+            return Ok(());
+        }
+        // Some value is undefined or not finite (or the sum overflowed): the first of them.
+        for p in Roll3Position::ALL {
+            for (k, &(q, c)) in request.slots.iter().enumerate() {
+                if q == p && !out[k].is_finite() {
+                    let travel = match p {
+                        Roll3Position::Down => -travel,
+                        Roll3Position::Reference => 0.0,
+                        Roll3Position::Up => travel,
+                    };
+                    return Err(PoseError::Undefined {
+                        characteristic: c.key(),
+                        travel,
+                        steer: 0.0,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The down and up wheels of a roll stroke in the two lanes, straight from the solver;
+    /// each is the other's opposite wheel, its lanes swapped. Where that fast path does not
+    /// apply (travel 0, wheel-centre travel) or some lane fails, the poses come from
+    /// `solve_rack_pair`, which gives them, or the error, exactly as single solves do.
+    /// The arm planes are zero unless `planes`.
+    #[inline(always)]
+    fn roll_wheels(
+        &self,
+        corner: &Corner,
+        travel: f64,
+        at: TravelAt,
+        planes: bool,
+    ) -> Result<WheelLanes<F64x2>, PoseError> {
+        let fast = match at {
+            TravelAt::Lca3 if travel != 0.0 && travel.is_finite() => corner
+                .solve_lca3_lanes(F64x2::new([-travel, travel]), F64x2::splat(0.0))
+                .ok()
+                .filter(PoseLanes::all_finite),
+            _ => None,
+        };
+        Ok(match fast {
+            Some(p) => WheelLanes::of_poses(&self.pivots, &p, planes),
+            None => {
+                let [down, up] = corner.solve_rack_pair([-travel, travel], [0.0, 0.0], at);
+                let (down, up) = match (&down, &up) {
+                    (Ok(d), Ok(u)) => (self.prepare(d), self.prepare(u)),
+                    (Err(e), _) | (_, Err(e)) => return Err(*e),
+                };
+                WheelLanes::gather([&down, &up])
+            }
+        })
     }
 
     /// The characteristics of `this` pose with the opposite wheel at `other` (a pose of the
@@ -391,7 +487,7 @@ impl Context {
     /// The characteristics of one position: the wheel `w` with the opposite wheel `o`.
     #[inline]
     fn eval(&self, mode: Mode, w: &WheelLanes<f64>, o: &WheelLanes<f64>) -> Characteristics {
-        self.finish(&self.eval_lanes(mode, w, o), 0)
+        self.finish(&self.eval_lanes(mode, w, o, Groups::ALL), 0)
     }
 
     /// Two positions at once, in the two lanes of [`F64x2`]: bit for bit two [`Context::eval`].
@@ -402,15 +498,23 @@ impl Context {
         w: &WheelLanes<F64x2>,
         o: &WheelLanes<F64x2>,
     ) -> [Characteristics; 2] {
-        let r = self.eval_lanes(mode, w, o);
+        let r = self.eval_lanes(mode, w, o, Groups::ALL);
         [self.finish(&r, 0), self.finish(&r, 1)]
     }
 
     /// The characteristics of the positions in the lanes of `T`: the wheel `w` with the
     /// opposite wheel `o` (in its own, mirrored, corner frame).
     #[inline(always)]
-    fn eval_lanes<T: Lane>(&self, mode: Mode, w: &WheelLanes<T>, o: &WheelLanes<T>) -> Raw<T> {
+    fn eval_lanes<T: Lane>(
+        &self,
+        mode: Mode,
+        w: &WheelLanes<T>,
+        o: &WheelLanes<T>,
+        g: Groups,
+    ) -> Raw<T> {
         let c = T::splat;
+        // What a group that is not needed leaves in its fields.
+        let zero = c(0.0);
         let (a, cp, lca3, uca3, wcn) = (w.axis, w.cp, w.lca3, w.uca3, w.wcn);
         let ocp = o.cp;
         let cpo = V3::new(ocp.x, -ocp.y, ocp.z);
@@ -430,38 +534,103 @@ impl Context {
         let dot_yg = |v: &V3<T>| v.y * nz - v.z * ny;
         let deg = c(DEGREES);
 
-        let a_n = dot_n(&a);
-        let camber = -trig::asin_lanes(a_n) * deg;
-        let camber_body = -trig::asin_lanes(a.z) * deg;
-        let a_yg = dot_yg(&a);
-        let toe = angle_lanes(a.x, a_yg, a.x / a_yg);
+        let camber = if g.has(Groups::CAMBER) {
+            -trig::asin_lanes(dot_n(&a)) * deg
+        } else {
+            zero
+        };
+        let camber_body = if g.has(Groups::CAMBER_BODY) {
+            -trig::asin_lanes(a.z) * deg
+        } else {
+            zero
+        };
+        let toe = if g.has(Groups::TOE) {
+            let a_yg = dot_yg(&a);
+            angle_lanes(a.x, a_yg, a.x / a_yg)
+        } else {
+            zero
+        };
         let k = uca3 - lca3;
         let k_n = dot_n(&k);
-        let k_y = dot_yg(&k);
         let inv_kn = c(1.0) / k_n;
-        let caster = angle_lanes(-k.x, k_n, -k.x * inv_kn);
-        let kingpin = angle_lanes(-k_y, k_n, -k_y * inv_kn);
+        let caster = if g.has(Groups::CASTER) {
+            angle_lanes(-k.x, k_n, -k.x * inv_kn)
+        } else {
+            zero
+        };
+        let kingpin = if g.has(Groups::KINGPIN) {
+            let k_y = dot_yg(&k);
+            angle_lanes(-k_y, k_n, -k_y * inv_kn)
+        } else {
+            zero
+        };
         // Kingpin axis ∩ ground plane (relative to the CP), and the axis at the wheel centre's
         // height.
-        let lca3_cp = lca3 - cp;
-        let gc = lca3_cp + k.scale(-dot_n(&lca3_cp) * inv_kn);
-        let wcn_lca3 = wcn - lca3;
-        let wcn_kp = wcn_lca3 - k.scale(dot_n(&wcn_lca3) * inv_kn);
+        let (caster_trail, scrub) = if g.has(Groups::GROUND_POINT) {
+            let lca3_cp = lca3 - cp;
+            let gc = lca3_cp + k.scale(-dot_n(&lca3_cp) * inv_kn);
+            (gc.x, -dot_yg(&gc))
+        } else {
+            (zero, zero)
+        };
+        let offset = if g.has(Groups::OFFSET) {
+            let wcn_lca3 = wcn - lca3;
+            let wcn_kp = wcn_lca3 - k.scale(dot_n(&wcn_lca3) * inv_kn);
+            dot_yg(&wcn_kp)
+        } else {
+            zero
+        };
 
         // Front view: roll centre and front-view swing arm.
-        let x_m = c(0.5) * (cp.x + cpo.x);
         let (planes_this, planes_other) = (&w.planes, &o.planes);
-        let ic = planes_this.front_ic(x_m);
-        let ic_o = {
-            let h = planes_other.front_ic(x_m);
-            V3::new(-h.x, h.y, h.z)
+        let (rc, fv) = if g.has(Groups::FRONT) {
+            let x_m = c(0.5) * (cp.x + cpo.x);
+            let ic = planes_this.front_ic(x_m);
+            let ic_o = {
+                let h = planes_other.front_ic(x_m);
+                V3::new(-h.x, h.y, h.z)
+            };
+            let line_this = V3::new(cp.y, cp.z, c(1.0)).cross(&ic);
+            let line_other = V3::new(cpo.y, cpo.z, c(1.0)).cross(&ic_o);
+            (
+                Dehomogenised::new(&line_this.cross(&line_other)),
+                Dehomogenised::new(&ic),
+            )
+        } else {
+            (Dehomogenised::zero(), Dehomogenised::zero())
         };
-        let line_this = V3::new(cp.y, cp.z, c(1.0)).cross(&ic);
-        let line_other = V3::new(cpo.y, cpo.z, c(1.0)).cross(&ic_o);
-        let rc = Dehomogenised::new(&line_this.cross(&line_other));
-        let fv = Dehomogenised::new(&ic);
 
         // Side view: anti-features and side-view swing arm.
+        if !g.has(Groups::SIDE) {
+            let none = || Anti {
+                dx: c(1.0),
+                dz: zero,
+                value: zero,
+                all_ok: true,
+            };
+            return Raw {
+                camber,
+                toe,
+                caster,
+                kingpin,
+                camber_body,
+                caster_trail,
+                scrub,
+                offset,
+                half_track: cp.y - c(self.reference_cp.y),
+                wheelbase: c(self.wheelbase_sign) * (cp.x - c(self.reference_cp.x)),
+                wc_travel: wcn.z - c(self.reference_wcn_z),
+                lca3_travel: lca3.z - c(self.reference_lca3_z),
+                cp,
+                ny,
+                nz,
+                rc,
+                fv,
+                sv: Dehomogenised::zero(),
+                drive: none(),
+                brake: none(),
+            };
+        }
         let sic = planes_this.side_ic(cp.y);
         let sv = Dehomogenised::new(&sic);
         let anti = |inboard: bool, factor: Option<f64>| {
@@ -487,9 +656,9 @@ impl Context {
             caster,
             kingpin,
             camber_body,
-            caster_trail: gc.x,
-            scrub: -dot_yg(&gc),
-            offset: dot_yg(&wcn_kp),
+            caster_trail,
+            scrub,
+            offset,
             half_track: cp.y - c(self.reference_cp.y),
             wheelbase: c(self.wheelbase_sign) * (cp.x - c(self.reference_cp.x)),
             wc_travel: wcn.z - c(self.reference_wcn_z),
@@ -505,29 +674,48 @@ impl Context {
         }
     }
 
+    /// Characteristic `c` of lane `i` of `r`, as [`Context::finish`] gives it.
+    #[inline(always)]
+    fn value<T: Lane>(&self, r: &Raw<T>, i: usize, c: Characteristic) -> Option<f64> {
+        use Characteristic::*;
+        let cp = |r: &Raw<T>| (r.cp.x.get(i), r.cp.y.get(i), r.cp.z.get(i));
+        Some(match c {
+            Camber => r.camber.get(i),
+            Toe => r.toe.get(i),
+            Caster => r.caster.get(i),
+            Kingpin => r.kingpin.get(i),
+            CasterTrail => r.caster_trail.get(i),
+            ScrubRadius => r.scrub.get(i),
+            RollCentreHeight => return r.rc.get(i).map(|p| r.height(i, p)),
+            RollCentreLateral => return r.rc.get(i).map(|(y, _)| y),
+            AntiDrive => return r.drive.get(i, self.drive_factor),
+            AntiBrake => return r.brake.get(i, self.brake_factor),
+            HalfTrackChange => r.half_track.get(i),
+            WheelbaseChange => r.wheelbase.get(i),
+            Lca3FreeRadius => self.free[0],
+            Uca3FreeRadius => self.free[1],
+            Tr2FreeRadius => self.free[2],
+            Lca3WcnDistance => self.depth[0],
+            Uca3WcnDistance => self.depth[1],
+            Tr2WcnDistance => self.depth[2],
+            CamberBody => r.camber_body.get(i),
+            KingpinOffset => r.offset.get(i),
+            FvsaLength => return r.fv.get(i).map(|(y, _)| cp(r).1 - y),
+            FvsaHeight => return r.fv.get(i).map(|p| r.height(i, p)),
+            SvsaLength => return r.sv.get(i).map(|(x, _)| x - cp(r).0),
+            SvsaHeight => return r.sv.get(i).map(|(_, z)| z - cp(r).2),
+            WheelCentreTravel => r.wc_travel.get(i),
+            Lca3Travel => r.lca3_travel.get(i),
+        })
+    }
+
     /// The characteristics of lane `i` of `r`: the per-lane decisions (points at infinity,
     /// vertical side-view lines).
     #[inline(always)]
     fn finish<T: Lane>(&self, r: &Raw<T>, i: usize) -> Characteristics {
         let (cp_x, cp_y, cp_z) = (r.cp.x.get(i), r.cp.y.get(i), r.cp.z.get(i));
-        let (ny, nz) = (r.ny.get(i), r.nz.get(i));
-        let height = |(y, z): (f64, f64)| (y - cp_y) * ny + (z - cp_z) * nz;
-        let anti = |a: &Anti<T>, factor: Option<f64>| {
-            factor?;
-            if a.all_ok {
-                return Some(a.value.get(i));
-            }
-            let (dx, dz) = (a.dx.get(i), a.dz.get(i));
-            if dx.abs() <= PARALLEL_EPS * dz.abs() || dx == 0.0 {
-                None
-            } else {
-                Some(a.value.get(i))
-            }
-        };
-        let anti = |a, factor: Option<f64>| match factor {
-            None => Some(0.0),
-            f => anti(a, f),
-        };
+        let height = |p| r.height(i, p);
+        let anti = |a: &Anti<T>, factor| a.get(i, factor);
         let (rc, fv, sv) = (r.rc.get(i), r.fv.get(i), r.sv.get(i));
         Characteristics {
             camber: r.camber.get(i),
@@ -560,6 +748,125 @@ impl Context {
     }
 }
 
+/// Groups of characteristics that are computed together: what [`Context::eval_lanes`] skips
+/// when a caller does not need them (their fields are then zero).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+struct Groups(u16);
+
+impl Groups {
+    const CAMBER: u16 = 1;
+    const CAMBER_BODY: u16 = 1 << 1;
+    const TOE: u16 = 1 << 2;
+    const CASTER: u16 = 1 << 3;
+    const KINGPIN: u16 = 1 << 4;
+    /// Kingpin axis ∩ ground: caster trail, scrub radius.
+    const GROUND_POINT: u16 = 1 << 5;
+    const OFFSET: u16 = 1 << 6;
+    /// Front view: roll centre, front-view swing arm (the arm planes of both wheels).
+    const FRONT: u16 = 1 << 7;
+    /// Side view: anti-features, side-view swing arm (the arm planes of this wheel).
+    const SIDE: u16 = 1 << 8;
+    const ALL: Groups = Groups((1 << 9) - 1);
+
+    #[inline(always)]
+    fn has(self, group: u16) -> bool {
+        self.0 & group != 0
+    }
+
+    /// Whether the arm planes are needed.
+    fn planes(self) -> bool {
+        self.has(Groups::FRONT | Groups::SIDE)
+    }
+
+    /// The group a characteristic is computed in (none: it is always computed).
+    fn of(c: Characteristic) -> Groups {
+        use Characteristic::*;
+        Groups(match c {
+            Camber => Groups::CAMBER,
+            CamberBody => Groups::CAMBER_BODY,
+            Toe => Groups::TOE,
+            Caster => Groups::CASTER,
+            Kingpin => Groups::KINGPIN,
+            CasterTrail | ScrubRadius => Groups::GROUND_POINT,
+            KingpinOffset => Groups::OFFSET,
+            RollCentreHeight | RollCentreLateral | FvsaLength | FvsaHeight => Groups::FRONT,
+            AntiDrive | AntiBrake | SvsaLength | SvsaHeight => Groups::SIDE,
+            HalfTrackChange | WheelbaseChange | Lca3FreeRadius | Uca3FreeRadius | Tr2FreeRadius
+            | Lca3WcnDistance | Uca3WcnDistance | Tr2WcnDistance | WheelCentreTravel
+            | Lca3Travel => 0,
+        })
+    }
+}
+
+/// One of the three positions of [`Context::roll3`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Roll3Position {
+    /// −travel.
+    Down,
+    /// The reference (travel 0).
+    Reference,
+    /// +travel.
+    Up,
+}
+
+impl Roll3Position {
+    /// The three positions in the order of [`Context::roll3`].
+    pub const ALL: [Roll3Position; 3] = [
+        Roll3Position::Down,
+        Roll3Position::Reference,
+        Roll3Position::Up,
+    ];
+
+    fn index(self) -> usize {
+        self as usize
+    }
+}
+
+/// Which characteristics [`Context::roll3_values`] computes: one output slot per
+/// `(position, characteristic)`, in the order given. Everything else is skipped.
+///
+/// ```
+/// use hardpoint_characteristics::{Characteristic, Roll3Position, Roll3Request};
+/// let r = Roll3Request::new([
+///     (Roll3Position::Down, Characteristic::Camber),
+///     (Roll3Position::Reference, Characteristic::Caster),
+/// ]);
+/// assert_eq!(r.len(), 2);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Roll3Request {
+    slots: Vec<(Roll3Position, Characteristic)>,
+    /// The groups needed at down, reference, up.
+    groups: [Groups; 3],
+}
+
+impl Roll3Request {
+    /// A request for these `(position, characteristic)` slots.
+    pub fn new(slots: impl IntoIterator<Item = (Roll3Position, Characteristic)>) -> Self {
+        let slots: Vec<_> = slots.into_iter().collect();
+        let mut groups = [Groups::default(); 3];
+        for &(p, c) in &slots {
+            groups[p.index()].0 |= Groups::of(c).0;
+        }
+        Roll3Request { slots, groups }
+    }
+
+    /// The slots, in output order.
+    pub fn slots(&self) -> &[(Roll3Position, Characteristic)] {
+        &self.slots
+    }
+
+    /// The number of slots.
+    pub fn len(&self) -> usize {
+        self.slots.len()
+    }
+
+    /// Whether there are no slots.
+    pub fn is_empty(&self) -> bool {
+        self.slots.is_empty()
+    }
+}
+
 /// The characteristics of every lane before the per-lane decisions of [`Context::finish`].
 struct Raw<T> {
     camber: T,
@@ -585,6 +892,12 @@ struct Raw<T> {
 }
 
 impl<T: Lane> Raw<T> {
+    /// The height above the ground line of the front-view point `(y, z)` in lane `i`.
+    #[inline(always)]
+    fn height(&self, i: usize, (y, z): (f64, f64)) -> f64 {
+        (y - self.cp.y.get(i)) * self.ny.get(i) + (z - self.cp.z.get(i)) * self.nz.get(i)
+    }
+
     /// Whether every characteristic of every lane is certainly finite, so that
     /// [`Characteristics::check`] would pass for each (a cheap test in the lanes; `false`
     /// means "check each field", not "some field is not finite").
@@ -623,6 +936,26 @@ impl<T: Lane> Raw<T> {
             + self.brake.value
             + T::splat(ctx.free.iter().chain(&ctx.depth).sum());
         flags && self.brake.all_ok && (sum - sum).all_eq_zero()
+    }
+}
+
+impl<T: Lane> Anti<T> {
+    /// The anti-feature of lane `i` with the factor `factor` ([`anti_factor`]): zero without
+    /// a factor, `None` for a vertical line.
+    #[inline(always)]
+    fn get(&self, i: usize, factor: Option<f64>) -> Option<f64> {
+        if factor.is_none() {
+            return Some(0.0);
+        }
+        if self.all_ok {
+            return Some(self.value.get(i));
+        }
+        let (dx, dz) = (self.dx.get(i), self.dz.get(i));
+        if dx.abs() <= PARALLEL_EPS * dz.abs() || dx == 0.0 {
+            None
+        } else {
+            Some(self.value.get(i))
+        }
     }
 }
 
@@ -724,6 +1057,18 @@ impl<T: Lane> Dehomogenised<T> {
             x: h.x * inv,
             y: h.y * inv,
             all_finite,
+        }
+    }
+
+    /// The origin in every lane (what a group that is not needed leaves).
+    #[inline(always)]
+    fn zero() -> Self {
+        let zero = T::splat(0.0);
+        Dehomogenised {
+            h: V3::new(zero, zero, T::splat(1.0)),
+            x: zero,
+            y: zero,
+            all_finite: true,
         }
     }
 

@@ -39,5 +39,5 @@ pub mod curves;
 
 pub use analyzer::{Analyzer, Params, Position};
 pub use characteristic::{Characteristic, UnknownCharacteristic};
-pub use compute::{Characteristics, Context, PoseData, compute};
+pub use compute::{Characteristics, Context, PoseData, Roll3Position, Roll3Request, compute};
 pub use curves::{Curve, Derived, Grid, Quantity, SweepSpec};

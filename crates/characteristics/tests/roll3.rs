@@ -2,7 +2,7 @@
 //! other's opposite wheel) gives bit for bit what three `Analyzer::position` calls give —
 //! values and errors — for random corners, travels and both travel measures.
 
-use hardpoint_characteristics::{Analyzer, Params};
+use hardpoint_characteristics::{Analyzer, Characteristic, Params, Roll3Position, Roll3Request};
 use hardpoint_kinematics::{Axle, Corner, Hardpoints, Mode, PoseError, Side, TravelAt, Vehicle};
 use proptest::prelude::*;
 
@@ -110,5 +110,80 @@ proptest! {
         let a = Analyzer::from_corner(corner, params(axle, inboard));
         let at = if wheel_centre { TravelAt::WheelCentre } else { TravelAt::Lca3 };
         check(&a, travel, at);
+    }
+}
+
+/// Every key at every position: `roll3_values` gives bit for bit what `roll3` gives, for any
+/// subset of slots (so the groups it skips never change what it computes).
+fn check_values(a: &Analyzer, travel: f64, at: TravelAt, picks: &[(usize, usize)]) {
+    let ctx = a.context();
+    let slots: Vec<(Roll3Position, Characteristic)> = picks
+        .iter()
+        .map(|&(p, c)| (Roll3Position::ALL[p % 3], Characteristic::ALL[c % 26]))
+        .collect();
+    let request = Roll3Request::new(slots.iter().copied());
+    let mut out = vec![0.0; slots.len()];
+    let got = ctx.roll3_values(a.corner(), travel, at, &request, &mut out);
+    match ctx.roll3(a.corner(), travel, at) {
+        Ok(all) => {
+            // roll3 succeeded: every value is defined and finite.
+            got.unwrap();
+            for (k, (p, c)) in slots.iter().enumerate() {
+                let want = all[*p as usize].get(*c).unwrap();
+                assert_eq!(
+                    out[k].to_bits(),
+                    want.to_bits(),
+                    "{p:?} {c:?} travel {travel}"
+                );
+            }
+        }
+        // A pose that does not assemble fails both alike; roll3 may also fail on a value that
+        // was not requested.
+        Err(e @ (PoseError::Unreachable { .. } | PoseError::NotFinite { .. })) => {
+            assert_eq!(format!("{:?}", got.unwrap_err()), format!("{e:?}"));
+        }
+        Err(_) => {}
+    }
+}
+
+#[test]
+fn vulpes_roll3_values_equal_roll3() {
+    let hp = Hardpoints::from_arrays(VULPES);
+    let a = Analyzer::from_corner(
+        Corner::new(&hp, Side::Left, 210.0).unwrap(),
+        params(Axle::Rear, true),
+    );
+    let every: Vec<(usize, usize)> = (0..3).flat_map(|p| (0..26).map(move |c| (p, c))).collect();
+    for travel in [30.0, 0.0, 12.5, 250.0] {
+        for at in [TravelAt::Lca3, TravelAt::WheelCentre] {
+            check_values(&a, travel, at, &every);
+            for &one in &every {
+                check_values(&a, travel, at, &[one]);
+            }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+    #[test]
+    fn random_roll3_values_equal_roll3(
+        offsets in prop::collection::vec(-40.0..40.0f64, 30),
+        travel in prop_oneof![Just(0.0), -80.0..80.0f64],
+        picks in prop::collection::vec((0..3usize, 0..26usize), 1..30),
+        front in any::<bool>(),
+        wheel_centre in any::<bool>(),
+    ) {
+        let mut p = VULPES;
+        for (k, d) in offsets.iter().enumerate() {
+            p[k / 3][k % 3] += d;
+        }
+        let Ok(corner) = Corner::new(&Hardpoints::from_arrays(p), Side::Left, 210.0) else {
+            return Ok(());
+        };
+        let axle = if front { Axle::Front } else { Axle::Rear };
+        let a = Analyzer::from_corner(corner, params(axle, front));
+        let at = if wheel_centre { TravelAt::WheelCentre } else { TravelAt::Lca3 };
+        check_values(&a, travel, at, &picks);
     }
 }

@@ -2,7 +2,7 @@
 
 use crate::optimiser::LocalProblem;
 use crate::problem::{Problem, Term};
-use hardpoint_characteristics::{Characteristics, Context, PoseData};
+use hardpoint_characteristics::{Characteristics, Context, PoseData, Roll3Position, Roll3Request};
 use hardpoint_kinematics::{AxisSigns, Corner, Hardpoints, Mode, Side, Suspension};
 
 /// Objective value returned for a design that cannot be evaluated (does not assemble at a
@@ -123,8 +123,9 @@ pub struct SuspensionProblem {
     /// Distinct travels needed, and for each term the index of its travel.
     travels: Vec<f64>,
     term_travel: Vec<usize>,
-    /// Fast path: the travels are exactly {−T, 0, +T} in roll mode.
-    roll3: bool,
+    /// Fast path when the travels are exactly {−T, 0, +T} in roll mode: the terms'
+    /// characteristics, computed by [`Context::roll3_values`] and nothing else.
+    roll3: Option<Roll3Request>,
     limits: Vec<Limit>,
 }
 
@@ -165,6 +166,7 @@ impl SuspensionProblem {
             && travels
                 .iter()
                 .all(|&t| t == -problem.travel || t == 0.0 || t == problem.travel);
+        let mut request = None;
         if roll3 {
             // Index the three positions as down, reference, up.
             let index = |t: f64| {
@@ -180,6 +182,13 @@ impl SuspensionProblem {
                 *t = index(problem.terms[k].position.travel(problem.travel));
             }
             travels = vec![-problem.travel, 0.0, problem.travel];
+            request = Some(Roll3Request::new(
+                problem
+                    .terms
+                    .iter()
+                    .zip(&term_travel)
+                    .map(|(t, &i)| (Roll3Position::ALL[i], t.characteristic)),
+            ));
         }
         // Scales below this would overflow the scaled constraints of an ordinary value to
         // infinity (a file may give any width > 0 and limits any distance apart).
@@ -223,7 +232,7 @@ impl SuspensionProblem {
             upper: problem.upper(),
             travels,
             term_travel,
-            roll3,
+            roll3: request,
             limits,
             problem: problem.clone(),
         })
@@ -257,13 +266,9 @@ impl SuspensionProblem {
         self.problem.suspension.with_hardpoints(self.hardpoints(x))
     }
 
-    /// Calls `f` with the characteristics at each distinct travel of the problem (on the
-    /// stack for the usual down/reference/up in roll: no allocation per evaluation).
-    fn with_characteristics<R>(
-        &self,
-        x: &[f64],
-        f: impl FnOnce(&[Characteristics]) -> R,
-    ) -> Result<R, Failure> {
+    /// Writes the value of each term into `out`, or says why the design cannot be evaluated.
+    /// No allocation for the usual down/reference/up in roll.
+    fn term_values(&self, x: &[f64], out: &mut [f64]) -> Result<(), Failure> {
         let hp = self.hardpoints(x).map(|p| self.signs.apply(p));
         let s = &self.problem.suspension;
         // Results are borrowed where they were made: moving them out costs a copy each.
@@ -274,11 +279,10 @@ impl SuspensionProblem {
         };
         let ctx = Context::new(corner, s.axle, &s.vehicle);
         let at = self.problem.travel_at;
-        if self.roll3 {
-            return match &ctx.roll3(corner, self.problem.travel, at) {
-                Ok(ch) => Ok(f(ch)),
-                Err(e) => Err(Failure::Pose(*e)),
-            };
+        if let Some(request) = &self.roll3 {
+            return ctx
+                .roll3_values(corner, self.problem.travel, at, request, out)
+                .map_err(Failure::Pose);
         }
         let solve = |t: f64| -> Result<PoseData, Failure> {
             corner
@@ -299,7 +303,10 @@ impl SuspensionProblem {
                 Ok(ctx.characteristics(mode, &this, &other))
             })
             .collect::<Result<Vec<_>, Failure>>()?;
-        Ok(f(&ch))
+        for (k, v) in out.iter_mut().enumerate() {
+            *v = self.term_value(&ch, k)?;
+        }
+        Ok(())
     }
 
     /// The value of term `k` from the characteristics at the problem's travels.
@@ -315,13 +322,10 @@ impl SuspensionProblem {
 
     /// The value of each term, or why the design cannot be evaluated.
     pub fn values(&self, x: &[f64]) -> Result<Vec<f64>, DesignError> {
-        self.with_characteristics(x, |ch| {
-            (0..self.problem.terms.len())
-                .map(|k| self.term_value(ch, k))
-                .collect::<Result<Vec<f64>, Failure>>()
-        })
-        .and_then(|r| r)
-        .map_err(|f| DesignError(self.describe(f)))
+        let mut values = vec![0.0; self.problem.terms.len()];
+        self.term_values(x, &mut values)
+            .map_err(|f| DesignError(self.describe(f)))?;
+        Ok(values)
     }
 
     fn describe(&self, f: Failure) -> String {
@@ -479,14 +483,8 @@ impl LocalProblem for SuspensionProblem {
             heap.resize(n, 0.0);
             &mut heap
         };
-        let result = self.with_characteristics(x, |ch| -> Result<(), Failure> {
-            for (k, v) in values.iter_mut().enumerate() {
-                *v = self.term_value(ch, k)?;
-            }
-            Ok(())
-        });
-        match result {
-            Ok(Ok(())) => {
+        match self.term_values(x, values) {
+            Ok(()) => {
                 g[0] = 1.0;
                 for (gi, l) in g[1..].iter_mut().zip(&self.limits) {
                     *gi = l.g(values);
