@@ -248,6 +248,8 @@ impl Context {
         let r = corner.reference_pose();
         let a = r.axis;
         let upright = [r.lca3, r.uca3, r.tr2];
+        let free = |i: usize| (upright[i] - r.wcn).cross(&a).norm();
+        let depth = |i: usize| (upright[i] - r.wcn).dot(&a);
         Context {
             axle,
             drive_inboard: vehicle.drive_inboard,
@@ -262,8 +264,8 @@ impl Context {
             reference_cp: r.cp,
             reference_wcn_z: r.wcn.z,
             reference_lca3_z: r.lca3.z,
-            free: [0, 1, 2].map(|i| (upright[i] - r.wcn).cross(&a).norm()),
-            depth: [0, 1, 2].map(|i| (upright[i] - r.wcn).dot(&a)),
+            free: [free(0), free(1), free(2)],
+            depth: [depth(0), depth(1), depth(2)],
             reference: PoseData {
                 pose: r,
                 planes: PlaneLanes::new(&pivots, &V3::splat(&r.lca3), &V3::splat(&r.uca3)),

@@ -45,6 +45,9 @@ pub trait Lane:
     fn all_eq_zero(self) -> bool;
     /// The lanes in reverse order (`f64`: itself).
     fn swap(self) -> Self;
+    /// `e^x` in every lane: [`exp2`] (within an ulp of `libm::exp`), the same bits for a
+    /// lane of [`F64x2`] and for an `f64`.
+    fn exp(self) -> Self;
     /// Whether `self < o` in every lane (false where either is NaN).
     fn all_lt(self, o: Self) -> bool;
     /// Whether `self >= o` in every lane (false where either is NaN).
@@ -88,6 +91,10 @@ impl Lane for f64 {
     #[inline(always)]
     fn swap(self) -> Self {
         self
+    }
+    #[inline(always)]
+    fn exp(self) -> Self {
+        exp2([self, 0.0])[0]
     }
     #[inline(always)]
     fn all_lt(self, o: Self) -> bool {
@@ -186,6 +193,10 @@ impl Lane for F64x2 {
         F64x2::new([b, a])
     }
     #[inline(always)]
+    fn exp(self) -> Self {
+        F64x2::new(exp2(self.to_array()))
+    }
+    #[inline(always)]
     fn all_lt(self, o: Self) -> bool {
         self.0.simd_lt(o.0).all()
     }
@@ -193,6 +204,69 @@ impl Lane for F64x2 {
     fn all_ge(self, o: Self) -> bool {
         self.0.simd_ge(o.0).all()
     }
+}
+
+/// `e^x` of two numbers at once, in the two lanes of one SSE2 register.
+///
+/// `libm::exp` costs about 65 instructions a call; an optimiser evaluates one per objective
+/// term and design, and no crate offers a two-lane `exp` that is cheaper on baseline x86-64
+/// (`wide::f64x2::exp` costs more than two `libm` calls there). So: Cody–Waite reduction
+/// `x = n ln2 + r`, `|r| ≤ ln2/2`, with `ln 2` split in a 32-bit head (so that `n · head`
+/// is exact) and a tail; `e^r` from its Taylor series to degree 13 (truncation below
+/// 5e-18 relative) by Horner's rule; `2^n` built in the exponent bits. Where a lane is
+/// outside [−708, 709] (a subnormal, zero or infinite result, or NaN) it is `libm::exp`;
+/// each lane's result depends on that lane alone. Within 1 ulp of `libm::exp` (tested on 10⁶ random arguments and the edges).
+///
+/// ```
+/// use hardpoint_kinematics::lanes::exp2;
+/// let [a, b] = exp2([1.0, -0.5]);
+/// assert!((a - std::f64::consts::E).abs() < 1e-15 && (b - (-0.5f64).exp()).abs() < 1e-16);
+/// ```
+#[inline]
+pub fn exp2(x: [f64; 2]) -> [f64; 2] {
+    use wide::f64x2 as W;
+    const LOG2_E: f64 = std::f64::consts::LOG2_E;
+    /// 1.5 · 2⁵²: adding it rounds to an integer (round to nearest even).
+    const ROUND: f64 = 6755399441055744.0;
+    /// ln 2 = LN2_HI + LN2_LO, LN2_HI with its low 21 bits zero.
+    const LN2_HI: f64 = 6.931_471_803_691_238_164_9e-1;
+    const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
+    /// 1/k!, k = 13 down to 2.
+    const INV_FACT: [f64; 12] = [
+        1.0 / 6_227_020_800.0,
+        1.0 / 479_001_600.0,
+        1.0 / 39_916_800.0,
+        1.0 / 3_628_800.0,
+        1.0 / 362_880.0,
+        1.0 / 40_320.0,
+        1.0 / 5_040.0,
+        1.0 / 720.0,
+        1.0 / 120.0,
+        1.0 / 24.0,
+        1.0 / 6.0,
+        0.5,
+    ];
+    let in_range = |x: f64| (-708.0..=709.0).contains(&x);
+    // A lane out of range is computed at 0 here and replaced below.
+    let v = W::new(x.map(|x| if in_range(x) { x } else { 0.0 }));
+    let n = (v * W::splat(LOG2_E) + W::splat(ROUND)) - W::splat(ROUND);
+    let r = (v - n * W::splat(LN2_HI)) - n * W::splat(LN2_LO);
+    let mut p = W::splat(INV_FACT[0]);
+    for c in &INV_FACT[1..] {
+        p = p * r + W::splat(*c);
+    }
+    let p = p * r + W::splat(1.0);
+    let p = p * r + W::splat(1.0);
+    // 2ⁿ: n + 1023 + 2⁵² has n + 1023 in its low mantissa bits; shifted into the exponent.
+    let biased: wide::i64x2 = wide::bytemuck::cast(n + W::splat(1023.0 + 4_503_599_627_370_496.0));
+    let scale: W = wide::bytemuck::cast(biased << 52);
+    let mut y = (p * scale).to_array();
+    for (y, x) in y.iter_mut().zip(x) {
+        if !in_range(x) {
+            *y = libm::exp(x);
+        }
+    }
+    y
 }
 
 /// A 3-vector of lanes (structure of arrays: `x` holds the x of every lane).

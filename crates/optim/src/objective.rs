@@ -3,6 +3,7 @@
 use crate::optimiser::LocalProblem;
 use crate::problem::{Problem, Term};
 use hardpoint_characteristics::{Characteristics, Context, PoseData, Roll3Position, Roll3Request};
+use hardpoint_kinematics::lanes::exp2;
 use hardpoint_kinematics::{AxisSigns, Corner, Hardpoints, Mode, Side, Suspension};
 
 /// Objective value returned for a design that cannot be evaluated (does not assemble at a
@@ -347,11 +348,18 @@ impl SuspensionProblem {
 
     /// The objective for term values (thesis eq. 164).
     pub fn objective_of(&self, values: &[f64]) -> f64 {
-        let sum: f64 = self
-            .bells
-            .iter()
-            .map(|(k, w, b)| w * b.at(values[*k]))
-            .sum();
+        // Two bells per `exp2` (the same bits as one at a time, in the same order of sums).
+        let mut sum = 0.0;
+        let mut pairs = self.bells.chunks_exact(2);
+        for p in pairs.by_ref() {
+            let [(ka, wa, a), (kb, wb, b)] = [p[0], p[1]];
+            let [ea, eb] = exp2([a.exponent(values[ka]), b.exponent(values[kb])]);
+            sum += wa * ea;
+            sum += wb * eb;
+        }
+        for (k, w, b) in pairs.remainder() {
+            sum += w * b.at(values[*k]);
+        }
         (1.0 - sum).max(0.0)
     }
 
@@ -437,8 +445,15 @@ impl Bell {
         }
     }
 
+    /// The bell's value at `x`, `exp(self.exponent(x))`.
     #[inline]
     fn at(&self, x: f64) -> f64 {
+        exp2([self.exponent(x), 0.0])[0]
+    }
+
+    /// `−|x − t|^k / m`.
+    #[inline]
+    fn exponent(&self, x: f64) -> f64 {
         let d = (x - self.target).abs();
         let p = match self.power {
             Power::Int(1) => d,
@@ -451,7 +466,7 @@ impl Bell {
             Power::Int(k) => d.powi(k as i32),
             Power::Real(k) => d.powf(k),
         };
-        libm::exp(-p * self.inv_width)
+        -p * self.inv_width
     }
 }
 
