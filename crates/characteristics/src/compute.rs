@@ -373,14 +373,27 @@ impl Context {
         let pair = self.eval_lanes(Mode::Roll, &wheels, &wheels.swap(), gp);
         let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
         let single = self.eval_lanes(Mode::Roll, &r, &r, gr);
-        let value = |(p, c): (Roll3Position, Characteristic)| match p {
-            Roll3Position::Down => self.value(&pair, 0, c),
-            Roll3Position::Reference => self.value(&single, 0, c),
-            Roll3Position::Up => self.value(&pair, 1, c),
+        // The plain values of the three positions and the constants in one table.
+        let mut flat = [0.0; 3 * PLAIN + 6];
+        let (lanes, rest) = flat.split_at_mut(2 * PLAIN);
+        for (k, v) in pair.plain().iter().enumerate() {
+            lanes[2 * k..2 * k + 2].copy_from_slice(&v.to_array());
+        }
+        rest[..PLAIN].copy_from_slice(&single.plain());
+        rest[PLAIN..PLAIN + 3].copy_from_slice(&self.free);
+        rest[PLAIN + 3..].copy_from_slice(&self.depth);
+        let value = |kind: SlotKind| match kind {
+            SlotKind::Flat(i) => flat[i],
+            SlotKind::Other(p, c) => match p {
+                Roll3Position::Down => self.value(&pair, 0, c),
+                Roll3Position::Reference => self.value(&single, 0, c),
+                Roll3Position::Up => self.value(&pair, 1, c),
+            }
+            .unwrap_or(f64::NAN),
         };
         let mut sum = 0.0;
-        for (o, &slot) in out.iter_mut().zip(&request.slots) {
-            *o = value(slot).unwrap_or(f64::NAN);
+        for (o, &kind) in out.iter_mut().zip(&request.kinds) {
+            *o = value(kind);
             sum += *o;
         }
         if (sum - sum) == 0.0 {
@@ -838,8 +851,49 @@ impl Roll3Position {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Roll3Request {
     slots: Vec<(Roll3Position, Characteristic)>,
+    /// Where each slot's value comes from.
+    kinds: Vec<SlotKind>,
     /// The groups needed at down, reference, up.
     groups: [Groups; 3],
+}
+
+/// Where [`Context::roll3_values`] finds a slot's value.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum SlotKind {
+    /// Entry of the flat table of plain values (see [`Context::roll3_values`]).
+    Flat(usize),
+    /// A value with a per-lane decision (`Option`): [`Context::value`].
+    Other(Roll3Position, Characteristic),
+}
+
+/// Number of [`Raw::plain`] values.
+const PLAIN: usize = 12;
+
+/// The index of `c` among [`Raw::plain`], or among the six constants `free` and `depth`
+/// (from [`PLAIN`] on), if it is one of them.
+fn plain_index(c: Characteristic) -> Option<usize> {
+    use Characteristic::*;
+    Some(match c {
+        Camber => 0,
+        Toe => 1,
+        Caster => 2,
+        Kingpin => 3,
+        CamberBody => 4,
+        CasterTrail => 5,
+        ScrubRadius => 6,
+        KingpinOffset => 7,
+        HalfTrackChange => 8,
+        WheelbaseChange => 9,
+        WheelCentreTravel => 10,
+        Lca3Travel => 11,
+        Lca3FreeRadius => PLAIN,
+        Uca3FreeRadius => PLAIN + 1,
+        Tr2FreeRadius => PLAIN + 2,
+        Lca3WcnDistance => PLAIN + 3,
+        Uca3WcnDistance => PLAIN + 4,
+        Tr2WcnDistance => PLAIN + 5,
+        _ => return None,
+    })
 }
 
 impl Roll3Request {
@@ -850,7 +904,23 @@ impl Roll3Request {
         for &(p, c) in &slots {
             groups[p.index()].0 |= Groups::of(c).0;
         }
-        Roll3Request { slots, groups }
+        // The flat table: down and up interleaved (2k, 2k + 1), then the reference
+        // (2·PLAIN + k), then the constants (3·PLAIN + j).
+        let kinds = slots
+            .iter()
+            .map(|&(p, c)| match (plain_index(c), p) {
+                (Some(j), _) if j >= PLAIN => SlotKind::Flat(3 * PLAIN + (j - PLAIN)),
+                (Some(k), Roll3Position::Down) => SlotKind::Flat(2 * k),
+                (Some(k), Roll3Position::Up) => SlotKind::Flat(2 * k + 1),
+                (Some(k), Roll3Position::Reference) => SlotKind::Flat(2 * PLAIN + k),
+                (None, _) => SlotKind::Other(p, c),
+            })
+            .collect();
+        Roll3Request {
+            slots,
+            kinds,
+            groups,
+        }
     }
 
     /// The slots, in output order.
@@ -894,6 +964,25 @@ struct Raw<T> {
 }
 
 impl<T: Lane> Raw<T> {
+    /// The values without a per-lane decision, in the order of [`plain_index`].
+    #[inline(always)]
+    fn plain(&self) -> [T; PLAIN] {
+        [
+            self.camber,
+            self.toe,
+            self.caster,
+            self.kingpin,
+            self.camber_body,
+            self.caster_trail,
+            self.scrub,
+            self.offset,
+            self.half_track,
+            self.wheelbase,
+            self.wc_travel,
+            self.lca3_travel,
+        ]
+    }
+
     /// The height above the ground line of the front-view point `(y, z)` in lane `i`.
     #[inline(always)]
     fn height(&self, i: usize, (y, z): (f64, f64)) -> f64 {

@@ -115,8 +115,12 @@ impl Evaluation {
 pub struct SuspensionProblem {
     problem: Problem,
     base: Hardpoints,
-    signs: AxisSigns,
     side: Side,
+    /// The base hardpoints in the corner frame, `[point][axis]`.
+    base_corner: [[f64; 3]; 10],
+    /// For each free coordinate: its `(point, axis)` and the sign that maps it into the
+    /// corner frame.
+    var_slots: Vec<(usize, usize, f64)>,
     /// `(term, weight, bell)` of the terms that have a weight and a target.
     bells: Vec<(usize, f64, Bell)>,
     lower: Vec<f64>,
@@ -216,7 +220,12 @@ impl SuspensionProblem {
         }
         Ok(SuspensionProblem {
             base: s.hardpoints,
-            signs,
+            base_corner: s.hardpoints.map(|p| signs.apply(p)).to_arrays(),
+            var_slots: problem
+                .variables
+                .iter()
+                .map(|v| (v.hardpoint.index(), v.axis, signs.0[v.axis]))
+                .collect(),
             side,
             bells: problem
                 .weights()
@@ -270,7 +279,13 @@ impl SuspensionProblem {
     /// Writes the value of each term into `out`, or says why the design cannot be evaluated.
     /// No allocation for the usual down/reference/up in roll.
     fn term_values(&self, x: &[f64], out: &mut [f64]) -> Result<(), Failure> {
-        let hp = self.hardpoints(x).map(|p| self.signs.apply(p));
+        // In the corner frame directly: each free coordinate times its axis sign (exact, as
+        // `AxisSigns::apply`).
+        let mut flat = self.base_corner;
+        for (&(p, a, sign), &xi) in self.var_slots.iter().zip(x) {
+            flat[p][a] = xi * sign;
+        }
+        let hp = Hardpoints::from_arrays(flat);
         let s = &self.problem.suspension;
         // Results are borrowed where they were made: moving them out costs a copy each.
         let corner = Corner::new(&hp, self.side, s.wheel.radius);
@@ -352,8 +367,8 @@ impl SuspensionProblem {
         let mut sum = 0.0;
         let mut pairs = self.bells.chunks_exact(2);
         for p in pairs.by_ref() {
-            let [(ka, wa, a), (kb, wb, b)] = [p[0], p[1]];
-            let [ea, eb] = exp2([a.exponent(values[ka]), b.exponent(values[kb])]);
+            let ((ka, wa, a), (kb, wb, b)) = (&p[0], &p[1]);
+            let [ea, eb] = exp2([a.exponent(values[*ka]), b.exponent(values[*kb])]);
             sum += wa * ea;
             sum += wb * eb;
         }
@@ -431,6 +446,24 @@ enum Power {
     Real(f64),
 }
 
+impl Power {
+    /// `d^k` (`d ≥ 0`).
+    #[inline]
+    fn of(self, d: f64) -> f64 {
+        match self {
+            Power::Int(1) => d,
+            Power::Int(2) => d * d,
+            Power::Int(3) => d * d * d,
+            Power::Int(4) => {
+                let d2 = d * d;
+                d2 * d2
+            }
+            Power::Int(k) => d.powi(k as i32),
+            Power::Real(k) => d.powf(k),
+        }
+    }
+}
+
 impl Bell {
     fn new(target: f64, width: f64, flatness: f64) -> Self {
         let power = if flatness.fract() == 0.0 && (1.0..=16.0).contains(&flatness) {
@@ -454,19 +487,7 @@ impl Bell {
     /// `−|x − t|^k / m`.
     #[inline]
     fn exponent(&self, x: f64) -> f64 {
-        let d = (x - self.target).abs();
-        let p = match self.power {
-            Power::Int(1) => d,
-            Power::Int(2) => d * d,
-            Power::Int(3) => d * d * d,
-            Power::Int(4) => {
-                let d2 = d * d;
-                d2 * d2
-            }
-            Power::Int(k) => d.powi(k as i32),
-            Power::Real(k) => d.powf(k),
-        };
-        -p * self.inv_width
+        -self.power.of((x - self.target).abs()) * self.inv_width
     }
 }
 
