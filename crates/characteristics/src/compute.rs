@@ -98,23 +98,28 @@ pub struct Characteristics {
     pub lca3_travel: f64,
 }
 
-/// `asin` and `atan` of every lane, from the `libm` crate (pure Rust, no call into the
-/// system library, the same results on every platform).
+/// `asin` and `atan` of every lane: [`Lane::asin`] and [`Lane::atan`] (two-lane series for
+/// the angles of a suspension, `libm` beyond; the same bits for one lane and two).
 mod trig {
     use hardpoint_kinematics::lanes::Lane;
 
-    /// `libm::asin` in every lane, of the sine clamped into [−1, 1]: a sine computed as the
-    /// dot product of unit vectors can exceed 1 by a rounding (a wheel lying flat), and its
-    /// arcsine would be NaN.
+    /// The arcsine of the sine clamped into [−1, 1]: a sine computed as the dot product of
+    /// unit vectors can exceed 1 by a rounding (a wheel lying flat), and its arcsine would
+    /// be NaN.
     #[inline(always)]
     pub fn asin_lanes<T: Lane>(x: T) -> T {
-        T::from_fn(|i| libm::asin(x.get(i).clamp(-1.0, 1.0)))
+        let one = T::splat(1.0);
+        if x.abs().all_lt(one) {
+            x.asin()
+        } else {
+            T::from_fn(|i| x.get(i).clamp(-1.0, 1.0)).asin()
+        }
     }
 
-    /// `libm::atan` in every lane.
+    /// `atan` in every lane.
     #[inline(always)]
     pub fn atan_lanes<T: Lane>(x: T) -> T {
-        T::from_fn(|i| libm::atan(x.get(i)))
+        x.atan()
     }
 }
 
@@ -151,6 +156,8 @@ pub struct Context {
     /// upright, so they are computed once, at the reference.
     free: [f64; 3],
     depth: [f64; 3],
+    /// The sum of `free` and `depth` (finite when they all are).
+    constants_sum: f64,
     /// The reference pose, prepared.
     reference: PoseData,
 }
@@ -266,6 +273,7 @@ impl Context {
             reference_lca3_z: r.lca3.z,
             free: [free(0), free(1), free(2)],
             depth: [depth(0), depth(1), depth(2)],
+            constants_sum: free(0) + free(1) + free(2) + depth(0) + depth(1) + depth(2),
             reference: PoseData {
                 pose: r,
                 planes: PlaneLanes::new(&pivots, &V3::splat(&r.lca3), &V3::splat(&r.uca3)),
@@ -1025,7 +1033,7 @@ impl<T: Lane> Raw<T> {
             + self.sv.y
             + self.drive.value
             + self.brake.value
-            + T::splat(ctx.free.iter().chain(&ctx.depth).sum());
+            + T::splat(ctx.constants_sum);
         flags && self.brake.all_ok && (sum - sum).all_eq_zero()
     }
 }
@@ -1064,7 +1072,7 @@ struct Anti<T> {
 const DEGREES: f64 = 57.295_779_513_082_32;
 
 /// `atan2(y, x)` in degrees in every lane, given `ratio = y / x` (or `y · (1/x)`): for the small
-/// angles of suspension geometry (0 < |y| < x) `atan(ratio)` (`libm`'s, within an ulp of
+/// angles of suspension geometry (0 < |y| < x) `atan(ratio)` ([`Lane::atan`], within an ulp of
 /// `atan2`), elsewhere `atan2` itself.
 #[inline(always)]
 fn angle_lanes<T: Lane>(y: T, x: T, ratio: T) -> T {

@@ -588,7 +588,7 @@ impl Corner {
         let steer_arm_inv_radius = 1.0 / steer_arm_radius2.sqrt();
         let m = arm * steer_arm_inv_radius;
         let n = kp.cross(&m);
-        let local = |d: Point| local_coords(&d, &kp, &m, &n);
+
         let tie_rod_len2 = (hp[Tr2] - hp[Tr1]).norm_squared();
         // Branch of TR2: the sign of its component along kp × (TR1 − c)⊥.
         let c = hp[Lca3] + kp * steer_arm_offset;
@@ -640,9 +640,9 @@ impl Corner {
             steer_arm_inv_radius,
             tie_rod_len2,
             tie_rod_sign: sign(y_ref),
-            wcn_local: local(hp[Wcn] - hp[Lca3]),
-            spn_local: local(hp[Spn] - hp[Lca3]),
-            spin_local: local(spin) * spin_inv_len,
+            wcn_local: local_coords(&(hp[Wcn] - hp[Lca3]), &kp, &m, &n),
+            spn_local: local_coords(&(hp[Spn] - hp[Lca3]), &kp, &m, &n),
+            spin_local: local_coords(&spin, &kp, &m, &n) * spin_inv_len,
             reference_axis,
         })
     }

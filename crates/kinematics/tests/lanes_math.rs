@@ -1,7 +1,7 @@
 //! Accuracy of the lane functions against the pure-Rust `libm` (an independent
 //! implementation): within 1 ulp everywhere, exact at the special values.
 
-use hardpoint_kinematics::lanes::{F64x2, Lane, exp2};
+use hardpoint_kinematics::lanes::{F64x2, Lane, asin_pair, atan_pair, exp_pair};
 use proptest::prelude::*;
 
 /// Distance in ulps of `got` from `want` (both finite).
@@ -31,7 +31,7 @@ fn exp_is_within_one_ulp_of_libm() {
     for (lo, hi) in ranges {
         let xs: Vec<f64> = sweep(lo, hi, 250_000).collect();
         for pair in xs.chunks_exact(2) {
-            let got = exp2([pair[0], pair[1]]);
+            let got = exp_pair([pair[0], pair[1]]);
             for (g, &x) in got.iter().zip(pair) {
                 let e = ulps(*g, libm::exp(x));
                 assert!(
@@ -67,15 +67,15 @@ fn exp_edges_are_libm_exactly() {
         f64::MIN,
         5e-324,
     ] {
-        let got = exp2([x, 0.5])[0];
+        let got = exp_pair([x, 0.5])[0];
         let want = libm::exp(x);
         assert!(
             got == want || ulps(got, want) <= 1.0,
             "exp({x:e}) = {got:e}, libm {want:e}"
         );
     }
-    assert_eq!(exp2([0.0, 0.0]), [1.0, 1.0]);
-    assert!(exp2([f64::NAN, 1.0])[0].is_nan());
+    assert_eq!(exp_pair([0.0, 0.0]), [1.0, 1.0]);
+    assert!(exp_pair([f64::NAN, 1.0])[0].is_nan());
 }
 
 proptest! {
@@ -97,5 +97,84 @@ trait ExpLane {
 impl ExpLane for f64 {
     fn exp_lane(self) -> f64 {
         <f64 as Lane>::exp(self)
+    }
+}
+
+/// Worst error in ulps of `f` against `reference` over `xs`, with the argument of the worst.
+fn worst(xs: &[f64], f: fn([f64; 2]) -> [f64; 2], reference: fn(f64) -> f64) -> (f64, f64) {
+    let mut worst = (0.0, 0.0);
+    for pair in xs.chunks_exact(2) {
+        let got = f([pair[0], pair[1]]);
+        for (g, &x) in got.iter().zip(pair) {
+            let e = ulps(*g, reference(x));
+            if e > worst.0 {
+                worst = (e, x);
+            }
+        }
+    }
+    worst
+}
+
+#[test]
+fn asin_and_atan_are_within_one_ulp_of_libm() {
+    let mut xs: Vec<f64> = Vec::new();
+    for (lo, hi) in [(-0.3, 0.3), (0.29, 0.31), (-1e-4, 1e-4), (-1.0, 1.0)] {
+        xs.extend(sweep(lo, hi, 200_000));
+    }
+    let (e, x) = worst(&xs, asin_pair, libm::asin);
+    assert!(e <= 1.0, "asin: {e} ulp at {x:e}");
+    xs.extend(sweep(-50.0, 50.0, 200_000));
+    let (e, x) = worst(&xs, atan_pair, libm::atan);
+    assert!(e <= 1.0, "atan: {e} ulp at {x:e}");
+}
+
+#[test]
+fn asin_and_atan_edges() {
+    for x in [
+        0.0,
+        -0.0,
+        0.3,
+        -0.3,
+        0.30000000000000004,
+        1.0,
+        -1.0,
+        1e-300,
+        5e-324,
+    ] {
+        assert_eq!(asin_pair([x, 0.1])[0].to_bits(), {
+            let s = asin_pair([x, x])[0];
+            s.to_bits()
+        });
+        assert!(
+            ulps(asin_pair([x, 0.1])[0], libm::asin(x)) <= 1.0,
+            "asin({x:e})"
+        );
+        assert!(
+            ulps(atan_pair([x, 0.1])[0], libm::atan(x)) <= 1.0,
+            "atan({x:e})"
+        );
+    }
+    // Signed zeros are kept.
+    assert!(asin_pair([-0.0, 0.0])[0].is_sign_negative());
+    assert!(atan_pair([-0.0, 0.0])[0].is_sign_negative());
+    assert!(asin_pair([1.5, 0.0])[0].is_nan() && asin_pair([f64::NAN, 0.0])[0].is_nan());
+    assert!(atan_pair([f64::NAN, 0.0])[0].is_nan());
+    assert_eq!(
+        atan_pair([f64::INFINITY, 0.0])[0],
+        std::f64::consts::FRAC_PI_2
+    );
+}
+
+proptest! {
+    /// A lane of the pair is the single-lane result, bit for bit.
+    #[test]
+    fn asin_atan_lanes_equal_single(a in -1.0..1.0f64, b in -1.0..1.0f64, s in 0.1..100.0f64) {
+        let pair = F64x2::new([a, b]).asin().to_array();
+        prop_assert_eq!(pair[0].to_bits(), <f64 as Lane>::asin(a).to_bits());
+        prop_assert_eq!(pair[1].to_bits(), <f64 as Lane>::asin(b).to_bits());
+        let (a, b) = (a * s, b * s);
+        let pair = F64x2::new([a, b]).atan().to_array();
+        prop_assert_eq!(pair[0].to_bits(), <f64 as Lane>::atan(a).to_bits());
+        prop_assert_eq!(pair[1].to_bits(), <f64 as Lane>::atan(b).to_bits());
     }
 }
