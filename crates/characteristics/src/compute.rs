@@ -98,28 +98,23 @@ pub struct Characteristics {
     pub lca3_travel: f64,
 }
 
-/// `asin` and `atan` of every lane: [`Lane::asin`] and [`Lane::atan`] (two-lane series for
-/// the angles of a suspension, `libm` beyond; the same bits for one lane and two).
+/// `asin` and `atan` of every lane, from the `libm` crate (pure Rust, no call into the
+/// system library, the same results on every platform).
 mod trig {
     use hardpoint_kinematics::lanes::Lane;
 
-    /// The arcsine of the sine clamped into [−1, 1]: a sine computed as the dot product of
-    /// unit vectors can exceed 1 by a rounding (a wheel lying flat), and its arcsine would
-    /// be NaN.
+    /// `libm::asin` in every lane, of the sine clamped into [−1, 1]: a sine computed as the
+    /// dot product of unit vectors can exceed 1 by a rounding (a wheel lying flat), and its
+    /// arcsine would be NaN.
     #[inline(always)]
     pub fn asin_lanes<T: Lane>(x: T) -> T {
-        let one = T::splat(1.0);
-        if x.abs().all_lt(one) {
-            x.asin()
-        } else {
-            T::from_fn(|i| x.get(i).clamp(-1.0, 1.0)).asin()
-        }
+        T::from_fn(|i| libm::asin(x.get(i).clamp(-1.0, 1.0)))
     }
 
-    /// `atan` in every lane.
+    /// `libm::atan` in every lane.
     #[inline(always)]
     pub fn atan_lanes<T: Lane>(x: T) -> T {
-        x.atan()
+        T::from_fn(|i| libm::atan(x.get(i)))
     }
 }
 
@@ -1072,7 +1067,7 @@ struct Anti<T> {
 const DEGREES: f64 = 57.295_779_513_082_32;
 
 /// `atan2(y, x)` in degrees in every lane, given `ratio = y / x` (or `y · (1/x)`): for the small
-/// angles of suspension geometry (0 < |y| < x) `atan(ratio)` ([`Lane::atan`], within an ulp of
+/// angles of suspension geometry (0 < |y| < x) `atan(ratio)` (`libm`'s, within an ulp of
 /// `atan2`), elsewhere `atan2` itself.
 #[inline(always)]
 fn angle_lanes<T: Lane>(y: T, x: T, ratio: T) -> T {

@@ -45,14 +45,6 @@ pub trait Lane:
     fn all_eq_zero(self) -> bool;
     /// The lanes in reverse order (`f64`: itself).
     fn swap(self) -> Self;
-    /// `e^x` in every lane: [`exp_pair`] (within an ulp of `libm::exp`), the same bits for a
-    /// lane of [`F64x2`] and for an `f64`.
-    fn exp(self) -> Self;
-    /// Arcsine in every lane: [`asin_pair`], the same bits for a lane of [`F64x2`] and for
-    /// an `f64`.
-    fn asin(self) -> Self;
-    /// Arctangent in every lane: [`atan_pair`], as [`Lane::asin`].
-    fn atan(self) -> Self;
     /// Whether `self < o` in every lane (false where either is NaN).
     fn all_lt(self, o: Self) -> bool;
     /// Whether `self >= o` in every lane (false where either is NaN).
@@ -96,18 +88,6 @@ impl Lane for f64 {
     #[inline(always)]
     fn swap(self) -> Self {
         self
-    }
-    #[inline(always)]
-    fn exp(self) -> Self {
-        exp_pair([self, 0.0])[0]
-    }
-    #[inline(always)]
-    fn asin(self) -> Self {
-        asin_pair([self, 0.0])[0]
-    }
-    #[inline(always)]
-    fn atan(self) -> Self {
-        atan_pair([self, 0.0])[0]
     }
     #[inline(always)]
     fn all_lt(self, o: Self) -> bool {
@@ -206,18 +186,6 @@ impl Lane for F64x2 {
         F64x2::new([b, a])
     }
     #[inline(always)]
-    fn exp(self) -> Self {
-        F64x2::new(exp_pair(self.to_array()))
-    }
-    #[inline(always)]
-    fn asin(self) -> Self {
-        F64x2::new(asin_pair(self.to_array()))
-    }
-    #[inline(always)]
-    fn atan(self) -> Self {
-        F64x2::new(atan_pair(self.to_array()))
-    }
-    #[inline(always)]
     fn all_lt(self, o: Self) -> bool {
         self.0.simd_lt(o.0).all()
     }
@@ -225,167 +193,6 @@ impl Lane for F64x2 {
     fn all_ge(self, o: Self) -> bool {
         self.0.simd_ge(o.0).all()
     }
-}
-
-/// `e^x` of two numbers at once, in the two lanes of one SSE2 register.
-///
-/// `libm::exp` costs about 65 instructions a call; an optimiser evaluates one per objective
-/// term and design, and no crate offers a two-lane `exp` that is cheaper on baseline x86-64
-/// (`wide::f64x2::exp` costs more than two `libm` calls there). So: Cody–Waite reduction
-/// `x = n ln2 + r`, `|r| ≤ ln2/2`, with `ln 2` split in a 32-bit head (so that `n · head`
-/// is exact) and a tail; `e^r` from its Taylor series to degree 13 (truncation below
-/// 5e-18 relative) by Horner's rule; `2^n` built in the exponent bits. Where a lane is
-/// outside [−708, 709] (a subnormal, zero or infinite result, or NaN) it is `libm::exp`;
-/// each lane's result depends on that lane alone. Within 1 ulp of `libm::exp` (tested on 10⁶ random arguments and the edges).
-///
-/// ```
-/// use hardpoint_kinematics::lanes::exp_pair;
-/// let [a, b] = exp_pair([1.0, -0.5]);
-/// assert!((a - std::f64::consts::E).abs() < 1e-15 && (b - (-0.5f64).exp()).abs() < 1e-16);
-/// ```
-#[inline]
-pub fn exp_pair(x: [f64; 2]) -> [f64; 2] {
-    use wide::f64x2 as W;
-    const LOG2_E: f64 = std::f64::consts::LOG2_E;
-    /// 1.5 · 2⁵²: adding it rounds to an integer (round to nearest even).
-    const ROUND: f64 = 6755399441055744.0;
-    /// ln 2 = LN2_HI + LN2_LO, LN2_HI with its low 21 bits zero.
-    const LN2_HI: f64 = 6.931_471_803_691_238_164_9e-1;
-    const LN2_LO: f64 = 1.908_214_929_270_587_700_02e-10;
-    /// 1/k!, k = 13 down to 2.
-    const INV_FACT: [f64; 12] = [
-        1.0 / 6_227_020_800.0,
-        1.0 / 479_001_600.0,
-        1.0 / 39_916_800.0,
-        1.0 / 3_628_800.0,
-        1.0 / 362_880.0,
-        1.0 / 40_320.0,
-        1.0 / 5_040.0,
-        1.0 / 720.0,
-        1.0 / 120.0,
-        1.0 / 24.0,
-        1.0 / 6.0,
-        0.5,
-    ];
-    let in_range = |x: f64| (-708.0..=709.0).contains(&x);
-    // A lane out of range is computed at 0 here and replaced below.
-    let v = W::new(x.map(|x| if in_range(x) { x } else { 0.0 }));
-    let n = (v * W::splat(LOG2_E) + W::splat(ROUND)) - W::splat(ROUND);
-    let r = (v - n * W::splat(LN2_HI)) - n * W::splat(LN2_LO);
-    let mut p = W::splat(INV_FACT[0]);
-    for c in &INV_FACT[1..] {
-        p = p * r + W::splat(*c);
-    }
-    let p = p * r + W::splat(1.0);
-    let p = p * r + W::splat(1.0);
-    // 2ⁿ: n + 1023 + 2⁵² has n + 1023 in its low mantissa bits; shifted into the exponent.
-    let biased: wide::i64x2 = wide::bytemuck::cast(n + W::splat(1023.0 + 4_503_599_627_370_496.0));
-    let scale: W = wide::bytemuck::cast(biased << 52);
-    let mut y = (p * scale).to_array();
-    for (y, x) in y.iter_mut().zip(x) {
-        if !in_range(x) {
-            *y = libm::exp(x);
-        }
-    }
-    y
-}
-
-/// Largest |x| for which [`asin_pair`] and [`atan_pair`] use their series (asin 0.3 =
-/// 17.5°, atan 0.3 = 16.7°: camber, toe, caster and kingpin of any usual suspension).
-pub const SERIES_LIMIT: f64 = 0.3;
-
-/// `f(x) = x + x·z·(c₁ + z(c₂ + …))`, `z = x²`, of both lanes where every |x| ≤
-/// [`SERIES_LIMIT`]; elsewhere `fallback` for the lanes beyond it.
-#[inline(always)]
-fn odd_series(x: [f64; 2], c: &[f64; 15], fallback: fn(f64) -> f64) -> [f64; 2] {
-    use wide::f64x2 as W;
-    let fast = |x: f64| x.abs() <= SERIES_LIMIT;
-    // A lane beyond the limit is computed at 0 here and replaced below.
-    let v = W::new(x.map(|x| if fast(x) { x } else { 0.0 }));
-    let z = v * v;
-    let mut p = W::splat(c[14]);
-    for &ck in c[..14].iter().rev() {
-        p = p * z + W::splat(ck);
-    }
-    // Odd functions: the sign of the result is the sign of x, also for ±0 (where the sum
-    // alone would give +0 for atan's negative first coefficient).
-    let sign = W::splat(-0.0);
-    let mut y = ((v + v * (z * p)).abs() | (v & sign)).to_array();
-    for (y, x) in y.iter_mut().zip(x) {
-        if !fast(x) {
-            *y = fallback(x);
-        }
-    }
-    y
-}
-
-/// Arcsine (radians) of two numbers at once.
-///
-/// The characteristics take two arcsines per position (camber to the ground and to the
-/// body) and `libm::asin` costs about 60 instructions; for the angles of a suspension
-/// (|x| ≤ [`SERIES_LIMIT`]) the Maclaurin series `x + x³/6 + 3x⁵/40 + …` to x³¹ (truncation
-/// below 2e-18 relative, exact rational coefficients) by Horner's rule in both lanes costs
-/// about 35 for the pair. Beyond the limit (or NaN) that lane is `libm::asin`. Within 1 ulp
-/// of `libm::asin` (tested); each lane depends on that lane alone.
-///
-/// ```
-/// use hardpoint_kinematics::lanes::asin_pair;
-/// let [a, b] = asin_pair([0.1, 0.9]);
-/// assert!((a - 0.1f64.asin()).abs() < 1e-17 && (b - 0.9f64.asin()).abs() < 1e-15);
-/// ```
-#[inline]
-pub fn asin_pair(x: [f64; 2]) -> [f64; 2] {
-    /// (2k)! / (4ᵏ (k!)² (2k + 1)), k = 1 … 15.
-    const C: [f64; 15] = [
-        1.0 / 6.0,
-        3.0 / 40.0,
-        5.0 / 112.0,
-        35.0 / 1152.0,
-        63.0 / 2816.0,
-        231.0 / 13312.0,
-        143.0 / 10240.0,
-        6435.0 / 557056.0,
-        12155.0 / 1245184.0,
-        46189.0 / 5505024.0,
-        88179.0 / 12058624.0,
-        676039.0 / 104857600.0,
-        1300075.0 / 226492416.0,
-        5014575.0 / 973078528.0,
-        9694845.0 / 2080374784.0,
-    ];
-    odd_series(x, &C, libm::asin)
-}
-
-/// Arctangent (radians) of two numbers at once: the series `x − x³/3 + x⁵/5 − …` to x³¹
-/// for |x| ≤ [`SERIES_LIMIT`] (truncation below 1e-17 relative), `libm::atan` beyond, as
-/// [`asin_pair`].
-///
-/// ```
-/// use hardpoint_kinematics::lanes::atan_pair;
-/// let [a, b] = atan_pair([0.1, 3.0]);
-/// assert!((a - 0.1f64.atan()).abs() < 1e-17 && (b - 3.0f64.atan()).abs() < 1e-15);
-/// ```
-#[inline]
-pub fn atan_pair(x: [f64; 2]) -> [f64; 2] {
-    /// (−1)ᵏ / (2k + 1), k = 1 … 15.
-    const C: [f64; 15] = [
-        -1.0 / 3.0,
-        1.0 / 5.0,
-        -1.0 / 7.0,
-        1.0 / 9.0,
-        -1.0 / 11.0,
-        1.0 / 13.0,
-        -1.0 / 15.0,
-        1.0 / 17.0,
-        -1.0 / 19.0,
-        1.0 / 21.0,
-        -1.0 / 23.0,
-        1.0 / 25.0,
-        -1.0 / 27.0,
-        1.0 / 29.0,
-        -1.0 / 31.0,
-    ];
-    odd_series(x, &C, libm::atan)
 }
 
 /// A 3-vector of lanes (structure of arrays: `x` holds the x of every lane).

@@ -3,7 +3,6 @@
 use crate::optimiser::LocalProblem;
 use crate::problem::{Problem, Term};
 use hardpoint_characteristics::{Characteristics, Context, PoseData, Roll3Position, Roll3Request};
-use hardpoint_kinematics::lanes::exp_pair;
 use hardpoint_kinematics::{Corner, Hardpoints, Mode, Side, Suspension};
 
 /// Objective value returned for a design that cannot be evaluated (does not assemble at a
@@ -363,18 +362,11 @@ impl SuspensionProblem {
 
     /// The objective for term values (thesis eq. 164).
     pub fn objective_of(&self, values: &[f64]) -> f64 {
-        // Two bells per `exp_pair` (the same bits as one at a time, in the same order of sums).
-        let mut sum = 0.0;
-        let mut pairs = self.bells.chunks_exact(2);
-        for p in pairs.by_ref() {
-            let ((ka, wa, a), (kb, wb, b)) = (&p[0], &p[1]);
-            let [ea, eb] = exp_pair([a.exponent(values[*ka]), b.exponent(values[*kb])]);
-            sum += wa * ea;
-            sum += wb * eb;
-        }
-        for (k, w, b) in pairs.remainder() {
-            sum += w * b.at(values[*k]);
-        }
+        let sum: f64 = self
+            .bells
+            .iter()
+            .map(|(k, w, b)| w * b.at(values[*k]))
+            .sum();
         (1.0 - sum).max(0.0)
     }
 
@@ -481,7 +473,7 @@ impl Bell {
     /// The bell's value at `x`, `exp(self.exponent(x))`.
     #[inline]
     fn at(&self, x: f64) -> f64 {
-        exp_pair([self.exponent(x), 0.0])[0]
+        libm::exp(self.exponent(x))
     }
 
     /// `−|x − t|^k / m`.
