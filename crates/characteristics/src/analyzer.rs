@@ -146,6 +146,9 @@ impl Analyzer {
         mode: Mode,
         at: TravelAt,
     ) -> Vec<Result<Position, PoseError>> {
+        if let Some(out) = self.symmetric_roll_sweep(travels, steer, mode, at) {
+            return out;
+        }
         let points: Vec<(f64, f64)> = travels.iter().map(|&t| (t, steer)).collect();
         let solved = self.solve_all(&points, at);
         let index = ValueIndex::new(travels);
@@ -161,6 +164,60 @@ impl Analyzer {
             }
         };
         self.positions(&points, &solved, reuse, mode, at)
+    }
+
+    /// The usual sweep, fast: in roll with the rack centred and travel at LCA3, over travels
+    /// symmetric about 0 (`travels[n − 1 − i] == −travels[i]`), positions `i` and `n − 1 − i`
+    /// are each other's opposite wheels and come from one two-lane solve
+    /// ([`Context::roll_pair_lca3`]). `None` for any other sweep.
+    fn symmetric_roll_sweep(
+        &self,
+        travels: &[f64],
+        steer: f64,
+        mode: Mode,
+        at: TravelAt,
+    ) -> Option<Vec<Result<Position, PoseError>>> {
+        let n = travels.len();
+        let symmetric = (0..n / 2).all(|i| travels[n - 1 - i] == -travels[i]);
+        if !(mode == Mode::Roll && steer == 0.0 && at == TravelAt::Lca3 && symmetric) {
+            return None;
+        }
+        let rack = self.corner.rack_outboard(steer);
+        // Every entry is written below; written in place, in pairs from both ends.
+        let mut out = vec![
+            Err(PoseError::NotFinite {
+                travel: f64::NAN,
+                steer
+            });
+            n
+        ];
+        let single = |t: f64| self.position(t, steer, mode, at);
+        for (i, &t) in travels[..n / 2].iter().enumerate() {
+            // Lane 0 is at −|t|: order the pair so that lane 0 is travels[i].
+            let up = -t;
+            match self.context.roll_pair_lca3(&self.corner, up, rack) {
+                Some([a, b]) => {
+                    let position = |(pose, other, characteristics), travel| Position {
+                        travel,
+                        steer,
+                        pose,
+                        other,
+                        characteristics,
+                    };
+                    // a is at −up = t, b at up = −t.
+                    out[i] = Ok(position(a, t));
+                    out[n - 1 - i] = Ok(position(b, -t));
+                }
+                None => {
+                    out[i] = single(t);
+                    out[n - 1 - i] = single(-t);
+                }
+            }
+        }
+        if n % 2 == 1 {
+            out[n / 2] = single(travels[n / 2]);
+        }
+        Some(out)
     }
 
     /// Solves a grid of positions: every travel of `travels` at every steer of `steers`.

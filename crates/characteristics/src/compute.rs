@@ -422,6 +422,47 @@ impl Context {
         Ok(())
     }
 
+    /// The two positions of a roll stroke of `corner` at LCA3 travel −`travel` and
+    /// +`travel`, rack centred (`rack` is the corner-frame rack displacement of a centred rack
+    /// as [`Corner::rack_outboard`] gives it, kept in the poses), from one two-lane solve in
+    /// which each is the other's opposite wheel: `[(pose, opposite pose, characteristics)]`
+    /// for down and up, bit for bit what two `Analyzer::position` calls give. `None` where
+    /// a pose does not assemble or something is not finite: the caller then solves the
+    /// positions one by one for their errors.
+    #[inline]
+    pub(crate) fn roll_pair_lca3(
+        &self,
+        corner: &Corner,
+        travel: f64,
+        rack: f64,
+    ) -> Option<[(Pose, Pose, Characteristics); 2]> {
+        if travel == 0.0 || !travel.is_finite() {
+            return None;
+        }
+        let lanes = corner
+            .solve_lca3_lanes(F64x2::new([-travel, travel]), F64x2::splat(rack))
+            .ok()
+            .filter(PoseLanes::all_finite)?;
+        let wheels = WheelLanes::of_poses(&self.pivots, &lanes, true);
+        let raw = self.eval_lanes(Mode::Roll, &wheels, &wheels.swap(), Groups::ALL);
+        if !raw.all_finite(self) {
+            return None;
+        }
+        let pose = |i: usize, t: f64, r: f64| lanes.get(i, t, r);
+        Some([
+            (
+                pose(0, -travel, rack),
+                pose(1, travel, -rack),
+                self.finish(&raw, 0),
+            ),
+            (
+                pose(1, travel, rack),
+                pose(0, -travel, -rack),
+                self.finish(&raw, 1),
+            ),
+        ])
+    }
+
     /// The down and up wheels of a roll stroke in the two lanes, straight from the solver;
     /// each is the other's opposite wheel, its lanes swapped. Where that fast path does not
     /// apply (travel 0, wheel-centre travel) or some lane fails, the poses come from
