@@ -183,39 +183,54 @@ impl Analyzer {
             return None;
         }
         let rack = self.corner.rack_outboard(steer);
-        // Every entry is written below; written in place, in pairs from both ends.
-        let mut out = vec![
-            Err(PoseError::NotFinite {
-                travel: f64::NAN,
-                steer
-            });
-            n
-        ];
         let single = |t: f64| self.position(t, steer, mode, at);
-        for (i, &t) in travels[..n / 2].iter().enumerate() {
-            // Lane 0 is at −|t|: order the pair so that lane 0 is travels[i].
-            let up = -t;
-            match self.context.roll_pair_lca3(&self.corner, up, rack) {
-                Some([a, b]) => {
-                    let position = |(pose, other, characteristics), travel| Position {
-                        travel,
+        // The first half in order; of the mirror image only what the first half does not
+        // hold already: its characteristics (its poses are the first half's, swapped).
+        let mut out = Vec::with_capacity(n);
+        let mut tail = Vec::with_capacity(n / 2);
+        for &t in &travels[..n / 2] {
+            // Lane 0 is at −up = t, lane 1 at up = −t.
+            match self.context.roll_pair_lca3(&self.corner, -t, rack) {
+                Some([(pose, other, characteristics), (_, _, mirror)]) => {
+                    out.push(Ok(Position {
+                        travel: t,
                         steer,
                         pose,
                         other,
                         characteristics,
-                    };
-                    // a is at −up = t, b at up = −t.
-                    out[i] = Ok(position(a, t));
-                    out[n - 1 - i] = Ok(position(b, -t));
+                    }));
+                    tail.push(Mirror::Characteristics(mirror));
                 }
                 None => {
-                    out[i] = single(t);
-                    out[n - 1 - i] = single(-t);
+                    out.push(single(t));
+                    tail.push(Mirror::Position(Box::new(single(-t))));
                 }
             }
         }
         if n % 2 == 1 {
-            out[n / 2] = single(travels[n / 2]);
+            out.push(single(travels[n / 2]));
+        }
+        for i in (0..n / 2).rev() {
+            let mirrored = match (&tail[i], &out[i]) {
+                (Mirror::Characteristics(c), Ok(p)) => Ok(Position {
+                    travel: -p.travel,
+                    steer,
+                    pose: Pose {
+                        rack_outboard: rack,
+                        ..p.other
+                    },
+                    other: Pose {
+                        rack_outboard: -rack,
+                        ..p.pose
+                    },
+                    characteristics: *c,
+                }),
+                (Mirror::Position(p), _) => **p,
+                (Mirror::Characteristics(_), Err(_)) => {
+                    unreachable!("a pair is pushed whole or not at all")
+                }
+            };
+            out.push(mirrored);
         }
         Some(out)
     }
@@ -418,6 +433,14 @@ impl Analyzer {
     pub fn roll3(&self, travel: f64, at: TravelAt) -> Result<[Characteristics; 3], PoseError> {
         self.context.roll3(&self.corner, travel, at)
     }
+}
+
+/// The second half of a symmetric sweep while the first is built: the mirror image of a
+/// position of the first half (its poses swapped) with these characteristics, or a position
+/// solved on its own.
+enum Mirror {
+    Characteristics(Characteristics),
+    Position(Box<Result<Position, PoseError>>),
 }
 
 /// An error of the opposite wheel, reported as such, with its travel and the user's steer.
