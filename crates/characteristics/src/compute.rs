@@ -385,20 +385,18 @@ impl Context {
         rest[..PLAIN].copy_from_slice(&single.plain());
         rest[PLAIN..PLAIN + 3].copy_from_slice(&self.free);
         rest[PLAIN + 3..].copy_from_slice(&self.depth);
-        let value = |kind: SlotKind| match kind {
-            SlotKind::Flat(i) => flat[i],
-            SlotKind::Other(p, c) => match p {
+        for &(slot, i) in &request.flat {
+            out[slot] = flat[i];
+        }
+        for &(slot, p, c) in &request.other {
+            out[slot] = match p {
                 Roll3Position::Down => self.value(&pair, 0, c),
                 Roll3Position::Reference => self.value(&single, 0, c),
                 Roll3Position::Up => self.value(&pair, 1, c),
             }
-            .unwrap_or(f64::NAN),
-        };
-        let mut sum = 0.0;
-        for (o, &kind) in out.iter_mut().zip(&request.kinds) {
-            *o = value(kind);
-            sum += *o;
+            .unwrap_or(f64::NAN);
         }
+        let sum: f64 = out.iter().sum();
         if (sum - sum) == 0.0 {
             return Ok(());
         }
@@ -895,19 +893,12 @@ impl Roll3Position {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Roll3Request {
     slots: Vec<(Roll3Position, Characteristic)>,
-    /// Where each slot's value comes from.
-    kinds: Vec<SlotKind>,
+    /// `(slot, entry of the flat table)` of the slots with a plain value (see
+    /// [`Context::roll3_values`]), and the other slots.
+    flat: Vec<(usize, usize)>,
+    other: Vec<(usize, Roll3Position, Characteristic)>,
     /// The groups needed at down, reference, up.
     groups: [Groups; 3],
-}
-
-/// Where [`Context::roll3_values`] finds a slot's value.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum SlotKind {
-    /// Entry of the flat table of plain values (see [`Context::roll3_values`]).
-    Flat(usize),
-    /// A value with a per-lane decision (`Option`): [`Context::value`].
-    Other(Roll3Position, Characteristic),
 }
 
 /// Number of [`Raw::plain`] values.
@@ -950,19 +941,20 @@ impl Roll3Request {
         }
         // The flat table: down and up interleaved (2k, 2k + 1), then the reference
         // (2·PLAIN + k), then the constants (3·PLAIN + j).
-        let kinds = slots
-            .iter()
-            .map(|&(p, c)| match (plain_index(c), p) {
-                (Some(j), _) if j >= PLAIN => SlotKind::Flat(3 * PLAIN + (j - PLAIN)),
-                (Some(k), Roll3Position::Down) => SlotKind::Flat(2 * k),
-                (Some(k), Roll3Position::Up) => SlotKind::Flat(2 * k + 1),
-                (Some(k), Roll3Position::Reference) => SlotKind::Flat(2 * PLAIN + k),
-                (None, _) => SlotKind::Other(p, c),
-            })
-            .collect();
+        let (mut flat, mut other) = (Vec::new(), Vec::new());
+        for (slot, &(p, c)) in slots.iter().enumerate() {
+            match (plain_index(c), p) {
+                (Some(j), _) if j >= PLAIN => flat.push((slot, 3 * PLAIN + (j - PLAIN))),
+                (Some(k), Roll3Position::Down) => flat.push((slot, 2 * k)),
+                (Some(k), Roll3Position::Up) => flat.push((slot, 2 * k + 1)),
+                (Some(k), Roll3Position::Reference) => flat.push((slot, 2 * PLAIN + k)),
+                (None, _) => other.push((slot, p, c)),
+            }
+        }
         Roll3Request {
             slots,
-            kinds,
+            flat,
+            other,
             groups,
         }
     }
