@@ -184,53 +184,43 @@ impl Analyzer {
         }
         let rack = self.corner.rack_outboard(steer);
         let single = |t: f64| self.position(t, steer, mode, at);
-        // The first half in order; of the mirror image only what the first half does not
-        // hold already: its characteristics (its poses are the first half's, swapped).
+        // Every entry is written below, in place (a placeholder costs a few stores; a
+        // position pushed would be built and then copied).
         let mut out = Vec::with_capacity(n);
-        let mut tail = Vec::with_capacity(n / 2);
-        for &t in &travels[..n / 2] {
+        out.resize_with(n, || {
+            Err(PoseError::NotFinite {
+                travel: f64::NAN,
+                steer,
+            })
+        });
+        for (i, &t) in travels[..n / 2].iter().enumerate() {
             // Lane 0 is at −up = t, lane 1 at up = −t.
-            match self.context.roll_pair_lca3(&self.corner, -t, rack) {
-                Some([(pose, other, characteristics), (_, _, mirror)]) => {
-                    out.push(Ok(Position {
-                        travel: t,
-                        steer,
-                        pose,
-                        other,
-                        characteristics,
-                    }));
-                    tail.push(Mirror::Characteristics(mirror));
-                }
-                None => {
-                    out.push(single(t));
-                    tail.push(Mirror::Position(Box::new(single(-t))));
-                }
-            }
+            let Some(pair) = self.context.roll_pair_lca3(&self.corner, -t, rack) else {
+                out[i] = single(t);
+                out[n - 1 - i] = single(-t);
+                continue;
+            };
+            let [
+                (pose, other, characteristics),
+                (mirror_pose, mirror_other, mirror),
+            ] = pair;
+            out[i] = Ok(Position {
+                travel: t,
+                steer,
+                pose,
+                other,
+                characteristics,
+            });
+            out[n - 1 - i] = Ok(Position {
+                travel: -t,
+                steer,
+                pose: mirror_pose,
+                other: mirror_other,
+                characteristics: mirror,
+            });
         }
         if n % 2 == 1 {
-            out.push(single(travels[n / 2]));
-        }
-        for i in (0..n / 2).rev() {
-            let mirrored = match (&tail[i], &out[i]) {
-                (Mirror::Characteristics(c), Ok(p)) => Ok(Position {
-                    travel: -p.travel,
-                    steer,
-                    pose: Pose {
-                        rack_outboard: rack,
-                        ..p.other
-                    },
-                    other: Pose {
-                        rack_outboard: -rack,
-                        ..p.pose
-                    },
-                    characteristics: *c,
-                }),
-                (Mirror::Position(p), _) => **p,
-                (Mirror::Characteristics(_), Err(_)) => {
-                    unreachable!("a pair is pushed whole or not at all")
-                }
-            };
-            out.push(mirrored);
+            out[n / 2] = single(travels[n / 2]);
         }
         Some(out)
     }
@@ -433,14 +423,6 @@ impl Analyzer {
     pub fn roll3(&self, travel: f64, at: TravelAt) -> Result<[Characteristics; 3], PoseError> {
         self.context.roll3(&self.corner, travel, at)
     }
-}
-
-/// The second half of a symmetric sweep while the first is built: the mirror image of a
-/// position of the first half (its poses swapped) with these characteristics, or a position
-/// solved on its own.
-enum Mirror {
-    Characteristics(Characteristics),
-    Position(Box<Result<Position, PoseError>>),
 }
 
 /// An error of the opposite wheel, reported as such, with its travel and the user's steer.
