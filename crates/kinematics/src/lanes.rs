@@ -155,7 +155,7 @@ impl Lane for F64x2 {
     }
     #[inline(always)]
     fn get(self, i: usize) -> f64 {
-        self.0.to_array()[i]
+        self.0.as_array()[i]
     }
     #[inline(always)]
     fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
