@@ -397,7 +397,7 @@ impl Context {
             .unwrap_or(f64::NAN);
         }
         let sum: f64 = out.iter().sum();
-        if (sum - sum) == 0.0 {
+        if sum.is_finite() {
             return Ok(());
         }
         // Some value is undefined or not finite (or the sum overflowed): the first of them.
@@ -1062,7 +1062,7 @@ impl<T: Lane> Raw<T> {
             + self.drive.value
             + self.brake.value
             + T::splat(ctx.constants_sum);
-        flags && self.brake.all_ok && (sum - sum).all_eq_zero()
+        flags && self.brake.all_ok && sum.all_finite()
     }
 }
 

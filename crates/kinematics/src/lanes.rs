@@ -41,8 +41,8 @@ pub trait Lane:
     fn any_negative_or_nan(self) -> bool;
     /// Whether some lane is zero.
     fn any_zero(self) -> bool;
-    /// Whether every lane is zero (false where one is NaN).
-    fn all_eq_zero(self) -> bool;
+    /// Whether every lane is a finite number.
+    fn all_finite(self) -> bool;
     /// The lanes in reverse order (`f64`: itself).
     fn swap(self) -> Self;
     /// Whether `self < o` in every lane (false where either is NaN).
@@ -82,8 +82,8 @@ impl Lane for f64 {
         self == 0.0
     }
     #[inline(always)]
-    fn all_eq_zero(self) -> bool {
-        self == 0.0
+    fn all_finite(self) -> bool {
+        self.is_finite()
     }
     #[inline(always)]
     fn swap(self) -> Self {
@@ -177,8 +177,8 @@ impl Lane for F64x2 {
         (a == 0.0) | (b == 0.0)
     }
     #[inline(always)]
-    fn all_eq_zero(self) -> bool {
-        self.0.simd_eq(wide::f64x2::ZERO).all()
+    fn all_finite(self) -> bool {
+        self.0.is_finite().all()
     }
     #[inline(always)]
     fn swap(self) -> Self {

@@ -471,8 +471,7 @@ impl<T: Lane> PoseLanes<T> {
             + s(&self.spn)
             + s(&self.cp)
             + s(&self.axis);
-        // x − x is 0 for a finite x and NaN for ±∞ and NaN.
-        (sum - sum).all_eq_zero()
+        sum.all_finite()
     }
 }
 
