@@ -298,7 +298,13 @@ impl Context {
 
     /// The optimiser's three positions in roll: down (−travel), reference and up (+travel),
     /// rack centred, of `corner` (the corner this context was made for). Each wheel's opposite
-    /// is the other end of the stroke, so only two poses are solved.
+    /// is the other end of the stroke, so only two poses are solved, in the two lanes of one
+    /// [`F64x2`] solve, and evaluated in them with the lanes swapped for the opposite wheel.
+    ///
+    /// The values are bit for bit those of three `Analyzer::position` calls. Errors: a pose
+    /// that does not assemble, down first, as its own error (`position(−travel)` would call
+    /// the up pose its opposite wheel); else the first position (down, reference, up) with a
+    /// characteristic that is not finite.
     ///
     /// ```
     /// use hardpoint_characteristics::Context;

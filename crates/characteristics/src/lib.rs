@@ -23,8 +23,8 @@
 //!
 //! Angles are measured in the pose's **ground frame**: `x_g` is the vehicle's longitudinal
 //! axis, `z_g` the ground normal (up) and `y_g = z_g × x_g` lateral, outboard. In
-//! [`Mode::Roll`] the ground plane contains the vehicle's x axis and both contact patches
-//! (the opposite wheel being the mirror image at the opposite travel); in [`Mode::Bump`] it is
+//! [`Mode::Roll`](hardpoint_kinematics::Mode::Roll) the ground plane contains the vehicle's x axis and both contact patches
+//! (the opposite wheel being the mirror image at the opposite travel); in [`Mode::Bump`](hardpoint_kinematics::Mode::Bump) it is
 //! the body-horizontal plane through the contact patch.
 //!
 //! Signs follow SAE J670 / Milliken. Where the FS-BMK thesis prints another sign, the

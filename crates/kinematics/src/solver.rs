@@ -749,7 +749,7 @@ impl Corner {
 
     /// Two closed-form poses at once, `[solve_lca3(t[0], rack[0]), solve_lca3(t[1], rack[1])]`
     /// bit for bit, for about the price of one: the two are solved in the two lanes of
-    /// [`F64x2`](crate::lanes::F64x2).
+    /// [`F64x2`].
     ///
     /// ```
     /// # use hardpoint_kinematics::Suspension;
