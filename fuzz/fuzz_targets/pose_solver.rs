@@ -9,7 +9,7 @@
 #![no_main]
 
 use arbitrary::Arbitrary;
-use hardpoint_characteristics::{Analyzer, Params};
+use hardpoint_characteristics::{Analyzer, Characteristic, Params, Roll3Position, Roll3Request};
 use hardpoint_fuzz::{check_pose, check_position};
 use hardpoint_kinematics::suspension::{MAX_LENGTH, MIN_LENGTH};
 use hardpoint_kinematics::{
@@ -171,9 +171,50 @@ fuzz_target!(|input: Input| {
         if let Ok(p) = analyzer.position(0.0, 0.0, mode, at) {
             check_position(&format!("reference position ({mode}, {at})"), &p);
         }
-        if let Ok(r3) = analyzer.roll3(t.abs(), at) {
+        let r3 = analyzer.roll3(t.abs(), at);
+        if let Ok(r3) = &r3 {
             for (i, c) in r3.iter().enumerate() {
                 hardpoint_fuzz::check_characteristics(&format!("roll3({}, {at})[{i}]", t.abs()), c);
+            }
+        }
+        // The fast paths give what single positions give: a symmetric roll sweep (values
+        // equal, so ±0 alike; errors by their Debug text, equal also for NaN), and
+        // roll3_values of every slot (bit for bit).
+        let travels = [-t.abs(), 0.0, t.abs()];
+        let sweep = analyzer.sweep(&travels, 0.0, Mode::Roll, at);
+        for (k, &tk) in travels.iter().enumerate() {
+            let single = analyzer.position(tk, 0.0, Mode::Roll, at);
+            let same = match (&sweep[k], &single) {
+                (Ok(a), Ok(b)) => a == b,
+                (Err(a), Err(b)) => format!("{a:?}") == format!("{b:?}"),
+                _ => false,
+            };
+            assert!(same, "sweep at {tk}, {at}: {:?} vs {single:?}", sweep[k]);
+        }
+        let slots: Vec<(Roll3Position, Characteristic)> = Roll3Position::ALL
+            .into_iter()
+            .flat_map(|p| Characteristic::ALL.into_iter().map(move |c| (p, c)))
+            .collect();
+        let request = Roll3Request::new(slots.iter().copied());
+        let mut out = vec![0.0; slots.len()];
+        let ctx = analyzer.context();
+        let values = ctx.roll3_values(analyzer.corner(), t.abs(), at, &request, &mut out);
+        if let Ok(r3) = &r3 {
+            let want: Option<Vec<f64>> =
+                slots.iter().map(|&(p, c)| r3[p as usize].get(c)).collect();
+            match want {
+                // Every value defined: the same values.
+                Some(want) => {
+                    assert!(
+                        values.is_ok(),
+                        "roll3_values failed where roll3 did not: {values:?}"
+                    );
+                    for (k, w) in want.iter().enumerate() {
+                        assert_eq!(out[k].to_bits(), w.to_bits(), "roll3_values {:?}", slots[k]);
+                    }
+                }
+                // A value roll3 reports as undefined (e.g. parallel arms) is an error here.
+                None => assert!(values.is_err(), "roll3_values gave a value roll3 has not"),
             }
         }
     }

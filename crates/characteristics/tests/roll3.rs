@@ -126,15 +126,19 @@ fn check_values(a: &Analyzer, travel: f64, at: TravelAt, picks: &[(usize, usize)
     let got = ctx.roll3_values(a.corner(), travel, at, &request, &mut out);
     match ctx.roll3(a.corner(), travel, at) {
         Ok(all) => {
-            // roll3 succeeded: every value is defined and finite.
-            got.unwrap();
-            for (k, (p, c)) in slots.iter().enumerate() {
-                let want = all[*p as usize].get(*c).unwrap();
-                assert_eq!(
-                    out[k].to_bits(),
-                    want.to_bits(),
-                    "{p:?} {c:?} travel {travel}"
-                );
+            let want: Option<Vec<f64>> =
+                slots.iter().map(|&(p, c)| all[p as usize].get(c)).collect();
+            match want {
+                // Every requested value defined in roll3: the same bits.
+                Some(want) => {
+                    got.unwrap();
+                    for (k, (p, c)) in slots.iter().enumerate() {
+                        let (o, w) = (out[k].to_bits(), want[k].to_bits());
+                        assert_eq!(o, w, "{p:?} {c:?} travel {travel}");
+                    }
+                }
+                // One is undefined (`None`, e.g. parallel arms): an error naming one.
+                None => assert!(matches!(got, Err(PoseError::Undefined { .. }))),
             }
         }
         // A pose that does not assemble fails both alike; roll3 may also fail on a value that
@@ -186,4 +190,44 @@ proptest! {
         let at = if wheel_centre { TravelAt::WheelCentre } else { TravelAt::Lca3 };
         check_values(&a, travel, at, &picks);
     }
+}
+
+/// Arms parallel to the ground at the reference: both CP–IC lines are horizontal, the roll
+/// centre is undefined there (`None` in `roll3`), and `roll3_values` names it as an error.
+#[test]
+fn an_undefined_requested_value_is_an_error_naming_it() {
+    let mut p = VULPES;
+    for i in [0, 1, 2] {
+        p[i][2] = 132.32; // LCA1, LCA2, LCA3 at one height
+    }
+    for i in [3, 4, 5] {
+        p[i][2] = 275.2; // UCA1, UCA2, UCA3 at one height
+    }
+    let corner = Corner::new(&Hardpoints::from_arrays(p), Side::Left, 210.0).unwrap();
+    let a = Analyzer::from_corner(corner, params(Axle::Rear, true));
+    let [_, reference, _] = a.roll3(30.0, TravelAt::Lca3).unwrap();
+    assert_eq!(reference.roll_centre_height, None);
+    let request = Roll3Request::new([
+        (Roll3Position::Up, Characteristic::Camber),
+        (Roll3Position::Reference, Characteristic::RollCentreHeight),
+    ]);
+    let mut out = [0.0; 2];
+    let got = a
+        .context()
+        .roll3_values(a.corner(), 30.0, TravelAt::Lca3, &request, &mut out);
+    assert_eq!(
+        got,
+        Err(PoseError::Undefined {
+            characteristic: "roll_centre_height",
+            travel: 0.0,
+            steer: 0.0
+        })
+    );
+    // Without it, the same design evaluates.
+    let request = Roll3Request::new([(Roll3Position::Up, Characteristic::Camber)]);
+    let mut out = [0.0; 1];
+    a.context()
+        .roll3_values(a.corner(), 30.0, TravelAt::Lca3, &request, &mut out)
+        .unwrap();
+    assert!(out[0].is_finite());
 }
