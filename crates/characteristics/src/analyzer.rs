@@ -97,27 +97,35 @@ impl Analyzer {
         mode: Mode,
         at: TravelAt,
     ) -> Result<Position, PoseError> {
-        let pose = self.corner.solve(travel, steer, at)?;
+        // Results borrowed where they were made: each `?` on a pose would copy it.
+        let pose = self.corner.solve(travel, steer, at);
+        let pose = match &pose {
+            Ok(p) => p,
+            Err(e) => return Err(*e),
+        };
         let other_travel = match mode {
             Mode::Roll => -travel,
             Mode::Bump => travel,
         };
+        let solved_other;
         let other = if other_travel == travel && steer == 0.0 {
             pose
         } else {
             // The same rack displacement is the opposite one in the mirrored corner's frame.
             let rack = -self.corner.rack_outboard(steer);
-            self.corner
-                .solve_rack(other_travel, rack, at)
-                .map_err(|e| opposite_error(e, other_travel, steer))?
+            solved_other = self.corner.solve_rack(other_travel, rack, at);
+            match &solved_other {
+                Ok(p) => p,
+                Err(e) => return Err(opposite_error(*e, other_travel, steer)),
+            }
         };
-        let characteristics = self.characteristics(&pose, &other, mode);
+        let characteristics = self.characteristics(pose, other, mode);
         characteristics.check(travel, steer)?;
         Ok(Position {
             travel,
             steer,
-            pose,
-            other,
+            pose: *pose,
+            other: *other,
             characteristics,
         })
     }
@@ -412,8 +420,7 @@ impl Analyzer {
 
     /// The characteristics of `pose` with the opposite wheel at `other` (its own frame).
     pub fn characteristics(&self, pose: &Pose, other: &Pose, mode: Mode) -> Characteristics {
-        let c = &self.context;
-        c.characteristics(mode, &c.prepare(pose), &c.prepare(other))
+        self.context.characteristics_of_poses(mode, pose, other)
     }
 
     /// The optimiser's three positions in roll: down (−travel), reference and up (+travel),

@@ -196,6 +196,20 @@ impl<T: Lane> WheelLanes<T> {
         }
     }
 
+    /// The wheel of a pose in every lane, with the arm planes through `pivots`.
+    #[inline(always)]
+    fn of_pose(pivots: &[Point; 4], p: &Pose) -> Self {
+        let (lca3, uca3) = (V3::splat(&p.lca3), V3::splat(&p.uca3));
+        WheelLanes {
+            lca3,
+            uca3,
+            wcn: V3::splat(&p.wcn),
+            cp: V3::splat(&p.cp),
+            axis: V3::splat(&p.axis),
+            planes: PlaneLanes::new(pivots, &lca3, &uca3),
+        }
+    }
+
     /// The wheel of solved pose lanes, with the arm planes through `pivots` (zero unless
     /// `planes`).
     #[inline(always)]
@@ -513,6 +527,22 @@ impl Context {
             mode,
             &WheelLanes::gather([this, this]),
             &WheelLanes::gather([other, other]),
+        )
+    }
+
+    /// [`Context::characteristics`] of poses that are not prepared (the arm planes are made
+    /// here, as [`Context::prepare`] makes them).
+    #[inline]
+    pub(crate) fn characteristics_of_poses(
+        &self,
+        mode: Mode,
+        this: &Pose,
+        other: &Pose,
+    ) -> Characteristics {
+        self.eval(
+            mode,
+            &WheelLanes::of_pose(&self.pivots, this),
+            &WheelLanes::of_pose(&self.pivots, other),
         )
     }
 

@@ -701,8 +701,11 @@ impl Corner {
     /// (rack displacement in mm, positive towards the vehicle's right).
     #[inline]
     pub fn solve(&self, travel: f64, steer: f64, at: TravelAt) -> Result<Pose, PoseError> {
-        self.solve_rack(travel, self.rack_outboard(steer), at)
-            .map_err(|e| e.with_steer(steer))
+        let pose = self.solve_rack(travel, self.rack_outboard(steer), at);
+        match &pose {
+            Err(e) => Err(e.with_steer(steer)),
+            Ok(_) => pose,
+        }
     }
 
     /// Like [`Corner::solve`], but with the rack displacement given in this corner's frame
@@ -724,8 +727,12 @@ impl Corner {
         let pose = match at {
             TravelAt::Lca3 => self.solve_lca3(travel, rack_outboard),
             TravelAt::WheelCentre => self.solve_wheel_centre(travel, rack_outboard),
-        }?;
-        check_finite(pose, travel, rack_outboard)
+        };
+        // Checked where it is, returned as it is (no copies of the pose).
+        match &pose {
+            Ok(p) if !all_finite(p) => Err(degenerate(travel, rack_outboard)),
+            _ => pose,
+        }
     }
 
     /// Closed-form pose at LCA3 travel `t` (mm, up positive) and corner-frame rack
@@ -1066,20 +1073,33 @@ impl Corner {
 /// to vertical that the wheel has no lowest point, and the contact patch is at infinity).
 #[inline]
 fn check_finite(pose: Pose, travel: f64, steer: f64) -> Result<Pose, PoseError> {
-    let sum = [
-        pose.lca3, pose.uca3, pose.tr2, pose.wcn, pose.spn, pose.cp, pose.axis,
-    ]
-    .iter()
-    .map(|p| p.x + p.y + p.z)
-    .sum::<f64>();
-    if sum.is_finite() {
+    if all_finite(&pose) {
         Ok(pose)
     } else {
-        Err(PoseError::Degenerate {
-            what: "the spin axis is vertical, so the wheel has no lowest point (contact patch)",
-            travel,
-            steer,
-        })
+        Err(degenerate(travel, steer))
+    }
+}
+
+/// Whether every point of `pose` is finite (one sum: NaN or infinite if one is not).
+#[inline]
+fn all_finite(pose: &Pose) -> bool {
+    let s = |p: &Point| p.x + p.y + p.z;
+    (s(&pose.lca3)
+        + s(&pose.uca3)
+        + s(&pose.tr2)
+        + s(&pose.wcn)
+        + s(&pose.spn)
+        + s(&pose.cp)
+        + s(&pose.axis))
+    .is_finite()
+}
+
+/// The error of a pose that is not finite.
+fn degenerate(travel: f64, steer: f64) -> PoseError {
+    PoseError::Degenerate {
+        what: "the spin axis is vertical, so the wheel has no lowest point (contact patch)",
+        travel,
+        steer,
     }
 }
 
