@@ -694,55 +694,37 @@ impl Context {
         };
 
         // Side view: anti-features and side-view swing arm.
-        if !g.has(Groups::SIDE) {
+        let (sv, drive, brake) = if g.has(Groups::SIDE) {
+            let sic = planes_this.side_ic(cp.y);
+            let anti = |inboard: bool, factor: Option<f64>| {
+                let from = if inboard { &wcn } else { &cp };
+                // Direction from `from` to the IC, scaled by w (its sign cancels in the ratio).
+                let dx = sic.x - sic.z * from.x;
+                let dz = sic.y - sic.z * from.z;
+                // A vertical line (no anti-feature) where |dx| ≤ ε |dz|, decided lane by lane
+                // unless no lane comes near it.
+                let all_ok = (c(PARALLEL_EPS) * dz.abs()).all_lt(dx.abs());
+                Anti {
+                    dx,
+                    dz,
+                    value: dz / dx * c(factor.unwrap_or(0.0)),
+                    all_ok,
+                }
+            };
+            (
+                Dehomogenised::new(&sic),
+                anti(self.drive_inboard, self.drive_factor),
+                anti(self.brake_inboard, self.brake_factor),
+            )
+        } else {
             let none = || Anti {
                 dx: c(1.0),
                 dz: zero,
                 value: zero,
                 all_ok: true,
             };
-            return Raw {
-                camber,
-                toe,
-                caster,
-                kingpin,
-                camber_body,
-                caster_trail,
-                scrub,
-                offset,
-                half_track: cp.y - c(self.reference_cp.y),
-                wheelbase: c(self.wheelbase_sign) * (cp.x - c(self.reference_cp.x)),
-                wc_travel: wcn.z - c(self.reference_wcn_z),
-                lca3_travel: lca3.z - c(self.reference_lca3_z),
-                cp,
-                ny,
-                nz,
-                rc,
-                fv,
-                sv: Dehomogenised::zero(),
-                drive: none(),
-                brake: none(),
-            };
-        }
-        let sic = planes_this.side_ic(cp.y);
-        let sv = Dehomogenised::new(&sic);
-        let anti = |inboard: bool, factor: Option<f64>| {
-            let from = if inboard { &wcn } else { &cp };
-            // Direction from `from` to the IC, scaled by w (its sign cancels in the ratio).
-            let dx = sic.x - sic.z * from.x;
-            let dz = sic.y - sic.z * from.z;
-            // A vertical line (no anti-feature) where |dx| ≤ ε |dz|, decided lane by lane
-            // unless no lane comes near it.
-            let all_ok = (c(PARALLEL_EPS) * dz.abs()).all_lt(dx.abs());
-            Anti {
-                dx,
-                dz,
-                value: dz / dx * c(factor.unwrap_or(0.0)),
-                all_ok,
-            }
+            (Dehomogenised::zero(), none(), none())
         };
-        let drive = anti(self.drive_inboard, self.drive_factor);
-        let brake = anti(self.brake_inboard, self.brake_factor);
         Raw {
             camber,
             toe,

@@ -34,6 +34,18 @@ fn params(axle: Axle, drive_inboard: bool) -> Params {
     }
 }
 
+/// VulpesR with `offsets` (mm, 30 coordinates) added, on the front or rear axle, or `None`
+/// when that corner does not assemble.
+fn perturbed(offsets: &[f64], front: bool, inboard: bool) -> Option<Analyzer> {
+    let mut p = VULPES;
+    for (k, d) in offsets.iter().enumerate() {
+        p[k / 3][k % 3] += d;
+    }
+    let corner = Corner::new(&Hardpoints::from_arrays(p), Side::Left, 210.0).ok()?;
+    let axle = if front { Axle::Front } else { Axle::Rear };
+    Some(Analyzer::from_corner(corner, params(axle, inboard)))
+}
+
 fn check(a: &Analyzer, travel: f64, at: TravelAt) {
     let fast = a.roll3(travel, at);
     let slow: Result<Vec<_>, _> = [-travel, 0.0, travel]
@@ -99,15 +111,9 @@ proptest! {
         inboard in any::<bool>(),
         wheel_centre in any::<bool>(),
     ) {
-        let mut p = VULPES;
-        for (k, d) in offsets.iter().enumerate() {
-            p[k / 3][k % 3] += d;
-        }
-        let Ok(corner) = Corner::new(&Hardpoints::from_arrays(p), Side::Left, 210.0) else {
+        let Some(a) = perturbed(&offsets, front, inboard) else {
             return Ok(());
         };
-        let axle = if front { Axle::Front } else { Axle::Rear };
-        let a = Analyzer::from_corner(corner, params(axle, inboard));
         let at = if wheel_centre { TravelAt::WheelCentre } else { TravelAt::Lca3 };
         check(&a, travel, at);
     }
@@ -178,15 +184,9 @@ proptest! {
         front in any::<bool>(),
         wheel_centre in any::<bool>(),
     ) {
-        let mut p = VULPES;
-        for (k, d) in offsets.iter().enumerate() {
-            p[k / 3][k % 3] += d;
-        }
-        let Ok(corner) = Corner::new(&Hardpoints::from_arrays(p), Side::Left, 210.0) else {
+        let Some(a) = perturbed(&offsets, front, front) else {
             return Ok(());
         };
-        let axle = if front { Axle::Front } else { Axle::Rear };
-        let a = Analyzer::from_corner(corner, params(axle, front));
         let at = if wheel_centre { TravelAt::WheelCentre } else { TravelAt::Lca3 };
         check_values(&a, travel, at, &picks);
     }
