@@ -6,19 +6,17 @@ use hardpoint_characteristics::{Analyzer, Characteristic, Params, Roll3Position,
 use hardpoint_kinematics::{Axle, Corner, Hardpoints, Mode, PoseError, Side, TravelAt, Vehicle};
 use proptest::prelude::*;
 
-/// VulpesR rear left in the corner frame (x forward, y outboard, z up).
-const VULPES: [[f64; 3]; 10] = [
-    [-2038.67, 411.71, 132.32],
-    [-2241.15, 408.20, 126.21],
-    [-2135.0, 600.0, 140.0],
-    [-2040.56, 416.25, 275.20],
-    [-2241.48, 417.31, 270.74],
-    [-2153.0, 578.0, 315.0],
-    [-2234.8, 411.45, 194.6],
-    [-2225.0, 582.0, 220.0],
-    [-2143.6, 620.5, 220.07],
-    [-2143.6, 595.5, 219.34],
-];
+/// VulpesR rear (the shipped example) in the corner frame (x forward, y outboard, z up).
+fn vulpes() -> [[f64; 3]; 10] {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/vulpes-r/suspension.toml"
+    );
+    let susp = hardpoint_kinematics::Suspension::load(path).expect("the example loads");
+    susp.corner_hardpoints()
+        .expect("its frame is known")
+        .to_arrays()
+}
 
 fn params(axle: Axle, drive_inboard: bool) -> Params {
     Params {
@@ -37,7 +35,7 @@ fn params(axle: Axle, drive_inboard: bool) -> Params {
 /// VulpesR with `offsets` (mm, 30 coordinates) added, on the front or rear axle, or `None`
 /// when that corner does not assemble.
 fn perturbed(offsets: &[f64], front: bool, inboard: bool) -> Option<Analyzer> {
-    let mut p = VULPES;
+    let mut p = vulpes();
     for (k, d) in offsets.iter().enumerate() {
         p[k / 3][k % 3] += d;
     }
@@ -89,7 +87,7 @@ fn check(a: &Analyzer, travel: f64, at: TravelAt) {
 
 #[test]
 fn vulpes_roll3_equals_positions() {
-    let hp = Hardpoints::from_arrays(VULPES);
+    let hp = Hardpoints::from_arrays(vulpes());
     let a = Analyzer::from_corner(
         Corner::new(&hp, Side::Left, 210.0).unwrap(),
         params(Axle::Rear, true),
@@ -158,7 +156,7 @@ fn check_values(a: &Analyzer, travel: f64, at: TravelAt, picks: &[(usize, usize)
 
 #[test]
 fn vulpes_roll3_values_equal_roll3() {
-    let hp = Hardpoints::from_arrays(VULPES);
+    let hp = Hardpoints::from_arrays(vulpes());
     let a = Analyzer::from_corner(
         Corner::new(&hp, Side::Left, 210.0).unwrap(),
         params(Axle::Rear, true),
@@ -196,7 +194,7 @@ proptest! {
 /// centre is undefined there (`None` in `roll3`), and `roll3_values` names it as an error.
 #[test]
 fn an_undefined_requested_value_is_an_error_naming_it() {
-    let mut p = VULPES;
+    let mut p = vulpes();
     for i in [0, 1, 2] {
         p[i][2] = 132.32; // LCA1, LCA2, LCA3 at one height
     }
