@@ -286,8 +286,9 @@ pub struct Pose {
     pub spn: Point,
     /// Contact patch: lowest point of the wheel circle w.r.t. the body vertical.
     pub cp: Point,
-    /// Unit spin axis, pointing outboard (from SPN towards WCN), carried by the upright frame
-    /// rather than recomputed from `wcn − spn` (which would lose digits to the subtraction).
+    /// Unit spin axis, pointing outboard (from SPN towards WCN): at the reference
+    /// `(WCN − SPN)/|WCN − SPN|`, in a solved pose carried by the upright frame rather than
+    /// recomputed from `wcn − spn` (which would lose digits to the subtraction).
     pub axis: Point,
     /// Vertical displacement of LCA3 from the reference (mm, up positive).
     pub lca3_travel: f64,
@@ -443,22 +444,6 @@ impl<T: Lane> PoseLanes<T> {
         }
     }
 
-    /// Poses as lanes: lane `i` is `poses[i]`.
-    #[inline(always)]
-    pub fn from_poses(poses: [&Pose; 2]) -> Self {
-        let v = |f: fn(&Pose) -> Point| V3::<T>::from_fn(|i| f(poses[i]));
-        PoseLanes {
-            lca3: v(|p| p.lca3),
-            uca3: v(|p| p.uca3),
-            tr1: v(|p| p.tr1),
-            tr2: v(|p| p.tr2),
-            wcn: v(|p| p.wcn),
-            spn: v(|p| p.spn),
-            axis: v(|p| p.axis),
-            cp: v(|p| p.cp),
-        }
-    }
-
     /// Whether every coordinate of every lane is finite (see [`Corner::solve_rack`]: a pose
     /// that is not is degenerate).
     #[inline(always)]
@@ -587,7 +572,6 @@ impl Corner {
         let steer_arm_inv_radius = 1.0 / steer_arm_radius2.sqrt();
         let m = arm * steer_arm_inv_radius;
         let n = kp.cross(&m);
-
         let tie_rod_len2 = (hp[Tr2] - hp[Tr1]).norm_squared();
         // Branch of TR2: the sign of its component along kp × (TR1 − c)⊥.
         let c = hp[Lca3] + kp * steer_arm_offset;
