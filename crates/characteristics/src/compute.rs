@@ -118,6 +118,21 @@ mod trig {
     }
 }
 
+/// The poses at LCA3 travel −`travel` (lane 0) and +`travel` (lane 1), corner-frame rack
+/// displacement `rack`, from one two-lane solve; `None` at travel 0 (where the single solve
+/// returns the reference points exactly), for a travel that is not finite, where a lane does
+/// not assemble or a point is not finite: the callers then solve one by one for the errors.
+#[inline(always)]
+fn stroke_lanes(corner: &Corner, travel: f64, rack: f64) -> Option<PoseLanes<F64x2>> {
+    if travel == 0.0 || !travel.is_finite() {
+        return None;
+    }
+    corner
+        .solve_lca3_lanes(F64x2::new([-travel, travel]), F64x2::splat(rack))
+        .ok()
+        .filter(PoseLanes::all_finite)
+}
+
 /// The factor of one anti-feature, `s · wheelbase / cg_height · bias · 100` (`s = +1` rear,
 /// `−1` front), or `None` when the bias is zero (the anti-feature is then zero).
 fn anti_factor(axle: Axle, vehicle: &Vehicle, bias: f64) -> Option<f64> {
@@ -454,13 +469,7 @@ impl Context {
         travel: f64,
         rack: f64,
     ) -> Option<[(Pose, Pose, Characteristics); 2]> {
-        if travel == 0.0 || !travel.is_finite() {
-            return None;
-        }
-        let lanes = corner
-            .solve_lca3_lanes(F64x2::new([-travel, travel]), F64x2::splat(rack))
-            .ok()
-            .filter(PoseLanes::all_finite)?;
+        let lanes = stroke_lanes(corner, travel, rack)?;
         let wheels = WheelLanes::of_poses(&self.pivots, &lanes, true);
         let raw = self.eval_lanes(Mode::Roll, &wheels, &wheels.swap(), Groups::ALL);
         if !raw.all_finite(self) {
@@ -495,10 +504,7 @@ impl Context {
         planes: bool,
     ) -> Result<WheelLanes<F64x2>, PoseError> {
         let fast = match at {
-            TravelAt::Lca3 if travel != 0.0 && travel.is_finite() => corner
-                .solve_lca3_lanes(F64x2::new([-travel, travel]), F64x2::splat(0.0))
-                .ok()
-                .filter(PoseLanes::all_finite),
+            TravelAt::Lca3 => stroke_lanes(corner, travel, 0.0),
             _ => None,
         };
         Ok(match fast {
