@@ -49,6 +49,15 @@ impl Limit {
         (-g * unit).max(0.0)
     }
 
+    /// Bands 0, lower limits 1, upper limits 2: the order of the constraints.
+    fn kind(&self) -> u8 {
+        match self {
+            Limit::Band { .. } => 0,
+            Limit::Lower { .. } => 1,
+            Limit::Upper { .. } => 2,
+        }
+    }
+
     fn term(&self) -> usize {
         match *self {
             Limit::Band { term, .. } | Limit::Lower { term, .. } | Limit::Upper { term, .. } => {
@@ -115,13 +124,14 @@ pub struct SuspensionProblem {
     problem: Problem,
     base: Hardpoints,
     side: Side,
-    /// The base hardpoints in the corner frame, `[point][axis]`.
-    base_corner: [[f64; 3]; 10],
+    /// The base hardpoints in the corner frame.
+    base_corner: Hardpoints,
     /// For each free coordinate: its `(point, axis)` and the sign that maps it into the
     /// corner frame.
     var_slots: Vec<(usize, usize, f64)>,
-    /// `(term, weight, bell)` of the terms that have a weight and a target.
-    bells: Vec<(usize, f64, Bell)>,
+    /// `(term, weight, bell)` of the terms that have a weight and a target, sorted by the
+    /// bell's power, and where each power's run ends in it (see [`Bells`]).
+    bells: Bells,
     lower: Vec<f64>,
     upper: Vec<f64>,
     /// Distinct travels needed, and for each term the index of its travel.
@@ -130,7 +140,12 @@ pub struct SuspensionProblem {
     /// Fast path when the travels are exactly {−T, 0, +T} in roll mode: the terms'
     /// characteristics, computed by [`Context::roll3_values`] and nothing else.
     roll3: Option<Roll3Request>,
+    /// The constraints in the order of `g[1..]`: the bands, then the lower and the upper
+    /// limits (each in term order).
     limits: Vec<Limit>,
+    /// The same constraints prepared for [`LocalProblem::evaluate`]: `(term, centre,
+    /// reciprocal scale)` of the bands, the lower and the upper limits.
+    fast_limits: [Vec<(usize, f64, f64)>; 3],
 }
 
 /// Why a design cannot be evaluated (cheap to create: messages are made only when asked).
@@ -217,31 +232,36 @@ impl SuspensionProblem {
                 }
             }
         }
+        // Bands first, then lower, then upper limits: one loop of one kind each in `evaluate`.
+        limits.sort_by_key(Limit::kind);
         Ok(SuspensionProblem {
             base: s.hardpoints,
-            base_corner: s.hardpoints.map(|p| signs.apply(p)).to_arrays(),
+            base_corner: s.hardpoints.map(|p| signs.apply(p)),
             var_slots: problem
                 .variables
                 .iter()
                 .map(|v| (v.hardpoint.index(), v.axis, signs.0[v.axis]))
                 .collect(),
             side,
-            bells: problem
-                .weights()
-                .into_iter()
-                .zip(&problem.terms)
-                .enumerate()
-                .filter_map(|(k, (w, t))| {
-                    t.target
-                        .filter(|_| w > 0.0)
-                        .map(|target| (k, w, Bell::new(target, t.width, t.flatness)))
-                })
-                .collect(),
+            bells: Bells::new(
+                problem
+                    .weights()
+                    .into_iter()
+                    .zip(&problem.terms)
+                    .enumerate()
+                    .filter_map(|(k, (w, t))| {
+                        t.target
+                            .filter(|_| w > 0.0)
+                            .map(|target| (k, w, Bell::new(target, t.width, t.flatness)))
+                    })
+                    .collect(),
+            ),
             lower: problem.lower(),
             upper: problem.upper(),
             travels,
             term_travel,
             roll3: request,
+            fast_limits: fast_limits(&limits),
             limits,
             problem: problem.clone(),
         })
@@ -280,11 +300,10 @@ impl SuspensionProblem {
     fn term_values(&self, x: &[f64], out: &mut [f64]) -> Result<(), Failure> {
         // In the corner frame directly: each free coordinate times its axis sign (exact, as
         // `AxisSigns::apply`).
-        let mut flat = self.base_corner;
+        let mut hp = self.base_corner;
         for (&(p, a, sign), &xi) in self.var_slots.iter().zip(x) {
-            flat[p][a] = xi * sign;
+            hp.0[p][a] = xi * sign;
         }
-        let hp = Hardpoints::from_arrays(flat);
         let s = &self.problem.suspension;
         // Results are borrowed where they were made: moving them out costs a copy each.
         let corner = Corner::new(&hp, self.side, s.wheel.radius);
@@ -362,12 +381,7 @@ impl SuspensionProblem {
 
     /// The objective for term values (thesis eq. 164).
     pub fn objective_of(&self, values: &[f64]) -> f64 {
-        let sum: f64 = self
-            .bells
-            .iter()
-            .map(|(k, w, b)| w * b.at(values[*k]))
-            .sum();
-        (1.0 - sum).max(0.0)
+        (1.0 - self.bells.sum(values)).max(0.0)
     }
 
     /// Evaluates a design fully (for reports).
@@ -483,6 +497,64 @@ impl Bell {
     }
 }
 
+/// `(term, weight, bell)` of the weighted terms, sorted by the bell's power: one loop per
+/// power with the power known, instead of a dispatch per term.
+#[derive(Clone, Debug)]
+struct Bells {
+    /// `(term, weight, target, 1 / width)` of the bells of integer power 1, 2, 3, 4.
+    int: [Vec<(usize, f64, f64, f64)>; 4],
+    /// The others.
+    other: Vec<(usize, f64, Bell)>,
+}
+
+impl Bells {
+    fn new(bells: Vec<(usize, f64, Bell)>) -> Self {
+        let mut int: [Vec<(usize, f64, f64, f64)>; 4] = Default::default();
+        let mut other = Vec::new();
+        for (k, w, b) in bells {
+            match b.power {
+                Power::Int(p @ 1..=4) => int[p as usize - 1].push((k, w, b.target, b.inv_width)),
+                _ => other.push((k, w, b)),
+            }
+        }
+        Bells { int, other }
+    }
+
+    /// `Σ w · bell(values[term])`, each bell as [`Bell::at`] computes it.
+    #[inline]
+    fn sum(&self, values: &[f64]) -> f64 {
+        #[inline(always)]
+        fn run(b: &[(usize, f64, f64, f64)], values: &[f64], power: impl Fn(f64) -> f64) -> f64 {
+            b.iter()
+                .map(|&(k, w, t, iw)| w * libm::exp(-power((values[k] - t).abs()) * iw))
+                .sum::<f64>()
+        }
+        let [p1, p2, p3, p4] = &self.int;
+        let mut sum = run(p1, values, |d| Power::Int(1).of(d));
+        sum += run(p2, values, |d| Power::Int(2).of(d));
+        sum += run(p3, values, |d| Power::Int(3).of(d));
+        sum += run(p4, values, |d| Power::Int(4).of(d));
+        sum + self
+            .other
+            .iter()
+            .map(|(k, w, b)| w * b.at(values[*k]))
+            .sum::<f64>()
+    }
+}
+
+/// `(term, centre, 1 / scale)` of the bands, lower and upper limits among `limits`.
+fn fast_limits(limits: &[Limit]) -> [Vec<(usize, f64, f64)>; 3] {
+    let mut out: [Vec<(usize, f64, f64)>; 3] = Default::default();
+    for l in limits {
+        match *l {
+            Limit::Band { term, mid, half } => out[0].push((term, mid, 1.0 / half)),
+            Limit::Lower { term, bound, scale } => out[1].push((term, bound, 1.0 / scale)),
+            Limit::Upper { term, bound, scale } => out[2].push((term, bound, 1.0 / scale)),
+        }
+    }
+    out
+}
+
 impl LocalProblem for SuspensionProblem {
     fn dim(&self) -> usize {
         self.lower.len()
@@ -503,7 +575,7 @@ impl LocalProblem for SuspensionProblem {
 
     fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
         let n = self.problem.terms.len();
-        let mut stack = [0.0; 64];
+        let mut stack = [0.0; 32];
         let mut heap = Vec::new();
         let values: &mut [f64] = if n <= stack.len() {
             &mut stack[..n]
@@ -514,8 +586,18 @@ impl LocalProblem for SuspensionProblem {
         match self.term_values(x, values) {
             Ok(()) => {
                 g[0] = 1.0;
-                for (gi, l) in g[1..].iter_mut().zip(&self.limits) {
-                    *gi = l.g(values);
+                // As `Limit::g`, with reciprocal scales (to an ulp).
+                let [bands, lower, upper] = &self.fast_limits;
+                let (gb, rest) = g[1..].split_at_mut(bands.len());
+                let (gl, gu) = rest.split_at_mut(lower.len());
+                for (gi, &(k, mid, inv)) in gb.iter_mut().zip(bands) {
+                    *gi = 1.0 - (values[k] - mid).abs() * inv;
+                }
+                for (gi, &(k, bound, inv)) in gl.iter_mut().zip(lower) {
+                    *gi = (values[k] - bound) * inv;
+                }
+                for (gi, &(k, bound, inv)) in gu.iter_mut().zip(upper) {
+                    *gi = (bound - values[k]) * inv;
                 }
                 self.objective_of(values)
             }
@@ -540,5 +622,69 @@ impl LocalProblem for SuspensionProblem {
 
     fn feasibility_tol(&self) -> f64 {
         FEASIBILITY_TOL
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The grouped bells sum to the term-by-term sum of `bell`, whatever the powers.
+    #[test]
+    fn grouped_bells_sum_the_terms() {
+        let flatness = [1.0, 5.0, 2.0, 3.0, 2.5, 4.0, 1.0, 16.0, 2.0, 0.5];
+        let bells: Vec<_> = flatness
+            .iter()
+            .enumerate()
+            .map(|(k, &f)| (k, 0.1 * (k + 1) as f64, Bell::new(0.3 * k as f64, 0.7, f)))
+            .collect();
+        let values: Vec<f64> = (0..flatness.len()).map(|k| 0.25 * k as f64 + 0.1).collect();
+        let direct: f64 = bells
+            .iter()
+            .map(|(k, w, b)| w * bell(values[*k], b.target, 1.0 / b.inv_width, flatness[*k]))
+            .sum();
+        let grouped = Bells::new(bells).sum(&values);
+        assert!((grouped - direct).abs() < 1e-15, "{grouped} vs {direct}");
+        assert!(grouped > 0.1, "the bells are not all zero: {grouped}");
+    }
+
+    /// The prepared constraints are `Limit::g` of each limit, in the order of `limits`.
+    #[test]
+    fn fast_limits_are_the_limits() {
+        let mut limits = vec![
+            Limit::Upper {
+                term: 2,
+                bound: 3.0,
+                scale: 0.5,
+            },
+            Limit::Band {
+                term: 0,
+                mid: 1.0,
+                half: 0.25,
+            },
+            Limit::Lower {
+                term: 1,
+                bound: -2.0,
+                scale: 0.3,
+            },
+            Limit::Band {
+                term: 2,
+                mid: 2.0,
+                half: 4.0,
+            },
+        ];
+        limits.sort_by_key(Limit::kind);
+        let values = [1.1, -2.5, 3.7];
+        let fast = fast_limits(&limits);
+        let g: Vec<f64> = fast[0]
+            .iter()
+            .map(|&(k, mid, inv)| 1.0 - (values[k] - mid).abs() * inv)
+            .chain(fast[1].iter().map(|&(k, b, inv)| (values[k] - b) * inv))
+            .chain(fast[2].iter().map(|&(k, b, inv)| (b - values[k]) * inv))
+            .collect();
+        assert_eq!(g.len(), limits.len());
+        for (gi, l) in g.iter().zip(&limits) {
+            assert!((gi - l.g(&values)).abs() < 1e-14, "{l:?}: {gi}");
+        }
     }
 }
