@@ -1,0 +1,60 @@
+//! Runs N repetitions of one stage of an evaluation (VulpesR, roll, ±30 mm at LCA3) and nothing
+//! else, so that callgrind can count the instructions of each stage (see BENCHMARKS.md):
+//!
+//! ```sh
+//! cargo build --release -p hardpoint-benches --example stage_count
+//! valgrind --tool=callgrind target/release/examples/stage_count corner 20000   # and 0
+//! ```
+//! Stages: `corner` (`Corner::new`), `context` (`Context::new`), `lanes` (the two-lane
+//! down/up solve), `roll3` (`Context::roll3` on a prepared corner and context), `all` (the
+//! three in a row, as `hardpoint bench` does).
+use hardpoint_characteristics::Context;
+use hardpoint_kinematics::lanes::{F64x2, Lane};
+use hardpoint_kinematics::{Corner, Suspension, TravelAt};
+use std::hint::black_box;
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let stage = args.next().unwrap_or_else(|| "all".into());
+    let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(1000);
+    let susp = Suspension::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/vulpes-r/suspension.toml"
+    ))
+    .expect("the example loads");
+    let hp = susp.corner_hardpoints().expect("frame");
+    let side = susp.side().expect("side");
+    let r = susp.wheel.radius;
+    let corner = Corner::new(&hp, side, r).expect("the example assembles");
+    let ctx = Context::new(&corner, susp.axle, &susp.vehicle);
+    let mut acc = 0.0;
+    for _ in 0..n {
+        acc += match stage.as_str() {
+            "corner" => {
+                black_box(Corner::new(black_box(&hp), side, r)).map_or(0.0, |c| c.wheel_radius())
+            }
+            "context" => {
+                let c = Context::new(black_box(&corner), susp.axle, &susp.vehicle);
+                black_box(&c);
+                1.0
+            }
+            "lanes" => black_box(
+                black_box(&corner).solve_lca3_lanes(F64x2::new([-30.0, 30.0]), F64x2::splat(0.0)),
+            )
+            .map_or(0.0, |p| p.cp.x.get(0)),
+            "roll3" => match black_box(&ctx).roll3(black_box(&corner), 30.0, TravelAt::Lca3) {
+                Ok(c) => black_box(&c)[1].caster,
+                Err(_) => 0.0,
+            },
+            _ => {
+                let c = Corner::new(black_box(&hp), side, r).expect("assembles");
+                let ctx = Context::new(&c, susp.axle, &susp.vehicle);
+                match ctx.roll3(&c, 30.0, TravelAt::Lca3) {
+                    Ok(c) => black_box(&c)[1].caster,
+                    Err(_) => 0.0,
+                }
+            }
+        };
+    }
+    black_box(acc);
+}
