@@ -388,9 +388,11 @@ pub struct Corner {
 
 use crate::frame::Side;
 
+/// `±1` with the sign of `x` (`x` is never zero or NaN where it is used: each caller has
+/// rejected those cases as dead points first). A bit operation, no branch.
 #[inline]
 fn sign(x: f64) -> f64 {
-    if x < 0.0 { -1.0 } else { 1.0 }
+    1.0f64.copysign(x)
 }
 
 /// The contact patch of a wheel of radius `radius` with centre `wcn` and unit spin axis `a`.
