@@ -97,15 +97,35 @@ impl Analyzer {
         mode: Mode,
         at: TravelAt,
     ) -> Result<Position, PoseError> {
+        let other_travel = match mode {
+            Mode::Roll => -travel,
+            Mode::Bump => travel,
+        };
+        if at == TravelAt::Lca3 {
+            // Both wheels in one two-lane solve (each is the other's opposite); the general
+            // path below only for the reference and for errors.
+            let rack = self.corner.rack_outboard(steer);
+            let fast = self.context.mirror_pair_lca3(
+                &self.corner,
+                mode,
+                [travel, other_travel],
+                [rack, -rack],
+            );
+            if let Some([(pose, other, characteristics), _]) = fast {
+                return Ok(Position {
+                    travel,
+                    steer,
+                    pose,
+                    other,
+                    characteristics,
+                });
+            }
+        }
         // Results borrowed where they were made: each `?` on a pose would copy it.
         let pose = self.corner.solve(travel, steer, at);
         let pose = match &pose {
             Ok(p) => p,
             Err(e) => return Err(*e),
-        };
-        let other_travel = match mode {
-            Mode::Roll => -travel,
-            Mode::Bump => travel,
         };
         let solved_other;
         let other = if other_travel == travel && steer == 0.0 {
@@ -177,7 +197,7 @@ impl Analyzer {
     /// The usual sweep, fast: in roll with the rack centred and travel at LCA3, over travels
     /// symmetric about 0 (`travels[n − 1 − i] == −travels[i]`), positions `i` and `n − 1 − i`
     /// are each other's opposite wheels and come from one two-lane solve
-    /// ([`Context::roll_pair_lca3`]). `None` for any other sweep.
+    /// ([`Context::mirror_pair_lca3`]). `None` for any other sweep.
     fn symmetric_roll_sweep(
         &self,
         travels: &[f64],
@@ -202,8 +222,10 @@ impl Analyzer {
             })
         });
         for (i, &t) in travels[..n / 2].iter().enumerate() {
-            // Lane 0 is at −up = t, lane 1 at up = −t.
-            let Some(pair) = self.context.roll_pair_lca3(&self.corner, -t, rack) else {
+            let Some(pair) =
+                self.context
+                    .mirror_pair_lca3(&self.corner, Mode::Roll, [t, -t], [rack, rack])
+            else {
                 out[i] = single(t);
                 out[n - 1 - i] = single(-t);
                 continue;
@@ -259,6 +281,9 @@ impl Analyzer {
         mode: Mode,
         at: TravelAt,
     ) -> Vec<Vec<Result<Position, PoseError>>> {
+        if at == TravelAt::Lca3 {
+            return self.mirror_grid(travels, steers, mode);
+        }
         let n = travels.len();
         let points: Vec<(f64, f64)> = steers
             .iter()
@@ -296,6 +321,87 @@ impl Analyzer {
             .iter()
             .map(|_| all.by_ref().take(n).collect())
             .collect()
+    }
+
+    /// [`Analyzer::grid`] with travel at LCA3: each position and its mirror image (the
+    /// position whose opposite wheel it is: `(−t, −s)` in roll, `(t, −s)` in bump), where the
+    /// grid has it, from one two-lane solve and evaluation
+    /// ([`Context::mirror_pair_lca3`]); the others (and any that fail) one by one.
+    fn mirror_grid(
+        &self,
+        travels: &[f64],
+        steers: &[f64],
+        mode: Mode,
+    ) -> Vec<Vec<Result<Position, PoseError>>> {
+        let n = travels.len();
+        let travel_index = ValueIndex::new(travels);
+        let steer_index = ValueIndex::new(steers);
+        // Every entry is written below, in place.
+        let placeholder = |steer| {
+            Err(PoseError::NotFinite {
+                travel: f64::NAN,
+                steer,
+            })
+        };
+        let mut out: Vec<Vec<Result<Position, PoseError>>> = steers
+            .iter()
+            .map(|&s| {
+                let mut row = Vec::with_capacity(n);
+                row.resize_with(n, || placeholder(s));
+                row
+            })
+            .collect();
+        let mut done = vec![false; n * steers.len()];
+        let at = TravelAt::Lca3;
+        for (j, &s) in steers.iter().enumerate() {
+            let mirror_row = steer_index.find(steers, j, -s);
+            for (i, &t) in travels.iter().enumerate() {
+                if done[j * n + i] {
+                    continue;
+                }
+                done[j * n + i] = true;
+                let other_travel = match mode {
+                    Mode::Roll => -t,
+                    Mode::Bump => t,
+                };
+                let mirror = mirror_row
+                    .zip(travel_index.find(travels, i, other_travel))
+                    .filter(|&(jj, ii)| !done[jj * n + ii]);
+                let Some((jj, ii)) = mirror else {
+                    out[j][i] = self.position(t, s, mode, at);
+                    continue;
+                };
+                done[jj * n + ii] = true;
+                let (t1, s1) = (travels[ii], steers[jj]);
+                let rack = [self.corner.rack_outboard(s), self.corner.rack_outboard(s1)];
+                match self
+                    .context
+                    .mirror_pair_lca3(&self.corner, mode, [t, t1], rack)
+                {
+                    Some([(pose, other, c), (mirror_pose, mirror_other, mirror)]) => {
+                        out[j][i] = Ok(Position {
+                            travel: t,
+                            steer: s,
+                            pose,
+                            other,
+                            characteristics: c,
+                        });
+                        out[jj][ii] = Ok(Position {
+                            travel: t1,
+                            steer: s1,
+                            pose: mirror_pose,
+                            other: mirror_other,
+                            characteristics: mirror,
+                        });
+                    }
+                    None => {
+                        out[j][i] = self.position(t, s, mode, at);
+                        out[jj][ii] = self.position(t1, s1, mode, at);
+                    }
+                }
+            }
+        }
+        out
     }
 
     /// Solves and prepares the poses at `(travel, steer)`, two at a time

@@ -118,17 +118,20 @@ mod trig {
     }
 }
 
-/// The poses at LCA3 travel −`travel` (lane 0) and +`travel` (lane 1), corner-frame rack
-/// displacement `rack`, from one two-lane solve; `None` at travel 0 (where the single solve
-/// returns the reference points exactly), for a travel that is not finite, where a lane does
-/// not assemble or a point is not finite: the callers then solve one by one for the errors.
+/// The poses at LCA3 travel `travel[k]` and corner-frame rack displacement `rack[k]` in lane
+/// `k`, from one two-lane solve; `None` where a lane is the reference (travel and rack 0, where
+/// the single solve returns the input points exactly), for inputs that are not finite, where a
+/// lane does not assemble or a point is not finite: the callers then solve one by one for the
+/// errors.
 #[inline(always)]
-fn stroke_lanes(corner: &Corner, travel: f64, rack: f64) -> Option<PoseLanes<F64x2>> {
-    if travel == 0.0 || !travel.is_finite() {
+fn pair_lanes(corner: &Corner, travel: [f64; 2], rack: [f64; 2]) -> Option<PoseLanes<F64x2>> {
+    let reference = |k: usize| travel[k] == 0.0 && rack[k] == 0.0;
+    let finite = travel.iter().chain(&rack).all(|x| x.is_finite());
+    if !finite || reference(0) || reference(1) {
         return None;
     }
     corner
-        .solve_lca3_lanes(F64x2::new([-travel, travel]), F64x2::splat(rack))
+        .solve_lca3_lanes(F64x2::new(travel), F64x2::new(rack))
         .ok()
         .filter(PoseLanes::all_finite)
 }
@@ -179,6 +182,17 @@ pub struct PoseData {
     /// The pose.
     pub pose: Pose,
     planes: PlaneLanes<f64>,
+}
+
+/// The opposite wheel of the positions in the lanes of [`Context::eval_lanes`].
+#[derive(Clone, Copy)]
+enum Opposite<'a, T> {
+    /// The wheel itself with the lanes swapped (a roll stroke's ends).
+    Swap,
+    /// The wheel itself (a symmetric position).
+    Same,
+    /// Another wheel.
+    Other(&'a WheelLanes<T>),
 }
 
 /// What the characteristics read of one wheel of a position, in every lane.
@@ -243,23 +257,6 @@ impl<T: Lane> WheelLanes<T> {
                     lower: (z, T::splat(0.0)),
                     upper: (z, T::splat(0.0)),
                 }
-            },
-        }
-    }
-
-    /// The same wheels with the lanes in reverse order.
-    #[inline(always)]
-    fn swap(&self) -> Self {
-        let (l, u) = (&self.planes.lower, &self.planes.upper);
-        WheelLanes {
-            lca3: self.lca3.swap(),
-            uca3: self.uca3.swap(),
-            wcn: self.wcn.swap(),
-            cp: self.cp.swap(),
-            axis: self.axis.swap(),
-            planes: PlaneLanes {
-                lower: (l.0.swap(), l.1.swap()),
-                upper: (u.0.swap(), u.1.swap()),
             },
         }
     }
@@ -353,9 +350,9 @@ impl Context {
         at: TravelAt,
     ) -> Result<[Characteristics; 3], PoseError> {
         let wheels = self.roll_wheels(corner, travel, at, true)?;
-        let pair = self.eval_lanes(Mode::Roll, &wheels, &wheels.swap(), Groups::ALL);
+        let pair = self.eval_lanes(Mode::Roll, &wheels, Opposite::Swap, Groups::ALL);
         let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
-        let single = self.eval_lanes(Mode::Roll, &r, &r, Groups::ALL);
+        let single = self.eval_lanes(Mode::Roll, &r, Opposite::Same, Groups::ALL);
         if !(pair.all_finite(self) && single.all_finite(self)) {
             // Some value may not be finite: the full check, in the order of the positions.
             self.finish(&pair, 0).check(-travel, 0.0)?;
@@ -408,9 +405,9 @@ impl Context {
         let [gd, gr, gu] = request.groups;
         let gp = Groups(gd.0 | gu.0);
         let wheels = self.roll_wheels(corner, travel, at, gp.planes())?;
-        let pair = self.eval_lanes(Mode::Roll, &wheels, &wheels.swap(), gp);
+        let pair = self.eval_lanes(Mode::Roll, &wheels, Opposite::Swap, gp);
         let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
-        let single = self.eval_lanes(Mode::Roll, &r, &r, gr);
+        let single = self.eval_lanes(Mode::Roll, &r, Opposite::Same, gr);
         // The plain values of the three positions and the constants in one table.
         let mut flat = [0.0; 3 * PLAIN + 6];
         let (lanes, rest) = flat.split_at_mut(2 * PLAIN);
@@ -455,36 +452,38 @@ impl Context {
         Ok(())
     }
 
-    /// The two positions of a roll stroke of `corner` at LCA3 travel −`travel` and
-    /// +`travel`, rack centred (`rack` is the corner-frame rack displacement of a centred rack
-    /// as [`Corner::rack_outboard`] gives it, kept in the poses), from one two-lane solve in
-    /// which each is the other's opposite wheel: `[(pose, opposite pose, characteristics)]`
-    /// for down and up, bit for bit what two `Analyzer::position` calls give. `None` where
-    /// a pose does not assemble or something is not finite: the caller then solves the
-    /// positions one by one for their errors.
-    #[inline]
-    pub(crate) fn roll_pair_lca3(
+    /// Two positions that are each other's opposite wheel, travel at LCA3, from one two-lane
+    /// solve: lane `k` is the wheel at LCA3 travel `travel[k]` and corner-frame rack
+    /// `rack[k]`, and its opposite is the other lane (the caller guarantees it: in roll
+    /// `travel[1] == −travel[0]`, in bump `travel[1] == travel[0]`, and `rack[1] == −rack[0]`
+    /// up to the sign of zero). `[(pose, opposite pose, characteristics)]` of both, bit for
+    /// bit what two `Analyzer::position` calls give (the opposite pose of lane `k` labelled
+    /// with rack `−rack[k]`, as that solves it). `None` where a lane would be the reference
+    /// (solved exactly, not in the lanes), a pose does not assemble or something may not be
+    /// finite: the caller then takes the general path for the error.
+    #[inline(always)]
+    pub(crate) fn mirror_pair_lca3(
         &self,
         corner: &Corner,
-        travel: f64,
-        rack: f64,
+        mode: Mode,
+        travel: [f64; 2],
+        rack: [f64; 2],
     ) -> Option<[(Pose, Pose, Characteristics); 2]> {
-        let lanes = stroke_lanes(corner, travel, rack)?;
+        let lanes = pair_lanes(corner, travel, rack)?;
         let wheels = WheelLanes::of_poses(&self.pivots, &lanes, true);
-        let raw = self.eval_lanes(Mode::Roll, &wheels, &wheels.swap(), Groups::ALL);
+        let raw = self.eval_lanes(mode, &wheels, Opposite::Swap, Groups::ALL);
         if !raw.all_finite(self) {
             return None;
         }
-        let pose = |i: usize, t: f64, r: f64| lanes.get(i, t, r);
         Some([
             (
-                pose(0, -travel, rack),
-                pose(1, travel, -rack),
+                lanes.get(0, travel[0], rack[0]),
+                lanes.get(1, travel[1], -rack[0]),
                 self.finish(&raw, 0),
             ),
             (
-                pose(1, travel, rack),
-                pose(0, -travel, -rack),
+                lanes.get(1, travel[1], rack[1]),
+                lanes.get(0, travel[0], -rack[1]),
                 self.finish(&raw, 1),
             ),
         ])
@@ -504,7 +503,7 @@ impl Context {
         planes: bool,
     ) -> Result<WheelLanes<F64x2>, PoseError> {
         let fast = match at {
-            TravelAt::Lca3 => stroke_lanes(corner, travel, 0.0),
+            TravelAt::Lca3 => pair_lanes(corner, [-travel, travel], [0.0, 0.0]),
             _ => None,
         };
         Ok(match fast {
@@ -586,7 +585,10 @@ impl Context {
     /// The characteristics of one position: the wheel `w` with the opposite wheel `o`.
     #[inline]
     fn eval(&self, mode: Mode, w: &WheelLanes<f64>, o: &WheelLanes<f64>) -> Characteristics {
-        self.finish(&self.eval_lanes(mode, w, o, Groups::ALL), 0)
+        self.finish(
+            &self.eval_lanes(mode, w, Opposite::Other(o), Groups::ALL),
+            0,
+        )
     }
 
     /// Two positions at once, in the two lanes of [`F64x2`]: bit for bit two [`Context::eval`].
@@ -597,7 +599,7 @@ impl Context {
         w: &WheelLanes<F64x2>,
         o: &WheelLanes<F64x2>,
     ) -> [Characteristics; 2] {
-        let r = self.eval_lanes(mode, w, o, Groups::ALL);
+        let r = self.eval_lanes(mode, w, Opposite::Other(o), Groups::ALL);
         [self.finish(&r, 0), self.finish(&r, 1)]
     }
 
@@ -608,14 +610,18 @@ impl Context {
         &self,
         mode: Mode,
         w: &WheelLanes<T>,
-        o: &WheelLanes<T>,
+        o: Opposite<'_, T>,
         g: Groups,
     ) -> Raw<T> {
         let c = T::splat;
         // What a group that is not needed leaves in its fields.
         let zero = c(0.0);
         let (a, cp, lca3, uca3, wcn) = (w.axis, w.cp, w.lca3, w.uca3, w.wcn);
-        let ocp = o.cp;
+        let ocp = match o {
+            Opposite::Swap => cp.swap(),
+            Opposite::Same => cp,
+            Opposite::Other(o) => o.cp,
+        };
         let cpo = V3::new(ocp.x, -ocp.y, ocp.z);
 
         // Ground frame: x_g = x, z_g = n = (0, ny, nz), y_g = n × x = (0, nz, −ny).
@@ -681,16 +687,25 @@ impl Context {
         };
 
         // Front view: roll centre and front-view swing arm.
-        let (planes_this, planes_other) = (&w.planes, &o.planes);
+        let planes_this = &w.planes;
         let (rc, fv) = if g.has(Groups::FRONT) {
             let x_m = c(0.5) * (cp.x + cpo.x);
             let ic = planes_this.front_ic(x_m);
-            let ic_o = {
-                let h = planes_other.front_ic(x_m);
-                V3::new(-h.x, h.y, h.z)
-            };
             let line_this = V3::new(cp.y, cp.z, c(1.0)).cross(&ic);
-            let line_other = V3::new(cpo.y, cpo.z, c(1.0)).cross(&ic_o);
+            // The line through the opposite wheel's CP and IC (mirrored). When that wheel is
+            // this one with the lanes swapped (or the same), so are its IC (x_m is the same in
+            // both lanes: the sum commutes) and its line, mirrored: (l_x, −l_y, −l_z), since
+            // negating both y coordinates negates the last two components of the cross
+            // product exactly. Bit for bit the general computation.
+            let line_other = match o {
+                Opposite::Swap => V3::new(line_this.x, -line_this.y, -line_this.z).swap(),
+                Opposite::Same => V3::new(line_this.x, -line_this.y, -line_this.z),
+                Opposite::Other(o) => {
+                    let h = o.planes.front_ic(x_m);
+                    let ic_o = V3::new(-h.x, h.y, h.z);
+                    V3::new(cpo.y, cpo.z, c(1.0)).cross(&ic_o)
+                }
+            };
             (
                 Dehomogenised::new(&line_this.cross(&line_other)),
                 Dehomogenised::new(&ic),
@@ -731,6 +746,19 @@ impl Context {
             };
             (Dehomogenised::zero(), none(), none())
         };
+        // The lengths and heights of the instant centres, in the lanes (what `finish` takes
+        // of a lane whose point is finite).
+        let height = |p: &Dehomogenised<T>| (p.x - cp.y) * ny + (p.y - cp.z) * nz;
+        let (rc_height, fv_length, fv_height) = if g.has(Groups::FRONT) {
+            (height(&rc), cp.y - fv.x, height(&fv))
+        } else {
+            (zero, zero, zero)
+        };
+        let (sv_length, sv_height) = if g.has(Groups::SIDE) {
+            (sv.x - cp.x, sv.y - cp.z)
+        } else {
+            (zero, zero)
+        };
         Raw {
             camber,
             toe,
@@ -750,6 +778,11 @@ impl Context {
             rc,
             fv,
             sv,
+            rc_height,
+            fv_length,
+            fv_height,
+            sv_length,
+            sv_height,
             drive,
             brake,
         }
@@ -759,7 +792,6 @@ impl Context {
     #[inline(always)]
     fn value<T: Lane>(&self, r: &Raw<T>, i: usize, c: Characteristic) -> Option<f64> {
         use Characteristic::*;
-        let cp = |r: &Raw<T>| (r.cp.x.get(i), r.cp.y.get(i), r.cp.z.get(i));
         Some(match c {
             Camber => r.camber.get(i),
             Toe => r.toe.get(i),
@@ -767,7 +799,7 @@ impl Context {
             Kingpin => r.kingpin.get(i),
             CasterTrail => r.caster_trail.get(i),
             ScrubRadius => r.scrub.get(i),
-            RollCentreHeight => return r.rc.get(i).map(|p| r.height(i, p)),
+            RollCentreHeight => return r.rc.get(i).map(|_| r.rc_height.get(i)),
             RollCentreLateral => return r.rc.get(i).map(|(y, _)| y),
             AntiDrive => return r.drive.get(i, self.drive_factor),
             AntiBrake => return r.brake.get(i, self.brake_factor),
@@ -781,10 +813,10 @@ impl Context {
             Tr2WcnDistance => self.depth[2],
             CamberBody => r.camber_body.get(i),
             KingpinOffset => r.offset.get(i),
-            FvsaLength => return r.fv.get(i).map(|(y, _)| cp(r).1 - y),
-            FvsaHeight => return r.fv.get(i).map(|p| r.height(i, p)),
-            SvsaLength => return r.sv.get(i).map(|(x, _)| x - cp(r).0),
-            SvsaHeight => return r.sv.get(i).map(|(_, z)| z - cp(r).2),
+            FvsaLength => return r.fv.get(i).map(|_| r.fv_length.get(i)),
+            FvsaHeight => return r.fv.get(i).map(|_| r.fv_height.get(i)),
+            SvsaLength => return r.sv.get(i).map(|_| r.sv_length.get(i)),
+            SvsaHeight => return r.sv.get(i).map(|_| r.sv_height.get(i)),
             WheelCentreTravel => r.wc_travel.get(i),
             Lca3Travel => r.lca3_travel.get(i),
         })
@@ -794,8 +826,6 @@ impl Context {
     /// vertical side-view lines).
     #[inline(always)]
     fn finish<T: Lane>(&self, r: &Raw<T>, i: usize) -> Characteristics {
-        let (cp_x, cp_y, cp_z) = (r.cp.x.get(i), r.cp.y.get(i), r.cp.z.get(i));
-        let height = |p| r.height(i, p);
         let anti = |a: &Anti<T>, factor| a.get(i, factor);
         let (rc, fv, sv) = (r.rc.get(i), r.fv.get(i), r.sv.get(i));
         Characteristics {
@@ -805,7 +835,7 @@ impl Context {
             kingpin: r.kingpin.get(i),
             caster_trail: r.caster_trail.get(i),
             scrub_radius: r.scrub.get(i),
-            roll_centre_height: rc.map(height),
+            roll_centre_height: rc.map(|_| r.rc_height.get(i)),
             roll_centre_lateral: rc.map(|(y, _)| y),
             anti_drive: anti(&r.drive, self.drive_factor),
             anti_brake: anti(&r.brake, self.brake_factor),
@@ -819,10 +849,10 @@ impl Context {
             tr2_wcn_distance: self.depth[2],
             camber_body: r.camber_body.get(i),
             kingpin_offset: r.offset.get(i),
-            fvsa_length: fv.map(|(y, _)| cp_y - y),
-            fvsa_height: fv.map(height),
-            svsa_length: sv.map(|(x, _)| x - cp_x),
-            svsa_height: sv.map(|(_, z)| z - cp_z),
+            fvsa_length: fv.map(|_| r.fv_length.get(i)),
+            fvsa_height: fv.map(|_| r.fv_height.get(i)),
+            svsa_length: sv.map(|_| r.sv_length.get(i)),
+            svsa_height: sv.map(|_| r.sv_height.get(i)),
             wheel_centre_travel: r.wc_travel.get(i),
             lca3_travel: r.lca3_travel.get(i),
         }
@@ -1019,6 +1049,13 @@ struct Raw<T> {
     rc: Dehomogenised<T>,
     fv: Dehomogenised<T>,
     sv: Dehomogenised<T>,
+    /// Height of the roll centre above the ground, front-view swing-arm length and height,
+    /// side-view swing-arm length and height (meaningful in a lane whose point is finite).
+    rc_height: T,
+    fv_length: T,
+    fv_height: T,
+    sv_length: T,
+    sv_height: T,
     drive: Anti<T>,
     brake: Anti<T>,
 }
@@ -1041,12 +1078,6 @@ impl<T: Lane> Raw<T> {
             self.wc_travel,
             self.lca3_travel,
         ]
-    }
-
-    /// The height above the ground line of the front-view point `(y, z)` in lane `i`.
-    #[inline(always)]
-    fn height(&self, i: usize, (y, z): (f64, f64)) -> f64 {
-        (y - self.cp.y.get(i)) * self.ny.get(i) + (z - self.cp.z.get(i)) * self.nz.get(i)
     }
 
     /// Whether every characteristic of every lane is certainly finite, so that

@@ -1,9 +1,15 @@
 //! `Analyzer::roll3` (the optimiser's fast path: both poses in one two-lane solve, each the
 //! other's opposite wheel) gives bit for bit what three `Analyzer::position` calls give —
-//! values and errors — for random corners, travels and both travel measures.
+//! values and errors — for random corners, travels and both travel measures; and
+//! `Analyzer::position` itself (both wheels in one two-lane solve) gives bit for bit what the
+//! general path gives: two single solves and `Context::characteristics` of the two poses.
 
-use hardpoint_characteristics::{Analyzer, Characteristic, Params, Roll3Position, Roll3Request};
-use hardpoint_kinematics::{Axle, Corner, Hardpoints, Mode, PoseError, Side, TravelAt, Vehicle};
+use hardpoint_characteristics::{
+    Analyzer, Characteristic, Characteristics, Params, Roll3Position, Roll3Request,
+};
+use hardpoint_kinematics::{
+    Axle, Corner, Hardpoints, Mode, Pose, PoseError, Side, TravelAt, Vehicle,
+};
 use proptest::prelude::*;
 
 /// VulpesR rear (the shipped example) in the corner frame (x forward, y outboard, z up).
@@ -114,6 +120,80 @@ proptest! {
         };
         let at = if wheel_centre { TravelAt::WheelCentre } else { TravelAt::Lca3 };
         check(&a, travel, at);
+    }
+}
+
+/// `Analyzer::position` against the general path, written out: the pose and the opposite
+/// wheel solved one by one, the characteristics of the two prepared poses.
+fn check_position(a: &Analyzer, travel: f64, steer: f64, mode: Mode, at: TravelAt) {
+    let (corner, ctx) = (a.corner(), a.context());
+    let general = || -> Result<(Pose, Pose, Characteristics), PoseError> {
+        let pose = corner.solve(travel, steer, at)?;
+        let other_travel = if mode == Mode::Roll { -travel } else { travel };
+        let other = corner
+            .solve_rack(other_travel, -corner.rack_outboard(steer), at)
+            .map_err(|e| e.with_steer(steer))?;
+        let c = ctx.characteristics(mode, &ctx.prepare(&pose), &ctx.prepare(&other));
+        c.check(travel, steer)?;
+        Ok((pose, other, c))
+    };
+    match (a.position(travel, steer, mode, at), general()) {
+        (Ok(p), Ok((pose, other, c))) => {
+            let what = format!("travel {travel}, steer {steer}, {mode:?}");
+            assert_eq!(
+                format!("{:?}", p.characteristics),
+                format!("{c:?}"),
+                "{what}"
+            );
+            assert_eq!(format!("{:?}", p.pose), format!("{pose:?}"), "{what}");
+            // The opposite pose's points (its rack is −0 where the general path reuses a
+            // pose solved at +0).
+            let points = |q: &Pose| {
+                format!(
+                    "{:?}",
+                    [q.lca3, q.uca3, q.tr1, q.tr2, q.wcn, q.spn, q.cp, q.axis]
+                )
+            };
+            assert_eq!(points(&p.other), points(&other), "{what}");
+        }
+        // Errors: the position's own wording is tested elsewhere; both must fail.
+        (Err(_), Err(_)) => {}
+        (p, g) => panic!("travel {travel}, steer {steer}, {mode:?}: {p:?} vs {g:?}"),
+    }
+}
+
+#[test]
+fn vulpes_positions_equal_the_general_path() {
+    let hp = Hardpoints::from_arrays(vulpes());
+    let a = Analyzer::from_corner(
+        Corner::new(&hp, Side::Left, 210.0).unwrap(),
+        params(Axle::Rear, true),
+    );
+    for travel in [30.0, -30.0, 0.0, -0.0, 1e-12, 12.5, 90.0, 250.0, f64::NAN] {
+        for steer in [0.0, -0.0, 7.5, -20.0, 1e-13, f64::INFINITY] {
+            for mode in [Mode::Roll, Mode::Bump] {
+                check_position(&a, travel, steer, mode, TravelAt::Lca3);
+            }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+    #[test]
+    fn random_positions_equal_the_general_path(
+        offsets in prop::collection::vec(-40.0..40.0f64, 30),
+        travel in prop_oneof![Just(0.0), -80.0..80.0f64],
+        steer in prop_oneof![Just(0.0), -30.0..30.0f64],
+        front in any::<bool>(),
+        inboard in any::<bool>(),
+        bump in any::<bool>(),
+    ) {
+        let Some(a) = perturbed(&offsets, front, inboard) else {
+            return Ok(());
+        };
+        let mode = if bump { Mode::Bump } else { Mode::Roll };
+        check_position(&a, travel, steer, mode, TravelAt::Lca3);
     }
 }
 
