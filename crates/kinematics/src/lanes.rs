@@ -297,3 +297,103 @@ impl<T: Lane> Sub for V3<T> {
         V3::new(self.x - o.x, self.y - o.y, self.z - o.z)
     }
 }
+
+/// Which instruction set the hot routines run with: [`Simd::Avx`] (the same packed `f64`
+/// operations in AVX's three-operand encoding, which spares SSE2's register copies) where the
+/// processor has it, else [`Simd::Baseline`] (SSE2, every x86-64). The build stays portable
+/// (no `target-cpu`); the choice is made at run time, once. Both give the same bits: no FMA
+/// and no reassociation either way.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Simd {
+    /// Baseline x86-64 (SSE2), or any other architecture.
+    Baseline,
+    /// AVX (x86-64 processors since about 2011).
+    Avx,
+}
+
+/// 0: not decided yet; 1: baseline; 2: AVX.
+static SIMD: std::sync::atomic::AtomicU8 = std::sync::atomic::AtomicU8::new(0);
+
+/// The instruction set the hot routines use (detected on first use).
+///
+/// ```
+/// use hardpoint_kinematics::lanes::{simd, Simd};
+/// let s = simd();
+/// assert!(s == Simd::Baseline || s == Simd::Avx);
+/// ```
+#[inline]
+pub fn simd() -> Simd {
+    match SIMD.load(std::sync::atomic::Ordering::Relaxed) {
+        1 => Simd::Baseline,
+        2 => Simd::Avx,
+        _ => {
+            let detected = detect();
+            set_simd(detected);
+            detected
+        }
+    }
+}
+
+fn detect() -> Simd {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::is_x86_feature_detected!("avx") {
+            return Simd::Avx;
+        }
+    }
+    Simd::Baseline
+}
+
+/// Chooses the instruction set of the hot routines for the whole process: `Simd::Baseline`
+/// to measure or test the portable path on a processor with AVX. Asking for AVX where the
+/// processor does not have it keeps the baseline. The results are the same bits either way.
+///
+/// ```
+/// use hardpoint_kinematics::lanes::{set_simd, simd, Simd};
+/// let before = simd();
+/// set_simd(Simd::Baseline);
+/// assert_eq!(simd(), Simd::Baseline);
+/// set_simd(before);
+/// ```
+pub fn set_simd(s: Simd) {
+    let v = match (s, detect()) {
+        (Simd::Avx, Simd::Avx) => 2,
+        _ => 1,
+    };
+    SIMD.store(v, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// Runs an expression compiled for the instruction set [`simd`] chose: the hot entry points
+/// (a corner's preparation, an evaluation, a sweep) wrap their bodies in it, and the
+/// `#[inline(always)]` code the body calls is compiled into both copies. The arguments are
+/// named with their types and the values they take (`name: Type = value`); the body uses
+/// the names. It `return`s from the enclosing function on the AVX path.
+///
+/// ```
+/// fn norm(v: &[f64; 3]) -> f64 {
+///     hardpoint_kinematics::simd_dispatch!((v: &[f64; 3] = v) -> f64 {
+///         (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+///     })
+/// }
+/// assert_eq!(norm(&[3.0, 4.0, 12.0]), 13.0);
+/// ```
+#[macro_export]
+macro_rules! simd_dispatch {
+    (($($arg:ident: $ty:ty = $val:expr),* $(,)?) -> $ret:ty $body:block) => {{
+        // The arguments are evaluated here, outside any `unsafe`.
+        $(let $arg: $ty = $val;)*
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx")]
+            #[allow(clippy::too_many_arguments)]
+            fn avx($($arg: $ty),*) -> $ret $body
+            if $crate::lanes::simd() == $crate::lanes::Simd::Avx {
+                // SAFETY: `simd` says Avx only where the processor was detected to have AVX.
+                return unsafe { avx($($arg),*) };
+            }
+        }
+        #[allow(clippy::too_many_arguments)]
+        fn baseline($($arg: $ty),*) -> $ret $body
+        baseline($($arg),*)
+    }};
+}
