@@ -7,8 +7,7 @@
 //! ```
 //! Stages: `corner` (`Corner::new`), `context` (`Context::new`), `lanes` (the two-lane
 //! down/up solve), `roll3` (`Context::roll3` on a prepared corner and context), `all` (the
-//! three in a row, as `hardpoint bench` does). A third argument `baseline` runs the SSE2 copies
-//! of the hot routines instead of AVX.
+//! three in a row, as `hardpoint bench` does).
 use hardpoint_characteristics::Context;
 use hardpoint_kinematics::lanes::{F64x2, Lane};
 use hardpoint_kinematics::{Corner, Suspension, TravelAt};
@@ -18,9 +17,6 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let stage = args.next().unwrap_or_else(|| "all".into());
     let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(1000);
-    if args.next().as_deref() == Some("baseline") {
-        hardpoint_kinematics::lanes::set_simd(hardpoint_kinematics::lanes::Simd::Baseline);
-    }
     let susp = Suspension::load(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../examples/vulpes-r/suspension.toml"

@@ -5,7 +5,6 @@
 //! cargo build --release -p hardpoint-benches --example sweep_count
 //! valgrind --tool=callgrind target/release/examples/sweep_count 2000   # and 0; difference / 2000
 //! ```
-//! A second argument `baseline` runs the SSE2 copies of the hot routines instead of AVX.
 use hardpoint_characteristics::Analyzer;
 use hardpoint_kinematics::{Mode, Suspension, TravelAt};
 use std::hint::black_box;
@@ -15,9 +14,6 @@ fn main() {
         .nth(1)
         .and_then(|s| s.parse().ok())
         .unwrap_or(1000);
-    if std::env::args().nth(2).as_deref() == Some("baseline") {
-        hardpoint_kinematics::lanes::set_simd(hardpoint_kinematics::lanes::Simd::Baseline);
-    }
     let susp = Suspension::load(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../examples/vulpes-r/suspension.toml"

@@ -97,21 +97,6 @@ impl Analyzer {
         mode: Mode,
         at: TravelAt,
     ) -> Result<Position, PoseError> {
-        hardpoint_kinematics::simd_dispatch!(
-            (this: &Analyzer = self, travel: f64 = travel, steer: f64 = steer, mode: Mode = mode, at: TravelAt = at)
-                -> Result<Position, PoseError> { this.position_impl(travel, steer, mode, at) }
-        )
-    }
-
-    /// [`Analyzer::position`], compiled into its caller.
-    #[inline(always)]
-    fn position_impl(
-        &self,
-        travel: f64,
-        steer: f64,
-        mode: Mode,
-        at: TravelAt,
-    ) -> Result<Position, PoseError> {
         let other_travel = match mode {
             Mode::Roll => -travel,
             Mode::Bump => travel,
@@ -189,21 +174,6 @@ impl Analyzer {
         mode: Mode,
         at: TravelAt,
     ) -> Vec<Result<Position, PoseError>> {
-        hardpoint_kinematics::simd_dispatch!(
-            (this: &Analyzer = self, travels: &[f64] = travels, steer: f64 = steer, mode: Mode = mode, at: TravelAt = at)
-                -> Vec<Result<Position, PoseError>> { this.sweep_impl(travels, steer, mode, at) }
-        )
-    }
-
-    /// [`Analyzer::sweep`], compiled into its caller.
-    #[inline(always)]
-    fn sweep_impl(
-        &self,
-        travels: &[f64],
-        steer: f64,
-        mode: Mode,
-        at: TravelAt,
-    ) -> Vec<Result<Position, PoseError>> {
         if let Some(out) = self.symmetric_roll_sweep(travels, steer, mode, at) {
             return out;
         }
@@ -228,7 +198,6 @@ impl Analyzer {
     /// symmetric about 0 (`travels[n − 1 − i] == −travels[i]`), positions `i` and `n − 1 − i`
     /// are each other's opposite wheels and come from one two-lane solve
     /// ([`Context::mirror_pair_lca3`]). `None` for any other sweep.
-    #[inline(always)]
     fn symmetric_roll_sweep(
         &self,
         travels: &[f64],
@@ -312,21 +281,6 @@ impl Analyzer {
         mode: Mode,
         at: TravelAt,
     ) -> Vec<Vec<Result<Position, PoseError>>> {
-        hardpoint_kinematics::simd_dispatch!(
-            (this: &Analyzer = self, travels: &[f64] = travels, steers: &[f64] = steers, mode: Mode = mode, at: TravelAt = at)
-                -> Vec<Vec<Result<Position, PoseError>>> { this.grid_impl(travels, steers, mode, at) }
-        )
-    }
-
-    /// [`Analyzer::grid`], compiled into its caller.
-    #[inline(always)]
-    fn grid_impl(
-        &self,
-        travels: &[f64],
-        steers: &[f64],
-        mode: Mode,
-        at: TravelAt,
-    ) -> Vec<Vec<Result<Position, PoseError>>> {
         if at == TravelAt::Lca3 {
             return self.mirror_grid(travels, steers, mode);
         }
@@ -373,7 +327,6 @@ impl Analyzer {
     /// position whose opposite wheel it is: `(−t, −s)` in roll, `(t, −s)` in bump), where the
     /// grid has it, from one two-lane solve and evaluation
     /// ([`Context::mirror_pair_lca3`]); the others (and any that fail) one by one.
-    #[inline(always)]
     fn mirror_grid(
         &self,
         travels: &[f64],
@@ -453,7 +406,6 @@ impl Analyzer {
 
     /// Solves and prepares the poses at `(travel, steer)`, two at a time
     /// ([`Corner::solve_rack_pair`]; the same poses as one [`Corner::solve`] each).
-    #[inline(always)]
     fn solve_all(&self, points: &[(f64, f64)], at: TravelAt) -> Vec<Result<PoseData, PoseError>> {
         let c = &self.context;
         let corner = &self.corner;
@@ -480,7 +432,6 @@ impl Analyzer {
     /// opposite wheel of point `i` is `solved[reuse(i)]` where that is given and assembles,
     /// else it is solved here, as [`Analyzer::position`] does. Characteristics are computed
     /// two positions at a time ([`Context::characteristics_pair`]).
-    #[inline(always)]
     fn positions(
         &self,
         points: &[(f64, f64)],

@@ -2,7 +2,6 @@
 
 use crate::Characteristic;
 use hardpoint_kinematics::lanes::{F64x2, Lane, V3};
-use hardpoint_kinematics::simd_dispatch;
 use hardpoint_kinematics::{
     Axle, Corner, Hardpoint, Mode, Point, Pose, PoseError, PoseLanes, TravelAt, Vehicle,
 };
@@ -267,16 +266,6 @@ impl Context {
     /// The context of `corner` on `axle` of `vehicle`.
     #[inline]
     pub fn new(corner: &Corner, axle: Axle, vehicle: &Vehicle) -> Self {
-        simd_dispatch!(
-            (corner: &Corner = corner, axle: Axle = axle, vehicle: &Vehicle = vehicle) -> Context {
-                Context::new_impl(corner, axle, vehicle)
-            }
-        )
-    }
-
-    /// [`Context::new`], compiled into its caller.
-    #[inline(always)]
-    fn new_impl(corner: &Corner, axle: Axle, vehicle: &Vehicle) -> Self {
         let hp = corner.reference();
         let pivots = [
             hp[Hardpoint::Lca1],
@@ -360,20 +349,6 @@ impl Context {
         travel: f64,
         at: TravelAt,
     ) -> Result<[Characteristics; 3], PoseError> {
-        simd_dispatch!(
-            (this: &Context = self, corner: &Corner = corner, travel: f64 = travel, at: TravelAt = at)
-                -> Result<[Characteristics; 3], PoseError> { this.roll3_impl(corner, travel, at) }
-        )
-    }
-
-    /// [`Context::roll3`], compiled into its caller.
-    #[inline(always)]
-    fn roll3_impl(
-        &self,
-        corner: &Corner,
-        travel: f64,
-        at: TravelAt,
-    ) -> Result<[Characteristics; 3], PoseError> {
         let wheels = self.roll_wheels(corner, travel, at, true)?;
         let pair = self.eval_lanes(Mode::Roll, &wheels, Opposite::Swap, Groups::ALL);
         let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
@@ -419,28 +394,6 @@ impl Context {
     /// ```
     #[inline]
     pub fn roll3_values(
-        &self,
-        corner: &Corner,
-        travel: f64,
-        at: TravelAt,
-        request: &Roll3Request,
-        out: &mut [f64],
-    ) -> Result<(), PoseError> {
-        simd_dispatch!(
-            (this: &Context = self,
-             corner: &Corner = corner,
-             travel: f64 = travel,
-             at: TravelAt = at,
-             request: &Roll3Request = request,
-             out: &mut [f64] = out) -> Result<(), PoseError> {
-                this.roll3_values_impl(corner, travel, at, request, out)
-            }
-        )
-    }
-
-    /// [`Context::roll3_values`], compiled into its caller.
-    #[inline(always)]
-    fn roll3_values_impl(
         &self,
         corner: &Corner,
         travel: f64,

@@ -5,9 +5,8 @@
 //! general path gives: two single solves and `Context::characteristics` of the two poses.
 
 use hardpoint_characteristics::{
-    Analyzer, Characteristic, Characteristics, Context, Params, Roll3Position, Roll3Request,
+    Analyzer, Characteristic, Characteristics, Params, Roll3Position, Roll3Request,
 };
-use hardpoint_kinematics::lanes::{Simd, set_simd, simd};
 use hardpoint_kinematics::{
     Axle, Corner, Hardpoints, Mode, Pose, PoseError, Side, TravelAt, Vehicle,
 };
@@ -309,65 +308,4 @@ fn an_undefined_requested_value_is_an_error_naming_it() {
         .roll3_values(a.corner(), 30.0, TravelAt::Lca3, &request, &mut out)
         .unwrap();
     assert!(out[0].is_finite());
-}
-
-/// Everything an analysis computes, as exact text (Debug: shortest round trip, NaN equal),
-/// with the hot routines compiled for `simd`.
-fn everything(offsets: &[f64], front: bool, travel: f64, steer: f64, simd: Simd) -> String {
-    set_simd(simd);
-    let mut p = vulpes();
-    for (k, d) in offsets.iter().enumerate() {
-        p[k / 3][k % 3] += d;
-    }
-    let corner = Corner::new(&Hardpoints::from_arrays(p), Side::Left, 210.0);
-    let Ok(corner) = corner else {
-        return format!("{corner:?}");
-    };
-    let axle = if front { Axle::Front } else { Axle::Rear };
-    let params = params(axle, true);
-    let ctx = Context::new(&corner, params.axle, &params.vehicle);
-    let slots = Roll3Position::ALL
-        .iter()
-        .flat_map(|&p| Characteristic::ALL.iter().map(move |&c| (p, c)));
-    let request = Roll3Request::new(slots);
-    let mut values = vec![0.0; request.len()];
-    let got = ctx.roll3_values(&corner, travel, TravelAt::Lca3, &request, &mut values);
-    let a = Analyzer::from_corner(corner, params);
-    let travels: Vec<f64> = (-6..=6).map(|i| f64::from(i) * travel / 6.0).collect();
-    format!(
-        "{corner:?}\n{ctx:?}\n{:?}\n{got:?} {values:?}\n{:?}\n{:?}\n{:?}\n{:?}",
-        ctx.roll3(a.corner(), travel, TravelAt::Lca3),
-        a.position(travel, steer, Mode::Roll, TravelAt::Lca3),
-        a.sweep(&travels, 0.0, Mode::Roll, TravelAt::Lca3),
-        a.sweep(&travels, steer, Mode::Bump, TravelAt::WheelCentre),
-        a.grid(
-            &travels[4..9],
-            &[-steer, 0.0, steer],
-            Mode::Roll,
-            TravelAt::Lca3
-        ),
-    )
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
-    /// The AVX copies of the hot routines give the same bits as the baseline (SSE2) ones.
-    /// (On a processor without AVX both runs are the baseline, and the test says nothing.)
-    #[test]
-    fn avx_and_baseline_give_the_same_bits(
-        offsets in prop::collection::vec(-40.0..40.0f64, 30),
-        travel in prop_oneof![Just(0.0), -80.0..80.0f64],
-        steer in prop_oneof![Just(0.0), -30.0..30.0f64],
-        front in any::<bool>(),
-    ) {
-        let before = simd();
-        let avx = everything(&offsets, front, travel, steer, Simd::Avx);
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx") {
-            prop_assert_eq!(simd(), Simd::Avx);
-        }
-        let baseline = everything(&offsets, front, travel, steer, Simd::Baseline);
-        set_simd(before);
-        prop_assert_eq!(avx, baseline);
-    }
 }

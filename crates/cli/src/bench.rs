@@ -2,7 +2,6 @@
 
 use crate::error::CliError;
 use hardpoint_characteristics::Context;
-use hardpoint_kinematics::lanes::{Simd, set_simd, simd};
 use hardpoint_kinematics::{Corner, Suspension};
 use hardpoint_optim::{LocalProblem, Problem, SuspensionProblem};
 use std::hint::black_box;
@@ -19,19 +18,6 @@ pub struct Args {
     /// Number of evaluations.
     #[arg(long, default_value_t = 1_000_000)]
     pub evals: u64,
-    /// Instruction set of the hot routines: `auto` (AVX where the processor has it) or
-    /// `baseline` (SSE2, what every x86-64 runs). The results are the same bits.
-    #[arg(long, value_enum, default_value_t = SimdChoice::Auto)]
-    pub simd: SimdChoice,
-}
-
-/// `--simd` of `hardpoint bench`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum SimdChoice {
-    /// AVX where the processor has it, else the baseline.
-    Auto,
-    /// SSE2 only.
-    Baseline,
 }
 
 /// Whether the file is a problem file: a top-level `suspension = …` key.
@@ -46,9 +32,6 @@ fn is_problem_file(path: &Path) -> bool {
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
-    if args.simd == SimdChoice::Baseline {
-        set_simd(Simd::Baseline);
-    }
     if is_problem_file(&args.file) {
         return run_problem(&args);
     }
@@ -86,12 +69,11 @@ pub fn run(args: Args) -> Result<(), CliError> {
     crate::output::emit(
         None,
         &format!(
-            "{}: {} evaluations (prepare corner + 3 roll poses at ±{travel} mm ({}) + every characteristic) in {:.3} s: {ns:.1} ns per evaluation ({:?})\n",
+            "{}: {} evaluations (prepare corner + 3 roll poses at ±{travel} mm ({}) + every characteristic) in {:.3} s: {ns:.1} ns per evaluation\n",
             file,
             args.evals,
             at,
-            elapsed.as_secs_f64(),
-            simd()
+            elapsed.as_secs_f64()
         ),
     )
 }
@@ -118,13 +100,12 @@ fn run_problem(args: &Args) -> Result<(), CliError> {
     crate::output::emit(
         None,
         &format!(
-            "{file}: {} evaluations of the objective ({f:.6} at the start point) and {} constraints ({} terms, {} free coordinates) in {:.3} s: {ns:.1} ns per evaluation ({:?})\n",
+            "{file}: {} evaluations of the objective ({f:.6} at the start point) and {} constraints ({} terms, {} free coordinates) in {:.3} s: {ns:.1} ns per evaluation\n",
             args.evals,
             sp.n_constraints(),
             problem.terms.len(),
             sp.dim(),
-            elapsed.as_secs_f64(),
-            simd()
+            elapsed.as_secs_f64()
         ),
     )
 }

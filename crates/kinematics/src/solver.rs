@@ -480,15 +480,6 @@ impl Corner {
     /// assembles robustly (not at a dead point) in the reference position.
     #[inline]
     pub fn new(hp: &Hardpoints, side: Side, wheel_radius: f64) -> Result<Corner, GeometryError> {
-        crate::simd_dispatch!(
-            (hp: &Hardpoints = hp, side: Side = side, wheel_radius: f64 = wheel_radius)
-                -> Result<Corner, GeometryError> { Corner::new_impl(hp, side, wheel_radius) }
-        )
-    }
-
-    /// [`Corner::new`], compiled into its caller.
-    #[inline(always)]
-    fn new_impl(hp: &Hardpoints, side: Side, wheel_radius: f64) -> Result<Corner, GeometryError> {
         use Hardpoint::*;
         // Every coordinate finite and within 1 km (beyond it products in the solver and the
         // characteristics could overflow): one branch-free test on the fast path (`≤` is false

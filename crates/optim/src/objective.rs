@@ -297,7 +297,6 @@ impl SuspensionProblem {
 
     /// Writes the value of each term into `out`, or says why the design cannot be evaluated.
     /// No allocation for the usual down/reference/up in roll.
-    #[inline(always)]
     fn term_values(&self, x: &[f64], out: &mut [f64]) -> Result<(), Failure> {
         // In the corner frame directly: each free coordinate times its axis sign (exact, as
         // `AxisSigns::apply`).
@@ -381,7 +380,6 @@ impl SuspensionProblem {
     }
 
     /// The objective for term values (thesis eq. 164).
-    #[inline(always)]
     pub fn objective_of(&self, values: &[f64]) -> f64 {
         (1.0 - self.bells.sum(values)).max(0.0)
     }
@@ -523,7 +521,7 @@ impl Bells {
     }
 
     /// `Σ w · bell(values[term])`, each bell as [`Bell::at`] computes it.
-    #[inline(always)]
+    #[inline]
     fn sum(&self, values: &[f64]) -> f64 {
         #[inline(always)]
         fn run(b: &[(usize, f64, f64, f64)], values: &[f64], power: impl Fn(f64) -> f64) -> f64 {
@@ -576,34 +574,6 @@ impl LocalProblem for SuspensionProblem {
     }
 
     fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
-        // All of it compiled for the processor's instruction set (the same bits either way).
-        hardpoint_kinematics::simd_dispatch!(
-            (this: &SuspensionProblem = self, x: &[f64] = x, g: &mut [f64] = g) -> f64 {
-                this.evaluate_impl(x, g)
-            }
-        )
-    }
-
-    fn max_violation(&self, _x: &[f64], g: &[f64]) -> f64 {
-        if g[0] < 0.0 {
-            return f64::INFINITY;
-        }
-        g[1..]
-            .iter()
-            .zip(&self.limits)
-            .map(|(gi, l)| l.violation(*gi))
-            .fold(0.0, f64::max)
-    }
-
-    fn feasibility_tol(&self) -> f64 {
-        FEASIBILITY_TOL
-    }
-}
-
-impl SuspensionProblem {
-    /// [`LocalProblem::evaluate`], compiled into its caller.
-    #[inline(always)]
-    fn evaluate_impl(&self, x: &[f64], g: &mut [f64]) -> f64 {
         let n = self.problem.terms.len();
         let mut stack = [0.0; 32];
         let mut heap = Vec::new();
@@ -637,6 +607,21 @@ impl SuspensionProblem {
                 INFEASIBLE_OBJECTIVE
             }
         }
+    }
+
+    fn max_violation(&self, _x: &[f64], g: &[f64]) -> f64 {
+        if g[0] < 0.0 {
+            return f64::INFINITY;
+        }
+        g[1..]
+            .iter()
+            .zip(&self.limits)
+            .map(|(gi, l)| l.violation(*gi))
+            .fold(0.0, f64::max)
+    }
+
+    fn feasibility_tol(&self) -> f64 {
+        FEASIBILITY_TOL
     }
 }
 

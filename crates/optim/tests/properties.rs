@@ -31,11 +31,6 @@ fn wide_sp() -> &'static SuspensionProblem {
     P.get_or_init(|| SuspensionProblem::new(wide()).unwrap())
 }
 
-fn narrow_sp() -> &'static SuspensionProblem {
-    static P: OnceLock<SuspensionProblem> = OnceLock::new();
-    P.get_or_init(|| SuspensionProblem::new(&load("narrow")).unwrap())
-}
-
 /// A point of the box from fractions in [0, 1] (the ends exactly the bounds).
 fn in_box(sp: &SuspensionProblem, u: &[f64]) -> Vec<f64> {
     sp.lower()
@@ -216,30 +211,6 @@ proptest! {
         // Any finite arguments (a width and flatness > 0, as a loaded problem has).
         let b = bell(any, target, width, flatness);
         prop_assert!((0.0..=1.0).contains(&b), "bell({any}) = {b}");
-    }
-}
-
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, failure_persistence: None, ..ProptestConfig::default() })]
-
-    /// The objective and constraints are the same bits with the hot routines compiled for
-    /// AVX and for the baseline (SSE2), anywhere in the box (on a processor without AVX both
-    /// runs are the baseline).
-    #[test]
-    fn avx_and_baseline_evaluate_alike(u in fractions(20), wide_box in any::<bool>()) {
-        use hardpoint_kinematics::lanes::{Simd, set_simd, simd};
-        let sp = if wide_box { wide_sp() } else { narrow_sp() };
-        let x = in_box(sp, &u[..sp.dim()]);
-        let run = |s| {
-            set_simd(s);
-            let mut g = vec![0.0; sp.n_constraints()];
-            let f = sp.evaluate(&x, &mut g);
-            format!("{f:?} {g:?}")
-        };
-        let before = simd();
-        let (avx, baseline) = (run(Simd::Avx), run(Simd::Baseline));
-        set_simd(before);
-        prop_assert_eq!(avx, baseline);
     }
 }
 
