@@ -150,9 +150,11 @@ impl Analyzer {
         })
     }
 
-    /// Solves a sweep over `travels` at one `steer`, solving every distinct pose once: in
-    /// roll with the rack centred, the opposite wheel of travel `t` is the pose at `−t`, which
-    /// a symmetric sweep already has.
+    /// Solves a sweep over `travels` at one `steer`. With travel at LCA3 every position takes
+    /// one two-lane solve of both its wheels; in roll with the rack centred and travels
+    /// symmetric about 0, the opposite wheel of travel `t` is the position at `−t`, so one
+    /// solve gives both. At the wheel centre (an iteration per pose) every distinct pose is
+    /// solved once: a symmetric roll sweep already has each opposite wheel.
     ///
     /// Each entry is the position or the error of that travel; the caller decides whether a
     /// curve ends at the first error.
@@ -176,6 +178,15 @@ impl Analyzer {
     ) -> Vec<Result<Position, PoseError>> {
         if let Some(out) = self.symmetric_roll_sweep(travels, steer, mode, at) {
             return out;
+        }
+        if at == TravelAt::Lca3 {
+            // One two-lane solve per position (its opposite wheel in the other lane) is
+            // faster than solving the distinct poses and pairing them (61 positions at 5 mm
+            // of steer: 13 µs against 18 µs).
+            return travels
+                .iter()
+                .map(|&t| self.position(t, steer, mode, at))
+                .collect();
         }
         let points: Vec<(f64, f64)> = travels.iter().map(|&t| (t, steer)).collect();
         let solved = self.solve_all(&points, at);
