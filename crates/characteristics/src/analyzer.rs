@@ -29,6 +29,25 @@ pub struct Position {
     pub characteristics: Characteristics,
 }
 
+impl Position {
+    /// The position at `travel`, `steer` of a `(pose, opposite pose, characteristics)` that
+    /// [`Context::mirror_pair_lca3`] solved.
+    #[inline(always)]
+    fn solved(
+        travel: f64,
+        steer: f64,
+        (pose, other, characteristics): (Pose, Pose, Characteristics),
+    ) -> Self {
+        Position {
+            travel,
+            steer,
+            pose,
+            other,
+            characteristics,
+        }
+    }
+}
+
 /// A corner ready for analysis: the solver plus the vehicle parameters.
 ///
 /// ```
@@ -111,14 +130,8 @@ impl Analyzer {
                 [travel, other_travel],
                 [rack, -rack],
             );
-            if let Some([(pose, other, characteristics), _]) = fast {
-                return Ok(Position {
-                    travel,
-                    steer,
-                    pose,
-                    other,
-                    characteristics,
-                });
+            if let Some([this, _]) = fast {
+                return Ok(Position::solved(travel, steer, this));
             }
         }
         // Results borrowed where they were made: each `?` on a pose would copy it.
@@ -241,24 +254,9 @@ impl Analyzer {
                 out[n - 1 - i] = single(-t);
                 continue;
             };
-            let [
-                (pose, other, characteristics),
-                (mirror_pose, mirror_other, mirror),
-            ] = pair;
-            out[i] = Ok(Position {
-                travel: t,
-                steer,
-                pose,
-                other,
-                characteristics,
-            });
-            out[n - 1 - i] = Ok(Position {
-                travel: -t,
-                steer,
-                pose: mirror_pose,
-                other: mirror_other,
-                characteristics: mirror,
-            });
+            let [this, mirror] = pair;
+            out[i] = Ok(Position::solved(t, steer, this));
+            out[n - 1 - i] = Ok(Position::solved(-t, steer, mirror));
         }
         if n % 2 == 1 {
             out[n / 2] = single(travels[n / 2]);
@@ -389,21 +387,9 @@ impl Analyzer {
                     .context
                     .mirror_pair_lca3(&self.corner, mode, [t, t1], rack)
                 {
-                    Some([(pose, other, c), (mirror_pose, mirror_other, mirror)]) => {
-                        out[j][i] = Ok(Position {
-                            travel: t,
-                            steer: s,
-                            pose,
-                            other,
-                            characteristics: c,
-                        });
-                        out[jj][ii] = Ok(Position {
-                            travel: t1,
-                            steer: s1,
-                            pose: mirror_pose,
-                            other: mirror_other,
-                            characteristics: mirror,
-                        });
+                    Some([this, mirror]) => {
+                        out[j][i] = Ok(Position::solved(t, s, this));
+                        out[jj][ii] = Ok(Position::solved(t1, s1, mirror));
                     }
                     None => {
                         out[j][i] = self.position(t, s, mode, at);

@@ -457,8 +457,9 @@ impl Context {
     /// `rack[k]`, and its opposite is the other lane (the caller guarantees it: in roll
     /// `travel[1] == −travel[0]`, in bump `travel[1] == travel[0]`, and `rack[1] == −rack[0]`
     /// up to the sign of zero). `[(pose, opposite pose, characteristics)]` of both, bit for
-    /// bit what two `Analyzer::position` calls give (the opposite pose of lane `k` labelled
-    /// with rack `−rack[k]`, as that solves it). `None` where a lane would be the reference
+    /// bit what the general path gives — each wheel and its opposite solved alone,
+    /// [`Context::characteristics`] of the two (tests/roll3.rs) — with the opposite pose of
+    /// lane `k` labelled with rack `−rack[k]`, as that solves it. `None` where a lane would be the reference
     /// (solved exactly, not in the lanes), a pose does not assemble or something may not be
     /// finite: the caller then takes the general path for the error.
     #[inline(always)]
