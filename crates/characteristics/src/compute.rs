@@ -459,9 +459,9 @@ impl Context {
     /// up to the sign of zero). `[(pose, opposite pose, characteristics)]` of both, bit for
     /// bit what the general path gives — each wheel and its opposite solved alone,
     /// [`Context::characteristics`] of the two (tests/roll3.rs) — with the opposite pose of
-    /// lane `k` labelled with rack `−rack[k]`, as that solves it. `None` where a lane would be the reference
-    /// (solved exactly, not in the lanes), a pose does not assemble or something may not be
-    /// finite: the caller then takes the general path for the error.
+    /// lane `k` labelled with rack `−rack[k]`, as that solves it. `None` where a lane would
+    /// be the reference (solved exactly, not in the lanes), a pose does not assemble or
+    /// something may not be finite: the caller then takes the general path for the error.
     #[inline(always)]
     pub(crate) fn mirror_pair_lca3(
         &self,
