@@ -29,16 +29,6 @@ enum Limit {
 }
 
 impl Limit {
-    /// The scaled constraint value for the term's value `v`.
-    #[inline]
-    fn g(&self, values: &[f64]) -> f64 {
-        match *self {
-            Limit::Band { term, mid, half } => 1.0 - (values[term] - mid).abs() / half,
-            Limit::Lower { term, bound, scale } => (values[term] - bound) / scale,
-            Limit::Upper { term, bound, scale } => (bound - values[term]) / scale,
-        }
-    }
-
     /// The violation in the characteristic's unit for a scaled constraint value.
     #[inline]
     fn violation(&self, g: f64) -> f64 {
@@ -388,10 +378,13 @@ impl SuspensionProblem {
     pub fn evaluate_design(&self, x: &[f64]) -> Evaluation {
         match self.values(x) {
             Ok(values) => {
+                let mut g = vec![0.0; self.limits.len()];
+                scaled_constraints(&self.fast_limits, &values, &mut g);
                 let max_violation = self
                     .limits
                     .iter()
-                    .map(|l| l.violation(l.g(&values)))
+                    .zip(&g)
+                    .map(|(l, &gi)| l.violation(gi))
                     .fold(0.0, f64::max);
                 Evaluation {
                     objective: self.objective_of(&values),
@@ -542,6 +535,26 @@ impl Bells {
     }
 }
 
+/// The scaled constraint value of each limit (in the order of the limits `fast` was prepared
+/// from, [`fast_limits`]) for the term values `values`: `1 − |v − mid| / half` for a band,
+/// `±(v − bound) / scale` for a one-sided limit, the divisions as products with the prepared
+/// reciprocals. The one definition of the constraints, for the optimiser and the reports.
+#[inline(always)]
+fn scaled_constraints(fast: &[Vec<(usize, f64, f64)>; 3], values: &[f64], g: &mut [f64]) {
+    let [bands, lower, upper] = fast;
+    let (gb, rest) = g.split_at_mut(bands.len());
+    let (gl, gu) = rest.split_at_mut(lower.len());
+    for (gi, &(k, mid, inv)) in gb.iter_mut().zip(bands) {
+        *gi = 1.0 - (values[k] - mid).abs() * inv;
+    }
+    for (gi, &(k, bound, inv)) in gl.iter_mut().zip(lower) {
+        *gi = (values[k] - bound) * inv;
+    }
+    for (gi, &(k, bound, inv)) in gu.iter_mut().zip(upper) {
+        *gi = (bound - values[k]) * inv;
+    }
+}
+
 /// `(term, centre, 1 / scale)` of the bands, lower and upper limits among `limits`.
 fn fast_limits(limits: &[Limit]) -> [Vec<(usize, f64, f64)>; 3] {
     let mut out: [Vec<(usize, f64, f64)>; 3] = Default::default();
@@ -586,19 +599,7 @@ impl LocalProblem for SuspensionProblem {
         match self.term_values(x, values) {
             Ok(()) => {
                 g[0] = 1.0;
-                // As `Limit::g`, with reciprocal scales (to an ulp).
-                let [bands, lower, upper] = &self.fast_limits;
-                let (gb, rest) = g[1..].split_at_mut(bands.len());
-                let (gl, gu) = rest.split_at_mut(lower.len());
-                for (gi, &(k, mid, inv)) in gb.iter_mut().zip(bands) {
-                    *gi = 1.0 - (values[k] - mid).abs() * inv;
-                }
-                for (gi, &(k, bound, inv)) in gl.iter_mut().zip(lower) {
-                    *gi = (values[k] - bound) * inv;
-                }
-                for (gi, &(k, bound, inv)) in gu.iter_mut().zip(upper) {
-                    *gi = (bound - values[k]) * inv;
-                }
+                scaled_constraints(&self.fast_limits, values, &mut g[1..]);
                 self.objective_of(values)
             }
             _ => {
@@ -648,7 +649,8 @@ mod tests {
         assert!(grouped > 0.1, "the bells are not all zero: {grouped}");
     }
 
-    /// The prepared constraints are `Limit::g` of each limit, in the order of `limits`.
+    /// The prepared constraints, in the order of `limits`: bands first, then lower, then
+    /// upper limits, each the scaled distance from its bound(s).
     #[test]
     fn fast_limits_are_the_limits() {
         let mut limits = vec![
@@ -676,15 +678,18 @@ mod tests {
         limits.sort_by_key(Limit::kind);
         let values = [1.1, -2.5, 3.7];
         let fast = fast_limits(&limits);
-        let g: Vec<f64> = fast[0]
-            .iter()
-            .map(|&(k, mid, inv)| 1.0 - (values[k] - mid).abs() * inv)
-            .chain(fast[1].iter().map(|&(k, b, inv)| (values[k] - b) * inv))
-            .chain(fast[2].iter().map(|&(k, b, inv)| (b - values[k]) * inv))
-            .collect();
-        assert_eq!(g.len(), limits.len());
-        for (gi, l) in g.iter().zip(&limits) {
-            assert!((gi - l.g(&values)).abs() < 1e-14, "{l:?}: {gi}");
+        assert_eq!(fast.iter().map(Vec::len).sum::<usize>(), limits.len());
+        let mut g = vec![0.0; limits.len()];
+        scaled_constraints(&fast, &values, &mut g);
+        // By hand: bands at terms 0 and 2, the lower limit of term 1, the upper of term 2.
+        let want = [
+            1.0 - (1.1f64 - 1.0).abs() / 0.25,
+            1.0 - (3.7f64 - 2.0).abs() / 4.0,
+            (-2.5 - -2.0) / 0.3,
+            (3.0 - 3.7) / 0.5,
+        ];
+        for (gi, w) in g.iter().zip(want) {
+            assert!((gi - w).abs() < 1e-14, "{gi} vs {w}");
         }
     }
 }
