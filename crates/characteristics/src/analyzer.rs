@@ -239,12 +239,7 @@ impl Analyzer {
         // Every entry is written below, in place (a placeholder costs a few stores; a
         // position pushed would be built and then copied).
         let mut out = Vec::with_capacity(n);
-        out.resize_with(n, || {
-            Err(PoseError::NotFinite {
-                travel: f64::NAN,
-                steer,
-            })
-        });
+        out.resize_with(n, || placeholder(steer));
         for (i, &t) in travels[..n / 2].iter().enumerate() {
             let Some(pair) =
                 self.context
@@ -346,12 +341,6 @@ impl Analyzer {
         let travel_index = ValueIndex::new(travels);
         let steer_index = ValueIndex::new(steers);
         // Every entry is written below, in place.
-        let placeholder = |steer| {
-            Err(PoseError::NotFinite {
-                travel: f64::NAN,
-                steer,
-            })
-        };
         let mut out: Vec<Vec<Result<Position, PoseError>>> = steers
             .iter()
             .map(|&s| {
@@ -548,6 +537,14 @@ fn opposite_error(e: PoseError, travel: f64, steer: f64) -> PoseError {
         PoseError::NotFinite { .. } => PoseError::NotFinite { travel, steer },
         other => other,
     }
+}
+
+/// What an entry of a sweep or grid holds before it is written in place (never returned).
+fn placeholder(steer: f64) -> Result<Position, PoseError> {
+    Err(PoseError::NotFinite {
+        travel: f64::NAN,
+        steer,
+    })
 }
 
 /// Finds the index of a value in a list of travels or steers: the mirror-image entry of a
