@@ -98,23 +98,24 @@ pub struct Characteristics {
     pub lca3_travel: f64,
 }
 
-/// `asin` and `atan` of every lane, from the `libm` crate (pure Rust, no call into the
-/// system library, the same results on every platform).
+/// `asin` and `atan` of every lane ([`hardpoint_kinematics::lanes::math`]: a short
+/// polynomial for the small angles of suspension geometry, `libm`'s functions beyond; within
+/// an ulp of the exact value, each lane independent of the other).
 mod trig {
-    use hardpoint_kinematics::lanes::Lane;
+    use hardpoint_kinematics::lanes::{Lane, math};
 
-    /// `libm::asin` in every lane, of the sine clamped into [−1, 1]: a sine computed as the
+    /// The arcsine in every lane, of the sine clamped into [−1, 1]: a sine computed as the
     /// dot product of unit vectors can exceed 1 by a rounding (a wheel lying flat), and its
     /// arcsine would be NaN.
     #[inline(always)]
     pub fn asin_lanes<T: Lane>(x: T) -> T {
-        T::from_fn(|i| libm::asin(x.get(i).clamp(-1.0, 1.0)))
+        math::asin(x)
     }
 
-    /// `libm::atan` in every lane.
+    /// The arctangent in every lane.
     #[inline(always)]
     pub fn atan_lanes<T: Lane>(x: T) -> T {
-        T::from_fn(|i| libm::atan(x.get(i)))
+        math::atan(x)
     }
 }
 
@@ -1156,7 +1157,7 @@ struct Anti<T> {
 const DEGREES: f64 = 57.295_779_513_082_32;
 
 /// `atan2(y, x)` in degrees in every lane, given `ratio = y / x` (or `y · (1/x)`): for the small
-/// angles of suspension geometry (0 < |y| < x) `atan(ratio)` (`libm`'s, within an ulp of
+/// angles of suspension geometry (0 < |y| < x) `atan(ratio)` (within an ulp of
 /// `atan2`), elsewhere `atan2` itself.
 #[inline(always)]
 fn angle_lanes<T: Lane>(y: T, x: T, ratio: T) -> T {

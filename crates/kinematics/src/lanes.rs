@@ -16,6 +16,8 @@
 use crate::hardpoints::Point;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
+pub mod math;
+
 /// A lane type: `f64` (one lane) or [`F64x2`] (two).
 pub trait Lane:
     Copy
@@ -49,6 +51,13 @@ pub trait Lane:
     fn all_lt(self, o: Self) -> bool;
     /// Whether `self >= o` in every lane (false where either is NaN).
     fn all_ge(self, o: Self) -> bool;
+    /// The magnitude of `self` with the sign of `sign`, lane by lane.
+    fn copysign(self, sign: Self) -> Self;
+    /// `self · 2ⁿ` lane by lane, where the low 12 bits of the bit pattern of `n_bits` hold `n`
+    /// in two's complement (as `x + 1.5 · 2⁵²` leaves them for an integer `x`): `n` added to
+    /// the exponent field, exact as long as the result is a normal number (the caller's
+    /// duty; see [`math::exp`]).
+    fn add_to_exponent(self, n_bits: Self) -> Self;
 }
 
 impl Lane for f64 {
@@ -96,6 +105,14 @@ impl Lane for f64 {
     #[inline(always)]
     fn all_ge(self, o: Self) -> bool {
         self >= o
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        f64::copysign(self, sign)
+    }
+    #[inline(always)]
+    fn add_to_exponent(self, n_bits: Self) -> Self {
+        f64::from_bits(self.to_bits().wrapping_add(n_bits.to_bits() << 52))
     }
 }
 
@@ -192,6 +209,17 @@ impl Lane for F64x2 {
     #[inline(always)]
     fn all_ge(self, o: Self) -> bool {
         self.0.simd_ge(o.0).all()
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        let s = wide::f64x2::splat(-0.0);
+        F64x2(self.0.abs() | (sign.0 & s))
+    }
+    #[inline(always)]
+    fn add_to_exponent(self, n_bits: Self) -> Self {
+        let [a, b] = self.to_array();
+        let [na, nb] = n_bits.to_array();
+        F64x2::new([a.add_to_exponent(na), b.add_to_exponent(nb)])
     }
 }
 
