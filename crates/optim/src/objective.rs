@@ -3,6 +3,7 @@
 use crate::optimiser::LocalProblem;
 use crate::problem::{Problem, Term};
 use hardpoint_characteristics::{Characteristics, Context, PoseData, Roll3Position, Roll3Request};
+use hardpoint_kinematics::lanes::{F64x2, Lane, math};
 use hardpoint_kinematics::{Corner, Hardpoints, Mode, Side, Suspension};
 
 /// Objective value returned for a design that cannot be evaluated (does not assemble at a
@@ -480,7 +481,7 @@ impl Bell {
     /// The bell's value at `x`, `exp(self.exponent(x))`.
     #[inline]
     fn at(&self, x: f64) -> f64 {
-        libm::exp(self.exponent(x))
+        math::exp(self.exponent(x))
     }
 
     /// `−|x − t|^k / m`.
@@ -490,17 +491,20 @@ impl Bell {
     }
 }
 
-/// `(term, weight, bell)` of the weighted terms, sorted by the bell's power: one loop per
-/// power with the power known, instead of a dispatch per term.
+/// The weighted terms, sorted by the bell's power: one loop per power with the power known,
+/// instead of a dispatch per term.
 #[derive(Clone, Debug)]
 struct Bells {
-    /// `(term, weight, target, 1 / width)` of the bells of integer power 1, 2, 3, 4.
-    int: [Vec<(usize, f64, f64, f64)>; 4],
-    /// The others.
-    other: Vec<(usize, f64, Bell)>,
+    /// `(term, target, 1 / width)` of the bells of integer power 1, 2, 3, 4.
+    int: [Vec<(usize, f64, f64)>; 4],
+    /// `(term, bell)` of the others.
+    other: Vec<(usize, Bell)>,
+    /// The weights, in the order of `int[0]`, …, `int[3]`, `other`.
+    weights: Vec<f64>,
 }
 
 impl Bells {
+    /// The bells `(term, weight, bell)`.
     fn new(bells: Vec<(usize, f64, Bell)>) -> Self {
         let mut int: [Vec<(usize, f64, f64, f64)>; 4] = Default::default();
         let mut other = Vec::new();
@@ -510,28 +514,62 @@ impl Bells {
                 _ => other.push((k, w, b)),
             }
         }
-        Bells { int, other }
+        let weights = int
+            .iter()
+            .flat_map(|g| g.iter().map(|b| b.1))
+            .chain(other.iter().map(|b| b.1))
+            .collect();
+        Bells {
+            int: int.map(|g| g.into_iter().map(|(k, _, t, iw)| (k, t, iw)).collect()),
+            other: other.into_iter().map(|(k, _, b)| (k, b)).collect(),
+            weights,
+        }
     }
 
-    /// `Σ w · bell(values[term])`, each bell as [`Bell::at`] computes it.
+    /// `Σ w · bell(values[term])`, each bell as [`Bell::at`] computes it: the exponents of
+    /// every bell first, one loop per power, then their `exp` two at a time.
     #[inline]
     fn sum(&self, values: &[f64]) -> f64 {
+        // The exponent of every bell, in the order of `weights`; on the stack for the usual
+        // problem sizes.
+        let mut stack = [0.0; 32];
+        let mut heap = Vec::new();
+        let z: &mut [f64] = if self.weights.len() <= stack.len() {
+            &mut stack[..self.weights.len()]
+        } else {
+            heap.resize(self.weights.len(), 0.0);
+            &mut heap
+        };
         #[inline(always)]
-        fn run(b: &[(usize, f64, f64, f64)], values: &[f64], power: impl Fn(f64) -> f64) -> f64 {
-            b.iter()
-                .map(|&(k, w, t, iw)| w * libm::exp(-power((values[k] - t).abs()) * iw))
-                .sum::<f64>()
+        fn run<'a>(
+            b: &[(usize, f64, f64)],
+            values: &[f64],
+            z: &'a mut [f64],
+            power: impl Fn(f64) -> f64,
+        ) -> &'a mut [f64] {
+            let (head, rest) = z.split_at_mut(b.len());
+            for (z, &(k, t, iw)) in head.iter_mut().zip(b) {
+                *z = -power((values[k] - t).abs()) * iw;
+            }
+            rest
         }
         let [p1, p2, p3, p4] = &self.int;
-        let mut sum = run(p1, values, |d| Power::Int(1).of(d));
-        sum += run(p2, values, |d| Power::Int(2).of(d));
-        sum += run(p3, values, |d| Power::Int(3).of(d));
-        sum += run(p4, values, |d| Power::Int(4).of(d));
-        sum + self
-            .other
-            .iter()
-            .map(|(k, w, b)| w * b.at(values[*k]))
-            .sum::<f64>()
+        let rest = run(p1, values, z, |d| Power::Int(1).of(d));
+        let rest = run(p2, values, rest, |d| Power::Int(2).of(d));
+        let rest = run(p3, values, rest, |d| Power::Int(3).of(d));
+        let rest = run(p4, values, rest, |d| Power::Int(4).of(d));
+        for (z, (k, b)) in rest.iter_mut().zip(&self.other) {
+            *z = b.exponent(values[*k]);
+        }
+        let (zs, ws) = (z.chunks_exact(2), self.weights.chunks_exact(2));
+        let (zr, wr) = (zs.remainder(), ws.remainder());
+        let mut acc = F64x2::splat(0.0);
+        for (z, w) in zs.zip(ws) {
+            acc = acc + F64x2::new([w[0], w[1]]) * math::exp(F64x2::new([z[0], z[1]]));
+        }
+        let [a, b] = acc.to_array();
+        let last: f64 = zr.iter().zip(wr).map(|(&z, &w)| w * math::exp(z)).sum();
+        (a + b) + last
     }
 }
 
