@@ -5,15 +5,18 @@
 //! characteristic computed in a two-lane pair is bit for bit the one computed alone. Every
 //! operation is the IEEE operation of each lane (no FMA), so the same bits on every platform.
 //!
-//! Accuracy, against 50-digit references (`mpmath`) on 50,000 arguments of each fast range:
-//! `atan` ≤ 0.58 ulp, `asin` ≤ 0.53 ulp, `exp` ≤ 0.91 ulp; `libm`'s (fdlibm's) functions,
-//! which the other arguments take, are within 1 ulp. The unit tests check every function
-//! against `libm` to within 2 ulp (both are within 1 ulp of the exact value) on random
-//! arguments of both ranges, and the special values exactly.
+//! The coefficients are Chebyshev fits in 50-digit arithmetic, made (and checked) by
+//! `tools/fit_lanes_math.py`. Accuracy against the exact function on 50,000 random
+//! arguments of each fast range: `atan` ≤ 0.57 ulp, `asin` ≤ 0.54 ulp, `exp` ≤ 0.92 ulp;
+//! `libm`'s functions, which the other arguments take, are within 1 ulp. The unit tests
+//! check every function against `libm` to within 2 ulp (both are within 1 ulp of the exact
+//! value) on random arguments of both ranges, lane against lane, and the special values
+//! (zeros with their sign, infinities, NaN, the ends of the ranges).
 //!
 //! Why not `libm` alone: a call per lane, with the caller's vector registers spilled around
-//! each (the ABI saves none), is most of the price of an optimiser's evaluation (21 `exp`
-//! and up to 15 `atan`/`asin`); the polynomial is a dozen packed multiply-adds for two lanes.
+//! each (the ABI saves none), was a quarter of the instructions of an optimiser's evaluation
+//! (21 `exp` and 6 `atan`/`asin` on `wide.toml`; 15 `atan`/`asin` for every characteristic
+//! at three positions); the polynomial is a dozen packed multiply-adds for two lanes.
 //!
 //! ```
 //! use hardpoint_kinematics::lanes::{math, F64x2, Lane};
