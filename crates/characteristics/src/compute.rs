@@ -1,7 +1,7 @@
 //! The formulas.
 
 use crate::Characteristic;
-use hardpoint_kinematics::lanes::{F64x2, Lane, V3};
+use hardpoint_kinematics::lanes::{F64x2, Lane, V3, math};
 use hardpoint_kinematics::{
     Axle, Corner, Hardpoint, Mode, Point, Pose, PoseError, PoseLanes, TravelAt, Vehicle,
 };
@@ -96,27 +96,6 @@ pub struct Characteristics {
     pub wheel_centre_travel: f64,
     /// Vertical (body) displacement of LCA3 from the reference pose (mm).
     pub lca3_travel: f64,
-}
-
-/// `asin` and `atan` of every lane ([`hardpoint_kinematics::lanes::math`]: a short
-/// polynomial for the small angles of suspension geometry, `libm`'s functions beyond; within
-/// an ulp of the exact value, each lane independent of the other).
-mod trig {
-    use hardpoint_kinematics::lanes::{Lane, math};
-
-    /// The arcsine in every lane, of the sine clamped into [−1, 1]: a sine computed as the
-    /// dot product of unit vectors can exceed 1 by a rounding (a wheel lying flat), and its
-    /// arcsine would be NaN.
-    #[inline(always)]
-    pub fn asin_lanes<T: Lane>(x: T) -> T {
-        math::asin(x)
-    }
-
-    /// The arctangent in every lane.
-    #[inline(always)]
-    pub fn atan_lanes<T: Lane>(x: T) -> T {
-        math::atan(x)
-    }
 }
 
 /// The poses at LCA3 travel `travel[k]` and corner-frame rack displacement `rack[k]` in lane
@@ -642,12 +621,12 @@ impl Context {
         let deg = c(DEGREES);
 
         let camber = if g.has(Groups::CAMBER) {
-            -trig::asin_lanes(dot_n(&a)) * deg
+            -math::asin(dot_n(&a)) * deg
         } else {
             zero
         };
         let camber_body = if g.has(Groups::CAMBER_BODY) {
-            -trig::asin_lanes(a.z) * deg
+            -math::asin(a.z) * deg
         } else {
             zero
         };
@@ -1161,7 +1140,7 @@ const DEGREES: f64 = 57.295_779_513_082_32;
 /// `atan2`), elsewhere `atan2` itself.
 #[inline(always)]
 fn angle_lanes<T: Lane>(y: T, x: T, ratio: T) -> T {
-    let fast = trig::atan_lanes(ratio) * T::splat(DEGREES);
+    let fast = math::atan(ratio) * T::splat(DEGREES);
     if T::splat(0.0).all_lt(x) && y.abs().all_lt(x) {
         return fast;
     }

@@ -532,14 +532,8 @@ impl Bells {
     fn sum(&self, values: &[f64]) -> f64 {
         // The exponent of every bell, in the order of `weights`; on the stack for the usual
         // problem sizes.
-        let mut stack = [0.0; 32];
-        let mut heap = Vec::new();
-        let z: &mut [f64] = if self.weights.len() <= stack.len() {
-            &mut stack[..self.weights.len()]
-        } else {
-            heap.resize(self.weights.len(), 0.0);
-            &mut heap
-        };
+        let (mut stack, mut heap) = ([0.0; SCRATCH], Vec::new());
+        let z = scratch(&mut stack, &mut heap, self.weights.len());
         #[inline(always)]
         fn run<'a>(
             b: &[(usize, f64, f64)],
@@ -570,6 +564,21 @@ impl Bells {
         let [a, b] = acc.to_array();
         let last: f64 = zr.iter().zip(wr).map(|(&z, &w)| w * math::exp(z)).sum();
         (a + b) + last
+    }
+}
+
+/// Length of the stack buffers of [`scratch`]: more than the usual problem's terms.
+const SCRATCH: usize = 32;
+
+/// `n` zeros for scratch values of an evaluation: in `stack` when they fit (no allocation for
+/// the usual problem sizes), else in `heap`.
+#[inline(always)]
+fn scratch<'a>(stack: &'a mut [f64; SCRATCH], heap: &'a mut Vec<f64>, n: usize) -> &'a mut [f64] {
+    if n <= SCRATCH {
+        &mut stack[..n]
+    } else {
+        heap.resize(n, 0.0);
+        heap
     }
 }
 
@@ -626,14 +635,8 @@ impl LocalProblem for SuspensionProblem {
 
     fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
         let n = self.problem.terms.len();
-        let mut stack = [0.0; 32];
-        let mut heap = Vec::new();
-        let values: &mut [f64] = if n <= stack.len() {
-            &mut stack[..n]
-        } else {
-            heap.resize(n, 0.0);
-            &mut heap
-        };
+        let (mut stack, mut heap) = ([0.0; SCRATCH], Vec::new());
+        let values = scratch(&mut stack, &mut heap, n);
         match self.term_values(x, values) {
             Ok(()) => {
                 g[0] = 1.0;
@@ -685,6 +688,23 @@ mod tests {
         let grouped = Bells::new(bells).sum(&values);
         assert!((grouped - direct).abs() < 1e-15, "{grouped} vs {direct}");
         assert!(grouped > 0.1, "the bells are not all zero: {grouped}");
+    }
+
+    /// More bells than the stack buffer holds (the heap path), an odd number of them (one
+    /// `exp` outside the pairs), and exponents beyond `exp`'s fast range: still the sum of
+    /// `bell` term by term.
+    #[test]
+    fn many_bells_sum_the_terms() {
+        let n = SCRATCH + 9;
+        let bells: Vec<_> = (0..n)
+            .map(|k| (k, 1.0 + k as f64, Bell::new(0.0, 0.5, [1.0, 2.0, 3.5][k % 3])))
+            .collect();
+        // Values from 0 to 40: exponents down to −40^3.5 / 0.5, far below −708.
+        let values: Vec<f64> = (0..n).map(|k| k as f64).collect();
+        let direct: f64 = bells.iter().map(|(k, w, b)| w * b.at(values[*k])).sum();
+        let grouped = Bells::new(bells).sum(&values);
+        assert!((grouped - direct).abs() <= 1e-15 * direct, "{grouped} vs {direct}");
+        assert!(direct > 1.0, "{direct}");
     }
 
     /// The prepared constraints, in the order of `limits`: bands first, then lower, then
