@@ -697,13 +697,22 @@ mod tests {
     fn many_bells_sum_the_terms() {
         let n = SCRATCH + 9;
         let bells: Vec<_> = (0..n)
-            .map(|k| (k, 1.0 + k as f64, Bell::new(0.0, 0.5, [1.0, 2.0, 3.5][k % 3])))
+            .map(|k| {
+                (
+                    k,
+                    1.0 + k as f64,
+                    Bell::new(0.0, 0.5, [1.0, 2.0, 3.5][k % 3]),
+                )
+            })
             .collect();
         // Values from 0 to 40: exponents down to −40^3.5 / 0.5, far below −708.
         let values: Vec<f64> = (0..n).map(|k| k as f64).collect();
         let direct: f64 = bells.iter().map(|(k, w, b)| w * b.at(values[*k])).sum();
         let grouped = Bells::new(bells).sum(&values);
-        assert!((grouped - direct).abs() <= 1e-15 * direct, "{grouped} vs {direct}");
+        assert!(
+            (grouped - direct).abs() <= 1e-15 * direct,
+            "{grouped} vs {direct}"
+        );
         assert!(direct > 1.0, "{direct}");
     }
 
