@@ -2,7 +2,7 @@
 
 use crate::optimiser::{Budget, Evaluator, LocalProblem, LocalResult, LocalStatus, Optimiser};
 use argmin::core::{CostFunction, Error, Executor};
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 /// The Nelder–Mead simplex method (argmin's), for problems with constraints by the exact
 /// penalty `f + penalty · Σ max(0, −g_i)`, with bounds by the transformation
@@ -83,6 +83,10 @@ struct Penalised<'a, 'b> {
     x: RefCell<Vec<f64>>,
     penalty: f64,
     budget: &'b Budget<'b>,
+    /// Calls of `cost` so far, and how many of the first ones are argmin's evaluation of the
+    /// initial simplex.
+    calls: Cell<usize>,
+    simplex: usize,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -95,8 +99,17 @@ impl CostFunction for Penalised<'_, '_> {
 
     fn cost(&self, z: &Vec<f64>) -> Result<f64, Error> {
         let mut ev = self.ev.borrow_mut();
+        let call = self.calls.get();
+        self.calls.set(call + 1);
         if ev.evaluations >= self.budget.max_evals || self.budget.expired() {
-            return Err(OutOfBudget.into());
+            // argmin's Nelder–Mead unwraps the costs of its initial simplex (it would panic on
+            // the error): a vertex past the budget there gets an infinite cost without being
+            // evaluated (so it is never a result), and the run ends at its first step.
+            return if call < self.simplex {
+                Ok(f64::INFINITY)
+            } else {
+                Err(OutOfBudget.into())
+            };
         }
         let mut x = self.x.borrow_mut();
         self.map.to_x(z, &mut x);
@@ -129,6 +142,8 @@ impl Optimiser for NelderMead {
             x: RefCell::new(vec![0.0; x0.len()]),
             penalty: self.penalty,
             budget,
+            calls: Cell::new(0),
+            simplex: simplex.len(),
         };
         // Adaptive coefficients for the dimension (Gao & Han 2012): the classic ones stall in
         // 20 dimensions. argmin caps the contraction coefficient at 0.5.
