@@ -2,7 +2,7 @@
 //! reproducible across thread counts.
 
 use hardpoint_optim::{
-    Budget, LocalProblem, MultiStart, Problem, Registry, SuspensionProblem, multistart,
+    Budget, LocalProblem, MultiStart, Problem, Registry, SuspensionProblem, multistart, start_point,
 };
 use std::sync::Mutex;
 use std::sync::atomic::AtomicBool;
@@ -139,6 +139,67 @@ fn every_backend_stops_at_the_bound_and_never_leaves_it() {
                 x.iter().all(|v| (0.0..=1.0).contains(v)),
                 "{name} evaluated {x:?}"
             );
+        }
+    }
+}
+
+/// A budget spent before or during a backend's first steps — fewer evaluations than
+/// Nelder–Mead's initial simplex, a deadline already passed, the stop flag already set (what
+/// `--max-evals`, `--time` and Ctrl-C do to the run under way) — ends the run with a result
+/// inside the bounds, never a panic, and spends at most the budget (plus the one evaluation
+/// of the box centre a run that evaluated nothing reports).
+#[test]
+fn every_backend_ends_cleanly_on_a_spent_budget() {
+    let wide = wide();
+    let stop = AtomicBool::new(true);
+    let problems: [(&str, &dyn LocalProblem); 2] = [("toy", &Toy), ("wide", &wide)];
+    for name in backends() {
+        let b = Registry::builtin().create(&name).unwrap();
+        for (what, problem) in problems {
+            let x0 = start_point(1, 0, problem.lower(), problem.upper());
+            let budgets = [
+                ("1 evaluation", Budget::evals(1), 1),
+                ("5 evaluations", Budget::evals(5), 5),
+                (
+                    "a passed deadline",
+                    Budget {
+                        max_evals: 1000,
+                        deadline: Some(std::time::Instant::now()),
+                        stop: None,
+                    },
+                    1000,
+                ),
+                (
+                    "the stop flag",
+                    Budget {
+                        max_evals: 1000,
+                        deadline: None,
+                        stop: Some(&stop),
+                    },
+                    1000,
+                ),
+            ];
+            for (how, budget, max) in budgets {
+                // COBYLA builds its first linear models from n + 1 points and has no forced
+                // stop: its budget is at least n + 2 evaluations (`Cobyla::minimise`).
+                let max = if name == "cobyla" {
+                    max.max(problem.dim() + 2)
+                } else {
+                    max
+                };
+                let r = b.minimise(problem, &x0, &budget);
+                let inside =
+                    r.x.iter()
+                        .zip(problem.lower().iter().zip(problem.upper()))
+                        .all(|(x, (l, u))| x >= l && x <= u);
+                assert!(inside, "{name} on {what} with {how}: {:?}", r.x);
+                assert_eq!(r.g.len(), problem.n_constraints(), "{name} on {what}");
+                assert!(
+                    r.evaluations <= max + 1,
+                    "{name} on {what} with {how}: {} evaluations",
+                    r.evaluations
+                );
+            }
         }
     }
 }

@@ -9,8 +9,17 @@ use std::time::Instant;
 /// Objective, constraints and (for gradient methods) their central-difference derivatives at
 /// the last point, so NLopt's separate objective and constraint callbacks cost one
 /// evaluation (plus `2n` for derivatives).
+///
+/// NLopt's own evaluation limit counts its calls, not the `2n` evaluations of a gradient, so
+/// the cache keeps the budget itself: once another point (or a whole gradient) would exceed
+/// `max_evals`, it evaluates nothing more and answers with the last values and zero
+/// derivatives, on which the method stops within a few calls (its step is zero); the result
+/// is the best point evaluated, as always.
 struct Cache<'a> {
     ev: Evaluator<'a>,
+    max_evals: usize,
+    /// The budget is spent: nothing more is evaluated.
+    spent: bool,
     step: Vec<f64>,
     x: Vec<f64>,
     f: f64,
@@ -21,12 +30,14 @@ struct Cache<'a> {
 }
 
 impl<'a> Cache<'a> {
-    fn new(problem: &'a dyn LocalProblem, fd_step: f64) -> Self {
+    fn new(problem: &'a dyn LocalProblem, fd_step: f64, max_evals: usize) -> Self {
         let n = problem.dim();
         let m = problem.n_constraints();
         let w = widths(problem.lower(), problem.upper());
         Cache {
             ev: Evaluator::new(problem),
+            max_evals,
+            spent: false,
             step: w.iter().map(|wi| wi * fd_step).collect(),
             x: vec![f64::NAN; n],
             f: 0.0,
@@ -36,9 +47,14 @@ impl<'a> Cache<'a> {
         }
     }
 
-    /// Makes `x` the current point (evaluating it if it is new).
+    /// Makes `x` the current point (evaluating it if it is new and the budget allows).
     fn at(&mut self, x: &[f64]) {
         if self.x.as_slice() != x {
+            if self.spent || self.ev.evaluations >= self.max_evals {
+                self.spent = true;
+                self.jac_valid = false;
+                return;
+            }
             self.x.copy_from_slice(x);
             self.f = self.ev.eval(x);
             self.g.copy_from_slice(self.ev.constraints());
@@ -51,6 +67,13 @@ impl<'a> Cache<'a> {
     fn differentiate(&mut self, grad: &mut [f64]) {
         let n = self.x.len();
         let m = self.g.len();
+        if self.spent || self.ev.evaluations + 2 * n > self.max_evals {
+            self.spent = true;
+            grad.fill(0.0);
+            self.jac.fill(0.0);
+            self.jac_valid = true;
+            return;
+        }
         let problem = self.ev.problem();
         let (lo, hi) = (problem.lower(), problem.upper());
         let mut xp = self.x.clone();
@@ -82,13 +105,9 @@ impl<'a> Cache<'a> {
     }
 }
 
-fn status_of(
-    r: &Result<(SuccessState, f64), (FailState, f64)>,
-    ev: &Evaluator,
-    max: usize,
-) -> LocalStatus {
+fn status_of(r: &Result<(SuccessState, f64), (FailState, f64)>, c: &Cache) -> LocalStatus {
     match r {
-        _ if ev.evaluations >= max => LocalStatus::MaxEvals,
+        _ if c.spent || c.ev.evaluations >= c.max_evals => LocalStatus::MaxEvals,
         Ok((SuccessState::MaxEvalReached, _)) => LocalStatus::MaxEvals,
         Ok((SuccessState::MaxTimeReached, _)) => LocalStatus::Stopped,
         Ok(_) => LocalStatus::Converged,
@@ -109,7 +128,7 @@ fn run_nlopt(
 ) -> LocalResult {
     let n = problem.dim();
     let m = problem.n_constraints();
-    let cache = RefCell::new(Cache::new(problem, fd_step));
+    let cache = RefCell::new(Cache::new(problem, fd_step, budget.max_evals));
     let objective = |x: &[f64], grad: Option<&mut [f64]>, c: &mut &RefCell<Cache>| -> f64 {
         let mut c = c.borrow_mut();
         c.at(x);
@@ -168,7 +187,7 @@ fn run_nlopt(
     let r = opt.optimize(&mut x);
     drop(opt);
     let c = cache.into_inner();
-    let status = status_of(&r, &c.ev, budget.max_evals);
+    let status = status_of(&r, &c);
     c.ev.finish(status)
 }
 
@@ -211,8 +230,10 @@ impl Optimiser for Slsqp {
         })
     }
 
+    /// 300 iterations' worth of evaluations (a point and its `2n` for the gradient): on
+    /// `wide.toml` no run from 300 random starts needs more (the longest took ~12,000).
     fn default_max_evals(&self, dim: usize) -> usize {
-        100 * (2 * dim + 1)
+        300 * (2 * dim + 1)
     }
 }
 
