@@ -19,20 +19,21 @@ import mpmath as mp
 mp.mp.dps = 50
 
 
-def q_atan(u):
-    u = mp.mpf(u)
-    if u == 0:
-        return mp.mpf(-1) / 3
-    s = mp.sqrt(u)
-    return (mp.atan(s) / s - 1) / u
+def q_of(f, at_zero):
+    """Q(u) = (f(sqrt u)/sqrt u - 1)/u, its limit at u = 0 given."""
+
+    def q(u):
+        u = mp.mpf(u)
+        if u == 0:
+            return at_zero
+        s = mp.sqrt(u)
+        return (f(s) / s - 1) / u
+
+    return q
 
 
-def q_asin(u):
-    u = mp.mpf(u)
-    if u == 0:
-        return mp.mpf(1) / 6
-    s = mp.sqrt(u)
-    return (mp.asin(s) / s - 1) / u
+q_atan = q_of(mp.atan, mp.mpf(-1) / 3)
+q_asin = q_of(mp.asin, mp.mpf(1) / 6)
 
 
 def e_exp(r):
