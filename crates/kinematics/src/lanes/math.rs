@@ -85,12 +85,27 @@ const EXP: [f64; 11] = [
     0.5,
 ];
 
-/// The lanes of `fast` where `ok(lane)`, `slow(lane)` elsewhere.
+/// The lanes of `fast` where `lo < x < hi` (the polynomial's range; false for NaN),
+/// `slow(x)` elsewhere: one test of both lanes on the usual path, lane by lane only when it
+/// fails.
 #[inline(always)]
-fn patch<T: Lane>(x: T, fast: T, ok: impl Fn(f64) -> bool, slow: impl Fn(f64) -> f64) -> T {
+fn within<T: Lane>(x: T, fast: T, lo: f64, hi: f64, slow: impl Fn(f64) -> f64) -> T {
+    // A symmetric range as |x| < hi: one comparison (the same lanes pass).
+    let all_in = if lo == -hi {
+        x.abs().all_lt(T::splat(hi))
+    } else {
+        T::splat(lo).all_lt(x) && x.all_lt(T::splat(hi))
+    };
+    if all_in {
+        return fast;
+    }
     T::from_fn(|i| {
         let xi = x.get(i);
-        if ok(xi) { fast.get(i) } else { slow(xi) }
+        if lo < xi && xi < hi {
+            fast.get(i)
+        } else {
+            slow(xi)
+        }
     })
 }
 
@@ -106,10 +121,7 @@ pub fn atan<T: Lane>(x: T) -> T {
     let u = x * x;
     // x + x³ Q(x²); the sign copied from x keeps atan(−0) = −0 (the sum gives +0).
     let fast = (x + x * (u * horner(u, &ATAN))).copysign(x);
-    if x.abs().all_lt(T::splat(SMALL)) {
-        return fast;
-    }
-    patch(x, fast, |x| x.abs() < SMALL, libm::atan)
+    within(x, fast, -SMALL, SMALL, libm::atan)
 }
 
 /// `asin(x)` in every lane (radians), of `x` clamped into [−1, 1]: a sine computed as the dot
@@ -125,15 +137,7 @@ pub fn atan<T: Lane>(x: T) -> T {
 pub fn asin<T: Lane>(x: T) -> T {
     let u = x * x;
     let fast = x + x * (u * horner(u, &ASIN));
-    if x.abs().all_lt(T::splat(SMALL)) {
-        return fast;
-    }
-    patch(
-        x,
-        fast,
-        |x| x.abs() < SMALL,
-        |x| libm::asin(x.clamp(-1.0, 1.0)),
-    )
+    within(x, fast, -SMALL, SMALL, |x| libm::asin(x.clamp(-1.0, 1.0)))
 }
 
 /// `exp(x)` in every lane.
@@ -164,11 +168,7 @@ pub fn exp<T: Lane>(x: T) -> T {
     // p ∈ [0.70, 1.42] times 2ⁿ, n ∈ [−1021, 1023]: n added to the exponent field (the low
     // bits of t's pattern are n in two's complement; shifted by 52, the rest falls out).
     let fast = p.add_to_exponent(t);
-    let ok = |x: f64| -708.0 < x && x < 709.0;
-    if c(-708.0).all_lt(x) && x.all_lt(c(709.0)) {
-        return fast;
-    }
-    patch(x, fast, ok, libm::exp)
+    within(x, fast, -708.0, 709.0, libm::exp)
 }
 
 #[cfg(test)]
