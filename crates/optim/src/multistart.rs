@@ -58,7 +58,8 @@ pub struct Run {
     pub max_violation: f64,
     /// Largest violation of the constraints as the optimiser sees them (`max(0, −g_i)`, for
     /// the suspension problem relative to each limit band): comparable across
-    /// characteristics, so it ranks infeasible designs.
+    /// characteristics, so it ranks infeasible designs. Infinite for a design whose
+    /// `max_violation` is (one that does not assemble), which ranks after all others.
     pub scaled_violation: f64,
     /// Seconds from the start of the optimisation to the end of this run.
     pub found_at_s: f64,
@@ -240,7 +241,13 @@ pub fn multistart(
             };
             let result = optimiser.minimise(problem, &x0, &budget);
             let max_violation = problem.max_violation(&result.x, &result.g);
-            let scaled_violation = result.g.iter().map(|g| (-g).max(0.0)).fold(0.0, f64::max);
+            // A design that does not assemble (infinite violation) ranks after every design
+            // that does, whatever their scaled violations.
+            let scaled_violation = if max_violation == f64::INFINITY {
+                f64::INFINITY
+            } else {
+                result.g.iter().map(|g| (-g).max(0.0)).fold(0.0, f64::max)
+            };
             let feasible = max_violation <= tol
                 && result
                     .x

@@ -39,7 +39,9 @@ pub trait LocalProblem: Sync {
     /// The objective at `x` (inside the bounds); writes the constraint values (`≥ 0` is
     /// feasible) into `g` (length `n_constraints`). Must return finite values.
     fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64;
-    /// The largest constraint violation in the problem's own units (0 if feasible).
+    /// The largest constraint violation in the problem's own units (0 if feasible; ∞ for a
+    /// point that cannot be evaluated at all, e.g. a design that does not assemble, which then
+    /// ranks after every point that can).
     fn max_violation(&self, _x: &[f64], g: &[f64]) -> f64 {
         g.iter().map(|&v| (-v).max(0.0)).fold(0.0, f64::max)
     }
@@ -187,11 +189,15 @@ impl<'a> Evaluator<'a> {
         let f = self.problem.evaluate(&self.scratch, &mut self.g);
         self.evaluations += 1;
         // Feasibility in the problem's units; infeasible points ranked by the largest
-        // violation of the constraints as given (comparable across constraints).
-        let feasible =
-            self.problem.max_violation(&self.scratch, &self.g) <= self.problem.feasibility_tol();
+        // violation of the constraints as given (comparable across constraints), and a point
+        // the problem calls infinitely violating (a design that does not assemble) after all
+        // others, however large their violations.
+        let max_violation = self.problem.max_violation(&self.scratch, &self.g);
+        let feasible = max_violation <= self.problem.feasibility_tol();
         let viol = if feasible {
             0.0
+        } else if max_violation == f64::INFINITY {
+            f64::INFINITY
         } else {
             self.g
                 .iter()

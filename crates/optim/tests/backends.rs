@@ -376,3 +376,78 @@ fn the_target_and_the_stop_flag_end_the_search() {
     assert_eq!(out.stop_reason, hardpoint_optim::StopReason::User);
     assert_eq!(out.runs.len(), 3);
 }
+
+/// Left of x = 1 the "design" cannot be evaluated (as a suspension that does not assemble:
+/// the suspension problem's constant constraint values and an infinite violation); right of
+/// it, it can, but misses its one limit by twice as much as those constant values say.
+struct Cliff;
+impl LocalProblem for Cliff {
+    fn dim(&self) -> usize {
+        1
+    }
+    fn n_constraints(&self) -> usize {
+        1
+    }
+    fn lower(&self) -> &[f64] {
+        &[0.0]
+    }
+    fn upper(&self) -> &[f64] {
+        &[2.0]
+    }
+    fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
+        if x[0] < 1.0 {
+            g[0] = hardpoint_optim::INFEASIBLE_CONSTRAINT;
+            hardpoint_optim::INFEASIBLE_OBJECTIVE
+        } else {
+            g[0] = 2.0 * hardpoint_optim::INFEASIBLE_CONSTRAINT;
+            0.5
+        }
+    }
+    fn max_violation(&self, x: &[f64], g: &[f64]) -> f64 {
+        if x[0] < 1.0 { f64::INFINITY } else { -g[0] }
+    }
+}
+
+/// A point that cannot be evaluated is never a run's best while it has seen one that can,
+/// however large that one's violations (a run of SLSQP from a start that did not assemble
+/// once reported the start, and the summary called it the least-violating design).
+#[test]
+fn a_design_that_cannot_be_evaluated_ranks_after_every_one_that_can() {
+    for order in [[0.5, 1.5], [1.5, 0.5]] {
+        let mut ev = hardpoint_optim::Evaluator::new(&Cliff);
+        for x in order {
+            ev.eval(&[x]);
+        }
+        let r = ev.finish(hardpoint_optim::LocalStatus::Converged);
+        assert_eq!(r.x, [1.5], "evaluated in the order {order:?}");
+    }
+    // Across runs: a backend that ends its first run where nothing can be evaluated and its
+    // second where the design misses its limit by 20.
+    struct Fixed(std::sync::atomic::AtomicUsize);
+    impl hardpoint_optim::Optimiser for Fixed {
+        fn minimise(
+            &self,
+            problem: &dyn LocalProblem,
+            _x0: &[f64],
+            _budget: &Budget,
+        ) -> hardpoint_optim::LocalResult {
+            let k = self.0.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let mut ev = hardpoint_optim::Evaluator::new(problem);
+            ev.eval(&[[0.5, 1.5][k]]);
+            ev.finish(hardpoint_optim::LocalStatus::Converged)
+        }
+    }
+    let cfg = MultiStart {
+        max_starts: Some(2),
+        time_limit: None,
+        threads: 1,
+        seed: 1,
+        ..Default::default()
+    };
+    let b = Fixed(0.into());
+    let out = multistart(&Cliff, &b, &cfg, &AtomicBool::new(false), &|_, _| {});
+    assert_eq!(out.runs[0].result.x, [1.5]);
+    assert_eq!(out.runs[0].scaled_violation, 20.0);
+    assert_eq!(out.runs[1].result.x, [0.5]);
+    assert_eq!(out.runs[1].scaled_violation, f64::INFINITY);
+}
