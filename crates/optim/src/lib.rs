@@ -28,7 +28,7 @@ mod optimiser;
 mod problem;
 pub mod report;
 
-pub use backends::{Cobyla, NelderMead};
+pub use backends::{Cobyla, NelderMead, SlsqpRs};
 pub use multistart::{
     MultiStart, Outcome, Progress, Run, StopReason, multistart, sort_runs, start_point,
 };

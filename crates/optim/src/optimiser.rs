@@ -324,12 +324,18 @@ impl Registry {
         }
     }
 
-    /// The built-in backends: `cobyla`, `nelder-mead`, and `slsqp`, `isres` (feature `nlopt`).
+    /// The built-in backends: `cobyla`, `slsqp-rs`, `nelder-mead`, and `slsqp`, `isres` (feature
+    /// `nlopt`).
     pub fn builtin() -> Self {
         let mut r = Registry::new();
         r.register("cobyla", "COBYLA (pure-Rust port of NLopt's), linear approximations of objective and constraints", || {
             Box::new(crate::backends::Cobyla::default())
         });
+        r.register(
+            "slsqp-rs",
+            "SLSQP (pure-Rust port of NLopt's, in every build), gradients by central differences",
+            || Box::new(crate::backends::SlsqpRs::default()),
+        );
         r.register(
             "nelder-mead",
             "Nelder–Mead simplex (argmin); constraints by an exact penalty, bounds by clamping",
@@ -349,7 +355,10 @@ impl Registry {
         #[cfg(not(feature = "nlopt"))]
         {
             for (name, about) in [
-                ("slsqp", "NLopt SLSQP (needs the `nlopt` feature)"),
+                (
+                    "slsqp",
+                    "NLopt SLSQP (needs the `nlopt` feature; `slsqp-rs` is the same method in every build)",
+                ),
                 ("isres", "NLopt ISRES (needs the `nlopt` feature)"),
             ] {
                 r.entries.insert(

@@ -84,6 +84,7 @@ fn builtin_backends_include_the_pure_rust_ones() {
     let names = backends();
     assert!(names.contains(&"cobyla".to_string()));
     assert!(names.contains(&"nelder-mead".to_string()));
+    assert!(names.contains(&"slsqp-rs".to_string()));
     #[cfg(feature = "nlopt")]
     {
         assert!(names.contains(&"slsqp".to_string()));
@@ -97,6 +98,12 @@ fn builtin_backends_include_the_pure_rust_ones() {
             .unwrap()
             .to_string();
         assert!(e.contains("feature `nlopt`"), "{e}");
+        let about = Registry::builtin().describe();
+        let slsqp = about.iter().find(|(n, _, _)| n == "slsqp").unwrap();
+        assert!(
+            slsqp.1.contains("slsqp-rs"),
+            "points to the build-free twin: {slsqp:?}"
+        );
     }
 }
 
@@ -256,8 +263,14 @@ fn suspension_bounds_are_never_left() {
 
 #[test]
 fn multistart_is_reproducible_across_thread_counts() {
+    for name in ["cobyla", "slsqp-rs"] {
+        reproducible_across_thread_counts(name);
+    }
+}
+
+fn reproducible_across_thread_counts(name: &str) {
     let sp = wide();
-    let b = Registry::builtin().create("cobyla").unwrap();
+    let b = Registry::builtin().create(name).unwrap();
     let run = |threads| {
         let cfg = MultiStart {
             max_starts: Some(8),
@@ -279,11 +292,12 @@ fn multistart_is_reproducible_across_thread_counts() {
         .zip(&two.runs)
         .chain(one.runs.iter().zip(&three.runs))
     {
-        assert_eq!(a.start, b.start);
-        assert_eq!(a.x0, b.x0);
-        assert_eq!(a.result.x, b.result.x);
-        assert_eq!(a.result.f, b.result.f);
-        assert_eq!(a.feasible, b.feasible);
+        assert_eq!(a.start, b.start, "{name}");
+        assert_eq!(a.x0, b.x0, "{name}");
+        assert_eq!(a.result.x, b.result.x, "{name}");
+        assert_eq!(a.result.f, b.result.f, "{name}");
+        assert_eq!(a.result.evaluations, b.result.evaluations, "{name}");
+        assert_eq!(a.feasible, b.feasible, "{name}");
     }
     // A different seed gives different starts.
     let cfg = MultiStart {
@@ -375,6 +389,32 @@ fn the_target_and_the_stop_flag_end_the_search() {
     });
     assert_eq!(out.stop_reason, hardpoint_optim::StopReason::User);
     assert_eq!(out.runs.len(), 3);
+}
+
+/// The pure-Rust SLSQP is a translation of NLopt's: from the same starts, with the same
+/// settings and the same derivative cache, both give the same runs, bit for bit.
+#[cfg(feature = "nlopt")]
+#[test]
+fn slsqp_rs_gives_nlopts_slsqp_runs() {
+    let sp = wide();
+    let run = |name: &str| {
+        let b = Registry::builtin().create(name).unwrap();
+        let cfg = MultiStart {
+            max_starts: Some(6),
+            time_limit: None,
+            threads: 2,
+            seed: 7,
+            ..Default::default()
+        };
+        multistart(&sp, b.as_ref(), &cfg, &AtomicBool::new(false), &|_, _| {})
+    };
+    let (nlopt, rs) = (run("slsqp"), run("slsqp-rs"));
+    assert_eq!(nlopt.runs.len(), 6);
+    assert!(nlopt.runs.iter().any(|r| r.feasible), "a feasible run in 6");
+    for (a, b) in nlopt.runs.iter().zip(&rs.runs) {
+        assert_eq!(a.start, b.start);
+        assert_eq!(a.result, b.result, "start {}", a.start);
+    }
 }
 
 /// Left of x = 1 the "design" cannot be evaluated (as a suspension that does not assemble:

@@ -219,9 +219,9 @@ proptest! {
 
     /// For any seed, 1 and 2 threads give the same runs.
     #[test]
-    fn multistart_reproducible_for_any_seed(seed in any::<u64>(), backend in 0usize..2) {
+    fn multistart_reproducible_for_any_seed(seed in any::<u64>(), backend in 0usize..3) {
         let sp = wide_sp();
-        let name = ["cobyla", "nelder-mead"][backend];
+        let name = ["cobyla", "nelder-mead", "slsqp-rs"][backend];
         let b = Registry::builtin().create(name).unwrap();
         let run = |threads| {
             let cfg = MultiStart {
@@ -255,7 +255,7 @@ proptest! {
         b in fractions(wide().variables.len()),
         pinned in proptest::collection::vec(proptest::bool::weighted(0.2), wide().variables.len()),
         start in proptest::collection::vec(-0.5..1.5f64, wide().variables.len()),
-        backend in 0usize..2,
+        backend in 0usize..3,
     ) {
         let mut p = wide().clone();
         for (i, v) in p.variables.iter_mut().enumerate() {
@@ -274,7 +274,7 @@ proptest! {
             .zip(&start)
             .map(|((&l, &h), &t)| l + t * (h - l))
             .collect();
-        let name = ["cobyla", "nelder-mead"][backend];
+        let name = ["cobyla", "nelder-mead", "slsqp-rs"][backend];
         let opt = Registry::builtin().create(name).unwrap();
         let rec = Recorder { inner: &sp, seen: Mutex::new(Vec::new()) };
         let r = opt.minimise(&rec, &x0, &Budget::evals(80));

@@ -1,12 +1,15 @@
 //! The built-in local backends.
 
 mod cobyla;
+mod fd;
 mod nelder_mead;
 #[cfg(feature = "nlopt")]
 pub mod nlopt;
+mod slsqp;
 
 pub use self::cobyla::Cobyla;
 pub use self::nelder_mead::NelderMead;
+pub use self::slsqp::SlsqpRs;
 
 /// Per-variable widths of the bounds (1 where a variable's bounds coincide).
 pub(crate) fn widths(lower: &[f64], upper: &[f64]) -> Vec<f64> {

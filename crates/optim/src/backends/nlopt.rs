@@ -1,112 +1,15 @@
 //! NLopt's SLSQP and ISRES (cargo feature `nlopt`; NLopt's bundled build needs CMake).
 
+use super::fd::Cache;
 use super::widths;
-use crate::optimiser::{Budget, Evaluator, LocalProblem, LocalResult, LocalStatus, Optimiser};
+use crate::optimiser::{Budget, LocalProblem, LocalResult, LocalStatus, Optimiser};
 use nlopt::{Algorithm, FailState, Nlopt, SuccessState, Target};
 use std::cell::RefCell;
 use std::time::Instant;
 
-/// Objective, constraints and (for gradient methods) their central-difference derivatives at
-/// the last point, so NLopt's separate objective and constraint callbacks cost one
-/// evaluation (plus `2n` for derivatives).
-///
-/// NLopt's own evaluation limit counts its calls, not the `2n` evaluations of a gradient, so
-/// the cache keeps the budget itself: once another point (or a whole gradient) would exceed
-/// `max_evals`, it evaluates nothing more and answers with the last values and zero
-/// derivatives, on which the method stops within a few calls (its step is zero); the result
-/// is the best point evaluated, as always.
-struct Cache<'a> {
-    ev: Evaluator<'a>,
-    max_evals: usize,
-    /// The budget is spent: nothing more is evaluated.
-    spent: bool,
-    step: Vec<f64>,
-    x: Vec<f64>,
-    f: f64,
-    g: Vec<f64>,
-    /// Constraint Jacobian, row-major `m × n`, valid when `jac_at == x`.
-    jac: Vec<f64>,
-    jac_valid: bool,
-}
-
-impl<'a> Cache<'a> {
-    fn new(problem: &'a dyn LocalProblem, fd_step: f64, max_evals: usize) -> Self {
-        let n = problem.dim();
-        let m = problem.n_constraints();
-        let w = widths(problem.lower(), problem.upper());
-        Cache {
-            ev: Evaluator::new(problem),
-            max_evals,
-            spent: false,
-            step: w.iter().map(|wi| wi * fd_step).collect(),
-            x: vec![f64::NAN; n],
-            f: 0.0,
-            g: vec![0.0; m],
-            jac: vec![0.0; m * n],
-            jac_valid: false,
-        }
-    }
-
-    /// Makes `x` the current point (evaluating it if it is new and the budget allows).
-    fn at(&mut self, x: &[f64]) {
-        if self.x.as_slice() != x {
-            if self.spent || self.ev.evaluations >= self.max_evals {
-                self.spent = true;
-                self.jac_valid = false;
-                return;
-            }
-            self.x.copy_from_slice(x);
-            self.f = self.ev.eval(x);
-            self.g.copy_from_slice(self.ev.constraints());
-            self.jac_valid = false;
-        }
-    }
-
-    /// Central differences of f (into `grad`) and of g (into the cache) at the current point;
-    /// one-sided next to a bound, so no point outside the box is evaluated.
-    fn differentiate(&mut self, grad: &mut [f64]) {
-        let n = self.x.len();
-        let m = self.g.len();
-        if self.spent || self.ev.evaluations + 2 * n > self.max_evals {
-            self.spent = true;
-            grad.fill(0.0);
-            self.jac.fill(0.0);
-            self.jac_valid = true;
-            return;
-        }
-        let problem = self.ev.problem();
-        let (lo, hi) = (problem.lower(), problem.upper());
-        let mut xp = self.x.clone();
-        let mut gp = vec![0.0; m];
-        for i in 0..n {
-            let h = self.step[i];
-            let (a, b) = ((self.x[i] - h).max(lo[i]), (self.x[i] + h).min(hi[i]));
-            if b <= a {
-                grad[i] = 0.0;
-                for k in 0..m {
-                    self.jac[k * n + i] = 0.0;
-                }
-                continue;
-            }
-            xp[i] = b;
-            let fb = self.ev.eval(&xp);
-            gp.copy_from_slice(self.ev.constraints());
-            xp[i] = a;
-            let fa = self.ev.eval(&xp);
-            let ga = self.ev.constraints();
-            xp[i] = self.x[i];
-            let d = b - a;
-            grad[i] = (fb - fa) / d;
-            for k in 0..m {
-                self.jac[k * n + i] = (gp[k] - ga[k]) / d;
-            }
-        }
-        self.jac_valid = true;
-    }
-}
-
 fn status_of(r: &Result<(SuccessState, f64), (FailState, f64)>, c: &Cache) -> LocalStatus {
     match r {
+        _ if c.expired => LocalStatus::Stopped,
         _ if c.spent || c.ev.evaluations >= c.max_evals => LocalStatus::MaxEvals,
         Ok((SuccessState::MaxEvalReached, _)) => LocalStatus::MaxEvals,
         Ok((SuccessState::MaxTimeReached, _)) => LocalStatus::Stopped,
@@ -128,7 +31,7 @@ fn run_nlopt(
 ) -> LocalResult {
     let n = problem.dim();
     let m = problem.n_constraints();
-    let cache = RefCell::new(Cache::new(problem, fd_step, budget.max_evals));
+    let cache = RefCell::new(Cache::new(problem, fd_step, budget));
     let objective = |x: &[f64], grad: Option<&mut [f64]>, c: &mut &RefCell<Cache>| -> f64 {
         let mut c = c.borrow_mut();
         c.at(x);

@@ -1,0 +1,114 @@
+//! SLSQP through the pure-Rust `slsqp` crate (a translation of NLopt's), in every build.
+
+use super::fd::Cache;
+use super::widths;
+use crate::optimiser::{Budget, LocalProblem, LocalResult, LocalStatus, Optimiser};
+use slsqp::{FailStatus, StopTols, SuccessStatus, minimize};
+use std::cell::RefCell;
+
+/// SLSQP (Kraft's sequential least squares programming) from the pure-Rust `slsqp` crate: the
+/// method of the `slsqp` backend without NLopt, so without CMake. Gradients of the objective
+/// and the constraints by central differences of `fd_step` times each bound width (one-sided
+/// at a bound); the run stops when a step is below `x_tol` times each width, when the
+/// objective changes by less than `f_tol`, at the evaluation budget, the deadline or the stop
+/// flag. Bounds are honoured strictly.
+///
+/// ```
+/// use hardpoint_optim::{Budget, LocalProblem, Optimiser, SlsqpRs};
+/// struct Toy; // min (x−1)² + (y−2)²  s.t.  x + y ≤ 2
+/// impl LocalProblem for Toy {
+///     fn dim(&self) -> usize { 2 }
+///     fn n_constraints(&self) -> usize { 1 }
+///     fn lower(&self) -> &[f64] { &[0.0, 0.0] }
+///     fn upper(&self) -> &[f64] { &[3.0, 3.0] }
+///     fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
+///         g[0] = 2.0 - x[0] - x[1];
+///         (x[0] - 1.0).powi(2) + (x[1] - 2.0).powi(2)
+///     }
+/// }
+/// let r = SlsqpRs::default().minimise(&Toy, &[2.5, 0.1], &Budget::evals(1000));
+/// assert!((r.x[0] - 0.5).abs() < 1e-5 && (r.x[1] - 1.5).abs() < 1e-5);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SlsqpRs {
+    /// Finite-difference step as a fraction of each variable's bound width.
+    pub fd_step: f64,
+    /// Step size (fraction of each bound width) that ends the run.
+    pub x_tol: f64,
+    /// Absolute objective change that ends the run.
+    pub f_tol: f64,
+}
+
+impl Default for SlsqpRs {
+    /// The settings of the NLopt `slsqp` backend.
+    fn default() -> Self {
+        SlsqpRs {
+            fd_step: 1e-6,
+            x_tol: 1e-4,
+            f_tol: 1e-8,
+        }
+    }
+}
+
+impl Optimiser for SlsqpRs {
+    fn minimise(&self, problem: &dyn LocalProblem, x0: &[f64], budget: &Budget) -> LocalResult {
+        let m = problem.n_constraints();
+        let w = widths(problem.lower(), problem.upper());
+        let (lo, hi) = (problem.lower(), problem.upper());
+        let cache = RefCell::new(Cache::new(problem, self.fd_step, budget));
+        let objective = |x: &[f64], grad: Option<&mut [f64]>, c: &mut &RefCell<Cache>| -> f64 {
+            let mut c = c.borrow_mut();
+            c.at(x);
+            if let Some(grad) = grad {
+                c.differentiate(grad);
+            }
+            c.f
+        };
+        // One callback per constraint (the crate's interface); all read the cache. The crate
+        // wants c(x) ≤ 0, the problem gives g(x) ≥ 0.
+        let constraint = |k: usize| {
+            move |x: &[f64], grad: Option<&mut [f64]>, c: &mut &RefCell<Cache>| -> f64 {
+                let mut c = c.borrow_mut();
+                c.at(x);
+                if let Some(grad) = grad {
+                    for (o, j) in grad.iter_mut().zip(c.constraint_gradient(k)) {
+                        *o = -j;
+                    }
+                }
+                -c.g[k]
+            }
+        };
+        let cons: Vec<_> = (0..m).map(constraint).collect();
+        let bounds: Vec<(f64, f64)> = lo.iter().copied().zip(hi.iter().copied()).collect();
+        let x0: Vec<f64> = x0
+            .iter()
+            .enumerate()
+            .map(|(i, v)| v.clamp(lo[i], hi[i]))
+            .collect();
+        let stop = StopTols {
+            ftol_abs: self.f_tol,
+            xtol_abs: w.iter().map(|wi| wi * self.x_tol).collect(),
+            ..StopTols::default()
+        };
+        // The crate's own count is of its calls; the cache enforces the budget in
+        // evaluations, so the crate's limit only has to be no tighter.
+        let calls = budget.max_evals.clamp(1, i32::MAX as usize);
+        let out = minimize(objective, &x0, &bounds, &cons, &cache, calls, Some(stop));
+        let c = cache.into_inner();
+        let status = match out {
+            _ if c.expired => LocalStatus::Stopped,
+            _ if c.spent || c.ev.evaluations >= c.max_evals => LocalStatus::MaxEvals,
+            Ok((SuccessStatus::MaxEvalReached, _, _)) => LocalStatus::MaxEvals,
+            Ok(_) => LocalStatus::Converged,
+            Err((FailStatus::RoundoffLimited, _, _)) => LocalStatus::Converged,
+            Err((FailStatus::ForcedStop, _, _)) => LocalStatus::Stopped,
+            Err((e, _, _)) => LocalStatus::Failed(format!("{e:?}")),
+        };
+        c.ev.finish(status)
+    }
+
+    /// As the NLopt backend: 300 iterations' worth of evaluations (a point and its `2n`).
+    fn default_max_evals(&self, dim: usize) -> usize {
+        300 * (2 * dim + 1)
+    }
+}
