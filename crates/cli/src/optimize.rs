@@ -18,8 +18,10 @@ use std::time::Duration;
 pub struct Args {
     /// Problem file (TOML).
     pub problem: PathBuf,
-    /// Local method: cobyla, nelder-mead, and with the `nlopt` feature slsqp, isres.
-    #[arg(long, default_value = "cobyla")]
+    /// Local method: slsqp-rs (SLSQP, the default: the best designs in the shortest time on
+    /// the benchmark problems), cobyla (the thesis's method), nelder-mead, and with the
+    /// `nlopt` feature slsqp (NLopt's SLSQP) and isres.
+    #[arg(long, default_value = "slsqp-rs")]
     pub backend: String,
     #[command(flatten)]
     pub run: RunArgs,
@@ -327,12 +329,8 @@ pub enum CompareFormat {
 pub struct CompareArgs {
     /// Problem file (TOML).
     pub problem: PathBuf,
-    /// Backends to compare, comma separated.
-    #[arg(
-        long,
-        default_value = "cobyla,nelder-mead,slsqp,isres",
-        value_delimiter = ','
-    )]
+    /// Backends to compare, comma separated (default: every backend in this build).
+    #[arg(long, value_delimiter = ',')]
     pub backends: Vec<String>,
     #[command(flatten)]
     pub run: RunArgs,
@@ -357,8 +355,12 @@ pub fn compare(args: CompareArgs) -> Result<(), CliError> {
     let (_problem, sp) = load(&args.problem)?;
     let registry = Registry::builtin();
     // Check every name before spending time on any.
-    let backends = args
-        .backends
+    let names = if args.backends.is_empty() {
+        registry.available()
+    } else {
+        args.backends.clone()
+    };
+    let backends = names
         .iter()
         .map(|b| registry.create(b.trim()).map(|o| (b.trim().to_string(), o)))
         .collect::<Result<Vec<_>, _>>()

@@ -57,7 +57,7 @@ fn json_results_have_the_documented_shape_and_do_not_depend_on_threads() {
     ] {
         assert!(one.get(key).is_some(), "missing {key}");
     }
-    assert_eq!(one["backend"], "cobyla");
+    assert_eq!(one["backend"], "slsqp-rs", "the default backend");
     assert_eq!(one["seed"], 5);
     let r1 = one["results"].as_array().unwrap();
     let r2 = two["results"].as_array().unwrap();
@@ -213,4 +213,35 @@ fn compare_gives_one_row_per_backend() {
         assert!(rows[0].get(key).is_some(), "missing {key}");
     }
     assert_eq!(rows[1]["local_runs"], 2);
+}
+
+/// Without `--backends`, `compare` runs every backend of the build (a build without the
+/// `nlopt` feature no longer fails on the NLopt names of a fixed default list).
+#[test]
+fn compare_defaults_to_every_backend_of_the_build() {
+    let wide = example("wide.toml");
+    let o = hardpoint(&[
+        "compare",
+        wide.to_str().unwrap(),
+        "--starts",
+        "1",
+        "--max-evals",
+        "50",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    let names: Vec<&str> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["backend"].as_str().unwrap())
+        .collect();
+    let mut expected = vec!["cobyla", "nelder-mead", "slsqp-rs"];
+    if cfg!(feature = "nlopt") {
+        expected.extend(["isres", "slsqp"]);
+    }
+    expected.sort();
+    assert_eq!(names, expected);
 }

@@ -118,8 +118,8 @@ pub struct OptimiseState {
 impl Default for OptimiseState {
     fn default() -> Self {
         let available = Registry::builtin().available();
-        let backend = if available.iter().any(|b| b == "cobyla") {
-            "cobyla".to_string()
+        let backend = if available.iter().any(|b| b == "slsqp-rs") {
+            "slsqp-rs".to_string()
         } else {
             available.first().cloned().unwrap_or_default()
         };

@@ -12,7 +12,7 @@
 //!
 //! let problem = Problem::load("examples/vulpes-r/wide.toml")?;
 //! let sp = SuspensionProblem::new(&problem)?;
-//! let backend = Registry::builtin().create("cobyla")?;
+//! let backend = Registry::builtin().create("slsqp-rs")?;
 //! let cfg = MultiStart { max_starts: Some(200), time_limit: None, seed: 1, ..Default::default() };
 //! let out = multistart(&sp, backend.as_ref(), &cfg, &AtomicBool::new(false), &|_, _| {});
 //! let best = out.best().unwrap();
