@@ -629,7 +629,10 @@ impl HardpointApp {
         let mode = self.doc.model.susp.analysis.mode;
         let at = self.doc.model.susp.analysis.travel_at;
         ui.add_space(4.0);
-        ui.horizontal(|ui| {
+        // Wrapped, with sliders that shrink first: at 1280 px the steer slider and its range
+        // ran off the right edge.
+        ui.horizontal_wrapped(|ui| {
+            let slider = ((ui.available_width() - 760.0) / 3.0).clamp(60.0, 160.0);
             let playing = self.play.is_some();
             let label = if playing { "⏸ Pause" } else { "▶ Play" };
             if ui
@@ -668,7 +671,7 @@ impl HardpointApp {
             }
             ui.separator();
             let r = ranges.travel;
-            ui.spacing_mut().slider_width = 160.0;
+            ui.spacing_mut().slider_width = slider;
             ui.label(RichText::new("Travel").strong());
             let travel = ui
                 .add(
@@ -734,11 +737,12 @@ impl HardpointApp {
             if steer.changed() && self.play.is_some_and(|p| p.axis == XAxis::Steer) {
                 self.play = None;
             }
-            ui.label("range ±");
+            // One widget, so that the label wraps with its value.
             ui.add(
                 egui::DragValue::new(&mut self.steer_range)
                     .range(0.5..=200.0)
                     .speed(0.5)
+                    .prefix("range ±")
                     .suffix(" mm"),
             )
             .accessible_name("steer range")

@@ -602,10 +602,12 @@ impl HardpointApp {
         self.run_bar(ui, &ctx);
         egui::Panel::right("optimise-right")
             .resizable(true)
-            .default_size(560.0)
+            .default_size(480.0)
             .show(ui, |ui| self.results_panel(ui));
         egui::CentralPanel::default().show(ui, |ui| {
-            egui::ScrollArea::vertical()
+            // Both ways: the terms table (nine columns) is wider than the panel on a laptop
+            // screen, and its limits, weights and bell shapes must stay reachable.
+            egui::ScrollArea::both()
                 .id_salt("optimise-setup")
                 .show(ui, |ui| self.problem_tables(ui));
         });
@@ -1165,16 +1167,26 @@ fn bell_plot(ui: &mut Ui, t: &Term) {
             [x, bell(x, target, t.width, t.flatness)]
         })
         .collect();
+    // |x − t| written with the sign of t folded in: |x + 2.65|, not |x − -2.65|.
+    let shift = if target < 0.0 {
+        format!("+ {}", -target)
+    } else {
+        format!("− {target}")
+    };
     ui.label(
         RichText::new(format!(
-            "{}: exp(−|x − {target}|^{} / {})",
+            "{}: exp(−|x {shift}|^{} / {})",
             t.label(),
             t.flatness,
             t.width
         ))
         .small(),
     );
+    // As wide as the visible part of the panel from here (the terms table above may make the
+    // scrolled content wider than the panel).
+    let visible = (ui.clip_rect().right() - ui.cursor().left() - 8.0).max(160.0);
     Plot::new("bell-plot")
+        .width(visible.min(ui.available_width()))
         .height(140.0)
         .allow_scroll(false)
         .allow_zoom(false)

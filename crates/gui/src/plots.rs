@@ -207,6 +207,14 @@ impl HardpointApp {
             }
             plot.width(w)
                 .height(h)
+                // Labels every 1-2-5 step that leaves room for them: the default powers of
+                // ten labelled only 0 on a ±30 mm travel axis, and camber only at whole degrees.
+                .x_grid_spacer(egui_plot::uniform_grid_spacer(|input| {
+                    nice_steps(input.bounds.1 - input.bounds.0, w, 70.0)
+                }))
+                .y_grid_spacer(egui_plot::uniform_grid_spacer(|input| {
+                    nice_steps(input.bounds.1 - input.bounds.0, h, 30.0)
+                }))
                 .x_axis_label(axis.label())
                 .y_axis_label(title)
                 .allow_scroll(false)
@@ -258,5 +266,40 @@ impl HardpointApp {
                     });
                 }
             });
+    }
+}
+
+/// Grid steps `[fine, medium, labelled]` for an axis spanning `span` over `length` points: the
+/// labelled step is the smallest of 1, 2, 5 × 10ⁿ that puts its ticks at least `gap` points
+/// apart (egui_plot labels x ticks 60 points or more apart, y ticks 20).
+fn nice_steps(span: f64, length: f32, gap: f64) -> [f64; 3] {
+    let min_step = (span.abs() * gap / f64::from(length.max(1.0))).max(f64::MIN_POSITIVE);
+    let p = 10f64.powf(min_step.log10().floor());
+    let large = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * p)
+        .find(|&s| s >= min_step)
+        .unwrap_or(10.0 * p);
+    [large / 10.0, large / 2.0, large]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::nice_steps;
+
+    #[test]
+    fn nice_steps_label_a_travel_axis_every_20_mm() {
+        // ±30 mm (plus margins) over 290 points: 70 points are 15.6 mm, so 20 mm.
+        assert_eq!(nice_steps(66.0, 290.0, 70.0), [2.0, 10.0, 20.0]);
+        // Wider plot: 10 mm; the steer axis of ±20 mm: 10 mm on 400 points, 20 on 300.
+        assert_eq!(nice_steps(66.0, 600.0, 70.0), [1.0, 5.0, 10.0]);
+        assert_eq!(nice_steps(44.0, 400.0, 70.0), [1.0, 5.0, 10.0]);
+        assert_eq!(nice_steps(44.0, 300.0, 70.0), [2.0, 10.0, 20.0]);
+        // Camber from −2.7° to −0.9° over 270 points, 30 apart: every 0.2°.
+        assert_eq!(nice_steps(1.8, 270.0, 30.0)[2], 0.2);
+        // Degenerate inputs give positive, finite steps.
+        for s in nice_steps(0.0, 0.0, 70.0) {
+            assert!(s > 0.0 && s.is_finite());
+        }
     }
 }
