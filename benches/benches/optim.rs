@@ -1,11 +1,11 @@
 //! Criterion benchmarks of the optimisation problem (see BENCHMARKS.md, "Optimisation").
 //!
-//! `cargo bench -p hardpoint-benches --bench optim` runs them; with `--features nlopt` (NLopt
-//! builds with CMake) SLSQP is timed too.
+//! `cargo bench -p hardpoint-benches --bench optim` runs them (COBYLA and the pure-Rust SLSQP
+//! in every build); with `--features nlopt` (NLopt builds with CMake) NLopt's SLSQP too.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use hardpoint_optim::{
-    Budget, Cobyla, LocalProblem, Optimiser, Problem, SuspensionProblem, start_point,
+    Budget, Cobyla, LocalProblem, Optimiser, Problem, SlsqpRs, SuspensionProblem, start_point,
 };
 use std::hint::black_box;
 
@@ -39,6 +39,12 @@ fn benches(c: &mut Criterion) {
     group.sample_size(20);
     group.bench_function("cobyla/wide_seed1_start0", |b| {
         b.iter(|| cobyla.minimise(&sp, black_box(&x0), &budget))
+    });
+    // The default backend (SLSQP, pure Rust) from the same start with its default budget.
+    let slsqp_rs = SlsqpRs::default();
+    let budget = Budget::evals(slsqp_rs.default_max_evals(sp.dim()));
+    group.bench_function("slsqp-rs/wide_seed1_start0", |b| {
+        b.iter(|| slsqp_rs.minimise(&sp, black_box(&x0), &budget))
     });
     #[cfg(feature = "nlopt")]
     {
