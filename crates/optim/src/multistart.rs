@@ -241,13 +241,7 @@ pub fn multistart(
             };
             let result = optimiser.minimise(problem, &x0, &budget);
             let max_violation = problem.max_violation(&result.x, &result.g);
-            // A design that does not assemble (infinite violation) ranks after every design
-            // that does, whatever their scaled violations.
-            let scaled_violation = if max_violation == f64::INFINITY {
-                f64::INFINITY
-            } else {
-                result.g.iter().map(|g| (-g).max(0.0)).fold(0.0, f64::max)
-            };
+            let scaled_violation = crate::optimiser::scaled_violation(max_violation, &result.g);
             let feasible = max_violation <= tol
                 && result
                     .x

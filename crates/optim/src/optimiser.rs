@@ -157,6 +157,19 @@ pub struct Evaluator<'a> {
     scratch: Vec<f64>,
 }
 
+/// What ranks infeasible points, within a run ([`Evaluator`]) and across runs: the largest
+/// violation of the constraints as given, `max(0, −g_i)` (comparable across constraints), or
+/// infinity when the problem's own `max_violation` is infinite (a design that does not
+/// assemble), so that such a point ranks after every point that can be evaluated, however
+/// large their violations.
+pub(crate) fn scaled_violation(max_violation: f64, g: &[f64]) -> f64 {
+    if max_violation == f64::INFINITY {
+        f64::INFINITY
+    } else {
+        g.iter().map(|g| (-g).max(0.0)).fold(0.0, f64::max)
+    }
+}
+
 impl<'a> Evaluator<'a> {
     /// A fresh evaluator.
     pub fn new(problem: &'a dyn LocalProblem) -> Self {
@@ -188,22 +201,13 @@ impl<'a> Evaluator<'a> {
         }
         let f = self.problem.evaluate(&self.scratch, &mut self.g);
         self.evaluations += 1;
-        // Feasibility in the problem's units; infeasible points ranked by the largest
-        // violation of the constraints as given (comparable across constraints), and a point
-        // the problem calls infinitely violating (a design that does not assemble) after all
-        // others, however large their violations.
+        // Feasibility in the problem's units; infeasible points ranked by `scaled_violation`.
         let max_violation = self.problem.max_violation(&self.scratch, &self.g);
         let feasible = max_violation <= self.problem.feasibility_tol();
         let viol = if feasible {
             0.0
-        } else if max_violation == f64::INFINITY {
-            f64::INFINITY
         } else {
-            self.g
-                .iter()
-                .map(|g| (-g).max(0.0))
-                .fold(0.0, f64::max)
-                .max(f64::MIN_POSITIVE)
+            scaled_violation(max_violation, &self.g).max(f64::MIN_POSITIVE)
         };
         let better = match &self.best {
             None => true,

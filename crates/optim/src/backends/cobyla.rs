@@ -1,6 +1,6 @@
 //! COBYLA through the pure-Rust `cobyla` crate (a translation of NLopt's).
 
-use super::widths;
+use super::{clamped, widths};
 use crate::optimiser::{Budget, Evaluator, LocalProblem, LocalResult, LocalStatus, Optimiser};
 use cobyla::{FailStatus, RhoBeg, StopTols, SuccessStatus, minimize};
 use std::cell::RefCell;
@@ -103,11 +103,7 @@ impl Optimiser for Cobyla {
             ..StopTols::default()
         };
         let max_evals = budget.max_evals.max(n + 2);
-        let x0: Vec<f64> = x0
-            .iter()
-            .enumerate()
-            .map(|(i, x)| x.clamp(lo[i], hi[i]))
-            .collect();
+        let x0 = clamped(x0, lo, hi);
         let out = minimize(
             objective,
             &x0,

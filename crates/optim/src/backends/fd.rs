@@ -2,7 +2,7 @@
 //! and the pure-Rust port) and ISRES.
 
 use super::widths;
-use crate::optimiser::{Budget, Evaluator, LocalProblem};
+use crate::optimiser::{Budget, Evaluator, LocalProblem, LocalStatus};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
@@ -18,20 +18,20 @@ use std::time::Instant;
 /// result is the best point evaluated, as always.
 pub(crate) struct Cache<'a> {
     pub(crate) ev: Evaluator<'a>,
-    pub(crate) max_evals: usize,
+    max_evals: usize,
     deadline: Option<Instant>,
     stop: Option<&'a AtomicBool>,
     /// The budget is spent: nothing more is evaluated.
-    pub(crate) spent: bool,
+    spent: bool,
     /// The deadline passed or the stop flag was set (then `spent` too).
-    pub(crate) expired: bool,
+    expired: bool,
     step: Vec<f64>,
     x: Vec<f64>,
-    pub(crate) f: f64,
+    f: f64,
     pub(crate) g: Vec<f64>,
     /// Constraint Jacobian, row-major `m × n`, valid when `jac_valid`.
-    pub(crate) jac: Vec<f64>,
-    pub(crate) jac_valid: bool,
+    jac: Vec<f64>,
+    jac_valid: bool,
 }
 
 impl<'a> Cache<'a> {
@@ -124,14 +124,35 @@ impl<'a> Cache<'a> {
         self.jac_valid = true;
     }
 
-    /// The gradient of constraint `k` at the current point (differentiating first if the
-    /// Jacobian is not valid there).
-    pub(crate) fn constraint_gradient(&mut self, k: usize) -> &[f64] {
+    /// The objective at `x` (evaluating it if it is new) and, when asked, its gradient (with
+    /// the constraints' Jacobian): what the methods' objective callback answers.
+    pub(crate) fn objective(&mut self, x: &[f64], grad: Option<&mut [f64]>) -> f64 {
+        self.at(x);
+        if let Some(grad) = grad {
+            self.differentiate(grad);
+        }
+        self.f
+    }
+
+    /// The constraints' Jacobian at the current point, row-major `m × n` (differentiating
+    /// first if it is not valid there).
+    pub(crate) fn jacobian(&mut self) -> &[f64] {
         if !self.jac_valid {
             let mut gf = vec![0.0; self.x.len()];
             self.differentiate(&mut gf);
         }
-        let n = self.x.len();
-        &self.jac[k * n..(k + 1) * n]
+        &self.jac
+    }
+
+    /// How the run ended if the cache ended it: `Stopped` at the deadline or the stop flag,
+    /// `MaxEvals` when the budget is spent; `None` if the method stopped on its own.
+    pub(crate) fn budget_status(&self) -> Option<LocalStatus> {
+        if self.expired {
+            Some(LocalStatus::Stopped)
+        } else if self.spent || self.ev.evaluations >= self.max_evals {
+            Some(LocalStatus::MaxEvals)
+        } else {
+            None
+        }
     }
 }

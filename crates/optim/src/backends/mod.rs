@@ -19,3 +19,12 @@ pub(crate) fn widths(lower: &[f64], upper: &[f64]) -> Vec<f64> {
         .map(|(l, u)| if u > l { u - l } else { 1.0 })
         .collect()
 }
+
+/// `x` clamped into `[lower, upper]`, coordinate by coordinate (a start point given outside the
+/// box starts on its boundary).
+pub(crate) fn clamped(x: &[f64], lower: &[f64], upper: &[f64]) -> Vec<f64> {
+    x.iter()
+        .zip(lower.iter().zip(upper))
+        .map(|(v, (l, u))| v.clamp(*l, *u))
+        .collect()
+}

@@ -1,16 +1,17 @@
 //! NLopt's SLSQP and ISRES (cargo feature `nlopt`; NLopt's bundled build needs CMake).
 
 use super::fd::Cache;
-use super::widths;
+use super::{clamped, widths};
 use crate::optimiser::{Budget, LocalProblem, LocalResult, LocalStatus, Optimiser};
 use nlopt::{Algorithm, FailState, Nlopt, SuccessState, Target};
 use std::cell::RefCell;
 use std::time::Instant;
 
 fn status_of(r: &Result<(SuccessState, f64), (FailState, f64)>, c: &Cache) -> LocalStatus {
+    if let Some(s) = c.budget_status() {
+        return s;
+    }
     match r {
-        _ if c.expired => LocalStatus::Stopped,
-        _ if c.spent || c.ev.evaluations >= c.max_evals => LocalStatus::MaxEvals,
         Ok((SuccessState::MaxEvalReached, _)) => LocalStatus::MaxEvals,
         Ok((SuccessState::MaxTimeReached, _)) => LocalStatus::Stopped,
         Ok(_) => LocalStatus::Converged,
@@ -33,13 +34,7 @@ fn run_nlopt(
     let m = problem.n_constraints();
     let cache = RefCell::new(Cache::new(problem, fd_step, budget));
     let objective = |x: &[f64], grad: Option<&mut [f64]>, c: &mut &RefCell<Cache>| -> f64 {
-        let mut c = c.borrow_mut();
-        c.at(x);
-        let f = c.f;
-        if let Some(grad) = grad {
-            c.differentiate(grad);
-        }
-        f
+        c.borrow_mut().objective(x, grad)
     };
     let mut opt = Nlopt::new(algorithm, n, objective, Target::Minimize, &cache);
     let _ = opt.set_lower_bounds(problem.lower());
@@ -53,11 +48,7 @@ fn run_nlopt(
                 *o = -g;
             }
             if let Some(grad) = grad {
-                if !c.jac_valid {
-                    let mut gf = vec![0.0; x.len()];
-                    c.differentiate(&mut gf);
-                }
-                for (o, j) in grad.iter_mut().zip(&c.jac) {
+                for (o, j) in grad.iter_mut().zip(c.jacobian()) {
                     *o = -j;
                 }
             }
@@ -82,11 +73,7 @@ fn run_nlopt(
             let _ = opt.set_population(p);
         }
     });
-    let mut x: Vec<f64> = x0
-        .iter()
-        .enumerate()
-        .map(|(i, v)| v.clamp(problem.lower()[i], problem.upper()[i]))
-        .collect();
+    let mut x = clamped(x0, problem.lower(), problem.upper());
     let r = opt.optimize(&mut x);
     drop(opt);
     let c = cache.into_inner();

@@ -1,7 +1,7 @@
 //! SLSQP through the pure-Rust `slsqp` crate (a translation of NLopt's), in every build.
 
 use super::fd::Cache;
-use super::widths;
+use super::{clamped, widths};
 use crate::optimiser::{Budget, LocalProblem, LocalResult, LocalStatus, Optimiser};
 use slsqp::{FailStatus, StopTols, SuccessStatus, minimize};
 use std::cell::RefCell;
@@ -57,12 +57,7 @@ impl Optimiser for SlsqpRs {
         let (lo, hi) = (problem.lower(), problem.upper());
         let cache = RefCell::new(Cache::new(problem, self.fd_step, budget));
         let objective = |x: &[f64], grad: Option<&mut [f64]>, c: &mut &RefCell<Cache>| -> f64 {
-            let mut c = c.borrow_mut();
-            c.at(x);
-            if let Some(grad) = grad {
-                c.differentiate(grad);
-            }
-            c.f
+            c.borrow_mut().objective(x, grad)
         };
         // One callback per constraint (the crate's interface); all read the cache. The crate
         // wants c(x) ≤ 0, the problem gives g(x) ≥ 0.
@@ -71,7 +66,8 @@ impl Optimiser for SlsqpRs {
                 let mut c = c.borrow_mut();
                 c.at(x);
                 if let Some(grad) = grad {
-                    for (o, j) in grad.iter_mut().zip(c.constraint_gradient(k)) {
+                    let n = grad.len();
+                    for (o, j) in grad.iter_mut().zip(&c.jacobian()[k * n..(k + 1) * n]) {
                         *o = -j;
                     }
                 }
@@ -80,11 +76,7 @@ impl Optimiser for SlsqpRs {
         };
         let cons: Vec<_> = (0..m).map(constraint).collect();
         let bounds: Vec<(f64, f64)> = lo.iter().copied().zip(hi.iter().copied()).collect();
-        let x0: Vec<f64> = x0
-            .iter()
-            .enumerate()
-            .map(|(i, v)| v.clamp(lo[i], hi[i]))
-            .collect();
+        let x0 = clamped(x0, lo, hi);
         let stop = StopTols {
             ftol_abs: self.f_tol,
             xtol_abs: w.iter().map(|wi| wi * self.x_tol).collect(),
@@ -95,15 +87,13 @@ impl Optimiser for SlsqpRs {
         let calls = budget.max_evals.clamp(1, i32::MAX as usize);
         let out = minimize(objective, &x0, &bounds, &cons, &cache, calls, Some(stop));
         let c = cache.into_inner();
-        let status = match out {
-            _ if c.expired => LocalStatus::Stopped,
-            _ if c.spent || c.ev.evaluations >= c.max_evals => LocalStatus::MaxEvals,
+        let status = c.budget_status().unwrap_or(match out {
             Ok((SuccessStatus::MaxEvalReached, _, _)) => LocalStatus::MaxEvals,
             Ok(_) => LocalStatus::Converged,
             Err((FailStatus::RoundoffLimited, _, _)) => LocalStatus::Converged,
             Err((FailStatus::ForcedStop, _, _)) => LocalStatus::Stopped,
             Err((e, _, _)) => LocalStatus::Failed(format!("{e:?}")),
-        };
+        });
         c.ev.finish(status)
     }
 
