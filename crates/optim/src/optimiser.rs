@@ -337,7 +337,7 @@ impl Registry {
         });
         r.register(
             "slsqp-rs",
-            "SLSQP (pure-Rust port of NLopt's, in every build), gradients by central differences",
+            "SLSQP (pure-Rust port of NLopt's, in every build), unit-box scaling, forward-difference gradients",
             || Box::new(crate::backends::SlsqpRs::default()),
         );
         r.register(
@@ -349,7 +349,7 @@ impl Registry {
         {
             r.register(
                 "slsqp",
-                "NLopt SLSQP, gradients by central differences",
+                "NLopt SLSQP, unit-box scaling, forward-difference gradients",
                 || Box::new(crate::backends::nlopt::Slsqp::default()),
             );
             r.register("isres", "NLopt ISRES, a global evolutionary method", || {

@@ -2,7 +2,8 @@
 //! reproducible across thread counts.
 
 use hardpoint_optim::{
-    Budget, LocalProblem, MultiStart, Problem, Registry, SuspensionProblem, multistart, start_point,
+    Budget, LocalProblem, MultiStart, Problem, Registry, SlsqpRs, SuspensionProblem, multistart,
+    start_point,
 };
 use std::sync::Mutex;
 use std::sync::atomic::AtomicBool;
@@ -389,6 +390,33 @@ fn the_target_and_the_stop_flag_end_the_search() {
     });
     assert_eq!(out.stop_reason, hardpoint_optim::StopReason::User);
     assert_eq!(out.runs.len(), 3);
+}
+
+/// SLSQP in the unit box converges on the wide problem: from 8 random starts most runs end
+/// within 0.001 of a perfect score, where the same method in millimetres stops short of it
+/// (its first quasi-Newton model, the identity, is far too stiff in mm).
+#[test]
+fn slsqp_in_the_unit_box_converges_on_the_wide_problem() {
+    let sp = wide();
+    let near_optimal = |b: &SlsqpRs| {
+        let cfg = MultiStart {
+            max_starts: Some(8),
+            time_limit: None,
+            threads: 2,
+            seed: 1,
+            ..Default::default()
+        };
+        let out = multistart(&sp, b, &cfg, &AtomicBool::new(false), &|_, _| {});
+        let good = out.runs.iter().filter(|r| r.feasible && r.result.f < 1e-3);
+        good.count()
+    };
+    let scaled = near_optimal(&SlsqpRs::default());
+    let in_mm = near_optimal(&SlsqpRs {
+        unit_box: false,
+        ..SlsqpRs::default()
+    });
+    assert!(scaled >= 4, "{scaled} of 8 runs below 0.001");
+    assert!(in_mm < scaled, "in mm {in_mm}, in the unit box {scaled}");
 }
 
 /// The pure-Rust SLSQP is a translation of NLopt's: from the same starts, with the same

@@ -1,14 +1,14 @@
-//! The point cache and central-difference derivatives shared by the SLSQP backends (NLopt's
+//! The point cache and finite-difference derivatives shared by the SLSQP backends (NLopt's
 //! and the pure-Rust port) and ISRES.
 
-use super::widths;
+use super::{Differences, widths};
 use crate::optimiser::{Budget, Evaluator, LocalProblem, LocalStatus};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
-/// Objective, constraints and (for gradient methods) their central-difference derivatives at
+/// Objective, constraints and (for gradient methods) their finite-difference derivatives at
 /// the last point, so separate objective and constraint callbacks cost one evaluation (plus
-/// `2n` for derivatives).
+/// `n` or `2n` for derivatives).
 ///
 /// The methods count their calls, not the `2n` evaluations of a gradient, and the pure-Rust
 /// port has no forced stop, so the cache keeps the budget itself: once another point (or a
@@ -26,6 +26,7 @@ pub(crate) struct Cache<'a> {
     /// The deadline passed or the stop flag was set (then `spent` too).
     expired: bool,
     step: Vec<f64>,
+    differences: Differences,
     x: Vec<f64>,
     f: f64,
     pub(crate) g: Vec<f64>,
@@ -36,7 +37,12 @@ pub(crate) struct Cache<'a> {
 
 impl<'a> Cache<'a> {
     /// A cache for `problem` with finite-difference steps of `fd_step` times each bound width.
-    pub(crate) fn new(problem: &'a dyn LocalProblem, fd_step: f64, budget: &Budget<'a>) -> Self {
+    pub(crate) fn new(
+        problem: &'a dyn LocalProblem,
+        fd_step: f64,
+        differences: Differences,
+        budget: &Budget<'a>,
+    ) -> Self {
         let n = problem.dim();
         let m = problem.n_constraints();
         let w = widths(problem.lower(), problem.upper());
@@ -48,6 +54,7 @@ impl<'a> Cache<'a> {
             spent: false,
             expired: false,
             step: w.iter().map(|wi| wi * fd_step).collect(),
+            differences,
             x: vec![f64::NAN; n],
             f: 0.0,
             g: vec![0.0; m],
@@ -82,12 +89,17 @@ impl<'a> Cache<'a> {
         }
     }
 
-    /// Central differences of f (into `grad`) and of g (into the cache) at the current point;
-    /// one-sided next to a bound, so no point outside the box is evaluated.
+    /// Finite differences of f (into `grad`) and of g (into the cache) at the current point,
+    /// never from a point outside the box: forward, or backward where the forward step would
+    /// leave it; central, or one-sided next to a bound.
     pub(crate) fn differentiate(&mut self, grad: &mut [f64]) {
         let n = self.x.len();
         let m = self.g.len();
-        if self.spent || self.ev.evaluations + 2 * n > self.max_evals {
+        let cost = match self.differences {
+            Differences::Forward => n,
+            Differences::Central => 2 * n,
+        };
+        if self.spent || self.ev.evaluations + cost > self.max_evals {
             self.spent = true;
             grad.fill(0.0);
             self.jac.fill(0.0);
@@ -97,10 +109,15 @@ impl<'a> Cache<'a> {
         let problem = self.ev.problem();
         let (lo, hi) = (problem.lower(), problem.upper());
         let mut xp = self.x.clone();
-        let mut gp = vec![0.0; m];
+        let mut gb = vec![0.0; m];
         for i in 0..n {
-            let h = self.step[i];
-            let (a, b) = ((self.x[i] - h).max(lo[i]), (self.x[i] + h).min(hi[i]));
+            let (x, h) = (self.x[i], self.step[i]);
+            // The difference is taken between a and b, one of which may be x itself.
+            let (a, b) = match self.differences {
+                Differences::Forward if x + h <= hi[i] => (x, x + h),
+                Differences::Forward => ((x - h).max(lo[i]), x),
+                Differences::Central => ((x - h).max(lo[i]), (x + h).min(hi[i])),
+            };
             if b <= a {
                 grad[i] = 0.0;
                 for k in 0..m {
@@ -108,17 +125,26 @@ impl<'a> Cache<'a> {
                 }
                 continue;
             }
-            xp[i] = b;
-            let fb = self.ev.eval(&xp);
-            gp.copy_from_slice(self.ev.constraints());
-            xp[i] = a;
-            let fa = self.ev.eval(&xp);
-            let ga = self.ev.constraints();
-            xp[i] = self.x[i];
+            let fb = if b == x {
+                gb.copy_from_slice(&self.g);
+                self.f
+            } else {
+                xp[i] = b;
+                let f = self.ev.eval(&xp);
+                gb.copy_from_slice(self.ev.constraints());
+                f
+            };
+            let (fa, ga) = if a == x {
+                (self.f, &self.g[..])
+            } else {
+                xp[i] = a;
+                (self.ev.eval(&xp), self.ev.constraints())
+            };
+            xp[i] = x;
             let d = b - a;
             grad[i] = (fb - fa) / d;
             for k in 0..m {
-                self.jac[k * n + i] = (gp[k] - ga[k]) / d;
+                self.jac[k * n + i] = (gb[k] - ga[k]) / d;
             }
         }
         self.jac_valid = true;
@@ -153,6 +179,77 @@ impl<'a> Cache<'a> {
             Some(LocalStatus::MaxEvals)
         } else {
             None
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::Mutex;
+
+    /// f = x₀² + 3 x₀ x₁ + 2 x₁³, g = (x₀ − 2 x₁, x₀ x₁) on [0, 1]²; records every point.
+    struct Poly(Mutex<Vec<Vec<f64>>>);
+    impl LocalProblem for Poly {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn n_constraints(&self) -> usize {
+            2
+        }
+        fn lower(&self) -> &[f64] {
+            &[0.0, 0.0]
+        }
+        fn upper(&self) -> &[f64] {
+            &[1.0, 1.0]
+        }
+        fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
+            self.0.lock().unwrap().push(x.to_vec());
+            g[0] = x[0] - 2.0 * x[1];
+            g[1] = x[0] * x[1];
+            x[0] * x[0] + 3.0 * x[0] * x[1] + 2.0 * x[1].powi(3)
+        }
+    }
+
+    /// Derivatives at `x` with `differences`: (∇f, the Jacobian, evaluations).
+    fn derivatives(x: &[f64], differences: Differences) -> (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) {
+        let p = Poly(Mutex::new(Vec::new()));
+        let mut c = Cache::new(&p, 1e-6, differences, &Budget::evals(100));
+        let mut grad = vec![0.0; 2];
+        c.objective(x, Some(&mut grad));
+        let jac = c.jacobian().to_vec();
+        drop(c);
+        (grad, jac, p.0.into_inner().unwrap())
+    }
+
+    /// Both kinds match the exact derivatives, inside the box and at its upper bound (where
+    /// the forward step turns backward and the central one one-sided), with n or 2n
+    /// evaluations (less where the point itself is one end), none outside the box.
+    #[test]
+    fn differences_match_the_exact_derivatives_and_stay_in_the_box() {
+        // (point, forward evaluations, central evaluations, central's tolerance: one-sided
+        // at the bound, so first order there)
+        let cases = [
+            ([0.3, 0.6], 1 + 2, 1 + 4, 1e-8),
+            ([0.3, 1.0], 1 + 2, 1 + 3, 1e-5),
+        ];
+        for (x, forward_evals, central_evals, central_tol) in cases {
+            let exact_f = [2.0 * x[0] + 3.0 * x[1], 3.0 * x[0] + 6.0 * x[1] * x[1]];
+            // Row-major m × n: ∂g₀/∂x = (1, −2), ∂g₁/∂x = (x₁, x₀).
+            let exact_g = [1.0, -2.0, x[1], x[0]];
+            for (d, evals, tol) in [
+                (Differences::Forward, forward_evals, 1e-5),
+                (Differences::Central, central_evals, central_tol),
+            ] {
+                let (grad, jac, seen) = derivatives(&x, d);
+                assert_eq!(seen.len(), evals, "{d:?} at {x:?}");
+                for p in &seen {
+                    assert!(p.iter().all(|v| (0.0..=1.0).contains(v)), "{p:?} outside");
+                }
+                for (a, e) in grad.iter().zip(&exact_f).chain(jac.iter().zip(&exact_g)) {
+                    assert!((a - e).abs() < tol, "{d:?} at {x:?}: {a} vs {e}");
+                }
+            }
         }
     }
 }

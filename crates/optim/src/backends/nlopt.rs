@@ -1,7 +1,7 @@
 //! NLopt's SLSQP and ISRES (cargo feature `nlopt`; NLopt's bundled build needs CMake).
 
 use super::fd::Cache;
-use super::{clamped, widths};
+use super::{Differences, clamped, in_unit_box, widths};
 use crate::optimiser::{Budget, LocalProblem, LocalResult, LocalStatus, Optimiser};
 use nlopt::{Algorithm, FailState, Nlopt, SuccessState, Target};
 use std::cell::RefCell;
@@ -28,11 +28,12 @@ fn run_nlopt(
     x0: &[f64],
     budget: &Budget,
     fd_step: f64,
+    differences: Differences,
     tune: impl FnOnce(&mut dyn FnMut(Setting)),
 ) -> LocalResult {
     let n = problem.dim();
     let m = problem.n_constraints();
-    let cache = RefCell::new(Cache::new(problem, fd_step, budget));
+    let cache = RefCell::new(Cache::new(problem, fd_step, differences, budget));
     let objective = |x: &[f64], grad: Option<&mut [f64]>, c: &mut &RefCell<Cache>| -> f64 {
         c.borrow_mut().objective(x, grad)
     };
@@ -87,9 +88,10 @@ enum Setting {
     Population(usize),
 }
 
-/// NLopt's SLSQP (sequential least squares programming), with gradients of the objective and
-/// the constraints by central differences of `fd_step` times each bound width (one-sided at
-/// a bound). Bounds are honoured strictly.
+/// NLopt's SLSQP (sequential least squares programming), with the settings of
+/// [`SlsqpRs`](crate::SlsqpRs) and the same runs: by default in coordinates scaled to the unit
+/// box, gradients of the objective and the constraints by forward differences of `fd_step`
+/// times each bound width (backward at the upper bound). Bounds are honoured strictly.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Slsqp {
     /// Finite-difference step as a fraction of each variable's bound width.
@@ -98,6 +100,17 @@ pub struct Slsqp {
     pub x_tol: f64,
     /// Absolute objective change that ends the run.
     pub f_tol: f64,
+    /// Run in coordinates scaled to the unit box (each free coordinate over its bound width)
+    /// instead of the problem's own (mm). SLSQP's first quasi-Newton model is the identity
+    /// Hessian: in millimetres that is a curvature of 1 per mm² against the objective's ~1e-4,
+    /// so its first steps are tiny and runs stop on the objective tolerance far from a
+    /// minimum. On `wide.toml` (200 starts) the median feasible run ends at 0.00026 scaled
+    /// against 0.034 unscaled, for the same evaluations per run.
+    pub unit_box: bool,
+    /// How derivatives are approximated. Forward differences: with the unit box, the same
+    /// designs as central ones (200 starts on `wide.toml`: best 0.000167 against 0.000170,
+    /// median feasible run 0.00027 against 0.00023) from half the evaluations per gradient.
+    pub differences: Differences,
 }
 
 impl Default for Slsqp {
@@ -106,22 +119,40 @@ impl Default for Slsqp {
             fd_step: 1e-6,
             x_tol: 1e-4,
             f_tol: 1e-8,
+            unit_box: true,
+            differences: Differences::Forward,
         }
     }
 }
 
 impl Optimiser for Slsqp {
     fn minimise(&self, problem: &dyn LocalProblem, x0: &[f64], budget: &Budget) -> LocalResult {
-        let w = widths(problem.lower(), problem.upper());
-        let (x_tol, f_tol) = (self.x_tol, self.f_tol);
-        run_nlopt(Algorithm::Slsqp, problem, x0, budget, self.fd_step, |set| {
-            set(Setting::XtolAbs(w.iter().map(|wi| wi * x_tol).collect()));
-            set(Setting::FtolAbs(f_tol));
-        })
+        let run = |problem: &dyn LocalProblem, x0: &[f64]| {
+            let w = widths(problem.lower(), problem.upper());
+            let (x_tol, f_tol) = (self.x_tol, self.f_tol);
+            run_nlopt(
+                Algorithm::Slsqp,
+                problem,
+                x0,
+                budget,
+                self.fd_step,
+                self.differences,
+                |set| {
+                    set(Setting::XtolAbs(w.iter().map(|wi| wi * x_tol).collect()));
+                    set(Setting::FtolAbs(f_tol));
+                },
+            )
+        };
+        if self.unit_box {
+            in_unit_box(problem, x0, run)
+        } else {
+            run(problem, x0)
+        }
     }
 
-    /// 300 iterations' worth of evaluations (a point and its `2n` for the gradient): on
-    /// `wide.toml` no run from 300 random starts needs more (the longest took ~12,000).
+    /// 300 iterations' worth of evaluations with central differences (a point and its `2n`
+    /// for the gradient), 600 with forward ones: on `wide.toml` no run from 300 random starts
+    /// needed more (the longest took ~12,000 with central differences, unscaled).
     fn default_max_evals(&self, dim: usize) -> usize {
         300 * (2 * dim + 1)
     }
@@ -140,11 +171,20 @@ pub struct Isres {
 impl Optimiser for Isres {
     fn minimise(&self, problem: &dyn LocalProblem, x0: &[f64], budget: &Budget) -> LocalResult {
         let pop = self.population;
-        run_nlopt(Algorithm::Isres, problem, x0, budget, 1e-6, |set| {
-            if pop > 0 {
-                set(Setting::Population(pop));
-            }
-        })
+        // No derivatives: the step and the differences are never used.
+        run_nlopt(
+            Algorithm::Isres,
+            problem,
+            x0,
+            budget,
+            1e-6,
+            Differences::Forward,
+            |set| {
+                if pop > 0 {
+                    set(Setting::Population(pop));
+                }
+            },
+        )
     }
 
     fn default_max_evals(&self, dim: usize) -> usize {

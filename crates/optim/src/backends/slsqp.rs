@@ -1,15 +1,16 @@
 //! SLSQP through the pure-Rust `slsqp` crate (a translation of NLopt's), in every build.
 
 use super::fd::Cache;
-use super::{clamped, widths};
+use super::{Differences, clamped, in_unit_box, widths};
 use crate::optimiser::{Budget, LocalProblem, LocalResult, LocalStatus, Optimiser};
 use slsqp::{FailStatus, StopTols, SuccessStatus, minimize};
 use std::cell::RefCell;
 
 /// SLSQP (Kraft's sequential least squares programming) from the pure-Rust `slsqp` crate: the
-/// method of the `slsqp` backend without NLopt, so without CMake. Gradients of the objective
-/// and the constraints by central differences of `fd_step` times each bound width (one-sided
-/// at a bound); the run stops when a step is below `x_tol` times each width, when the
+/// method of the `slsqp` backend without NLopt, so without CMake. By default it works in
+/// coordinates scaled to the unit box (see `unit_box`), with gradients of the objective and
+/// the constraints by forward differences of `fd_step` times each bound width (backward at
+/// the upper bound; see `differences`); the run stops when a step is below `x_tol` times each width, when the
 /// objective changes by less than `f_tol`, at the evaluation budget, the deadline or the stop
 /// flag. Bounds are honoured strictly.
 ///
@@ -37,6 +38,17 @@ pub struct SlsqpRs {
     pub x_tol: f64,
     /// Absolute objective change that ends the run.
     pub f_tol: f64,
+    /// Run in coordinates scaled to the unit box (each free coordinate over its bound width)
+    /// instead of the problem's own (mm). SLSQP's first quasi-Newton model is the identity
+    /// Hessian: in millimetres that is a curvature of 1 per mm² against the objective's ~1e-4,
+    /// so its first steps are tiny and runs stop on the objective tolerance far from a
+    /// minimum. On `wide.toml` (200 starts) the median feasible run ends at 0.00026 scaled
+    /// against 0.034 unscaled, for the same evaluations per run.
+    pub unit_box: bool,
+    /// How derivatives are approximated. Forward differences: with the unit box, the same
+    /// designs as central ones (200 starts on `wide.toml`: best 0.000167 against 0.000170,
+    /// median feasible run 0.00027 against 0.00023) from half the evaluations per gradient.
+    pub differences: Differences,
 }
 
 impl Default for SlsqpRs {
@@ -46,16 +58,35 @@ impl Default for SlsqpRs {
             fd_step: 1e-6,
             x_tol: 1e-4,
             f_tol: 1e-8,
+            unit_box: true,
+            differences: Differences::Forward,
         }
     }
 }
 
 impl Optimiser for SlsqpRs {
     fn minimise(&self, problem: &dyn LocalProblem, x0: &[f64], budget: &Budget) -> LocalResult {
+        if self.unit_box {
+            in_unit_box(problem, x0, |p, u0| self.run(p, u0, budget))
+        } else {
+            self.run(problem, x0, budget)
+        }
+    }
+
+    /// As the NLopt backend: 300 iterations' worth of evaluations with central differences
+    /// (a point and its `2n`), 600 with forward ones.
+    fn default_max_evals(&self, dim: usize) -> usize {
+        300 * (2 * dim + 1)
+    }
+}
+
+impl SlsqpRs {
+    /// One run in the problem's own coordinates.
+    fn run(&self, problem: &dyn LocalProblem, x0: &[f64], budget: &Budget) -> LocalResult {
         let m = problem.n_constraints();
         let w = widths(problem.lower(), problem.upper());
         let (lo, hi) = (problem.lower(), problem.upper());
-        let cache = RefCell::new(Cache::new(problem, self.fd_step, budget));
+        let cache = RefCell::new(Cache::new(problem, self.fd_step, self.differences, budget));
         let objective = |x: &[f64], grad: Option<&mut [f64]>, c: &mut &RefCell<Cache>| -> f64 {
             c.borrow_mut().objective(x, grad)
         };
@@ -95,10 +126,5 @@ impl Optimiser for SlsqpRs {
             Err((e, _, _)) => LocalStatus::Failed(format!("{e:?}")),
         });
         c.ev.finish(status)
-    }
-
-    /// As the NLopt backend: 300 iterations' worth of evaluations (a point and its `2n`).
-    fn default_max_evals(&self, dim: usize) -> usize {
-        300 * (2 * dim + 1)
     }
 }
