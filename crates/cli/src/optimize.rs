@@ -326,6 +326,13 @@ pub enum CompareFormat {
 
 /// Arguments of `hardpoint compare`.
 #[derive(clap::Args, Debug)]
+#[command(
+    after_help = "Columns: local runs finished and per second; evaluations per second; \
+runs whose design meets every limit; the best objective among them, when the first was found, \
+the best found within 1 s; and the least violation: the smallest, over the runs, of a run's \
+largest limit violation in half-widths of the limit's band (a one-sided limit's in the \
+term's width, at most 1), 0 when a run is feasible."
+)]
 pub struct CompareArgs {
     /// Problem file (TOML).
     pub problem: PathBuf,
@@ -348,6 +355,10 @@ struct Row {
     best_feasible_objective: Option<f64>,
     first_feasible_s: Option<f64>,
     best_objective_1s: Option<f64>,
+    /// Smallest over the runs of a run's largest violation relative to its limit band (0 if a
+    /// run is feasible; `None` if no run's design assembles): how close a backend gets when
+    /// nothing is feasible.
+    least_violation: Option<f64>,
     elapsed_s: f64,
 }
 
@@ -387,6 +398,12 @@ pub fn compare(args: CompareArgs) -> Result<(), CliError> {
                 .filter(|r| r.found_at_s <= 1.0)
                 .map(|r| r.result.f)
                 .reduce(f64::min),
+            least_violation: out
+                .runs
+                .iter()
+                .map(|r| if r.feasible { 0.0 } else { r.scaled_violation })
+                .filter(|v| v.is_finite())
+                .reduce(f64::min),
             elapsed_s: out.elapsed_s,
         });
     }
@@ -404,6 +421,7 @@ pub fn compare(args: CompareArgs) -> Result<(), CliError> {
                         "best_feasible_objective": r.best_feasible_objective.map_or(Value::Null, num),
                         "first_feasible_s": r.first_feasible_s.map_or(Value::Null, num),
                         "best_feasible_objective_within_1s": r.best_objective_1s.map_or(Value::Null, num),
+                        "least_scaled_violation": r.least_violation.map_or(Value::Null, num),
                         "elapsed_s": num(r.elapsed_s),
                     })
                 })
@@ -424,9 +442,10 @@ pub fn compare(args: CompareArgs) -> Result<(), CliError> {
                 "best_feasible_objective",
                 "first_feasible_s",
                 "best ≤ 1 s",
+                "least violation",
             ];
             let opt = |v: Option<f64>, d: usize| v.map_or("—".to_string(), |x| fixed(x, d));
-            let body: Vec<[String; 8]> = rows
+            let body: Vec<[String; 9]> = rows
                 .iter()
                 .map(|r| {
                     [
@@ -438,6 +457,7 @@ pub fn compare(args: CompareArgs) -> Result<(), CliError> {
                         opt(r.best_feasible_objective, 6),
                         opt(r.first_feasible_s, 3),
                         opt(r.best_objective_1s, 6),
+                        opt(r.least_violation, 3),
                     ]
                 })
                 .collect();

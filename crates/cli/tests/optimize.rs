@@ -209,10 +209,79 @@ fn compare_gives_one_row_per_backend() {
         "feasible_runs",
         "best_feasible_objective",
         "first_feasible_s",
+        "least_scaled_violation",
     ] {
         assert!(rows[0].get(key).is_some(), "missing {key}");
     }
     assert_eq!(rows[1]["local_runs"], 2);
+}
+
+/// On the narrow problem nothing is feasible: compare says how close each backend got, the
+/// least violation of its runs (relative to the limit bands), as the runs' own report does.
+#[test]
+fn compare_reports_the_least_violation_when_nothing_is_feasible() {
+    let narrow = example("narrow.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("runs.json");
+    let args = [
+        "--backends",
+        "cobyla",
+        "--starts",
+        "3",
+        "--max-evals",
+        "300",
+    ];
+    let o = hardpoint(
+        &[
+            &["compare", narrow.to_str().unwrap()],
+            &args[..],
+            &["--format", "json"],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: serde_json::Value = serde_json::from_str(&text(&o.stdout)).unwrap();
+    let row = &v.as_array().unwrap()[0];
+    assert_eq!(row["feasible_runs"], 0);
+    assert!(row["best_feasible_objective"].is_null());
+    let least = row["least_scaled_violation"].as_f64().unwrap();
+    assert!(least > 0.0, "{least}");
+    // The same runs through optimize: their smallest violation relative to the bands is the
+    // one compare reports.
+    let o = hardpoint(
+        &[
+            &["optimize", narrow.to_str().unwrap()],
+            &args[2..],
+            &["--backend", "cobyla", "--json", json.to_str().unwrap()],
+        ]
+        .concat(),
+    );
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let runs: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let problem = hardpoint_optim::Problem::load(&narrow).unwrap();
+    let expected = runs["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|r| {
+            let terms = r["terms"].as_array().unwrap();
+            // Each band's violation in its half-widths (narrow.toml has only bands).
+            problem
+                .terms
+                .iter()
+                .zip(terms)
+                .try_fold(0.0f64, |worst, (t, v)| {
+                    let (lo, hi) = (t.min.unwrap(), t.max.unwrap());
+                    let v = v["value"].as_f64()?;
+                    Some(worst.max((lo - v).max(v - hi).max(0.0) / (0.5 * (hi - lo))))
+                })
+        })
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        (least - expected).abs() <= 1e-9 * expected,
+        "{least} vs {expected}"
+    );
 }
 
 /// Without `--backends`, `compare` runs every backend of the build (a build without the
