@@ -61,6 +61,11 @@ pub struct RunArgs {
     /// Evaluations per local run (default: the backend's).
     #[arg(long)]
     pub max_evals: Option<usize>,
+    /// Keep a run that ends infeasible as the backend left it. By default one more run follows
+    /// from its point that minimises the largest violation (in half-widths of each limit's
+    /// band), and the run keeps the less violating design.
+    #[arg(long)]
+    pub no_restore: bool,
 }
 
 impl RunArgs {
@@ -94,6 +99,7 @@ impl RunArgs {
             time_limit,
             target,
             max_evals: self.max_evals,
+            restore: !self.no_restore,
         })
     }
 }

@@ -342,6 +342,7 @@ impl HardpointApp {
             },
             target: None,
             max_evals: o.max_evals,
+            restore: true,
         };
         let backend = o.backend.clone();
         let repaint = ctx.clone();

@@ -27,6 +27,7 @@ mod objective;
 mod optimiser;
 mod problem;
 pub mod report;
+mod restore;
 
 pub use backends::{Cobyla, NelderMead, SlsqpRs};
 pub use multistart::{

@@ -28,6 +28,13 @@ pub struct MultiStart {
     pub target: Option<f64>,
     /// Evaluations per local run (default: the backend's).
     pub max_evals: Option<usize>,
+    /// When a run ends infeasible (but evaluable), one more run of the backend from its
+    /// point, on the least-violation problem: minimise the largest violation `t` of the
+    /// constraints (as given: for the suspension problem in half-widths of each limit's band)
+    /// over `(x, t)` subject to `g_i(x) + t ≥ 0`, with the objective as a small tie-break. The
+    /// run keeps whichever of the two points violates less; the restoration gets the run's
+    /// budget and its evaluations are counted. Default `true`.
+    pub restore: bool,
 }
 
 impl Default for MultiStart {
@@ -39,6 +46,7 @@ impl Default for MultiStart {
             time_limit: Some(Duration::from_secs(10)),
             target: None,
             max_evals: None,
+            restore: true,
         }
     }
 }
@@ -50,7 +58,9 @@ pub struct Run {
     pub start: usize,
     /// The start point.
     pub x0: Vec<f64>,
-    /// What the backend returned.
+    /// What the backend returned; for a run that ended infeasible with
+    /// [`MultiStart::restore`], the less violating of its point and the restoration's, with
+    /// the evaluations of both.
     pub result: LocalResult,
     /// Every constraint met (within the problem's tolerance) at `result.x`.
     pub feasible: bool,
@@ -239,7 +249,10 @@ pub fn multistart(
                 deadline,
                 stop: Some(stop),
             };
-            let result = optimiser.minimise(problem, &x0, &budget);
+            let mut result = optimiser.minimise(problem, &x0, &budget);
+            if cfg.restore {
+                result = crate::restore::restore(problem, optimiser, result, &budget);
+            }
             let max_violation = problem.max_violation(&result.x, &result.g);
             let scaled_violation = crate::optimiser::scaled_violation(max_violation, &result.g);
             let feasible = max_violation <= tol

@@ -505,11 +505,13 @@ fn a_design_that_cannot_be_evaluated_ranks_after_every_one_that_can() {
             ev.finish(hardpoint_optim::LocalStatus::Converged)
         }
     }
+    // (Without restoration: this backend has two answers only.)
     let cfg = MultiStart {
         max_starts: Some(2),
         time_limit: None,
         threads: 1,
         seed: 1,
+        restore: false,
         ..Default::default()
     };
     let b = Fixed(0.into());
