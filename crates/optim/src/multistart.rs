@@ -147,9 +147,36 @@ pub fn start_point(seed: u64, index: usize, lower: &[f64], upper: &[f64]) -> Vec
         .collect()
 }
 
+/// Scaled violations in the same step of this size rank as equal, so that the objective
+/// decides between designs that violate as little as each other: the least-violation
+/// restoration ends many runs at the same violation, a few 1e-6 apart, which its objective
+/// tie-break trades for objective (1e-4 of a band's half-width is 5e-6° of the narrow
+/// problem's camber bands, 5e-4 mm of its roll-centre band).
+pub const VIOLATION_RESOLUTION: f64 = 1e-4;
+
 /// Sorts runs: feasible ones first, by objective; then the infeasible ones, least violating
-/// (by [`Run::scaled_violation`]) first; ties by objective, then start index.
+/// (by [`Run::scaled_violation`], in steps of [`VIOLATION_RESOLUTION`]) first; ties by
+/// objective, then start index.
+///
+/// ```
+/// use hardpoint_optim::{LocalResult, LocalStatus, Run, sort_runs};
+/// let run = |start, f, v: f64| Run {
+///     start,
+///     x0: vec![],
+///     result: LocalResult { x: vec![], f, g: vec![], evaluations: 1, status: LocalStatus::Converged },
+///     feasible: v == 0.0,
+///     max_violation: v,
+///     scaled_violation: v,
+///     found_at_s: 0.0,
+///     seconds: 0.0,
+/// };
+/// let mut runs = vec![run(0, 0.1, 0.8200004), run(1, 0.3, 0.8200001), run(2, 0.9, 0.5), run(3, 0.5, 0.0)];
+/// sort_runs(&mut runs);
+/// // Feasible first; then the least violation; as little (within 1e-4): the better objective.
+/// assert_eq!(runs.iter().map(|r| r.start).collect::<Vec<_>>(), [3, 2, 0, 1]);
+/// ```
 pub fn sort_runs(runs: &mut [Run]) {
+    let step = |v: f64| (v / VIOLATION_RESOLUTION).ceil();
     runs.sort_by(|a, b| {
         b.feasible
             .cmp(&a.feasible)
@@ -157,7 +184,7 @@ pub fn sort_runs(runs: &mut [Run]) {
                 if a.feasible {
                     std::cmp::Ordering::Equal
                 } else {
-                    a.scaled_violation.total_cmp(&b.scaled_violation)
+                    step(a.scaled_violation).total_cmp(&step(b.scaled_violation))
                 }
             })
             .then(a.result.f.total_cmp(&b.result.f))
