@@ -5,17 +5,20 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use hardpoint_optim::{
-    Budget, Cobyla, LocalProblem, Optimiser, Problem, SlsqpRs, SuspensionProblem, start_point,
+    Budget, Cobyla, LocalProblem, MultiStart, Optimiser, Problem, SlsqpRs, SuspensionProblem,
+    multistart, start_point,
 };
 use std::hint::black_box;
+use std::sync::atomic::AtomicBool;
+
+fn example(name: &str) -> SuspensionProblem {
+    let path = format!("{}/../examples/vulpes-r/{name}", env!("CARGO_MANIFEST_DIR"));
+    let p = Problem::load(path).expect("the example problem loads");
+    SuspensionProblem::new(&p).expect("the example problem prepares")
+}
 
 fn wide() -> SuspensionProblem {
-    let p = Problem::load(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../examples/vulpes-r/wide.toml"
-    ))
-    .expect("the example problem loads");
-    SuspensionProblem::new(&p).expect("the example problem prepares")
+    example("wide.toml")
 }
 
 fn benches(c: &mut Criterion) {
@@ -23,7 +26,7 @@ fn benches(c: &mut Criterion) {
     let x = sp.start_point();
     let mut g = vec![0.0; sp.n_constraints()];
 
-    // One objective + constraints evaluation of the wide problem (18 free coordinates,
+    // One objective + constraints evaluation of the wide problem (20 free coordinates,
     // 21 terms, 22 constraints) at its start point: the corner prepared from the design's
     // hardpoints, two poses solved and the characteristics at down, reference and up.
     c.bench_function("objective/wide_start", |b| {
@@ -54,6 +57,35 @@ fn benches(c: &mut Criterion) {
         let budget = Budget::evals(slsqp.default_max_evals(sp.dim()));
         group.bench_function("slsqp/wide_seed1_start0", |b| {
             b.iter(|| slsqp.minimise(&sp, black_box(&x0), &budget))
+        });
+    }
+    group.finish();
+
+    // Eight runs of the default backend on the narrow problem (nothing feasible), one thread,
+    // with and without the least-violation restoration that follows every infeasible run.
+    let narrow = example("narrow.toml");
+    let mut group = c.benchmark_group("multistart");
+    group.sample_size(10);
+    for restore in [true, false] {
+        let cfg = MultiStart {
+            max_starts: Some(8),
+            time_limit: None,
+            threads: 1,
+            seed: 1,
+            restore,
+            ..Default::default()
+        };
+        let name = if restore { "restored" } else { "no_restore" };
+        group.bench_function(format!("slsqp-rs/narrow_8starts_{name}"), |b| {
+            b.iter(|| {
+                multistart(
+                    &narrow,
+                    &slsqp_rs,
+                    &cfg,
+                    &AtomicBool::new(false),
+                    &|_, _| {},
+                )
+            })
         });
     }
     group.finish();
