@@ -11,6 +11,8 @@ pub use self::cobyla::Cobyla;
 pub use self::nelder_mead::NelderMead;
 pub use self::slsqp::SlsqpRs;
 
+use crate::optimiser::{LocalProblem, LocalResult};
+
 /// How the gradient-based backends approximate derivatives.
 ///
 /// ```
@@ -26,8 +28,6 @@ pub enum Differences {
     /// `(f(x + h) − f(x − h)) / 2h` (one-sided at a bound): `2n` evaluations per gradient.
     Central,
 }
-
-use crate::optimiser::{LocalProblem, LocalResult};
 
 /// Per-variable widths of the bounds (1 where a variable's bounds coincide).
 pub(crate) fn widths(lower: &[f64], upper: &[f64]) -> Vec<f64> {
