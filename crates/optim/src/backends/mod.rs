@@ -47,13 +47,18 @@ pub(crate) fn clamped(x: &[f64], lower: &[f64], upper: &[f64]) -> Vec<f64> {
         .collect()
 }
 
-/// Runs a local method on `problem` seen in coordinates scaled to the unit box ([`UnitBox`])
-/// and maps its result back: `run` gets the scaled problem and the scaled start point.
-pub(crate) fn in_unit_box(
+/// Runs a local method on `problem`, seen in coordinates scaled to the unit box
+/// ([`UnitBox`]) when `unit_box`, and maps its result back: `run` gets the problem it is to
+/// solve and its start point.
+pub(crate) fn maybe_in_unit_box(
+    unit_box: bool,
     problem: &dyn LocalProblem,
     x0: &[f64],
     run: impl FnOnce(&dyn LocalProblem, &[f64]) -> LocalResult,
 ) -> LocalResult {
+    if !unit_box {
+        return run(problem, x0);
+    }
     let unit = UnitBox::new(problem);
     let mut r = run(
         &unit,

@@ -1,7 +1,7 @@
 //! NLopt's SLSQP and ISRES (cargo feature `nlopt`; NLopt's bundled build needs CMake).
 
 use super::fd::Cache;
-use super::{Differences, clamped, in_unit_box, widths};
+use super::{Differences, clamped, maybe_in_unit_box, widths};
 use crate::optimiser::{Budget, LocalProblem, LocalResult, LocalStatus, Optimiser};
 use nlopt::{Algorithm, FailState, Nlopt, SuccessState, Target};
 use std::cell::RefCell;
@@ -100,16 +100,9 @@ pub struct Slsqp {
     pub x_tol: f64,
     /// Absolute objective change that ends the run.
     pub f_tol: f64,
-    /// Run in coordinates scaled to the unit box (each free coordinate over its bound width)
-    /// instead of the problem's own (mm). SLSQP's first quasi-Newton model is the identity
-    /// Hessian: in millimetres that is a curvature of 1 per mm² against the objective's ~1e-4,
-    /// so its first steps are tiny and runs stop on the objective tolerance far from a
-    /// minimum. On `wide.toml` (200 starts) the median feasible run ends at 0.00026 scaled
-    /// against 0.034 unscaled, for the same evaluations per run.
+    /// Run in coordinates scaled to the unit box, as [`SlsqpRs::unit_box`](crate::SlsqpRs::unit_box).
     pub unit_box: bool,
-    /// How derivatives are approximated. Forward differences: with the unit box, the same
-    /// designs as central ones (200 starts on `wide.toml`: best 0.000167 against 0.000170,
-    /// median feasible run 0.00027 against 0.00023) from half the evaluations per gradient.
+    /// How derivatives are approximated, as [`SlsqpRs::differences`](crate::SlsqpRs::differences).
     pub differences: Differences,
 }
 
@@ -143,11 +136,7 @@ impl Optimiser for Slsqp {
                 },
             )
         };
-        if self.unit_box {
-            in_unit_box(problem, x0, run)
-        } else {
-            run(problem, x0)
-        }
+        maybe_in_unit_box(self.unit_box, problem, x0, run)
     }
 
     /// 300 iterations' worth of evaluations with central differences (a point and its `2n`

@@ -1,7 +1,7 @@
 //! SLSQP through the pure-Rust `slsqp` crate (a translation of NLopt's), in every build.
 
 use super::fd::Cache;
-use super::{Differences, clamped, in_unit_box, widths};
+use super::{Differences, clamped, maybe_in_unit_box, widths};
 use crate::optimiser::{Budget, LocalProblem, LocalResult, LocalStatus, Optimiser};
 use slsqp::{FailStatus, StopTols, SuccessStatus, minimize};
 use std::cell::RefCell;
@@ -66,11 +66,7 @@ impl Default for SlsqpRs {
 
 impl Optimiser for SlsqpRs {
     fn minimise(&self, problem: &dyn LocalProblem, x0: &[f64], budget: &Budget) -> LocalResult {
-        if self.unit_box {
-            in_unit_box(problem, x0, |p, u0| self.run(p, u0, budget))
-        } else {
-            self.run(problem, x0, budget)
-        }
+        maybe_in_unit_box(self.unit_box, problem, x0, |p, x0| self.run(p, x0, budget))
     }
 
     /// As the NLopt backend: 300 iterations' worth of evaluations with central differences
