@@ -100,9 +100,11 @@ pub struct Slsqp {
     pub x_tol: f64,
     /// Absolute objective change that ends the run.
     pub f_tol: f64,
-    /// Run in coordinates scaled to the unit box, as [`SlsqpRs::unit_box`](crate::SlsqpRs::unit_box).
+    /// Run in coordinates scaled to the unit box, as
+    /// [`SlsqpRs::unit_box`](crate::SlsqpRs::unit_box).
     pub unit_box: bool,
-    /// How derivatives are approximated, as [`SlsqpRs::differences`](crate::SlsqpRs::differences).
+    /// How derivatives are approximated, as
+    /// [`SlsqpRs::differences`](crate::SlsqpRs::differences).
     pub differences: Differences,
 }
 
