@@ -21,9 +21,7 @@
 //! by the `t` found gained as much objective as the tie-break for 2–5× more evaluations and
 //! was not kept.
 
-use crate::optimiser::{
-    Budget, LocalProblem, LocalResult, LocalStatus, Optimiser, scaled_violation,
-};
+use crate::optimiser::{Budget, LocalProblem, LocalResult, Optimiser, scaled_violation};
 
 /// Weight of the objective against the violation in the restoration run.
 const TIE_BREAK: f64 = 0.01;
@@ -49,53 +47,20 @@ pub(crate) fn restore(
     z0.push(t0);
     let r = optimiser.minimise(&least, &z0, budget);
     let evaluations = result.evaluations + r.evaluations + 1;
-    let status = result.status.clone();
-    let found = Candidate::evaluate(problem, &r.x[..n], &status);
-    let mut out = Candidate::of(result, t0).better(found, tol).result;
+    // Judged on the problem itself: less violation by more than the tolerance, or as little
+    // and a lower objective; a point it cannot evaluate (infinite violation) never wins.
+    let x = r.x[..n].to_vec();
+    let mut g = vec![0.0; problem.n_constraints()];
+    let f = problem.evaluate(&x, &mut g);
+    let t = scaled_violation(problem.max_violation(&x, &g), &g);
+    let better = t.is_finite() && (t + tol < t0 || (t <= t0 + tol && f < result.f));
+    let mut out = if better {
+        LocalResult { x, f, g, ..result }
+    } else {
+        result
+    };
     out.evaluations = evaluations;
-    out.status = status;
     out
-}
-
-/// A point with its scaled violation.
-struct Candidate {
-    result: LocalResult,
-    violation: f64,
-}
-
-impl Candidate {
-    fn of(result: LocalResult, violation: f64) -> Self {
-        Candidate { result, violation }
-    }
-
-    /// `x` evaluated on the problem itself.
-    fn evaluate(problem: &dyn LocalProblem, x: &[f64], status: &LocalStatus) -> Self {
-        let mut g = vec![0.0; problem.n_constraints()];
-        let f = problem.evaluate(x, &mut g);
-        let v = scaled_violation(problem.max_violation(x, &g), &g);
-        let result = LocalResult {
-            x: x.to_vec(),
-            f,
-            g,
-            evaluations: 0,
-            status: status.clone(),
-        };
-        Candidate::of(result, v)
-    }
-
-    /// The better of the two: less violation by more than `tol`; or as little (within `tol`)
-    /// and a lower objective. A point that cannot be evaluated (infinite violation) never wins.
-    fn better(self, other: Candidate, tol: f64) -> Candidate {
-        let (a, b) = (self.violation, other.violation);
-        let takes = if !b.is_finite() {
-            false
-        } else if b + tol < a {
-            true
-        } else {
-            b <= a + tol && other.result.f < self.result.f
-        };
-        if takes { other } else { self }
-    }
 }
 
 /// Variables `(x, t)`, objective `t + weight · f(x)`, constraints `g_i(x) + t ≥ 0`.
