@@ -314,3 +314,47 @@ fn compare_defaults_to_every_backend_of_the_build() {
     expected.sort();
     assert_eq!(names, expected);
 }
+
+/// `--no-restore` keeps the backend's own end points: on the narrow problem (every run ends
+/// infeasible) each plain run stays within its budget, each restored one takes more.
+#[test]
+fn no_restore_keeps_the_backends_end_points() {
+    let narrow = example("narrow.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let runs = |extra: &[&str]| {
+        let json = dir.path().join(format!("runs{}.json", extra.len()));
+        let o = hardpoint(
+            &[
+                &["optimize", narrow.to_str().unwrap()],
+                &["--starts", "2", "--max-evals", "300", "--backend", "cobyla"][..],
+                &["--json", json.to_str().unwrap()],
+                extra,
+            ]
+            .concat(),
+        );
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        let mut r: Vec<(u64, u64, f64)> = v["results"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| {
+                let evals = r["evaluations"].as_u64().unwrap();
+                (
+                    r["start"].as_u64().unwrap(),
+                    evals,
+                    r["max_violation"].as_f64().unwrap(),
+                )
+            })
+            .collect();
+        r.sort_by_key(|r| r.0);
+        r
+    };
+    let (restored, plain) = (runs(&[]), runs(&["--no-restore"]));
+    for (r, p) in restored.iter().zip(&plain) {
+        assert_eq!(r.0, p.0);
+        assert!(p.1 <= 300, "a plain run stays in its budget: {p:?}");
+        assert!(r.1 > p.1, "restored {r:?}, plain {p:?}");
+    }
+}
