@@ -4,6 +4,9 @@ use hardpoint_optim::{LocalProblem, MultiStart, Outcome, Problem, Registry, Susp
 use hardpoint_optim::{Optimiser, multistart};
 use std::sync::atomic::AtomicBool;
 
+mod common;
+use common::Toy;
+
 /// x₀ ≥ 2 and x₀ ≤ 1 cannot both hold; min (x₁ − 1)² on [0, 3]². The least largest violation
 /// is 0.5, at x₀ = 1.5, and among those points x₁ = 1 scores best.
 struct Impossible;
@@ -24,27 +27,6 @@ impl LocalProblem for Impossible {
         g[0] = x[0] - 2.0;
         g[1] = 1.0 - x[0];
         (x[1] - 1.0).powi(2)
-    }
-}
-
-/// min (x−1)² + (y−2)²  s.t.  x + y ≤ 2 on [0, 3]²: feasible, optimum (0.5, 1.5).
-struct Toy;
-impl LocalProblem for Toy {
-    fn dim(&self) -> usize {
-        2
-    }
-    fn n_constraints(&self) -> usize {
-        1
-    }
-    fn lower(&self) -> &[f64] {
-        &[0.0, 0.0]
-    }
-    fn upper(&self) -> &[f64] {
-        &[3.0, 3.0]
-    }
-    fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
-        g[0] = 2.0 - x[0] - x[1];
-        (x[0] - 1.0).powi(2) + (x[1] - 2.0).powi(2)
     }
 }
 
