@@ -448,16 +448,17 @@ impl<T: Lane> PoseLanes<T> {
 
     /// Whether every coordinate of every lane is finite (see [`Corner::solve_rack`]: a pose
     /// that is not is degenerate).
+    ///
+    /// TR2 and SPN need no test of their own: the upright frame `(kp, m, n)` that carries WCN
+    /// also gives `m = (TR2 − centre)/r` and SPN, and a coordinate of the frame that is not
+    /// finite makes a coordinate of WCN not finite (its multiplier in `wcn_local` is finite,
+    /// and `0 · ∞` is NaN), while a finite frame (unit vectors) carries SPN's finite local
+    /// coordinates to finite ones. So callers that need neither point let the compiler drop
+    /// SPN's computation.
     #[inline(always)]
     pub fn all_finite(&self) -> bool {
         let s = |p: &V3<T>| p.x + p.y + p.z;
-        let sum = s(&self.lca3)
-            + s(&self.uca3)
-            + s(&self.tr2)
-            + s(&self.wcn)
-            + s(&self.spn)
-            + s(&self.cp)
-            + s(&self.axis);
+        let sum = s(&self.lca3) + s(&self.uca3) + s(&self.wcn) + s(&self.cp) + s(&self.axis);
         sum.all_finite()
     }
 }
@@ -482,13 +483,14 @@ impl Corner {
     pub fn new(hp: &Hardpoints, side: Side, wheel_radius: f64) -> Result<Corner, GeometryError> {
         use Hardpoint::*;
         // Every coordinate finite and within 1 km (beyond it products in the solver and the
-        // characteristics could overflow): one branch-free test on the fast path (`≤` is false
-        // for NaN and infinity), the search for the culprit only when it fails.
-        let within = |x: f64| x.abs() <= MAX_LENGTH;
-        let ok =
-            hp.0.iter()
-                .fold(true, |ok, p| ok & within(p.x) & within(p.y) & within(p.z));
-        if !ok {
+        // characteristics could overflow). The fast path is one test of the sum of all squared
+        // coordinates, false for NaN and infinity, and at most too strict (a sum ≤ 1 km² puts
+        // every coordinate within); the exact test, coordinate by coordinate, only when it
+        // fails.
+        let sum: f64 = hp.0.iter().map(|p| p.x * p.x + p.y * p.y + p.z * p.z).sum();
+        let all_within = sum <= MAX_LENGTH * MAX_LENGTH;
+        if !all_within {
+            let within = |x: f64| x.abs() <= MAX_LENGTH;
             for (h, p) in hp.iter() {
                 if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
                     return Err(GeometryError::NotFinite(h));
@@ -501,7 +503,8 @@ impl Corner {
                 return Err(GeometryError::TooFar(h));
             }
         }
-        if !(wheel_radius.is_finite() && wheel_radius > 0.0 && wheel_radius <= MAX_LENGTH) {
+        // `>` and `≤` are false for NaN, `≤` for infinity.
+        if !(wheel_radius > 0.0 && wheel_radius <= MAX_LENGTH) {
             return Err(GeometryError::WheelRadius(wheel_radius));
         }
         const EPS2: f64 = LENGTH_EPS * LENGTH_EPS;
@@ -546,7 +549,8 @@ impl Corner {
         // 2. Upper arm circle and kingpin sphere.
         let (upper, upper_r2) = arm_circle(hp, Uca1, Uca2, Uca3)?;
         let kingpin = hp[Uca3] - hp[Lca3];
-        let kingpin_len2 = kingpin.norm_squared();
+        // (Lengths squared as the pair test above computes them, which the compiler reuses.)
+        let kingpin_len2 = (hp[Lca3] - hp[Uca3]).norm_squared();
         let kingpin_inv_len = 1.0 / kingpin_len2.sqrt();
         // The in-plane coordinate of LCA3 along e2 (times r_u): zero at a dead point.
         let qy = (hp[Lca3] - upper.centre).dot(&upper.e2);
@@ -574,7 +578,7 @@ impl Corner {
         let steer_arm_inv_radius = 1.0 / steer_arm_radius2.sqrt();
         let m = arm * steer_arm_inv_radius;
         let n = kp.cross(&m);
-        let tie_rod_len2 = (hp[Tr2] - hp[Tr1]).norm_squared();
+        let tie_rod_len2 = (hp[Tr1] - hp[Tr2]).norm_squared();
         // Branch of TR2: the sign of its component along kp × (TR1 − c)⊥.
         let c = hp[Lca3] + kp * steer_arm_offset;
         let v = hp[Tr1] - c;

@@ -251,3 +251,59 @@ fn spin_axis_vertical_to_rounding_is_a_geometry_error() {
         }
     }
 }
+
+/// `Corner::new` tests every coordinate against ±`MAX_LENGTH` with one test of the sum of the
+/// squares first; that sum can exceed 1 km² while every coordinate is within, and such a
+/// corner must still be accepted, while one coordinate just beyond is rejected, naming its
+/// point (the exact test behind the fast one).
+#[test]
+fn the_range_check_is_per_coordinate_behind_its_fast_sum() {
+    use hardpoint_kinematics::solver::MAX_LENGTH;
+    use hardpoint_kinematics::{GeometryError, Hardpoint};
+    // VulpesR moved 9e5 mm forward and outboard: every |coordinate| ≤ 9.03e5 mm, the sum of
+    // the squares ~1.6e13 mm² > 1e12 mm².
+    let mut far = VULPES_CORNER;
+    for p in &mut far {
+        p[0] -= 9e5;
+        p[1] += 9e5 - 2e3;
+    }
+    let sum: f64 = far.iter().flatten().map(|c| c * c).sum();
+    assert!(sum > MAX_LENGTH * MAX_LENGTH);
+    let corner = Corner::new(&Hardpoints::from_arrays(far), Side::Left, 210.0)
+        .expect("every coordinate is within 1 km");
+    let pose = corner.solve(20.0, 0.0, TravelAt::Lca3).expect("it moves");
+    assert!((pose.lca3.z - (VULPES_CORNER[2][2] + 20.0)).abs() < 1e-9);
+    // One coordinate beyond: TooFar, naming the point.
+    let mut beyond = far;
+    beyond[7][0] = -(MAX_LENGTH * (1.0 + 1e-12));
+    assert_eq!(
+        Corner::new(&Hardpoints::from_arrays(beyond), Side::Left, 210.0),
+        Err(GeometryError::TooFar(Hardpoint::Tr2))
+    );
+    // Not finite comes first, also where the sum alone would be NaN or infinite.
+    let mut nan = VULPES_CORNER;
+    nan[4][1] = f64::NAN;
+    nan[2][2] = f64::INFINITY;
+    assert_eq!(
+        Corner::new(&Hardpoints::from_arrays(nan), Side::Left, 210.0),
+        Err(GeometryError::NotFinite(Hardpoint::Lca3))
+    );
+    // The wheel radius: NaN, infinite, zero and beyond 1 km rejected, 1 km accepted.
+    let hp = Hardpoints::from_arrays(VULPES_CORNER);
+    for r in [
+        f64::NAN,
+        f64::INFINITY,
+        0.0,
+        -1.0,
+        MAX_LENGTH * (1.0 + 1e-12),
+    ] {
+        assert!(
+            matches!(
+                Corner::new(&hp, Side::Left, r),
+                Err(GeometryError::WheelRadius(_))
+            ),
+            "{r}"
+        );
+    }
+    assert!(Corner::new(&hp, Side::Left, 210.0).is_ok());
+}
