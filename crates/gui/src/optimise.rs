@@ -90,6 +90,9 @@ pub struct OptimiseState {
     pub max_starts: Option<usize>,
     /// Evaluations per local run (`None`: the backend's default).
     pub max_evals: Option<usize>,
+    /// Least-violation restoration of runs that end infeasible (`MultiStart::restore`; off:
+    /// the backend's own end points, `--no-restore` of the command line).
+    pub restore: bool,
     /// The term whose bell curve is plotted.
     pub selected_term: usize,
     /// Progress of the running (or last) optimisation.
@@ -133,6 +136,7 @@ impl Default for OptimiseState {
             seed: 1,
             max_starts: None,
             max_evals: None,
+            restore: true,
             selected_term: 0,
             ticks: vec![],
             finished: None,
@@ -342,7 +346,7 @@ impl HardpointApp {
             },
             target: None,
             max_evals: o.max_evals,
-            restore: true,
+            restore: o.restore,
         };
         let backend = o.backend.clone();
         let repaint = ctx.clone();
@@ -649,6 +653,10 @@ impl HardpointApp {
                 )
                 .accessible_name("time");
             }
+            ui.checkbox(&mut o.restore, "restore").on_hover_text(
+                "runs that end infeasible get one more run that minimises their largest \
+                 limit violation (off: the backend's own end points)",
+            );
             ui.label("Threads");
             ui.add(egui::DragValue::new(&mut o.threads).range(0..=256))
                 .accessible_name("threads")

@@ -226,3 +226,61 @@ fn open_problem_loads_a_problem_file_through_the_file_dialog() {
     assert_eq!(p.name, "narrow");
     assert_eq!(p, &hardpoint_optim::Problem::load(&file).unwrap());
 }
+
+/// The run bar's "restore" checkbox reaches the multi-start driver: on the narrow problem
+/// (every run ends infeasible) COBYLA's plain runs stay within their evaluation budget, and
+/// with the restoration (the default) each takes more, as `--no-restore` does on the command
+/// line.
+#[test]
+fn the_restore_checkbox_switches_the_least_violation_restoration() {
+    let narrow = hardpoint_optim::Problem::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/vulpes-r/narrow.toml"
+    ))
+    .expect("the narrow problem loads");
+    let mut h = harness();
+    h.run();
+    {
+        let o = &mut h.state_mut().optim;
+        assert!(o.restore, "on by default");
+        o.problem = Some(narrow);
+        o.backend = "cobyla".into();
+        o.max_starts = Some(2);
+        o.max_evals = Some(300);
+        o.threads = 1;
+    }
+    h.run();
+    let run = |h: &mut Harness<'static, HardpointApp>| {
+        h.get_by_label("▶ Run").click();
+        h.step();
+        let t = Instant::now();
+        while (h.state().optim.is_running() || h.state().optim.finished.is_none())
+            && t.elapsed() < Duration::from_secs(120)
+        {
+            std::thread::sleep(Duration::from_millis(20));
+            h.step();
+        }
+        h.run();
+        let f = h.state_mut().optim.finished.take().expect("finished");
+        assert!(f.error.is_none(), "{:?}", f.error);
+        let mut r: Vec<(usize, usize)> = f
+            .outcome
+            .runs
+            .iter()
+            .map(|r| (r.start, r.result.evaluations))
+            .collect();
+        r.sort();
+        r
+    };
+    let restored = run(&mut h);
+    h.get_by_label("restore").click();
+    h.run();
+    assert!(!h.state().optim.restore, "the click switched it off");
+    let plain = run(&mut h);
+    assert_eq!(restored.len(), 2);
+    for (r, p) in restored.iter().zip(&plain) {
+        assert_eq!(r.0, p.0, "the same starts");
+        assert!(p.1 <= 300, "a plain run stays in its budget: {p:?}");
+        assert!(r.1 > p.1, "restored {r:?}, plain {p:?}");
+    }
+}
