@@ -15,6 +15,20 @@ fn harness() -> Harness<'static, HardpointApp> {
         .build_ui_state(|ui, app: &mut HardpointApp| app.show(ui), app)
 }
 
+/// Clicks Run and steps the app until the optimisation has finished (at most two minutes).
+fn run_to_end(h: &mut Harness<'static, HardpointApp>) {
+    h.get_by_label("▶ Run").click();
+    h.step();
+    let t = Instant::now();
+    while (h.state().optim.is_running() || h.state().optim.finished.is_none())
+        && t.elapsed() < Duration::from_secs(120)
+    {
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+}
+
 #[test]
 fn optimise_view_loads_the_bundled_wide_problem_with_its_tables() {
     let mut h = harness();
@@ -49,16 +63,7 @@ fn a_short_optimisation_fills_the_results_and_selecting_a_row_loads_it() {
     }
     // The run bar's layout changed (a starts field instead of the time): draw it first.
     h.run();
-    h.get_by_label("▶ Run").click();
-    h.step();
-    let t = Instant::now();
-    while (h.state().optim.is_running() || h.state().optim.finished.is_none())
-        && t.elapsed() < Duration::from_secs(120)
-    {
-        std::thread::sleep(Duration::from_millis(20));
-        h.step();
-    }
-    h.run();
+    run_to_end(&mut h);
     let f = h.state().optim.finished.clone().expect("finished");
     assert!(f.error.is_none(), "{:?}", f.error);
     assert_eq!(f.outcome.runs.len(), 4);
@@ -103,15 +108,7 @@ fn exports_write_csv_json_and_the_best_toml() {
     }
     // The run bar's layout changed (a starts field instead of the time): draw it first.
     h.run();
-    h.get_by_label("▶ Run").click();
-    let t = Instant::now();
-    while (h.state().optim.is_running() || h.state().optim.finished.is_none())
-        && t.elapsed() < Duration::from_secs(120)
-    {
-        std::thread::sleep(Duration::from_millis(20));
-        h.step();
-    }
-    h.run();
+    run_to_end(&mut h);
     for b in ["CSV", "JSON", "best TOML"] {
         h.get_by_label(b).click();
         h.run();
@@ -150,16 +147,7 @@ fn an_infeasible_problem_says_which_limits_the_closest_design_misses() {
         o.threads = 1;
     }
     h.run();
-    h.get_by_label("▶ Run").click();
-    h.step();
-    let t = Instant::now();
-    while (h.state().optim.is_running() || h.state().optim.finished.is_none())
-        && t.elapsed() < Duration::from_secs(120)
-    {
-        std::thread::sleep(Duration::from_millis(20));
-        h.step();
-    }
-    h.run();
+    run_to_end(&mut h);
     let f = h.state().optim.finished.clone().unwrap();
     assert!(f.outcome.runs.iter().all(|r| !r.feasible));
     h.get_by_label_contains("no run is feasible");
@@ -251,16 +239,7 @@ fn the_restore_checkbox_switches_the_least_violation_restoration() {
     }
     h.run();
     let run = |h: &mut Harness<'static, HardpointApp>| {
-        h.get_by_label("▶ Run").click();
-        h.step();
-        let t = Instant::now();
-        while (h.state().optim.is_running() || h.state().optim.finished.is_none())
-            && t.elapsed() < Duration::from_secs(120)
-        {
-            std::thread::sleep(Duration::from_millis(20));
-            h.step();
-        }
-        h.run();
+        run_to_end(h);
         let f = h.state_mut().optim.finished.take().expect("finished");
         assert!(f.error.is_none(), "{:?}", f.error);
         let mut r: Vec<(usize, usize)> = f
