@@ -258,7 +258,8 @@ pub enum GeometryError {
     /// The corner does not assemble, or assembles at a dead point, in the reference position.
     #[error("the corner does not assemble at the reference position: {0}")]
     Reference(&'static str),
-    /// A hardpoint lies further than [`MAX_LENGTH`] from the origin.
+    /// A coordinate of a hardpoint is beyond ±[`MAX_LENGTH`] (so the point lies further than
+    /// that from the origin).
     #[error("{0} lies more than 1e6 mm (1 km) from the origin")]
     TooFar(Hardpoint),
     /// The wheel radius is not positive.
