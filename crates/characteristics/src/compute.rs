@@ -620,33 +620,44 @@ impl Context {
         let dot_yg = |v: &V3<T>| v.y * nz - v.z * ny;
         let deg = c(DEGREES);
 
-        let camber = if g.has(Groups::CAMBER) {
-            -math::asin(dot_n(&a)) * deg
-        } else {
-            zero
-        };
-        let camber_body = if g.has(Groups::CAMBER_BODY) {
-            -math::asin(a.z) * deg
-        } else {
-            zero
-        };
+        // Camber and body camber are arcsines, caster and kingpin arctangents: each two in
+        // one call where both are needed (on one lane, `T = f64`, the two then share the
+        // lanes of one two-lane call; bit for bit two calls).
+        let (asin_camber, asin_body) = both(
+            (g.has(Groups::CAMBER), g.has(Groups::CAMBER_BODY)),
+            || dot_n(&a),
+            || a.z,
+            math::asin,
+            math::asin_both,
+            zero,
+        );
+        let camber = -asin_camber * deg;
+        let camber_body = -asin_body * deg;
         let toe = if g.has(Groups::TOE) {
             let a_yg = dot_yg(&a);
-            angle_lanes(a.x, a_yg, a.x / a_yg)
+            angle_lanes(a.x, a_yg, math::atan(a.x / a_yg))
         } else {
             zero
         };
         let k = uca3 - lca3;
         let k_n = dot_n(&k);
         let inv_kn = c(1.0) / k_n;
+        let k_y = dot_yg(&k);
+        let (atan_caster, atan_kingpin) = both(
+            (g.has(Groups::CASTER), g.has(Groups::KINGPIN)),
+            || -k.x * inv_kn,
+            || -k_y * inv_kn,
+            math::atan,
+            math::atan_both,
+            zero,
+        );
         let caster = if g.has(Groups::CASTER) {
-            angle_lanes(-k.x, k_n, -k.x * inv_kn)
+            angle_lanes(-k.x, k_n, atan_caster)
         } else {
             zero
         };
         let kingpin = if g.has(Groups::KINGPIN) {
-            let k_y = dot_yg(&k);
-            angle_lanes(-k_y, k_n, -k_y * inv_kn)
+            angle_lanes(-k_y, k_n, atan_kingpin)
         } else {
             zero
         };
@@ -1135,12 +1146,12 @@ struct Anti<T> {
 /// `180/π`, as `f64::to_degrees` multiplies by it.
 const DEGREES: f64 = 57.295_779_513_082_32;
 
-/// `atan2(y, x)` in degrees in every lane, given `ratio = y / x` (or `y · (1/x)`): for the small
-/// angles of suspension geometry (0 < |y| < x) `atan(ratio)` (within an ulp of
-/// `atan2`), elsewhere `atan2` itself.
+/// `atan2(y, x)` in degrees in every lane, given `atan_ratio = atan(y / x)` (or of
+/// `y · (1/x)`, by [`math::atan`]): for the small angles of suspension geometry (0 < |y| < x)
+/// `atan_ratio` (within an ulp of `atan2`), elsewhere `atan2` itself.
 #[inline(always)]
-fn angle_lanes<T: Lane>(y: T, x: T, ratio: T) -> T {
-    let fast = math::atan(ratio) * T::splat(DEGREES);
+fn angle_lanes<T: Lane>(y: T, x: T, atan_ratio: T) -> T {
+    let fast = atan_ratio * T::splat(DEGREES);
     if T::splat(0.0).all_lt(x) && y.abs().all_lt(x) {
         return fast;
     }
@@ -1152,6 +1163,25 @@ fn angle_lanes<T: Lane>(y: T, x: T, ratio: T) -> T {
             y.atan2(x) * DEGREES
         }
     })
+}
+
+/// `(f(a()), f(b()))` of the arguments that are `needed` (`zero` for the others), computed
+/// with `f_both` when both are.
+#[inline(always)]
+fn both<T: Lane>(
+    needed: (bool, bool),
+    a: impl FnOnce() -> T,
+    b: impl FnOnce() -> T,
+    f: impl Fn(T) -> T,
+    f_both: impl FnOnce(T, T) -> (T, T),
+    zero: T,
+) -> (T, T) {
+    match needed {
+        (true, true) => f_both(a(), b()),
+        (true, false) => (f(a()), zero),
+        (false, true) => (zero, f(b())),
+        (false, false) => (zero, zero),
+    }
 }
 
 /// The planes of the lower (LCA1, LCA2, LCA3) and upper (UCA1, UCA2, UCA3) arms in every

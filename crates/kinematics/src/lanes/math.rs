@@ -27,7 +27,7 @@
 //! assert_eq!(math::exp(0.0), 1.0);
 //! ```
 
-use super::Lane;
+use super::{F64x2, Lane};
 
 /// `Σ c[k] u^(n−1−k)` by Horner's rule (`c` highest degree first).
 #[inline(always)]
@@ -140,6 +140,42 @@ pub fn asin<T: Lane>(x: T) -> T {
     within(x, fast, -SMALL, SMALL, |x| libm::asin(x.clamp(-1.0, 1.0)))
 }
 
+/// `(f(a), f(b))` for one of this module's functions, given as its one-lane form `one` and its
+/// two-lane form `two`: on one lane (`T = f64`) the two arguments share the lanes of one
+/// `F64x2` call, on two lanes they are two calls. Either way each result is bit for bit
+/// `one(a)`, `one(b)`: a lane's result depends on that lane's argument alone.
+#[inline(always)]
+fn both<T: Lane>(a: T, b: T, one: impl Fn(T) -> T, two: impl Fn(F64x2) -> F64x2) -> (T, T) {
+    if T::LANES == 1 {
+        let r = two(F64x2::new([a.get(0), b.get(0)]));
+        (T::splat(r.get(0)), T::splat(r.get(1)))
+    } else {
+        (one(a), one(b))
+    }
+}
+
+/// `(atan(a), atan(b))` ([`atan`]): for one lane, both in the two lanes of one call.
+///
+/// ```
+/// use hardpoint_kinematics::lanes::math;
+/// assert_eq!(math::atan_both(0.1, 2.0), (math::atan(0.1), math::atan(2.0)));
+/// ```
+#[inline(always)]
+pub fn atan_both<T: Lane>(a: T, b: T) -> (T, T) {
+    both(a, b, atan, atan)
+}
+
+/// `(asin(a), asin(b))` ([`asin`]): for one lane, both in the two lanes of one call.
+///
+/// ```
+/// use hardpoint_kinematics::lanes::math;
+/// assert_eq!(math::asin_both(0.1, -0.9), (math::asin(0.1), math::asin(-0.9)));
+/// ```
+#[inline(always)]
+pub fn asin_both<T: Lane>(a: T, b: T) -> (T, T) {
+    both(a, b, asin, asin)
+}
+
 /// `exp(x)` in every lane.
 ///
 /// For −708 < x < 709: `x = n ln 2 + r` with `|r| ≤ ln 2 / 2` (Cody and Waite's two-part
@@ -174,7 +210,6 @@ pub fn exp<T: Lane>(x: T) -> T {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lanes::F64x2;
 
     /// Distance in units in the last place (both finite, same sign or zero).
     fn ulps(a: f64, b: f64) -> u64 {
@@ -256,6 +291,45 @@ mod tests {
             (-1e-9, 1e-9),
         ] {
             check(exp, exp, libm::exp, lo, hi, 5);
+        }
+    }
+
+    #[test]
+    fn the_both_forms_are_two_calls_bit_for_bit() {
+        // Arguments of both ranges (the polynomial's and libm's) and the special values, in
+        // every combination of the two lanes.
+        let xs = [
+            0.0,
+            -0.0,
+            0.1,
+            -0.34,
+            0.35,
+            0.9,
+            -1.0,
+            1.5,
+            -40.0,
+            f64::NAN,
+            f64::INFINITY,
+        ];
+        let bits = |(a, b): (f64, f64)| (a.to_bits(), b.to_bits());
+        for a in xs {
+            for b in xs {
+                assert_eq!(
+                    bits(atan_both(a, b)),
+                    bits((atan(a), atan(b))),
+                    "atan {a} {b}"
+                );
+                assert_eq!(
+                    bits(asin_both(a, b)),
+                    bits((asin(a), asin(b))),
+                    "asin {a} {b}"
+                );
+                let (pa, pb) = (F64x2::new([a, b]), F64x2::new([b, a]));
+                let (ra, rb) = atan_both(pa, pb);
+                assert_eq!(bits((ra.get(1), rb.get(0))), bits((atan(b), atan(b))));
+                let (ra, rb) = asin_both(pa, pb);
+                assert_eq!(bits((ra.get(0), rb.get(1))), bits((asin(a), asin(a))));
+            }
         }
     }
 
