@@ -764,9 +764,6 @@ impl Context {
             wheelbase: c(self.wheelbase_sign) * (cp.x - c(self.reference_cp.x)),
             wc_travel: wcn.z - c(self.reference_wcn_z),
             lca3_travel: lca3.z - c(self.reference_lca3_z),
-            cp,
-            ny,
-            nz,
             rc,
             fv,
             sv,
@@ -1035,9 +1032,6 @@ struct Raw<T> {
     wheelbase: T,
     wc_travel: T,
     lca3_travel: T,
-    cp: V3<T>,
-    ny: T,
-    nz: T,
     rc: Dehomogenised<T>,
     fv: Dehomogenised<T>,
     sv: Dehomogenised<T>,
@@ -1078,9 +1072,8 @@ impl<T: Lane> Raw<T> {
     #[inline(always)]
     fn all_finite(&self, ctx: &Context) -> bool {
         // Every value `finish` reads is in the sum, so the sum is finite only if they all
-        // are (a NaN or infinity makes it NaN or infinite), and the values `finish` derives
-        // from them are bounded. Points at infinity or near-vertical side-view lines: the
-        // full check decides.
+        // are (a NaN or infinity makes it NaN or infinite). Points at infinity or
+        // near-vertical side-view lines: the full check decides.
         let flags =
             self.rc.all_finite && self.fv.all_finite && self.sv.all_finite && self.drive.all_ok;
         let sum = self.camber
@@ -1095,17 +1088,12 @@ impl<T: Lane> Raw<T> {
             + self.wheelbase
             + self.wc_travel
             + self.lca3_travel
-            + self.cp.x
-            + self.cp.y
-            + self.cp.z
-            + self.ny
-            + self.nz
             + self.rc.x
-            + self.rc.y
-            + self.fv.x
-            + self.fv.y
-            + self.sv.x
-            + self.sv.y
+            + self.rc_height
+            + self.fv_length
+            + self.fv_height
+            + self.sv_length
+            + self.sv_height
             + self.drive.value
             + self.brake.value
             + T::splat(ctx.constants_sum);
@@ -1152,12 +1140,13 @@ const DEGREES: f64 = 57.295_779_513_082_32;
 #[inline(always)]
 fn angle_lanes<T: Lane>(y: T, x: T, atan_ratio: T) -> T {
     let fast = atan_ratio * T::splat(DEGREES);
-    if T::splat(0.0).all_lt(x) && y.abs().all_lt(x) {
+    // |y| < x implies 0 ≤ |y| < x (and is false for NaN): one comparison.
+    if y.abs().all_lt(x) {
         return fast;
     }
     T::from_fn(|i| {
         let (y, x) = (y.get(i), x.get(i));
-        if x > 0.0 && y.abs() < x {
+        if y.abs() < x {
             fast.get(i)
         } else {
             y.atan2(x) * DEGREES
@@ -1242,9 +1231,11 @@ impl<T: Lane> Dehomogenised<T> {
     #[inline(always)]
     fn new(h: &V3<T>) -> Self {
         let inv = T::splat(1.0) / h.z;
-        // |h_z| > ε max(|h_x|, |h_y|) in every lane (false for NaN, zeros: then lane by lane).
+        // |h_z| > ε (|h_x| + |h_y|) in every lane: one comparison, sufficient for the test of
+        // `get`, |h_z| > ε max(|h_x|, |h_y|) (false for NaN, zeros: then `get` decides lane by
+        // lane).
         let (az, eps) = (h.z.abs(), T::splat(PARALLEL_EPS));
-        let all_finite = (eps * h.x.abs()).all_lt(az) && (eps * h.y.abs()).all_lt(az);
+        let all_finite = (eps * (h.x.abs() + h.y.abs())).all_lt(az);
         Dehomogenised {
             h: *h,
             x: h.x * inv,
