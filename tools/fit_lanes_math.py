@@ -4,8 +4,8 @@
     pip install mpmath && python3 tools/fit_lanes_math.py
 
 Fits, with 50-digit arithmetic (mpmath's Chebyshev interpolation, near minimax):
-  ATAN: Q(u) = (atan(sqrt u)/sqrt u - 1)/u on 0 <= u <= 0.35^2, degree 9   (atan x = x + x u Q(u))
-  ASIN: Q(u) = (asin(sqrt u)/sqrt u - 1)/u on 0 <= u <= 0.35^2, degree 9   (asin x = x + x u Q(u))
+  ATAN: Q(u) = (atan(sqrt u)/sqrt u - 1)/u on 0 <= u <= 0.3^2,  degree 8   (atan x = x + x u Q(u))
+  ASIN: Q(u) = (asin(sqrt u)/sqrt u - 1)/u on 0 <= u <= 0.3^2,  degree 8   (asin x = x + x u Q(u))
   EXP:  E(r) = (exp(r) - 1 - r)/r^2   on |r| <= ln 2 / 2,      degree 10  (exp r = 1 + (r + r^2 E(r)))
 and prints them highest degree first, then the worst error in ulp of the double-precision
 evaluation (the same operations, in the same order, as math.rs) against the exact function on
@@ -55,12 +55,12 @@ def ulps(y, exact):
 
 
 def main():
-    small = 0.35
+    small = 0.3
     ln2_hi = float.fromhex("0x1.62e42fee00000p-1")
     ln2_lo = float.fromhex("0x1.a39ef35793c76p-33")
     fits = {
-        "ATAN": [float(c) for c in mp.chebyfit(q_atan, [0, small**2], 10)],
-        "ASIN": [float(c) for c in mp.chebyfit(q_asin, [0, small**2], 10)],
+        "ATAN": [float(c) for c in mp.chebyfit(q_atan, [0, small**2], 9)],
+        "ASIN": [float(c) for c in mp.chebyfit(q_asin, [0, small**2], 9)],
         "EXP": [float(c) for c in mp.chebyfit(e_exp, [-math.log(2) / 2, math.log(2) / 2], 11)],
     }
     for name, c in fits.items():

@@ -7,7 +7,7 @@
 //!
 //! The coefficients are Chebyshev fits in 50-digit arithmetic, made (and checked) by
 //! `tools/fit_lanes_math.py`. Accuracy against the exact function on 50,000 random
-//! arguments of each fast range: `atan` ≤ 0.57 ulp, `asin` ≤ 0.54 ulp, `exp` ≤ 0.92 ulp;
+//! arguments of each fast range: `atan` ≤ 0.59 ulp, `asin` ≤ 0.53 ulp, `exp` ≤ 0.92 ulp;
 //! `libm`'s functions, which the other arguments take, are within 1 ulp. The unit tests
 //! check every function against `libm` to within 2 ulp (both are within 1 ulp of the exact
 //! value) on random arguments of both ranges, lane against lane, and the special values
@@ -39,35 +39,35 @@ fn horner<T: Lane, const N: usize>(u: T, c: &[f64; N]) -> T {
     p
 }
 
-/// Where `atan` and `asin` use their polynomials: `|x| < 0.35` (19.3° and 20.5°).
-const SMALL: f64 = 0.35;
+/// Where `atan` and `asin` use their polynomials: `|x| < 0.3` (16.7° and 17.5°, beyond the
+/// camber, caster, kingpin and toe angles of a suspension outside full steering lock; a
+/// narrower range than 0.35 takes a polynomial of one degree less for the same accuracy).
+const SMALL: f64 = 0.3;
 
-/// `Q(u) ≈ (atan(√u)/√u − 1)/u` on `0 ≤ u ≤ 0.35²`, a Chebyshev fit of degree 9.
-const ATAN: [f64; 10] = [
-    0.027862817981693554,
-    -0.0480131552252986,
-    0.058192489527350046,
-    -0.06661338270442817,
-    0.07692026047044884,
-    -0.09090899967601614,
-    0.1111111094062979,
-    -0.14285714284091458,
-    0.19999999999993992,
-    -0.3333333333333333,
+/// `Q(u) ≈ (atan(√u)/√u − 1)/u` on `0 ≤ u ≤ 0.3²`, a Chebyshev fit of degree 8.
+const ATAN: [f64; 9] = [
+    -0.03690130131984506,
+    0.056351278743875445,
+    -0.06644941514360353,
+    0.07691178390007075,
+    -0.09090874345256149,
+    0.11111110507883436,
+    -0.14285714280452125,
+    0.19999999999982285,
+    -0.33333333333333326,
 ];
 
-/// `Q(u) ≈ (asin(√u)/√u − 1)/u` on `0 ≤ u ≤ 0.35²`, a Chebyshev fit of degree 9.
-const ASIN: [f64; 10] = [
-    0.014670326659077557,
-    0.007952509012627548,
-    0.011825738526241187,
-    0.013940286378705613,
-    0.017354112776237277,
-    0.02237211429977833,
-    0.030381945295545568,
-    0.04464285713466939,
-    0.07500000000003047,
-    0.16666666666666666,
+/// `Q(u) ≈ (asin(√u)/√u − 1)/u` on `0 ≤ u ≤ 0.3²`, a Chebyshev fit of degree 8.
+const ASIN: [f64; 9] = [
+    0.013988190707194629,
+    0.010788734006526744,
+    0.014036601427739468,
+    0.017348885720865896,
+    0.02237228137397283,
+    0.030381942288087896,
+    0.04464285716184974,
+    0.07499999999993574,
+    0.1666666666666667,
 ];
 
 /// `E(r) ≈ (exp(r) − 1 − r)/r²` on `|r| ≤ ln 2 / 2`, a Chebyshev fit of degree 10.
@@ -264,20 +264,20 @@ mod tests {
 
     #[test]
     fn atan_within_two_ulp_of_libm_in_both_ranges_and_lane_independent() {
-        for (lo, hi) in [(-0.35, 0.35), (-1e-3, 1e-3), (-40.0, 40.0), (0.3, 0.4)] {
+        for (lo, hi) in [(-0.3, 0.3), (-1e-3, 1e-3), (-40.0, 40.0), (0.25, 0.35)] {
             check(atan, atan, libm::atan, lo, hi, 1);
         }
         // Mostly within one ulp of fdlibm: the polynomial is not a different function.
-        let worst = check(atan, atan, libm::atan, -0.35, 0.35, 2);
+        let worst = check(atan, atan, libm::atan, -0.3, 0.3, 2);
         assert!(worst <= 1, "{worst}");
     }
 
     #[test]
     fn asin_within_two_ulp_of_libm_in_both_ranges_and_lane_independent() {
-        for (lo, hi) in [(-0.35, 0.35), (-1e-3, 1e-3), (-1.0, 1.0), (0.3, 0.4)] {
+        for (lo, hi) in [(-0.3, 0.3), (-1e-3, 1e-3), (-1.0, 1.0), (0.25, 0.35)] {
             check(asin, asin, libm::asin, lo, hi, 3);
         }
-        let worst = check(asin, asin, libm::asin, -0.35, 0.35, 4);
+        let worst = check(asin, asin, libm::asin, -0.3, 0.3, 4);
         assert!(worst <= 1, "{worst}");
     }
 
@@ -302,7 +302,8 @@ mod tests {
             0.0,
             -0.0,
             0.1,
-            -0.34,
+            -0.29,
+            0.3,
             0.35,
             0.9,
             -1.0,
