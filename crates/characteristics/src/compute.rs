@@ -140,17 +140,18 @@ pub struct Context {
     brake_factor: Option<f64>,
     /// `+1` front, `−1` rear: the sign of the wheelbase change.
     wheelbase_sign: f64,
-    /// LCA1, LCA2, UCA1, UCA2 (corner frame).
+    /// LCA1, LCA2 − LCA1, UCA1, UCA2 − UCA1 (corner frame): the arm planes' pivots and axes.
     pivots: [Point; 4],
     reference_cp: Point,
     reference_wcn_z: f64,
     reference_lca3_z: f64,
     /// Free radii and wheel-centre-plane distances of LCA3, UCA3, TR2: constants of the rigid
-    /// upright, so they are computed once, at the reference.
+    /// upright, so they are computed once, at the reference. Always finite: the reference
+    /// points are finite and within ±1 km ([`Corner::new`]) and the spin axis is a unit
+    /// vector (WCN and SPN are apart), so neither the cross product nor the dot product can
+    /// overflow.
     free: [f64; 3],
     depth: [f64; 3],
-    /// The sum of `free` and `depth` (finite when they all are).
-    constants_sum: f64,
     /// The reference pose, prepared.
     reference: PoseData,
 }
@@ -247,11 +248,12 @@ impl Context {
     #[inline]
     pub fn new(corner: &Corner, axle: Axle, vehicle: &Vehicle) -> Self {
         let hp = corner.reference();
+        // Each arm's first pivot and its pivot axis, which every pose's arm plane contains.
         let pivots = [
             hp[Hardpoint::Lca1],
-            hp[Hardpoint::Lca2],
+            hp[Hardpoint::Lca2] - hp[Hardpoint::Lca1],
             hp[Hardpoint::Uca1],
-            hp[Hardpoint::Uca2],
+            hp[Hardpoint::Uca2] - hp[Hardpoint::Uca1],
         ];
         let r = corner.reference_pose();
         let a = r.axis;
@@ -274,7 +276,6 @@ impl Context {
             reference_lca3_z: r.lca3.z,
             free: [free(0), free(1), free(2)],
             depth: [depth(0), depth(1), depth(2)],
-            constants_sum: free(0) + free(1) + free(2) + depth(0) + depth(1) + depth(2),
             reference: PoseData {
                 pose: r,
                 planes: PlaneLanes::new(&pivots, &V3::splat(&r.lca3), &V3::splat(&r.uca3)),
@@ -333,7 +334,7 @@ impl Context {
         let pair = self.eval_lanes(Mode::Roll, &wheels, Opposite::Swap, Groups::ALL);
         let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
         let single = self.eval_lanes(Mode::Roll, &r, Opposite::Same, Groups::ALL);
-        if !(pair.all_finite(self) && single.all_finite(self)) {
+        if !(pair.all_finite() && single.all_finite()) {
             // Some value may not be finite: the full check, in the order of the positions.
             self.finish(&pair, 0).check(-travel, 0.0)?;
             self.finish(&single, 0).check(0.0, 0.0)?;
@@ -453,7 +454,7 @@ impl Context {
         let lanes = pair_lanes(corner, travel, rack)?;
         let wheels = WheelLanes::of_poses(&self.pivots, &lanes, true);
         let raw = self.eval_lanes(mode, &wheels, Opposite::Swap, Groups::ALL);
-        if !raw.all_finite(self) {
+        if !raw.all_finite() {
             return None;
         }
         Some([
@@ -1070,9 +1071,10 @@ impl<T: Lane> Raw<T> {
     /// [`Characteristics::check`] would pass for each (a cheap test in the lanes; `false`
     /// means "check each field", not "some field is not finite").
     #[inline(always)]
-    fn all_finite(&self, ctx: &Context) -> bool {
-        // Every value `finish` reads is in the sum, so the sum is finite only if they all
-        // are (a NaN or infinity makes it NaN or infinite). Points at infinity or
+    fn all_finite(&self) -> bool {
+        // Every value `finish` reads is in the sum but the corner's constants, which are
+        // always finite (`Context::free`), so the sum is finite only if they all are (a NaN or
+        // infinity makes it NaN or infinite). Points at infinity or
         // near-vertical side-view lines: the full check decides.
         let flags =
             self.rc.all_finite && self.fv.all_finite && self.sv.all_finite && self.drive.all_ok;
@@ -1095,8 +1097,7 @@ impl<T: Lane> Raw<T> {
             + self.sv_length
             + self.sv_height
             + self.drive.value
-            + self.brake.value
-            + T::splat(ctx.constants_sum);
+            + self.brake.value;
         flags && self.brake.all_ok && sum.all_finite()
     }
 }
@@ -1182,18 +1183,19 @@ struct PlaneLanes<T> {
 }
 
 impl<T: Lane> PlaneLanes<T> {
-    /// The arm planes of a pose with ball joints `lca3`, `uca3` and the inner pivots
-    /// `[LCA1, LCA2, UCA1, UCA2]`.
+    /// The arm planes of a pose with ball joints `lca3`, `uca3`, given the inner pivots as
+    /// `[LCA1, LCA2 − LCA1, UCA1, UCA2 − UCA1]` (the pivot axes are the same in every pose,
+    /// so they are subtracted once per corner; the same bits as per pose).
     #[inline(always)]
     fn new(pivots: &[Point; 4], lca3: &V3<T>, uca3: &V3<T>) -> Self {
-        let [l1, l2, u1, u2] = pivots.map(|p| V3::<T>::splat(&p));
-        let plane = |a: &V3<T>, b: &V3<T>, c: &V3<T>| {
-            let n = (*b - *a).cross(&(*c - *a));
+        let [l1, l_axis, u1, u_axis] = pivots.map(|p| V3::<T>::splat(&p));
+        let plane = |a: &V3<T>, axis: &V3<T>, c: &V3<T>| {
+            let n = axis.cross(&(*c - *a));
             (n, n.dot(a))
         };
         PlaneLanes {
-            lower: plane(&l1, &l2, lca3),
-            upper: plane(&u1, &u2, uca3),
+            lower: plane(&l1, &l_axis, lca3),
+            upper: plane(&u1, &u_axis, uca3),
         }
     }
 

@@ -378,11 +378,12 @@ pub struct Corner {
     /// |TR2 − TR1|² at the reference.
     tie_rod_len2: f64,
     tie_rod_sign: f64,
-    /// WCN and SPN in the upright frame (kingpin, steering arm, normal) relative to LCA3.
+    /// WCN in the upright frame (kingpin, steering arm, normal) relative to LCA3.
     wcn_local: Point,
-    spn_local: Point,
     /// The unit spin axis (SPN → WCN) in the upright frame.
     spin_local: Point,
+    /// |WCN − SPN|: SPN is WCN less this times the unit spin axis.
+    spin_len: f64,
     /// The unit spin axis of the reference pose.
     reference_axis: Point,
 }
@@ -450,12 +451,11 @@ impl<T: Lane> PoseLanes<T> {
     /// Whether every coordinate of every lane is finite (see [`Corner::solve_rack`]: a pose
     /// that is not is degenerate).
     ///
-    /// TR2 and SPN need no test of their own: the upright frame `(kp, m, n)` that carries WCN
-    /// also gives `m = (TR2 − centre)/r` and SPN, and a coordinate of the frame that is not
-    /// finite makes a coordinate of WCN not finite (its multiplier in `wcn_local` is finite,
-    /// and `0 · ∞` is NaN), while a finite frame (unit vectors) carries SPN's finite local
-    /// coordinates to finite ones. So callers that need neither point let the compiler drop
-    /// SPN's computation.
+    /// TR2 and SPN need no test of their own. The upright frame `(kp, m, n)` that carries WCN
+    /// also gives `m = (TR2 − centre)/r`, and a coordinate of the frame that is not finite
+    /// makes a coordinate of WCN not finite (its multiplier in `wcn_local` is finite, and
+    /// `0 · ∞` is NaN); SPN is WCN less the (tested) unit axis times a finite length. So
+    /// callers that need neither point let the compiler drop SPN's computation.
     #[inline(always)]
     pub fn all_finite(&self) -> bool {
         let s = |p: &V3<T>| p.x + p.y + p.z;
@@ -600,7 +600,8 @@ impl Corner {
         }
 
         let spin = hp[Wcn] - hp[Spn];
-        let spin_inv_len = 1.0 / spin.norm();
+        let spin_len = spin.norm();
+        let spin_inv_len = 1.0 / spin_len;
         // As `contact_patch` computes it, so that the reference pose is reproducible.
         let reference_axis = spin / spin.norm();
         let reference_cp = contact_patch_axis(&hp[Wcn], &reference_axis, wheel_radius);
@@ -631,8 +632,8 @@ impl Corner {
             tie_rod_len2,
             tie_rod_sign: sign(y_ref),
             wcn_local: local_coords(&(hp[Wcn] - hp[Lca3]), &kp, &m, &n),
-            spn_local: local_coords(&(hp[Spn] - hp[Lca3]), &kp, &m, &n),
             spin_local: local_coords(&spin, &kp, &m, &n) * spin_inv_len,
+            spin_len,
             reference_axis,
         })
     }
@@ -873,8 +874,8 @@ impl Corner {
         // 4. Upright frame carries WCN, SPN and the spin axis.
         let n = kp.cross(&m);
         let wcn = lca3 + carry(&kp, &m, &n, &self.wcn_local);
-        let spn = lca3 + carry(&kp, &m, &n, &self.spn_local);
         let axis = carry(&kp, &m, &n, &self.spin_local);
+        let spn = wcn - axis.scale(c(self.spin_len));
         // Contact patch: d = −ẑ + (ẑ·a) a, |d| = sqrt(a_x² + a_y²) (see `contact_patch_axis`).
         let h2 = axis.x * axis.x + axis.y * axis.y;
         let d = V3::new(axis.z * axis.x, axis.z * axis.y, -h2);
