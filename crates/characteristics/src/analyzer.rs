@@ -124,14 +124,20 @@ impl Analyzer {
             // Both wheels in one two-lane solve (each is the other's opposite); the general
             // path below only for the reference and for errors.
             let rack = self.corner.rack_outboard(steer);
-            let fast = self.context.mirror_pair_lca3(
+            let mut this = None;
+            self.context.mirror_pair_lca3(
                 &self.corner,
                 mode,
                 [travel, other_travel],
                 [rack, -rack],
+                |k, p| {
+                    if k == 0 {
+                        this = Some(Position::solved(travel, steer, p));
+                    }
+                },
             );
-            if let Some([this, _]) = fast {
-                return Ok(Position::solved(travel, steer, this));
+            if let Some(this) = this {
+                return Ok(this);
             }
         }
         // Results borrowed where they were made: each `?` on a pose would copy it.
@@ -241,17 +247,18 @@ impl Analyzer {
         let mut out = Vec::with_capacity(n);
         out.resize_with(n, || placeholder(steer));
         for (i, &t) in travels[..n / 2].iter().enumerate() {
-            let Some(pair) =
-                self.context
-                    .mirror_pair_lca3(&self.corner, Mode::Roll, [t, -t], [rack, rack])
-            else {
+            let (travel, index) = ([t, -t], [i, n - 1 - i]);
+            let solved = self.context.mirror_pair_lca3(
+                &self.corner,
+                Mode::Roll,
+                travel,
+                [rack, rack],
+                |k, p| out[index[k]] = Ok(Position::solved(travel[k], steer, p)),
+            );
+            if !solved {
                 out[i] = single(t);
                 out[n - 1 - i] = single(-t);
-                continue;
-            };
-            let [this, mirror] = pair;
-            out[i] = Ok(Position::solved(t, steer, this));
-            out[n - 1 - i] = Ok(Position::solved(-t, steer, mirror));
+            }
         }
         if n % 2 == 1 {
             out[n / 2] = single(travels[n / 2]);
@@ -372,18 +379,19 @@ impl Analyzer {
                 done[jj * n + ii] = true;
                 let (t1, s1) = (travels[ii], steers[jj]);
                 let rack = [self.corner.rack_outboard(s), self.corner.rack_outboard(s1)];
-                match self
-                    .context
-                    .mirror_pair_lca3(&self.corner, mode, [t, t1], rack)
-                {
-                    Some([this, mirror]) => {
-                        out[j][i] = Ok(Position::solved(t, s, this));
-                        out[jj][ii] = Ok(Position::solved(t1, s1, mirror));
-                    }
-                    None => {
-                        out[j][i] = self.position(t, s, mode, at);
-                        out[jj][ii] = self.position(t1, s1, mode, at);
-                    }
+                let solved =
+                    self.context
+                        .mirror_pair_lca3(&self.corner, mode, [t, t1], rack, |k, p| {
+                            let (row, col, t, s) = if k == 0 {
+                                (j, i, t, s)
+                            } else {
+                                (jj, ii, t1, s1)
+                            };
+                            out[row][col] = Ok(Position::solved(t, s, p));
+                        });
+                if !solved {
+                    out[j][i] = self.position(t, s, mode, at);
+                    out[jj][ii] = self.position(t1, s1, mode, at);
                 }
             }
         }

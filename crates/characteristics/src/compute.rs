@@ -437,12 +437,14 @@ impl Context {
     /// solve: lane `k` is the wheel at LCA3 travel `travel[k]` and corner-frame rack
     /// `rack[k]`, and its opposite is the other lane (the caller guarantees it: in roll
     /// `travel[1] == −travel[0]`, in bump `travel[1] == travel[0]`, and `rack[1] == −rack[0]`
-    /// up to the sign of zero). `[(pose, opposite pose, characteristics)]` of both, bit for
-    /// bit what the general path gives — each wheel and its opposite solved alone,
-    /// [`Context::characteristics`] of the two (tests/roll3.rs) — with the opposite pose of
-    /// lane `k` labelled with rack `−rack[k]`, as that solves it. `None` where a lane would
-    /// be the reference (solved exactly, not in the lanes), a pose does not assemble or
-    /// something may not be finite: the caller then takes the general path for the error.
+    /// up to the sign of zero). `write(k, (pose, opposite pose, characteristics))` of both
+    /// lanes `k`, bit for bit what the general path gives — each wheel and its opposite
+    /// solved alone, [`Context::characteristics`] of the two (tests/roll3.rs) — with the
+    /// opposite pose of lane `k` labelled with rack `−rack[k]`, as that solves it; handed to
+    /// the caller to write where it keeps them (no copy of a result returned). `false`, and
+    /// nothing written, where a lane would be the reference (solved exactly, not in the
+    /// lanes), a pose does not assemble or something may not be finite: the caller then
+    /// takes the general path for the error.
     #[inline(always)]
     pub(crate) fn mirror_pair_lca3(
         &self,
@@ -450,25 +452,33 @@ impl Context {
         mode: Mode,
         travel: [f64; 2],
         rack: [f64; 2],
-    ) -> Option<[(Pose, Pose, Characteristics); 2]> {
-        let lanes = pair_lanes(corner, travel, rack)?;
+        mut write: impl FnMut(usize, (Pose, Pose, Characteristics)),
+    ) -> bool {
+        let Some(lanes) = pair_lanes(corner, travel, rack) else {
+            return false;
+        };
         let wheels = WheelLanes::of_poses(&self.pivots, &lanes, true);
         let raw = self.eval_lanes(mode, &wheels, Opposite::Swap, Groups::ALL);
         if !raw.all_finite() {
-            return None;
+            return false;
         }
-        Some([
+        write(
+            0,
             (
                 lanes.get(0, travel[0], rack[0]),
                 lanes.get(1, travel[1], -rack[0]),
                 self.finish(&raw, 0),
             ),
+        );
+        write(
+            1,
             (
                 lanes.get(1, travel[1], rack[1]),
                 lanes.get(0, travel[0], -rack[1]),
                 self.finish(&raw, 1),
             ),
-        ])
+        );
+        true
     }
 
     /// The down and up wheels of a roll stroke in the two lanes, straight from the solver;
