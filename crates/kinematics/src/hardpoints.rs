@@ -138,6 +138,21 @@ impl Hardpoints {
         self.0.map(|p| [p.x, p.y, p.z])
     }
 
+    /// The 30 coordinates, `x, y, z` of each point in [`Hardpoint::ALL`] order, to write:
+    /// a view of the same memory (a nalgebra point is three contiguous `f64`), so coordinate
+    /// `a` of point `p` is entry `3 p + a`.
+    ///
+    /// ```
+    /// use hardpoint_kinematics::{Hardpoint, Hardpoints};
+    /// let mut hp = Hardpoints::default();
+    /// hp.coordinates_mut()[3 * Hardpoint::Lca2.index() + 2] = 5.0;
+    /// assert_eq!(hp[Hardpoint::Lca2].z, 5.0);
+    /// ```
+    #[inline(always)]
+    pub fn coordinates_mut(&mut self) -> &mut [f64; 30] {
+        bytemuck::cast_mut(&mut self.0)
+    }
+
     /// Iterates over `(hardpoint, point)` pairs in file order.
     pub fn iter(&self) -> impl Iterator<Item = (Hardpoint, &Point)> {
         Hardpoint::ALL.into_iter().zip(self.0.iter())

@@ -117,9 +117,9 @@ pub struct SuspensionProblem {
     side: Side,
     /// The base hardpoints in the corner frame.
     base_corner: Hardpoints,
-    /// For each free coordinate: its `(point, axis)` and the sign that maps it into the
-    /// corner frame.
-    var_slots: Vec<(usize, usize, f64)>,
+    /// For each free coordinate: its index in `Hardpoints::coordinates_mut` (`3 point +
+    /// axis`) and the sign that maps it into the corner frame.
+    var_slots: Vec<(usize, f64)>,
     /// `(term, weight, bell)` of the terms that have a weight and a target, sorted by the
     /// bell's power, and where each power's run ends in it (see [`Bells`]).
     bells: Bells,
@@ -231,7 +231,7 @@ impl SuspensionProblem {
             var_slots: problem
                 .variables
                 .iter()
-                .map(|v| (v.hardpoint.index(), v.axis, signs.0[v.axis]))
+                .map(|v| (3 * v.hardpoint.index() + v.axis, signs.0[v.axis]))
                 .collect(),
             side,
             bells: Bells::new(
@@ -292,8 +292,9 @@ impl SuspensionProblem {
         // In the corner frame directly: each free coordinate times its axis sign (exact, as
         // `AxisSigns::apply`).
         let mut hp = self.base_corner;
-        for (&(p, a, sign), &xi) in self.var_slots.iter().zip(x) {
-            hp.0[p][a] = xi * sign;
+        let coordinates = hp.coordinates_mut();
+        for (&(i, sign), &xi) in self.var_slots.iter().zip(x) {
+            coordinates[i] = xi * sign;
         }
         let s = &self.problem.suspension;
         // Results are borrowed where they were made: moving them out costs a copy each.
