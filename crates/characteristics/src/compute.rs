@@ -642,8 +642,9 @@ impl Context {
             math::asin_both,
             zero,
         );
-        let camber = -asin_camber * deg;
-        let camber_body = -asin_body * deg;
+        let degrees = |needed: u16, asin: T| if g.has(needed) { -asin * deg } else { zero };
+        let camber = degrees(Groups::CAMBER, asin_camber);
+        let camber_body = degrees(Groups::CAMBER_BODY, asin_body);
         let toe = if g.has(Groups::TOE) {
             let a_yg = dot_yg(&a);
             angle_lanes(a.x, a_yg, math::atan(a.x / a_yg))
@@ -1083,9 +1084,9 @@ impl<T: Lane> Raw<T> {
     #[inline(always)]
     fn all_finite(&self) -> bool {
         // Every value `finish` reads is in the sum but the corner's constants, which are
-        // always finite (`Context::free`), so the sum is finite only if they all are (a NaN or
-        // infinity makes it NaN or infinite). Points at infinity or
-        // near-vertical side-view lines: the full check decides.
+        // always finite (`Context::free`), so the sum is finite only if they all are (a NaN
+        // or infinity makes it NaN or infinite). Points at infinity or near-vertical
+        // side-view lines: the full check decides.
         let flags =
             self.rc.all_finite && self.fv.all_finite && self.sv.all_finite && self.drive.all_ok;
         let sum = self.camber
