@@ -603,7 +603,7 @@ impl Corner {
         let spin_len = spin.norm();
         let spin_inv_len = 1.0 / spin_len;
         // As `contact_patch` computes it, so that the reference pose is reproducible.
-        let reference_axis = spin / spin.norm();
+        let reference_axis = spin / spin_len;
         let reference_cp = contact_patch_axis(&hp[Wcn], &reference_axis, wheel_radius);
         // Not finite only when a_x² + a_y² is 0: a spin axis vertical to within 1e-154 (a
         // fuzz finding: its reference contact patch was infinite).
