@@ -15,7 +15,7 @@ pub struct Args {
     /// Suspension file (TOML).
     pub file: PathBuf,
     /// Travel positions in mm, bump positive: a list `-30,0,30` or a range `-30:30:5`.
-    /// Default: −T, 0, +T with T from the file's [analysis] travel.
+    /// Default: −T, 0, +T with T from the file's `[analysis]` travel.
     #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
     pub travel: Option<Values>,
     /// Steering-rack displacement in mm, positive towards the vehicle's right.

@@ -29,7 +29,7 @@ pub struct Args {
     pub file: PathBuf,
     /// Travel in mm, bump positive: a range `-30:30:1.5` or a list. Alone: one curve per
     /// characteristic. With --steer: the full grid. A single value with --steer: the steering
-    /// sweep at that travel. Default: −T:T in 40 steps (T from the file's [analysis] travel),
+    /// sweep at that travel. Default: −T:T in 40 steps (T from the file's `[analysis]` travel),
     /// or 0 when only --steer is given.
     #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
     pub travel: Option<Values>,
