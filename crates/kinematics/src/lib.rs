@@ -31,6 +31,7 @@ pub mod frame;
 pub mod hardpoints;
 mod io;
 pub mod lanes;
+pub mod simd;
 pub mod solver;
 pub mod suspension;
 

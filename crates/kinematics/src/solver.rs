@@ -480,7 +480,10 @@ impl Corner {
     /// Prepares a corner from its ten hardpoints **in the corner frame**, the side it is on
     /// and the loaded wheel radius (mm). Checks that the mechanism is not degenerate and that it
     /// assembles robustly (not at a dead point) in the reference position.
-    #[inline]
+    ///
+    /// `#[inline(always)]`, as the other entry points of the optimiser's evaluation, so that
+    /// it is compiled into each caller's [`simd::dispatch`](crate::simd::dispatch).
+    #[inline(always)]
     pub fn new(hp: &Hardpoints, side: Side, wheel_radius: f64) -> Result<Corner, GeometryError> {
         use Hardpoint::*;
         // Every coordinate finite and within 1 km (beyond it products in the solver and the

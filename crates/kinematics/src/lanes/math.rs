@@ -143,7 +143,9 @@ pub fn asin<T: Lane>(x: T) -> T {
 /// `(f(a), f(b))` for one of this module's functions, given as its one-lane form `one` and its
 /// two-lane form `two`: on one lane (`T = f64`) the two arguments share the lanes of one
 /// `F64x2` call, on two lanes they are two calls. Either way each result is bit for bit
-/// `one(a)`, `one(b)`: a lane's result depends on that lane's argument alone.
+/// `one(a)`, `one(b)`: a lane's result depends on that lane's argument alone. The callers
+/// give `#[inline(always)]` closures: a function item called twice goes through a shim the
+/// compiler may keep out of line, and then not compiled for AVX (`simd::dispatch`).
 #[inline(always)]
 fn both<T: Lane>(a: T, b: T, one: impl Fn(T) -> T, two: impl Fn(F64x2) -> F64x2) -> (T, T) {
     if T::LANES == 1 {
@@ -161,8 +163,16 @@ fn both<T: Lane>(a: T, b: T, one: impl Fn(T) -> T, two: impl Fn(F64x2) -> F64x2)
 /// assert_eq!(math::atan_both(0.1, 2.0), (math::atan(0.1), math::atan(2.0)));
 /// ```
 #[inline(always)]
+#[allow(clippy::redundant_closure, reason = "an `#[inline(always)]` closure, see `both`")]
 pub fn atan_both<T: Lane>(a: T, b: T) -> (T, T) {
-    both(a, b, atan, atan)
+    both(
+        a,
+        b,
+        #[inline(always)]
+        |x| atan(x),
+        #[inline(always)]
+        |x| atan(x),
+    )
 }
 
 /// `(asin(a), asin(b))` ([`asin`]): for one lane, both in the two lanes of one call.
@@ -172,8 +182,16 @@ pub fn atan_both<T: Lane>(a: T, b: T) -> (T, T) {
 /// assert_eq!(math::asin_both(0.1, -0.9), (math::asin(0.1), math::asin(-0.9)));
 /// ```
 #[inline(always)]
+#[allow(clippy::redundant_closure, reason = "an `#[inline(always)]` closure, see `both`")]
 pub fn asin_both<T: Lane>(a: T, b: T) -> (T, T) {
-    both(a, b, asin, asin)
+    both(
+        a,
+        b,
+        #[inline(always)]
+        |x| asin(x),
+        #[inline(always)]
+        |x| asin(x),
+    )
 }
 
 /// `exp(x)` in every lane.

@@ -1,0 +1,235 @@
+//! The instruction set of the hot paths, chosen when the program runs.
+//!
+//! The default build is portable x86-64 (SSE2). Where the processor has AVX2 and FMA (every
+//! x86-64 since 2013–2015), [`dispatch`] runs a computation compiled for them instead: the
+//! same arithmetic in three-operand VEX instructions, which saves the register copies that
+//! two-operand SSE2 needs — about 15 % fewer instructions and 10–15 % less time for an
+//! evaluation of the optimiser here (BENCHMARKS.md). No FMA is ever formed (Rust does not
+//! contract `a * b + c`, and the code never asks for it) and every operation stays the IEEE
+//! operation of each lane, so both instruction sets give the same results **bit for bit**;
+//! the tests check it on every hot path.
+//!
+//! The optimiser's evaluation, the analyzer's sweeps and grids and `hardpoint bench` run in
+//! [`dispatch`]. To get the same in your own loop, wrap it whole (see [`dispatch`]). Setting
+//! the environment variable `HARDPOINT_SIMD=baseline` before the first dispatch keeps a
+//! process on SSE2 (for comparisons); [`with_isa`] does so for one computation.
+//!
+//! ```
+//! use hardpoint_kinematics::simd::{self, Isa};
+//! let sum = |v: &[f64]| simd::dispatch(|_| v.iter().sum::<f64>());
+//! let v = [0.1, 0.2, 0.3];
+//! assert_eq!(sum(&v), simd::with_isa(Isa::Baseline, || sum(&v)));
+//! ```
+
+use std::cell::Cell;
+use std::sync::atomic::{AtomicU8, Ordering};
+
+/// An instruction set [`dispatch`] can run a computation in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Isa {
+    /// What the build targets: SSE2 on x86-64, whatever the target has elsewhere.
+    Baseline,
+    /// x86-64 with AVX2 and FMA.
+    Avx2Fma,
+}
+
+impl Isa {
+    /// A short name: `"baseline"` or `"avx2+fma"`.
+    ///
+    /// ```
+    /// assert_eq!(hardpoint_kinematics::simd::Isa::Avx2Fma.name(), "avx2+fma");
+    /// ```
+    pub fn name(self) -> &'static str {
+        match self {
+            Isa::Baseline => "baseline",
+            Isa::Avx2Fma => "avx2+fma",
+        }
+    }
+
+    /// Whether this processor can run it.
+    ///
+    /// ```
+    /// assert!(hardpoint_kinematics::simd::Isa::Baseline.is_available());
+    /// ```
+    pub fn is_available(self) -> bool {
+        match self {
+            Isa::Baseline => true,
+            Isa::Avx2Fma => avx2_fma_available(),
+        }
+    }
+
+    fn code(self) -> u8 {
+        match self {
+            Isa::Baseline => BASELINE,
+            Isa::Avx2Fma => AVX2_FMA,
+        }
+    }
+}
+
+const UNKNOWN: u8 = 0;
+const BASELINE: u8 = 1;
+const AVX2_FMA: u8 = 2;
+
+/// The process's choice, made at the first dispatch.
+static CHOSEN: AtomicU8 = AtomicU8::new(UNKNOWN);
+
+thread_local! {
+    /// The choice of [`with_isa`] on this thread, or `UNKNOWN`.
+    static FORCED: Cell<u8> = const { Cell::new(UNKNOWN) };
+}
+
+#[cfg(target_arch = "x86_64")]
+fn avx2_fma_available() -> bool {
+    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+fn avx2_fma_available() -> bool {
+    false
+}
+
+/// The instruction set [`dispatch`] uses on this thread: the one [`with_isa`] set, else the
+/// best this processor has (`Baseline` if `HARDPOINT_SIMD=baseline` was set when the
+/// process first asked).
+///
+/// ```
+/// use hardpoint_kinematics::simd::{self, Isa};
+/// assert!(simd::isa().is_available());
+/// assert_eq!(simd::with_isa(Isa::Baseline, simd::isa), Isa::Baseline);
+/// ```
+#[inline]
+pub fn isa() -> Isa {
+    let code = match FORCED.with(Cell::get) {
+        UNKNOWN => chosen(),
+        forced => forced,
+    };
+    if code == AVX2_FMA {
+        Isa::Avx2Fma
+    } else {
+        Isa::Baseline
+    }
+}
+
+#[inline]
+fn chosen() -> u8 {
+    match CHOSEN.load(Ordering::Relaxed) {
+        UNKNOWN => choose(),
+        code => code,
+    }
+}
+
+#[cold]
+fn choose() -> u8 {
+    let baseline = std::env::var_os("HARDPOINT_SIMD").is_some_and(|v| v == "baseline");
+    let code = if !baseline && avx2_fma_available() {
+        AVX2_FMA
+    } else {
+        BASELINE
+    };
+    CHOSEN.store(code, Ordering::Relaxed);
+    code
+}
+
+/// Runs `f` with [`dispatch`] on this thread using `isa` (or `Baseline` where this processor
+/// does not have it), then restores the previous choice — also when `f` panics. For tests and
+/// benchmarks that compare the instruction sets.
+///
+/// ```
+/// use hardpoint_kinematics::simd::{self, Isa};
+/// let x = simd::with_isa(Isa::Baseline, || simd::dispatch(|isa| (isa, 0.1_f64 + 0.2)));
+/// assert_eq!(x, (Isa::Baseline, 0.1 + 0.2));
+/// ```
+pub fn with_isa<R>(isa: Isa, f: impl FnOnce() -> R) -> R {
+    struct Restore(u8);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            FORCED.with(|c| c.set(self.0));
+        }
+    }
+    let code = if isa.is_available() {
+        isa.code()
+    } else {
+        BASELINE
+    };
+    let _restore = Restore(FORCED.with(|c| c.replace(code)));
+    f()
+}
+
+/// Runs `f` compiled for the best instruction set of this processor ([`isa`]), which it is
+/// given: a constant in each compiled copy, so that `f` can choose a different algorithm per
+/// instruction set at no cost (the characteristics take four lanes at once with AVX).
+///
+/// Only what is inlined into `f` is compiled for it: give it the whole hot loop (or
+/// evaluation), whose functions are `#[inline]` or generic. The kinematics and
+/// characteristics entry points on the hot path (`Corner::new`, `Context::new`,
+/// `Context::roll3`, `Context::roll3_values`) are `#[inline(always)]` for this reason.
+///
+/// ```
+/// use hardpoint_kinematics::{simd, Suspension, TravelAt};
+/// let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
+/// let corner = susp.corner()?;
+/// let bumps = simd::dispatch(|_| {
+///     (-3..=3)
+///         .map(|t| corner.solve(10.0 * f64::from(t), 0.0, TravelAt::Lca3))
+///         .collect::<Result<Vec<_>, _>>()
+/// })?;
+/// assert_eq!(bumps[3].lca3, corner.solve(0.0, 0.0, TravelAt::Lca3)?.lca3);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[inline(always)]
+pub fn dispatch<R>(f: impl FnOnce(Isa) -> R) -> R {
+    #[cfg(target_arch = "x86_64")]
+    if isa() == Isa::Avx2Fma {
+        // SAFETY: `isa()` is `Avx2Fma` only where the processor has AVX2 and FMA
+        // (`with_isa` checks `is_available`, `choose` detects them).
+        return unsafe { avx2_fma(f) };
+    }
+    baseline(f)
+}
+
+/// `f(Baseline)` in a function of its own, as `avx2_fma` (compiled into the caller beside
+/// the call of `avx2_fma`, the code of `f` took more instructions).
+#[inline(never)]
+fn baseline<R>(f: impl FnOnce(Isa) -> R) -> R {
+    f(Isa::Baseline)
+}
+
+/// `f(Avx2Fma)`, compiled with AVX2 and FMA enabled.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn avx2_fma<R>(f: impl FnOnce(Isa) -> R) -> R {
+    f(Isa::Avx2Fma)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn with_isa_sets_and_restores_the_choice_also_on_panic() {
+        let before = isa();
+        assert_eq!(with_isa(Isa::Baseline, isa), Isa::Baseline);
+        assert_eq!(isa(), before);
+        let nested = with_isa(Isa::Baseline, || with_isa(Isa::Avx2Fma, isa));
+        assert_eq!(
+            nested,
+            if Isa::Avx2Fma.is_available() {
+                Isa::Avx2Fma
+            } else {
+                Isa::Baseline
+            }
+        );
+        let caught = std::panic::catch_unwind(|| with_isa(Isa::Baseline, || panic!("inside")));
+        assert!(caught.is_err());
+        assert_eq!(isa(), before);
+    }
+
+    #[test]
+    fn the_choice_is_available_and_names_are_distinct() {
+        assert!(isa().is_available());
+        assert_ne!(Isa::Baseline.name(), Isa::Avx2Fma.name());
+        #[cfg(not(target_arch = "x86_64"))]
+        assert_eq!(isa(), Isa::Baseline);
+    }
+}
