@@ -2,6 +2,7 @@
 
 use crate::Characteristic;
 use hardpoint_kinematics::lanes::{F64x2, Lane, V3, math};
+use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{
     Axle, Corner, Hardpoint, Mode, Point, Pose, PoseError, PoseLanes, TravelAt, Vehicle,
 };
@@ -110,10 +111,40 @@ fn pair_lanes(corner: &Corner, travel: [f64; 2], rack: [f64; 2]) -> Option<PoseL
     if !finite || reference(0) || reference(1) {
         return None;
     }
-    corner
-        .solve_lca3_lanes(F64x2::new(travel), F64x2::new(rack))
-        .ok()
-        .filter(PoseLanes::all_finite)
+    // A `match`, not `Option::filter`: that generic function is called from so many places
+    // that it is not always inlined into the copies of `simd::dispatch`.
+    match corner.solve_lca3_lanes(F64x2::new(travel), F64x2::new(rack)) {
+        Ok(p) if p.all_finite() => Some(p),
+        _ => None,
+    }
+}
+
+/// `Ok` if every value of `out` is finite, else the error of the first that is not (down,
+/// reference, up) for [`Context::roll3_values`].
+#[inline(always)]
+fn first_undefined(travel: f64, request: &Roll3Request, out: &[f64]) -> Result<(), PoseError> {
+    let sum: f64 = out.iter().sum();
+    if sum.is_finite() {
+        return Ok(());
+    }
+    // Some value is undefined or not finite (or the sum overflowed): the first of them.
+    for p in Roll3Position::ALL {
+        for (k, &(q, c)) in request.slots.iter().enumerate() {
+            if q == p && !out[k].is_finite() {
+                let travel = match p {
+                    Roll3Position::Down => -travel,
+                    Roll3Position::Reference => 0.0,
+                    Roll3Position::Up => travel,
+                };
+                return Err(PoseError::Undefined {
+                    characteristic: c.key(),
+                    travel,
+                    steer: 0.0,
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 /// The factor of one anti-feature, `s · wheelbase / cg_height · bias · 100` (`s = +1` rear,
@@ -154,6 +185,33 @@ pub struct Context {
     depth: [f64; 3],
     /// The reference pose, prepared.
     reference: PoseData,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl WheelLanes<crate::quad::F64x4> {
+    /// Lanes 0 and 1 from `pair`, lanes 2 and 3 both `single`.
+    #[inline(always)]
+    fn join(pair: &WheelLanes<F64x2>, single: &WheelLanes<f64>) -> Self {
+        use crate::quad::{F64x4, join};
+        // Functions, not closures: a closure called more than once may be kept out of line,
+        // and then not compiled for AVX.
+        #[inline(always)]
+        fn plane(a: &(V3<F64x2>, F64x2), b: &(V3<f64>, f64)) -> (V3<F64x4>, F64x4) {
+            (join(&a.0, &b.0), F64x4::join(a.1, b.1))
+        }
+        let v = join;
+        WheelLanes {
+            lca3: v(&pair.lca3, &single.lca3),
+            uca3: v(&pair.uca3, &single.uca3),
+            wcn: v(&pair.wcn, &single.wcn),
+            cp: v(&pair.cp, &single.cp),
+            axis: v(&pair.axis, &single.axis),
+            planes: PlaneLanes {
+                lower: plane(&pair.planes.lower, &single.planes.lower),
+                upper: plane(&pair.planes.upper, &single.planes.upper),
+            },
+        }
+    }
 }
 
 /// A pose with what its characteristics need of it alone (the planes of its arms), ready to
@@ -245,7 +303,7 @@ impl<T: Lane> WheelLanes<T> {
 
 impl Context {
     /// The context of `corner` on `axle` of `vehicle`.
-    #[inline]
+    #[inline(always)]
     pub fn new(corner: &Corner, axle: Axle, vehicle: &Vehicle) -> Self {
         let hp = corner.reference();
         // Each arm's first pivot and its pivot axis, which every pose's arm plane contains.
@@ -330,7 +388,39 @@ impl Context {
         travel: f64,
         at: TravelAt,
     ) -> Result<[Characteristics; 3], PoseError> {
+        simd::dispatch(
+            #[inline(always)]
+            |isa| self.roll3_in(isa, corner, travel, at),
+        )
+    }
+
+    /// [`Context::roll3`] compiled for `isa`: with AVX, the three positions in the four
+    /// lanes of one [`F64x4`] evaluation (down, up, reference, reference); else the two ends
+    /// in a [`F64x2`] and the reference alone. The same bits either way (each lane is the
+    /// same IEEE arithmetic).
+    #[inline(always)]
+    fn roll3_in(
+        &self,
+        isa: Isa,
+        corner: &Corner,
+        travel: f64,
+        at: TravelAt,
+    ) -> Result<[Characteristics; 3], PoseError> {
         let wheels = self.roll_wheels(corner, travel, at, true)?;
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = isa; // No other instruction set there.
+        #[cfg(target_arch = "x86_64")]
+        if isa == Isa::Avx2Fma {
+            let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
+            let quad = WheelLanes::join(&wheels, &r);
+            let q = self.eval_lanes(Mode::Roll, &quad, Opposite::Swap, Groups::ALL);
+            if !q.all_finite() {
+                self.finish(&q, 0).check(-travel, 0.0)?;
+                self.finish(&q, 2).check(0.0, 0.0)?;
+                self.finish(&q, 1).check(travel, 0.0)?;
+            }
+            return Ok([self.finish(&q, 0), self.finish(&q, 2), self.finish(&q, 1)]);
+        }
         let pair = self.eval_lanes(Mode::Roll, &wheels, Opposite::Swap, Groups::ALL);
         let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
         let single = self.eval_lanes(Mode::Roll, &r, Opposite::Same, Groups::ALL);
@@ -382,55 +472,95 @@ impl Context {
         request: &Roll3Request,
         out: &mut [f64],
     ) -> Result<(), PoseError> {
+        simd::dispatch(
+            #[inline(always)]
+            |isa| self.roll3_values_in(isa, corner, travel, at, request, out),
+        )
+    }
+
+    /// [`Context::roll3_values`] compiled for `isa`, as [`Context::roll3_in`]. With AVX, where
+    /// the four lanes are taken, they compute every group any position asks for; a group
+    /// changes no value of another, so the values asked for are the same bits.
+    #[inline(always)]
+    fn roll3_values_in(
+        &self,
+        isa: Isa,
+        corner: &Corner,
+        travel: f64,
+        at: TravelAt,
+        request: &Roll3Request,
+        out: &mut [f64],
+    ) -> Result<(), PoseError> {
         assert_eq!(out.len(), request.len(), "one output value per slot");
         let [gd, gr, gu] = request.groups;
         let gp = Groups(gd.0 | gu.0);
+        // The plain values of the three positions and the constants in one table.
+        let mut flat = [0.0; 3 * PLAIN + 6];
+        #[cfg(not(target_arch = "x86_64"))]
+        let _ = isa; // No other instruction set there.
+        // Four lanes pay where the reference and the ends ask for nested sets of groups (every
+        // characteristic, say); where they ask for different ones (the ends' camber and toe,
+        // the reference's roll centre and anti-features, say) computing the union in every
+        // lane costs more than the ends in two lanes and the reference in one.
+        let g = Groups(gp.0 | gr.0);
+        #[cfg(target_arch = "x86_64")]
+        if isa == Isa::Avx2Fma && (g.0 == gp.0 || g.0 == gr.0) {
+            let wheels = self.roll_wheels(corner, travel, at, g.planes())?;
+            let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
+            let quad = WheelLanes::join(&wheels, &r);
+            let q = self.eval_lanes(Mode::Roll, &quad, Opposite::Swap, g);
+            let (lanes, rest) = flat.split_at_mut(2 * PLAIN);
+            for (k, v) in q.plain().iter().enumerate() {
+                [lanes[2 * k], lanes[2 * k + 1], rest[k]] = [v.get(0), v.get(1), v.get(2)];
+            }
+            self.fill_values(&mut flat, request, out, |p, c| {
+                let lane = match p {
+                    Roll3Position::Down => 0,
+                    Roll3Position::Reference => 2,
+                    Roll3Position::Up => 1,
+                };
+                self.value(&q, lane, c)
+            });
+            return first_undefined(travel, request, out);
+        }
         let wheels = self.roll_wheels(corner, travel, at, gp.planes())?;
         let pair = self.eval_lanes(Mode::Roll, &wheels, Opposite::Swap, gp);
         let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
         let single = self.eval_lanes(Mode::Roll, &r, Opposite::Same, gr);
-        // The plain values of the three positions and the constants in one table.
-        let mut flat = [0.0; 3 * PLAIN + 6];
         let (lanes, rest) = flat.split_at_mut(2 * PLAIN);
         for (k, v) in pair.plain().iter().enumerate() {
             lanes[2 * k..2 * k + 2].copy_from_slice(&v.to_array());
         }
         rest[..PLAIN].copy_from_slice(&single.plain());
-        rest[PLAIN..PLAIN + 3].copy_from_slice(&self.free);
-        rest[PLAIN + 3..].copy_from_slice(&self.depth);
+        self.fill_values(&mut flat, request, out, |p, c| match p {
+            Roll3Position::Down => self.value(&pair, 0, c),
+            Roll3Position::Reference => self.value(&single, 0, c),
+            Roll3Position::Up => self.value(&pair, 1, c),
+        });
+        first_undefined(travel, request, out)
+    }
+
+    /// The requested values into `out`: those of the plain table `flat` (the three
+    /// positions' plain values, in its first `3 · PLAIN` entries) and the corner's constants,
+    /// which it completes, and the others from `value(position, characteristic)` (NaN where
+    /// undefined).
+    #[inline(always)]
+    fn fill_values(
+        &self,
+        flat: &mut [f64; 3 * PLAIN + 6],
+        request: &Roll3Request,
+        out: &mut [f64],
+        value: impl Fn(Roll3Position, Characteristic) -> Option<f64>,
+    ) {
+        let rest = &mut flat[3 * PLAIN..];
+        rest[..3].copy_from_slice(&self.free);
+        rest[3..].copy_from_slice(&self.depth);
         for &(slot, i) in &request.flat {
             out[slot] = flat[i];
         }
         for &(slot, p, c) in &request.other {
-            out[slot] = match p {
-                Roll3Position::Down => self.value(&pair, 0, c),
-                Roll3Position::Reference => self.value(&single, 0, c),
-                Roll3Position::Up => self.value(&pair, 1, c),
-            }
-            .unwrap_or(f64::NAN);
+            out[slot] = value(p, c).unwrap_or(f64::NAN);
         }
-        let sum: f64 = out.iter().sum();
-        if sum.is_finite() {
-            return Ok(());
-        }
-        // Some value is undefined or not finite (or the sum overflowed): the first of them.
-        for p in Roll3Position::ALL {
-            for (k, &(q, c)) in request.slots.iter().enumerate() {
-                if q == p && !out[k].is_finite() {
-                    let travel = match p {
-                        Roll3Position::Down => -travel,
-                        Roll3Position::Reference => 0.0,
-                        Roll3Position::Up => travel,
-                    };
-                    return Err(PoseError::Undefined {
-                        characteristic: c.key(),
-                        travel,
-                        steer: 0.0,
-                    });
-                }
-            }
-        }
-        Ok(())
     }
 
     /// Two positions that are each other's opposite wheel, travel at LCA3, from one two-lane
@@ -626,9 +756,17 @@ impl Context {
             }
             Mode::Bump => (c(0.0), c(1.0)),
         };
-        // v·n and v·y_g of a vector v.
-        let dot_n = |v: &V3<T>| v.y * ny + v.z * nz;
-        let dot_yg = |v: &V3<T>| v.y * nz - v.z * ny;
+        // v·n and v·y_g of a vector v (functions, not closures, here and below: a closure
+        // called more than once may be kept out of line, and then not compiled for AVX).
+        #[inline(always)]
+        fn dot_n<T: Lane>(v: &V3<T>, (ny, nz): (T, T)) -> T {
+            v.y * ny + v.z * nz
+        }
+        #[inline(always)]
+        fn dot_yg<T: Lane>(v: &V3<T>, (ny, nz): (T, T)) -> T {
+            v.y * nz - v.z * ny
+        }
+        let n = (ny, nz);
         let deg = c(DEGREES);
 
         // Camber and body camber are arcsines, caster and kingpin arctangents: each two in
@@ -636,31 +774,42 @@ impl Context {
         // lanes of one two-lane call; bit for bit two calls).
         let (asin_camber, asin_body) = both(
             (g.has(Groups::CAMBER), g.has(Groups::CAMBER_BODY)),
-            || dot_n(&a),
+            || dot_n(&a, n),
             || a.z,
-            math::asin,
-            math::asin_both,
+            #[inline(always)]
+            |x| math::asin(x),
+            #[inline(always)]
+            |x, y| math::asin_both(x, y),
             zero,
         );
-        let degrees = |needed: u16, asin: T| if g.has(needed) { -asin * deg } else { zero };
-        let camber = degrees(Groups::CAMBER, asin_camber);
-        let camber_body = degrees(Groups::CAMBER_BODY, asin_body);
+        let camber = if g.has(Groups::CAMBER) {
+            -asin_camber * deg
+        } else {
+            zero
+        };
+        let camber_body = if g.has(Groups::CAMBER_BODY) {
+            -asin_body * deg
+        } else {
+            zero
+        };
         let toe = if g.has(Groups::TOE) {
-            let a_yg = dot_yg(&a);
+            let a_yg = dot_yg(&a, n);
             angle_lanes(a.x, a_yg, math::atan(a.x / a_yg))
         } else {
             zero
         };
         let k = uca3 - lca3;
-        let k_n = dot_n(&k);
+        let k_n = dot_n(&k, n);
         let inv_kn = c(1.0) / k_n;
-        let k_y = dot_yg(&k);
+        let k_y = dot_yg(&k, n);
         let (atan_caster, atan_kingpin) = both(
             (g.has(Groups::CASTER), g.has(Groups::KINGPIN)),
             || -k.x * inv_kn,
             || -k_y * inv_kn,
-            math::atan,
-            math::atan_both,
+            #[inline(always)]
+            |x| math::atan(x),
+            #[inline(always)]
+            |x, y| math::atan_both(x, y),
             zero,
         );
         let caster = if g.has(Groups::CASTER) {
@@ -677,15 +826,15 @@ impl Context {
         // height.
         let (caster_trail, scrub) = if g.has(Groups::GROUND_POINT) {
             let lca3_cp = lca3 - cp;
-            let gc = lca3_cp + k.scale(-dot_n(&lca3_cp) * inv_kn);
-            (gc.x, -dot_yg(&gc))
+            let gc = lca3_cp + k.scale(-dot_n(&lca3_cp, n) * inv_kn);
+            (gc.x, -dot_yg(&gc, n))
         } else {
             (zero, zero)
         };
         let offset = if g.has(Groups::OFFSET) {
             let wcn_lca3 = wcn - lca3;
-            let wcn_kp = wcn_lca3 - k.scale(dot_n(&wcn_lca3) * inv_kn);
-            dot_yg(&wcn_kp)
+            let wcn_kp = wcn_lca3 - k.scale(dot_n(&wcn_lca3, n) * inv_kn);
+            dot_yg(&wcn_kp, n)
         } else {
             zero
         };
@@ -721,40 +870,23 @@ impl Context {
         // Side view: anti-features and side-view swing arm.
         let (sv, drive, brake) = if g.has(Groups::SIDE) {
             let sic = planes_this.side_ic(cp.y);
-            let anti = |inboard: bool, factor: Option<f64>| {
-                let from = if inboard { &wcn } else { &cp };
-                // Direction from `from` to the IC, scaled by w (its sign cancels in the ratio).
-                let dx = sic.x - sic.z * from.x;
-                let dz = sic.y - sic.z * from.z;
-                // A vertical line (no anti-feature) where |dx| ≤ ε |dz|, decided lane by lane
-                // unless no lane comes near it.
-                let all_ok = (c(PARALLEL_EPS) * dz.abs()).all_lt(dx.abs());
-                Anti {
-                    dx,
-                    dz,
-                    value: dz / dx * c(factor.unwrap_or(0.0)),
-                    all_ok,
-                }
-            };
+            let from = |inboard: bool| if inboard { wcn } else { cp };
             (
                 Dehomogenised::new(&sic),
-                anti(self.drive_inboard, self.drive_factor),
-                anti(self.brake_inboard, self.brake_factor),
+                Anti::new(&sic, &from(self.drive_inboard), self.drive_factor),
+                Anti::new(&sic, &from(self.brake_inboard), self.brake_factor),
             )
         } else {
-            let none = || Anti {
-                dx: c(1.0),
-                dz: zero,
-                value: zero,
-                all_ok: true,
-            };
-            (Dehomogenised::zero(), none(), none())
+            (Dehomogenised::zero(), Anti::none(), Anti::none())
         };
         // The lengths and heights of the instant centres, in the lanes (what `finish` takes
         // of a lane whose point is finite).
-        let height = |p: &Dehomogenised<T>| (p.x - cp.y) * ny + (p.y - cp.z) * nz;
+        #[inline(always)]
+        fn height<T: Lane>(p: &Dehomogenised<T>, cp: &V3<T>, (ny, nz): (T, T)) -> T {
+            (p.x - cp.y) * ny + (p.y - cp.z) * nz
+        }
         let (rc_height, fv_length, fv_height) = if g.has(Groups::FRONT) {
-            (height(&rc), cp.y - fv.x, height(&fv))
+            (height(&rc, &cp, n), cp.y - fv.x, height(&fv, &cp, n))
         } else {
             (zero, zero, zero)
         };
@@ -1141,6 +1273,37 @@ struct Anti<T> {
     value: T,
     /// No lane is (near) vertical.
     all_ok: bool,
+}
+
+impl<T: Lane> Anti<T> {
+    /// The anti-feature of the side-view line from `from` (CP or WCN) to the instant centre
+    /// `sic` (homogeneous), `factor` ([`anti_factor`]) times its slope.
+    #[inline(always)]
+    fn new(sic: &V3<T>, from: &V3<T>, factor: Option<f64>) -> Self {
+        // Direction from `from` to the IC, scaled by w (its sign cancels in the ratio).
+        let dx = sic.x - sic.z * from.x;
+        let dz = sic.y - sic.z * from.z;
+        // A vertical line (no anti-feature) where |dx| ≤ ε |dz|, decided lane by lane unless
+        // no lane comes near it.
+        let all_ok = (T::splat(PARALLEL_EPS) * dz.abs()).all_lt(dx.abs());
+        Anti {
+            dx,
+            dz,
+            value: dz / dx * T::splat(factor.unwrap_or(0.0)),
+            all_ok,
+        }
+    }
+
+    /// No anti-feature computed (the group is not needed).
+    #[inline(always)]
+    fn none() -> Self {
+        Anti {
+            dx: T::splat(1.0),
+            dz: T::splat(0.0),
+            value: T::splat(0.0),
+            all_ok: true,
+        }
+    }
 }
 
 /// `180/π`, as `f64::to_degrees` multiplies by it.

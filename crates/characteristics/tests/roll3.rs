@@ -3,13 +3,23 @@
 //! values and errors — for random corners, travels and both travel measures; and
 //! `Analyzer::position` itself (both wheels in one two-lane solve) gives bit for bit what the
 //! general path gives: two single solves and `Context::characteristics` of the two poses.
+//! `roll3` and `roll3_values` are checked in every instruction set (`simd::with_isa`): with
+//! AVX2 they take four lanes at once, without it two and one.
 
 use hardpoint_characteristics::{
     Analyzer, Characteristic, Characteristics, Params, Roll3Position, Roll3Request,
 };
+use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{
     Axle, Corner, Hardpoints, Mode, Pose, PoseError, Side, TravelAt, Vehicle,
 };
+
+/// Every instruction set `simd::dispatch` can choose on this processor.
+fn isas() -> impl Iterator<Item = Isa> {
+    [Isa::Baseline, Isa::Avx2Fma]
+        .into_iter()
+        .filter(|i| i.is_available())
+}
 use proptest::prelude::*;
 
 /// VulpesR rear (the shipped example) in the corner frame (x forward, y outboard, z up).
@@ -51,7 +61,13 @@ fn perturbed(offsets: &[f64], front: bool, inboard: bool) -> Option<Analyzer> {
 }
 
 fn check(a: &Analyzer, travel: f64, at: TravelAt) {
-    let fast = a.roll3(travel, at);
+    for isa in isas() {
+        check_in(a, travel, at, isa);
+    }
+}
+
+fn check_in(a: &Analyzer, travel: f64, at: TravelAt, isa: Isa) {
+    let fast = simd::with_isa(isa, || a.roll3(travel, at));
     let slow: Result<Vec<_>, _> = [-travel, 0.0, travel]
         .iter()
         .map(|&t| {
@@ -66,7 +82,7 @@ fn check(a: &Analyzer, travel: f64, at: TravelAt) {
                 assert_eq!(
                     format!("{f:?}"),
                     format!("{s:?}"),
-                    "position {i}, travel {travel}"
+                    "position {i}, travel {travel}, {isa:?}"
                 );
             }
         }
@@ -200,6 +216,12 @@ proptest! {
 /// Every key at every position: `roll3_values` gives bit for bit what `roll3` gives, for any
 /// subset of slots (so the groups it skips never change what it computes).
 fn check_values(a: &Analyzer, travel: f64, at: TravelAt, picks: &[(usize, usize)]) {
+    for isa in isas() {
+        simd::with_isa(isa, || check_values_in(a, travel, at, picks));
+    }
+}
+
+fn check_values_in(a: &Analyzer, travel: f64, at: TravelAt, picks: &[(usize, usize)]) {
     let ctx = a.context();
     let slots: Vec<(Roll3Position, Characteristic)> = picks
         .iter()
@@ -208,7 +230,8 @@ fn check_values(a: &Analyzer, travel: f64, at: TravelAt, picks: &[(usize, usize)
     let request = Roll3Request::new(slots.iter().copied());
     let mut out = vec![0.0; slots.len()];
     let got = ctx.roll3_values(a.corner(), travel, at, &request, &mut out);
-    match ctx.roll3(a.corner(), travel, at) {
+    // roll3 in the baseline instruction set, whatever this one is.
+    match simd::with_isa(Isa::Baseline, || ctx.roll3(a.corner(), travel, at)) {
         Ok(all) => {
             let want: Option<Vec<f64>> =
                 slots.iter().map(|&(p, c)| all[p as usize].get(c)).collect();
@@ -218,7 +241,7 @@ fn check_values(a: &Analyzer, travel: f64, at: TravelAt, picks: &[(usize, usize)
                     got.unwrap();
                     for (k, (p, c)) in slots.iter().enumerate() {
                         let (o, w) = (out[k].to_bits(), want[k].to_bits());
-                        assert_eq!(o, w, "{p:?} {c:?} travel {travel}");
+                        assert_eq!(o, w, "{p:?} {c:?} travel {travel}, {:?}", simd::isa());
                     }
                 }
                 // One is undefined (`None`, e.g. parallel arms): an error naming one.

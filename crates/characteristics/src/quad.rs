@@ -1,0 +1,255 @@
+//! Four `f64` lanes in one 256-bit AVX register, for the characteristics of three positions
+//! at once where the processor has AVX2 ([`hardpoint_kinematics::simd`]).
+//!
+//! # Safety
+//! Every operation is an AVX or AVX2 intrinsic. A value of [`F64x4`] is only ever made in code
+//! that `simd::dispatch` runs for [`Isa::Avx2Fma`](hardpoint_kinematics::simd::Isa), that is
+//! on a processor it found AVX2 on (`Context::roll3_in` and `Context::roll3_values_in`, in
+//! their `Isa::Avx2Fma` branch): the type is private to this crate so that no other code can.
+//!
+//! Each operation is the IEEE operation of each lane, as on [`f64`] and
+//! [`F64x2`](hardpoint_kinematics::lanes::F64x2) (no FMA, no reassociation): a lane gives bit
+//! for bit what the same routine gives on one lane.
+
+use hardpoint_kinematics::lanes::{F64x2, Lane, V3};
+use std::arch::x86_64::*;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+
+/// Four `f64` lanes. They pair up as `(0, 1)` and `(2, 3)`: [`Lane::swap`] exchanges the lanes
+/// of each pair, so that lanes `[down, up, reference, reference]` of a roll stroke each find
+/// their opposite wheel in the swapped lanes.
+#[derive(Clone, Copy)]
+pub(crate) struct F64x4(__m256d);
+
+// SAFETY (every `unsafe` block below): see the module's documentation; the intrinsics need
+// AVX (the integer ones AVX2), which the processor has wherever an `F64x4` exists.
+
+impl F64x4 {
+    /// Lanes 0 and 1 from `pair`, lanes 2 and 3 both `x`.
+    #[inline(always)]
+    pub(crate) fn join(pair: F64x2, x: f64) -> Self {
+        let [a, b] = pair.to_array();
+        unsafe { F64x4(_mm256_setr_pd(a, b, x, x)) }
+    }
+
+    /// The lanes as an array.
+    #[inline(always)]
+    fn to_array(self) -> [f64; 4] {
+        // SAFETY: both are 32 bytes of plain `f64`s, any bit pattern valid.
+        unsafe { std::mem::transmute::<__m256d, [f64; 4]>(self.0) }
+    }
+
+    /// The sign bit of every lane.
+    #[inline(always)]
+    fn sign() -> __m256d {
+        unsafe { _mm256_set1_pd(-0.0) }
+    }
+
+    /// Whether the lanes where `mask` is set are all four (`all`) or any (`!all`).
+    #[inline(always)]
+    fn mask(mask: __m256d, all: bool) -> bool {
+        let m = unsafe { _mm256_movemask_pd(mask) };
+        if all { m == 0b1111 } else { m != 0 }
+    }
+}
+
+/// Lanes 0 and 1 from `pair`, lanes 2 and 3 both `p` ([`F64x4::join`]).
+#[inline(always)]
+pub(crate) fn join(pair: &V3<F64x2>, p: &V3<f64>) -> V3<F64x4> {
+    V3::new(
+        F64x4::join(pair.x, p.x),
+        F64x4::join(pair.y, p.y),
+        F64x4::join(pair.z, p.z),
+    )
+}
+
+macro_rules! binop {
+    ($tr:ident, $f:ident, $intrinsic:ident) => {
+        impl $tr for F64x4 {
+            type Output = F64x4;
+            #[inline(always)]
+            fn $f(self, o: F64x4) -> F64x4 {
+                unsafe { F64x4($intrinsic(self.0, o.0)) }
+            }
+        }
+    };
+}
+binop!(Add, add, _mm256_add_pd);
+binop!(Sub, sub, _mm256_sub_pd);
+binop!(Mul, mul, _mm256_mul_pd);
+binop!(Div, div, _mm256_div_pd);
+
+impl Neg for F64x4 {
+    type Output = F64x4;
+    /// The sign bit flipped, exactly as scalar negation (also for zeros and NaN).
+    #[inline(always)]
+    fn neg(self) -> F64x4 {
+        unsafe { F64x4(_mm256_xor_pd(self.0, F64x4::sign())) }
+    }
+}
+
+impl Lane for F64x4 {
+    const LANES: usize = 4;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        unsafe { F64x4(_mm256_set1_pd(x)) }
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        unsafe { F64x4(_mm256_sqrt_pd(self.0)) }
+    }
+    #[inline(always)]
+    fn get(self, i: usize) -> f64 {
+        self.to_array()[i]
+    }
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        let (a, b, c) = (f(0), f(1), f(2));
+        let d = f(3);
+        unsafe { F64x4(_mm256_setr_pd(a, b, c, d)) }
+    }
+    #[inline(always)]
+    fn abs(self) -> Self {
+        unsafe { F64x4(_mm256_andnot_pd(F64x4::sign(), self.0)) }
+    }
+    #[inline(always)]
+    fn any_negative_or_nan(self) -> bool {
+        // Not `x ≥ 0` (unordered: true for NaN); −0 is not negative, as `−0.0 < 0.0` is false.
+        let m = unsafe { _mm256_cmp_pd::<_CMP_NGE_UQ>(self.0, _mm256_setzero_pd()) };
+        F64x4::mask(m, false)
+    }
+    #[inline(always)]
+    fn any_zero(self) -> bool {
+        let m = unsafe { _mm256_cmp_pd::<_CMP_EQ_OQ>(self.0, _mm256_setzero_pd()) };
+        F64x4::mask(m, false)
+    }
+    #[inline(always)]
+    fn all_finite(self) -> bool {
+        // |x| < ∞ (ordered: false for NaN).
+        let inf = F64x4::splat(f64::INFINITY);
+        let m = unsafe { _mm256_cmp_pd::<_CMP_LT_OQ>(self.abs().0, inf.0) };
+        F64x4::mask(m, true)
+    }
+    #[inline(always)]
+    fn swap(self) -> Self {
+        unsafe { F64x4(_mm256_permute_pd::<0b0101>(self.0)) }
+    }
+    #[inline(always)]
+    fn all_lt(self, o: Self) -> bool {
+        let m = unsafe { _mm256_cmp_pd::<_CMP_LT_OQ>(self.0, o.0) };
+        F64x4::mask(m, true)
+    }
+    #[inline(always)]
+    fn all_ge(self, o: Self) -> bool {
+        let m = unsafe { _mm256_cmp_pd::<_CMP_GE_OQ>(self.0, o.0) };
+        F64x4::mask(m, true)
+    }
+    #[inline(always)]
+    fn copysign(self, sign: Self) -> Self {
+        let s = F64x4::sign();
+        unsafe {
+            F64x4(_mm256_or_pd(
+                _mm256_andnot_pd(s, self.0),
+                _mm256_and_pd(s, sign.0),
+            ))
+        }
+    }
+    #[inline(always)]
+    fn add_to_exponent(self, n_bits: Self) -> Self {
+        // As on `f64`: the bits plus `n_bits << 52`, wrapping, lane by lane.
+        unsafe {
+            let n = _mm256_slli_epi64::<52>(_mm256_castpd_si256(n_bits.0));
+            F64x4(_mm256_castsi256_pd(_mm256_add_epi64(
+                _mm256_castpd_si256(self.0),
+                n,
+            )))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hardpoint_kinematics::lanes::math;
+    use hardpoint_kinematics::simd::{self, Isa};
+
+    /// Values that exercise every branch of the lane operations: signs, zeros, the
+    /// polynomial ranges of `math` and beyond, huge, tiny, infinite and NaN.
+    const VALUES: [f64; 16] = [
+        0.0,
+        -0.0,
+        0.1,
+        -0.29,
+        0.31,
+        -0.9,
+        1.0,
+        -1.5,
+        3.0e-320,
+        -1.0e300,
+        700.0,
+        -745.5,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        12.5,
+    ];
+
+    fn bits(x: f64) -> u64 {
+        x.to_bits()
+    }
+
+    /// Every lane operation, and `math`'s functions, bit for bit those of `f64`, lane by lane.
+    #[test]
+    fn every_operation_is_that_of_f64_lane_by_lane() {
+        if !Isa::Avx2Fma.is_available() {
+            return; // Nothing to compare on this processor: no `F64x4` is ever made here.
+        }
+        simd::with_isa(Isa::Avx2Fma, || {
+            simd::dispatch(|isa| {
+                assert_eq!(isa, Isa::Avx2Fma);
+                for w in VALUES.windows(4) {
+                    for v in VALUES.windows(4).rev() {
+                        let (a, b) = (F64x4::from_fn(|i| w[i]), F64x4::from_fn(|i| v[i]));
+                        let lanes = |x: F64x4| x.to_array().map(bits);
+                        let each =
+                            |f: &dyn Fn(f64, f64) -> f64| [0, 1, 2, 3].map(|i| bits(f(w[i], v[i])));
+                        assert_eq!(lanes(a + b), each(&|x, y| x + y));
+                        assert_eq!(lanes(a - b), each(&|x, y| x - y));
+                        assert_eq!(lanes(a * b), each(&|x, y| x * y));
+                        assert_eq!(lanes(a / b), each(&|x, y| x / y));
+                        assert_eq!(lanes(-a), each(&|x, _| -x));
+                        assert_eq!(lanes(a.sqrt()), each(&|x, _| x.sqrt()));
+                        assert_eq!(lanes(a.abs()), each(&|x, _| x.abs()));
+                        assert_eq!(lanes(a.copysign(b)), each(&|x, y| x.copysign(y)));
+                        assert_eq!(lanes(math::atan(a)), each(&|x, _| math::atan(x)));
+                        assert_eq!(lanes(math::asin(a)), each(&|x, _| math::asin(x)));
+                        assert_eq!(lanes(math::exp(a)), each(&|x, _| math::exp(x)));
+                        let n = F64x4::from_fn(|i| f64::from_bits((i as u64).wrapping_sub(2)));
+                        assert_eq!(
+                            lanes(a.add_to_exponent(n)),
+                            [0, 1, 2, 3].map(|i| bits(w[i].add_to_exponent(n.get(i))))
+                        );
+                        assert_eq!(
+                            lanes(a.swap()),
+                            [w[1], w[0], w[3], w[2]].map(bits),
+                            "pairs exchanged"
+                        );
+                        let all = |f: &dyn Fn(f64, f64) -> bool| (0..4).all(|i| f(w[i], v[i]));
+                        assert_eq!(a.all_lt(b), all(&|x, y| x.all_lt(y)));
+                        assert_eq!(a.all_ge(b), all(&|x, y| x.all_ge(y)));
+                        assert_eq!(a.all_finite(), all(&|x, _| x.all_finite()));
+                        assert_eq!(
+                            a.any_negative_or_nan(),
+                            !all(&|x, _| !x.any_negative_or_nan())
+                        );
+                        assert_eq!(a.any_zero(), !all(&|x, _| !x.any_zero()));
+                        assert_eq!(bits(a.get(2)), bits(w[2]));
+                    }
+                }
+                let j = F64x4::join(F64x2::new([1.0, -2.0]), 0.5);
+                assert_eq!(j.to_array(), [1.0, -2.0, 0.5, 0.5]);
+                assert_eq!(F64x4::splat(-0.0).to_array().map(bits), [bits(-0.0); 4]);
+            })
+        });
+    }
+}
