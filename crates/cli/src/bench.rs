@@ -2,7 +2,7 @@
 
 use crate::error::CliError;
 use hardpoint_characteristics::Context;
-use hardpoint_kinematics::{Corner, Suspension};
+use hardpoint_kinematics::{Corner, Suspension, simd};
 use hardpoint_optim::{LocalProblem, Problem, SuspensionProblem};
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
@@ -47,22 +47,27 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let at = susp.analysis.travel_at;
     // One evaluation = what an optimiser pays per candidate: prepare the corner from its
     // hardpoints, solve the down and up poses (roll), compute every characteristic at all three.
+    // As the optimiser does it (`SuspensionProblem::evaluate`): in the processor's best
+    // instruction set (`simd::dispatch`), the results borrowed where they were made, not moved.
     let eval = |hp| -> Result<f64, CliError> {
-        // As the optimiser does it (`SuspensionProblem::evaluate`): the results are borrowed
-        // where they were made, not moved.
-        let corner = Corner::new(hp, side, susp.wheel.radius);
-        let corner = match &corner {
-            Ok(c) => c,
-            Err(e) => return Err(CliError::input(format!("{file}: {e}"))),
-        };
-        let ctx = Context::new(corner, susp.axle, &susp.vehicle);
-        let all = ctx.roll3(corner, travel, at);
-        // Every characteristic is used (an optimiser reads any of them): without this the
-        // compiler, which sees the whole evaluation inlined, would drop the unused ones.
-        match black_box(&all) {
-            Ok([d, r, u]) => Ok(d.camber + r.caster + u.toe),
-            Err(e) => Err(CliError::input(format!("{file}: {e}"))),
-        }
+        simd::dispatch(
+            #[inline(always)]
+            |_| {
+                let corner = Corner::new(hp, side, susp.wheel.radius);
+                let corner = match &corner {
+                    Ok(c) => c,
+                    Err(e) => return Err(CliError::input(format!("{file}: {e}"))),
+                };
+                let ctx = Context::new(corner, susp.axle, &susp.vehicle);
+                let all = ctx.roll3(corner, travel, at);
+                // Every characteristic is used (an optimiser reads any of them): without this the
+                // compiler, which sees the whole evaluation inlined, would drop the unused ones.
+                match black_box(&all) {
+                    Ok([d, r, u]) => Ok(d.camber + r.caster + u.toe),
+                    Err(e) => Err(CliError::input(format!("{file}: {e}"))),
+                }
+            },
+        )
     };
     eval(&hp)?;
     let (elapsed, ns) = time(args.evals, || eval(black_box(&hp)))?;

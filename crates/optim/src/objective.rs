@@ -4,7 +4,7 @@ use crate::optimiser::LocalProblem;
 use crate::problem::{Problem, Term};
 use hardpoint_characteristics::{Characteristics, Context, PoseData, Roll3Position, Roll3Request};
 use hardpoint_kinematics::lanes::{F64x2, Lane, math};
-use hardpoint_kinematics::{Corner, Hardpoints, Mode, Side, Suspension};
+use hardpoint_kinematics::{Corner, Hardpoints, Mode, Side, Suspension, simd};
 
 /// Objective value returned for a design that cannot be evaluated (does not assemble at a
 /// required position, or a characteristic is undefined): worse than any real design (≤ 1).
@@ -287,7 +287,9 @@ impl SuspensionProblem {
     }
 
     /// Writes the value of each term into `out`, or says why the design cannot be evaluated.
-    /// No allocation for the usual down/reference/up in roll.
+    /// No allocation for the usual down/reference/up in roll. `#[inline(always)]`: compiled
+    /// into [`LocalProblem::evaluate`]'s [`simd::dispatch`] (and into `values`).
+    #[inline(always)]
     fn term_values(&self, x: &[f64], out: &mut [f64]) -> Result<(), Failure> {
         // In the corner frame directly: each free coordinate times its axis sign (exact, as
         // `AxisSigns::apply`).
@@ -371,7 +373,28 @@ impl SuspensionProblem {
         }
     }
 
+    /// [`LocalProblem::evaluate`] in whatever instruction set its caller is compiled for.
+    #[inline(always)]
+    fn evaluate_here(&self, x: &[f64], g: &mut [f64]) -> f64 {
+        let n = self.problem.terms.len();
+        let (mut stack, mut heap) = ([0.0; SCRATCH], Vec::new());
+        let values = scratch(&mut stack, &mut heap, n);
+        match self.term_values(x, values) {
+            Ok(()) => {
+                g[0] = 1.0;
+                scaled_constraints(&self.fast_limits, values, &mut g[1..]);
+                self.objective_of(values)
+            }
+            _ => {
+                g[0] = -1.0;
+                g[1..].fill(INFEASIBLE_CONSTRAINT);
+                INFEASIBLE_OBJECTIVE
+            }
+        }
+    }
+
     /// The objective for term values (thesis eq. 164).
+    #[inline(always)]
     pub fn objective_of(&self, values: &[f64]) -> f64 {
         (1.0 - self.bells.sum(values)).max(0.0)
     }
@@ -529,7 +552,7 @@ impl Bells {
 
     /// `Σ w · bell(values[term])`, each bell as [`Bell::at`] computes it: the exponents of
     /// every bell first, one loop per power, then their `exp` two at a time.
-    #[inline]
+    #[inline(always)]
     fn sum(&self, values: &[f64]) -> f64 {
         // The exponent of every bell, in the order of `weights`; on the stack for the usual
         // problem sizes.
@@ -634,22 +657,13 @@ impl LocalProblem for SuspensionProblem {
         &self.upper
     }
 
+    /// In the processor's best instruction set ([`simd::dispatch`]; the same results bit for
+    /// bit in every one).
     fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
-        let n = self.problem.terms.len();
-        let (mut stack, mut heap) = ([0.0; SCRATCH], Vec::new());
-        let values = scratch(&mut stack, &mut heap, n);
-        match self.term_values(x, values) {
-            Ok(()) => {
-                g[0] = 1.0;
-                scaled_constraints(&self.fast_limits, values, &mut g[1..]);
-                self.objective_of(values)
-            }
-            _ => {
-                g[0] = -1.0;
-                g[1..].fill(INFEASIBLE_CONSTRAINT);
-                INFEASIBLE_OBJECTIVE
-            }
-        }
+        simd::dispatch(
+            #[inline(always)]
+            |_| self.evaluate_here(x, g),
+        )
     }
 
     fn max_violation(&self, _x: &[f64], g: &[f64]) -> f64 {

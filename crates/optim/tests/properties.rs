@@ -5,9 +5,11 @@
 //!
 //! Case counts are modest so that the suite stays quick in debug builds.
 
+use hardpoint_characteristics::Characteristic;
+use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_optim::{
-    Budget, INFEASIBLE_CONSTRAINT, INFEASIBLE_OBJECTIVE, LocalProblem, MultiStart, Problem,
-    Registry, SuspensionProblem, bell, multistart,
+    Budget, INFEASIBLE_CONSTRAINT, INFEASIBLE_OBJECTIVE, LocalProblem, MultiStart, PositionSpec,
+    Problem, Registry, SuspensionProblem, Term, bell, multistart,
 };
 use proptest::prelude::*;
 use std::sync::atomic::AtomicBool;
@@ -145,6 +147,40 @@ proptest! {
         prop_assert_eq!(e.objective, f);
         prop_assert!(e.max_violation >= 0.0);
         prop_assert_eq!(e.failure.is_some(), f == INFEASIBLE_OBJECTIVE);
+    }
+
+    /// One evaluation gives the same bits in every instruction set `simd::dispatch` can
+    /// choose here (with AVX2 the characteristics take four lanes where they pay), for random
+    /// designs and for problems asking for random characteristics at random positions.
+    #[test]
+    fn evaluate_is_the_same_bits_in_every_instruction_set(
+        u in fractions(wide().variables.len()),
+        picks in proptest::collection::vec((0..3usize, 0..26usize), 1..24),
+    ) {
+        let mut p = wide().clone();
+        let positions = [PositionSpec::Down, PositionSpec::Reference, PositionSpec::Up];
+        let template = p.terms[0].clone();
+        p.terms = picks
+            .iter()
+            .map(|&(pos, c)| Term {
+                characteristic: Characteristic::ALL[c],
+                position: positions[pos],
+                min: None,
+                max: None,
+                ..template.clone()
+            })
+            .collect();
+        let sp = SuspensionProblem::new(&p).unwrap();
+        let x = in_box(&sp, &u);
+        let run = |isa| {
+            let mut g = vec![f64::NAN; sp.n_constraints()];
+            let f = simd::with_isa(isa, || sp.evaluate(&x, &mut g));
+            (f.to_bits(), g.iter().map(|v| v.to_bits()).collect::<Vec<_>>())
+        };
+        let baseline = run(Isa::Baseline);
+        for isa in [Isa::Avx2Fma].into_iter().filter(|i| i.is_available()) {
+            prop_assert_eq!(&run(isa), &baseline, "{:?}", isa);
+        }
     }
 
     /// The weights of any significances (some zero, some huge, at least one positive) are
