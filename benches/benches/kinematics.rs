@@ -4,6 +4,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use hardpoint_characteristics::{Analyzer, Params};
+use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{Corner, Mode, Suspension, TravelAt};
 use std::hint::black_box;
 
@@ -38,20 +39,32 @@ fn benches(c: &mut Criterion) {
     });
 
     // One optimiser evaluation, as `hardpoint bench`: prepare the corner from its hardpoints,
-    // solve down and up in roll and compute every characteristic at down, reference and up.
-    c.bench_function("evaluation/prepare+roll3", |b| {
-        b.iter(|| {
-            let corner = Corner::new(black_box(&hp), side, radius).unwrap();
-            Analyzer::from_corner(corner, params)
-                .roll3(black_box(30.0), TravelAt::Lca3)
-                .unwrap()
-        })
+    // solve down and up in roll and compute every characteristic at down, reference and up,
+    // in the processor's best instruction set (`simd::dispatch`, as the optimiser runs it),
+    // and, for comparison, in the baseline one (SSE2).
+    let evaluation = || {
+        simd::dispatch(
+            #[inline(always)]
+            |_| {
+                let corner = Corner::new(black_box(&hp), side, radius).unwrap();
+                Analyzer::from_corner(corner, params)
+                    .roll3(black_box(30.0), TravelAt::Lca3)
+                    .unwrap()
+            },
+        )
+    };
+    c.bench_function("evaluation/prepare+roll3", |b| b.iter(evaluation));
+    c.bench_function("evaluation/prepare+roll3_baseline", |b| {
+        simd::with_isa(Isa::Baseline, || b.iter(evaluation))
     });
 
-    // A 61-position travel sweep in roll, −30..30 mm step 1, on a prepared corner.
+    // A 61-position travel sweep in roll, −30..30 mm step 1, on a prepared corner (and in the
+    // baseline instruction set).
     let travels: Vec<f64> = (-30..=30).map(f64::from).collect();
-    c.bench_function("sweep/61_roll", |b| {
-        b.iter(|| analyzer.sweep(black_box(&travels), 0.0, Mode::Roll, TravelAt::Lca3))
+    let sweep = || analyzer.sweep(black_box(&travels), 0.0, Mode::Roll, TravelAt::Lca3);
+    c.bench_function("sweep/61_roll", |b| b.iter(sweep));
+    c.bench_function("sweep/61_roll_baseline", |b| {
+        simd::with_isa(Isa::Baseline, || b.iter(sweep))
     });
 
     // A 41×41 grid, travel −30..30 mm × steer −20..20 mm (every characteristic at 1681

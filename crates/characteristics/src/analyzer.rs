@@ -1,6 +1,7 @@
 //! Solving positions of the axle and computing their characteristics.
 
 use crate::compute::{Characteristics, Context, PoseData};
+use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{
     Axle, Corner, GeometryError, Mode, Pose, PoseError, Suspension, TravelAt, Vehicle,
 };
@@ -228,8 +229,27 @@ impl Analyzer {
     /// symmetric about 0 (`travels[n − 1 − i] == −travels[i]`), positions `i` and `n − 1 − i`
     /// are each other's opposite wheels and come from one two-lane solve
     /// ([`Context::mirror_pair_lca3`]). `None` for any other sweep.
+    ///
+    /// In the processor's best instruction set (`simd::dispatch`); with AVX2, two pairs at a
+    /// time in the four lanes of one register ([`Context::mirror_quad_lca3`]).
+    #[inline(never)]
     fn symmetric_roll_sweep(
         &self,
+        travels: &[f64],
+        steer: f64,
+        mode: Mode,
+        at: TravelAt,
+    ) -> Option<Vec<Result<Position, PoseError>>> {
+        simd::dispatch(
+            #[inline(always)]
+            |isa| self.symmetric_roll_sweep_in(isa, travels, steer, mode, at),
+        )
+    }
+
+    #[inline(always)]
+    fn symmetric_roll_sweep_in(
+        &self,
+        isa: Isa,
         travels: &[f64],
         steer: f64,
         mode: Mode,
@@ -246,7 +266,29 @@ impl Analyzer {
         // position pushed would be built and then copied).
         let mut out = Vec::with_capacity(n);
         out.resize_with(n, || placeholder(steer));
-        for (i, &t) in travels[..n / 2].iter().enumerate() {
+        let mut i = 0;
+        while i < n / 2 {
+            // With AVX2, two pairs at once where both are solved in the four lanes.
+            #[cfg(target_arch = "x86_64")]
+            if isa == Isa::Avx2Fma && i + 1 < n / 2 {
+                let (t0, t1) = (travels[i], travels[i + 1]);
+                let travel = [t0, -t0, t1, -t1];
+                let index = [i, n - 1 - i, i + 1, n - 2 - i];
+                let solved = self.context.mirror_quad_lca3(
+                    &self.corner,
+                    Mode::Roll,
+                    travel,
+                    [rack; 4],
+                    |k, p| out[index[k]] = Ok(Position::solved(travel[k], steer, p)),
+                );
+                if solved {
+                    i += 2;
+                    continue;
+                }
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            let _ = isa; // No other instruction set there.
+            let t = travels[i];
             let (travel, index) = ([t, -t], [i, n - 1 - i]);
             let solved = self.context.mirror_pair_lca3(
                 &self.corner,
@@ -259,6 +301,7 @@ impl Analyzer {
                 out[i] = single(t);
                 out[n - 1 - i] = single(-t);
             }
+            i += 1;
         }
         if n % 2 == 1 {
             out[n / 2] = single(travels[n / 2]);

@@ -106,14 +106,25 @@ pub struct Characteristics {
 /// errors.
 #[inline(always)]
 fn pair_lanes(corner: &Corner, travel: [f64; 2], rack: [f64; 2]) -> Option<PoseLanes<F64x2>> {
-    let reference = |k: usize| travel[k] == 0.0 && rack[k] == 0.0;
+    lanes_of(corner, travel, rack)
+}
+
+/// [`pair_lanes`] in the `N == T::LANES` lanes of `T`.
+#[inline(always)]
+fn lanes_of<T: Lane, const N: usize>(
+    corner: &Corner,
+    travel: [f64; N],
+    rack: [f64; N],
+) -> Option<PoseLanes<T>> {
+    debug_assert_eq!(N, T::LANES);
+    let reference = (0..N).any(|k| travel[k] == 0.0 && rack[k] == 0.0);
     let finite = travel.iter().chain(&rack).all(|x| x.is_finite());
-    if !finite || reference(0) || reference(1) {
+    if !finite || reference {
         return None;
     }
     // A `match`, not `Option::filter`: that generic function is called from so many places
     // that it is not always inlined into the copies of `simd::dispatch`.
-    match corner.solve_lca3_lanes(F64x2::new(travel), F64x2::new(rack)) {
+    match corner.solve_lca3_lanes(T::from_fn(|k| travel[k]), T::from_fn(|k| rack[k])) {
         Ok(p) if p.all_finite() => Some(p),
         _ => None,
     }
@@ -582,9 +593,39 @@ impl Context {
         mode: Mode,
         travel: [f64; 2],
         rack: [f64; 2],
+        write: impl FnMut(usize, (Pose, Pose, Characteristics)),
+    ) -> bool {
+        self.mirror_lanes_lca3::<F64x2, 2>(corner, mode, travel, rack, write)
+    }
+
+    /// [`Context::mirror_pair_lca3`] of two pairs at once, in the four lanes of an AVX2
+    /// register: lanes 0 and 1 are one pair, 2 and 3 the other. Only for code that
+    /// `simd::dispatch` runs for `Isa::Avx2Fma` (see `quad`).
+    #[cfg(target_arch = "x86_64")]
+    #[inline(always)]
+    pub(crate) fn mirror_quad_lca3(
+        &self,
+        corner: &Corner,
+        mode: Mode,
+        travel: [f64; 4],
+        rack: [f64; 4],
+        write: impl FnMut(usize, (Pose, Pose, Characteristics)),
+    ) -> bool {
+        self.mirror_lanes_lca3::<crate::quad::F64x4, 4>(corner, mode, travel, rack, write)
+    }
+
+    /// The pairs of mirror positions in the lanes of `T` (lanes `2m` and `2m + 1` each
+    /// other's opposite wheels), as [`Context::mirror_pair_lca3`] describes for one pair.
+    #[inline(always)]
+    fn mirror_lanes_lca3<T: Lane, const N: usize>(
+        &self,
+        corner: &Corner,
+        mode: Mode,
+        travel: [f64; N],
+        rack: [f64; N],
         mut write: impl FnMut(usize, (Pose, Pose, Characteristics)),
     ) -> bool {
-        let Some(lanes) = pair_lanes(corner, travel, rack) else {
+        let Some(lanes) = lanes_of::<T, N>(corner, travel, rack) else {
             return false;
         };
         let wheels = WheelLanes::of_poses(&self.pivots, &lanes, true);
@@ -592,22 +633,26 @@ impl Context {
         if !raw.all_finite() {
             return false;
         }
-        write(
-            0,
-            (
-                lanes.get(0, travel[0], rack[0]),
-                lanes.get(1, travel[1], -rack[0]),
-                self.finish(&raw, 0),
-            ),
-        );
-        write(
-            1,
-            (
-                lanes.get(1, travel[1], rack[1]),
-                lanes.get(0, travel[0], -rack[1]),
-                self.finish(&raw, 1),
-            ),
-        );
+        // Written out lane by lane: in a loop (which the compiler does not unroll) each
+        // lane's values were fetched with a variable index, through memory.
+        macro_rules! lane {
+            ($k:literal, $o:literal) => {
+                write(
+                    $k,
+                    (
+                        lanes.get($k, travel[$k], rack[$k]),
+                        lanes.get($o, travel[$o], -rack[$k]),
+                        self.finish(&raw, $k),
+                    ),
+                )
+            };
+        }
+        lane!(0, 1);
+        lane!(1, 0);
+        if N == 4 {
+            lane!(2, 3);
+            lane!(3, 2);
+        }
         true
     }
 
@@ -1362,14 +1407,18 @@ impl<T: Lane> PlaneLanes<T> {
     /// so they are subtracted once per corner; the same bits as per pose).
     #[inline(always)]
     fn new(pivots: &[Point; 4], lca3: &V3<T>, uca3: &V3<T>) -> Self {
-        let [l1, l_axis, u1, u_axis] = pivots.map(|p| V3::<T>::splat(&p));
-        let plane = |a: &V3<T>, axis: &V3<T>, c: &V3<T>| {
-            let n = axis.cross(&(*c - *a));
-            (n, n.dot(a))
-        };
+        // A function and plain indexing, not a closure and `array::map`: called twice, or
+        // through `map`'s own functions, they were kept out of line (and not compiled for
+        // AVX).
+        #[inline(always)]
+        fn plane<T: Lane>(a: &Point, axis: &Point, c: &V3<T>) -> (V3<T>, T) {
+            let a = V3::splat(a);
+            let n = V3::splat(axis).cross(&(*c - a));
+            (n, n.dot(&a))
+        }
         PlaneLanes {
-            lower: plane(&l1, &l_axis, lca3),
-            upper: plane(&u1, &u_axis, uca3),
+            lower: plane(&pivots[0], &pivots[1], lca3),
+            upper: plane(&pivots[2], &pivots[3], uca3),
         }
     }
 

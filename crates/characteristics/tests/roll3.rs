@@ -332,3 +332,34 @@ fn an_undefined_requested_value_is_an_error_naming_it() {
         .unwrap();
     assert!(out[0].is_finite());
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(128))]
+    /// A symmetric roll sweep at LCA3 (mirror pairs from one solve; with AVX2 two pairs at a
+    /// time in four lanes) gives bit for bit the single positions, in every instruction set,
+    /// for random corners and random symmetric travels: odd and even counts, the reference,
+    /// and travels beyond the reach (whose pairs, or quads, fall back to single positions).
+    #[test]
+    fn random_symmetric_sweeps_equal_positions(
+        offsets in prop::collection::vec(-40.0..40.0f64, 30),
+        half in prop::collection::vec(prop_oneof![Just(0.0), 0.5..150.0f64], 0..9),
+        odd in any::<bool>(),
+        front in any::<bool>(),
+    ) {
+        let Some(a) = perturbed(&offsets, front, !front) else {
+            return Ok(());
+        };
+        let mut travels: Vec<f64> = half.iter().map(|t| -t).collect();
+        if odd {
+            travels.push(0.0);
+        }
+        travels.extend(half.iter().rev());
+        for isa in isas() {
+            let sweep = simd::with_isa(isa, || a.sweep(&travels, 0.0, Mode::Roll, TravelAt::Lca3));
+            for (got, &t) in sweep.iter().zip(&travels) {
+                let want = simd::with_isa(Isa::Baseline, || a.position(t, 0.0, Mode::Roll, TravelAt::Lca3));
+                prop_assert_eq!(format!("{got:?}"), format!("{want:?}"), "travel {} {:?}", t, isa);
+            }
+        }
+    }
+}

@@ -163,7 +163,10 @@ fn both<T: Lane>(a: T, b: T, one: impl Fn(T) -> T, two: impl Fn(F64x2) -> F64x2)
 /// assert_eq!(math::atan_both(0.1, 2.0), (math::atan(0.1), math::atan(2.0)));
 /// ```
 #[inline(always)]
-#[allow(clippy::redundant_closure, reason = "an `#[inline(always)]` closure, see `both`")]
+#[allow(
+    clippy::redundant_closure,
+    reason = "an `#[inline(always)]` closure, see `both`"
+)]
 pub fn atan_both<T: Lane>(a: T, b: T) -> (T, T) {
     both(
         a,
@@ -182,7 +185,10 @@ pub fn atan_both<T: Lane>(a: T, b: T) -> (T, T) {
 /// assert_eq!(math::asin_both(0.1, -0.9), (math::asin(0.1), math::asin(-0.9)));
 /// ```
 #[inline(always)]
-#[allow(clippy::redundant_closure, reason = "an `#[inline(always)]` closure, see `both`")]
+#[allow(
+    clippy::redundant_closure,
+    reason = "an `#[inline(always)]` closure, see `both`"
+)]
 pub fn asin_both<T: Lane>(a: T, b: T) -> (T, T) {
     both(
         a,
