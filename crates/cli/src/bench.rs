@@ -74,11 +74,12 @@ pub fn run(args: Args) -> Result<(), CliError> {
     crate::output::emit(
         None,
         &format!(
-            "{}: {} evaluations (prepare corner + 3 roll poses at ±{travel} mm ({}) + every characteristic) in {:.3} s: {ns:.1} ns per evaluation\n",
+            "{}: {} evaluations (prepare corner + 3 roll poses at ±{travel} mm ({}) + every characteristic) in {:.3} s: {ns:.1} ns per evaluation ({})\n",
             file,
             args.evals,
             at,
-            elapsed.as_secs_f64()
+            elapsed.as_secs_f64(),
+            simd::isa().name()
         ),
     )
 }
@@ -105,12 +106,13 @@ fn run_problem(args: &Args) -> Result<(), CliError> {
     crate::output::emit(
         None,
         &format!(
-            "{file}: {} evaluations of the objective ({f:.6} at the start point) and {} constraints ({} terms, {} free coordinates) in {:.3} s: {ns:.1} ns per evaluation\n",
+            "{file}: {} evaluations of the objective ({f:.6} at the start point) and {} constraints ({} terms, {} free coordinates) in {:.3} s: {ns:.1} ns per evaluation ({})\n",
             args.evals,
             sp.n_constraints(),
             problem.terms.len(),
             sp.dim(),
-            elapsed.as_secs_f64()
+            elapsed.as_secs_f64(),
+            simd::isa().name()
         ),
     )
 }

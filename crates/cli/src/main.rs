@@ -34,7 +34,9 @@ enum Command {
     /// Characteristics of a suspension at a few positions (default −T, 0, +T).
     Analyze(analyze::Args),
     /// Time the core: N evaluations of the down/reference/up poses with every characteristic
-    /// (a suspension file), or of a problem's objective and constraints (a problem file).
+    /// (a suspension file), or of a problem's objective and constraints (a problem file), in
+    /// the processor's best instruction set (AVX2 where it has it; HARDPOINT_SIMD=baseline
+    /// keeps SSE2), which the report names.
     Bench(bench::Args),
     /// Optimise hardpoints: multi-start local search on a problem file.
     Optimize(optimize::Args),

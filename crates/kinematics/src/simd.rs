@@ -3,16 +3,19 @@
 //! The default build is portable x86-64 (SSE2). Where the processor has AVX2 and FMA (every
 //! x86-64 since 2013–2015), [`dispatch`] runs a computation compiled for them instead: the
 //! same arithmetic in three-operand VEX instructions, which saves the register copies that
-//! two-operand SSE2 needs — about 15 % fewer instructions and 10–15 % less time for an
-//! evaluation of the optimiser here (BENCHMARKS.md). No FMA is ever formed (Rust does not
-//! contract `a * b + c`, and the code never asks for it) and every operation stays the IEEE
-//! operation of each lane, so both instruction sets give the same results **bit for bit**;
-//! the tests check it on every hot path.
+//! two-operand SSE2 needs, and, where the code asks for it (the characteristics crate),
+//! four `f64` lanes per 256-bit instruction instead of two. No FMA is ever formed (Rust does
+//! not contract `a * b + c`, and the code never asks for it) and every operation stays the
+//! IEEE operation of each lane, so every instruction set gives the same results **bit for
+//! bit**; the tests check it on every hot path. An evaluation of the optimiser (corner,
+//! three positions, every characteristic) takes ~2,400 instructions with AVX2 against ~3,200
+//! without, a 61-position sweep ~30,000 against ~52,000 (BENCHMARKS.md).
 //!
-//! The optimiser's evaluation, the analyzer's sweeps and grids and `hardpoint bench` run in
-//! [`dispatch`]. To get the same in your own loop, wrap it whole (see [`dispatch`]). Setting
-//! the environment variable `HARDPOINT_SIMD=baseline` before the first dispatch keeps a
-//! process on SSE2 (for comparisons); [`with_isa`] does so for one computation.
+//! `Context::roll3`, `Context::roll3_values` and the analyzer's symmetric sweeps dispatch
+//! themselves; the optimiser's evaluation and `hardpoint bench` run whole in [`dispatch`]. To
+//! get the same in your own loop, wrap it whole (see [`dispatch`]). Setting the environment
+//! variable `HARDPOINT_SIMD=baseline` before the first dispatch keeps a process on SSE2 (for
+//! comparisons); [`with_isa`] does so for one computation.
 //!
 //! ```
 //! use hardpoint_kinematics::simd::{self, Isa};
@@ -160,9 +163,11 @@ pub fn with_isa<R>(isa: Isa, f: impl FnOnce() -> R) -> R {
 /// instruction set at no cost (the characteristics take four lanes at once with AVX).
 ///
 /// Only what is inlined into `f` is compiled for it: give it the whole hot loop (or
-/// evaluation), whose functions are `#[inline]` or generic. The kinematics and
-/// characteristics entry points on the hot path (`Corner::new`, `Context::new`,
-/// `Context::roll3`, `Context::roll3_values`) are `#[inline(always)]` for this reason.
+/// evaluation), whose functions are `#[inline]` or generic, and mark a large `f`
+/// `#[inline(always)]` (it is called from two places, one per instruction set). `Corner::new`
+/// and `Context::new` are `#[inline(always)]` for this reason; `Context::roll3` and
+/// `Context::roll3_values` dispatch themselves (inlined into an AVX2 caller, at the cost of
+/// one more test).
 ///
 /// ```
 /// use hardpoint_kinematics::{simd, Suspension, TravelAt};
