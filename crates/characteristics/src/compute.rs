@@ -513,6 +513,7 @@ impl Context {
         // characteristic, say); where they ask for different ones (the ends' camber and toe,
         // the reference's roll centre and anti-features, say) computing the union in every
         // lane costs more than the ends in two lanes and the reference in one.
+        #[cfg(target_arch = "x86_64")]
         let g = Groups(gp.0 | gr.0);
         #[cfg(target_arch = "x86_64")]
         if isa == Isa::Avx2Fma && (g.0 == gp.0 || g.0 == gr.0) {
