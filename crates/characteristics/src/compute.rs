@@ -405,10 +405,10 @@ impl Context {
         )
     }
 
-    /// [`Context::roll3`] compiled for `isa`: with AVX, the three positions in the four
-    /// lanes of one [`F64x4`] evaluation (down, up, reference, reference); else the two ends
-    /// in a [`F64x2`] and the reference alone. The same bits either way (each lane is the
-    /// same IEEE arithmetic).
+    /// [`Context::roll3`] compiled for `isa`: with AVX2, the three positions in the four
+    /// lanes of one `quad::F64x4` evaluation (down, up, reference, reference); else the two
+    /// ends in a [`F64x2`] and the reference alone. The same bits either way (each lane is
+    /// the same IEEE arithmetic).
     #[inline(always)]
     fn roll3_in(
         &self,
