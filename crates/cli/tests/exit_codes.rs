@@ -134,3 +134,67 @@ fn bench_times_a_problem_file_and_a_suspension_file() {
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     assert!(text(&o.stdout).contains("20 evaluations (prepare corner"));
 }
+
+/// `HARDPOINT_SIMD=baseline` keeps the process on SSE2, and `bench` says which instruction
+/// set it ran in; the optimisation's results are the same bits in either.
+#[test]
+fn hardpoint_simd_baseline_is_honoured_and_changes_no_result() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r");
+    let run = |simd: Option<&str>, args: &[&str]| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_hardpoint"));
+        c.args(args);
+        match simd {
+            Some(v) => c.env("HARDPOINT_SIMD", v),
+            None => c.env_remove("HARDPOINT_SIMD"),
+        };
+        let o = c.output().expect("run hardpoint");
+        assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+        text(&o.stdout)
+    };
+    let susp = root.join("suspension.toml");
+    let bench = ["bench", susp.to_str().unwrap(), "--evals", "5"];
+    assert!(
+        run(Some("baseline"), &bench)
+            .trim_end()
+            .ends_with("(baseline)")
+    );
+    let default = run(None, &bench);
+    assert!(
+        default.trim_end().ends_with("(baseline)") || default.trim_end().ends_with("(avx2+fma)"),
+        "{default}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let wide = root.join("wide.toml");
+    let json = |name: &str, simd: Option<&str>| {
+        let path = dir.path().join(name);
+        let args = [
+            "optimize",
+            wide.to_str().unwrap(),
+            "--starts",
+            "6",
+            "--threads",
+            "1",
+            "--seed",
+            "3",
+            "--json",
+            path.to_str().unwrap(),
+        ];
+        run(simd, &args);
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        // Everything but the timings.
+        v["results"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| {
+                (
+                    r["objective"].clone(),
+                    r["hardpoints"].clone(),
+                    r["terms"].clone(),
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(json("a.json", Some("baseline")), json("b.json", None));
+}
