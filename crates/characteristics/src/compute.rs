@@ -100,16 +100,10 @@ pub struct Characteristics {
 }
 
 /// The poses at LCA3 travel `travel[k]` and corner-frame rack displacement `rack[k]` in lane
-/// `k`, from one two-lane solve; `None` where a lane is the reference (travel and rack 0, where
-/// the single solve returns the input points exactly), for inputs that are not finite, where a
-/// lane does not assemble or a point is not finite: the callers then solve one by one for the
-/// errors.
-#[inline(always)]
-fn pair_lanes(corner: &Corner, travel: [f64; 2], rack: [f64; 2]) -> Option<PoseLanes<F64x2>> {
-    lanes_of(corner, travel, rack)
-}
-
-/// [`pair_lanes`] in the `N == T::LANES` lanes of `T`.
+/// `k` of `T` (`N == T::LANES`), from one solve in the lanes; `None` where a lane is the
+/// reference (travel and rack 0, where the single solve returns the input points exactly),
+/// for inputs that are not finite, where a lane does not assemble or a point is not finite:
+/// the callers then solve one by one for the errors.
 #[inline(always)]
 fn lanes_of<T: Lane, const N: usize>(
     corner: &Corner,
@@ -671,7 +665,7 @@ impl Context {
         planes: bool,
     ) -> Result<WheelLanes<F64x2>, PoseError> {
         let fast = match at {
-            TravelAt::Lca3 => pair_lanes(corner, [-travel, travel], [0.0, 0.0]),
+            TravelAt::Lca3 => lanes_of::<F64x2, 2>(corner, [-travel, travel], [0.0, 0.0]),
             _ => None,
         };
         Ok(match fast {
