@@ -124,15 +124,23 @@ fn lanes_of<T: Lane, const N: usize>(
     }
 }
 
+/// The lanes of `v` into the first `T::LANES` entries of `row`.
+#[inline(always)]
+fn store<T: Lane>(v: T, row: &mut [f64]) {
+    for (i, r) in row[..T::LANES].iter_mut().enumerate() {
+        *r = v.get(i);
+    }
+}
+
 /// `Ok` if every value of `out` is finite, else the error of the first that is not (down,
 /// reference, up) for [`Context::roll3_values`].
 #[inline(always)]
 fn first_undefined(travel: f64, request: &Roll3Request, out: &[f64]) -> Result<(), PoseError> {
-    let sum: f64 = out.iter().sum();
-    if sum.is_finite() {
+    // Not short-circuiting: one test of all values that the compiler can vectorise.
+    if out.iter().fold(true, |all, v| all & v.is_finite()) {
         return Ok(());
     }
-    // Some value is undefined or not finite (or the sum overflowed): the first of them.
+    // Some value is undefined or not finite: the first of them.
     for p in Roll3Position::ALL {
         for (k, &(q, c)) in request.slots.iter().enumerate() {
             if q == p && !out[k].is_finite() {
@@ -499,8 +507,8 @@ impl Context {
         assert_eq!(out.len(), request.len(), "one output value per slot");
         let [gd, gr, gu] = request.groups;
         let gp = Groups(gd.0 | gu.0);
-        // The plain values of the three positions and the constants in one table.
-        let mut flat = [0.0; 3 * PLAIN + 6];
+        // The values of the three positions and the constants in one table (`TABLE_LEN`).
+        let mut table = [0.0; TABLE_LEN];
         #[cfg(not(target_arch = "x86_64"))]
         let _ = isa; // No other instruction set there.
         // Four lanes pay where the reference and the ends ask for nested sets of groups (every
@@ -515,11 +523,11 @@ impl Context {
             let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
             let quad = WheelLanes::join(&wheels, &r);
             let q = self.eval_lanes(Mode::Roll, &quad, Opposite::Swap, g);
-            let (lanes, rest) = flat.split_at_mut(2 * PLAIN);
-            for (k, v) in q.plain().iter().enumerate() {
-                [lanes[2 * k], lanes[2 * k + 1], rest[k]] = [v.get(0), v.get(1), v.get(2)];
+            let rows = q.table(self.drive_factor, self.brake_factor);
+            for (row, v) in table.chunks_exact_mut(4).zip(rows) {
+                store(v, row);
             }
-            self.fill_values(&mut flat, request, out, |p, c| {
+            self.fill_values(&mut table, q.decided(), request, out, |p, c| {
                 let lane = match p {
                     Roll3Position::Down => 0,
                     Roll3Position::Reference => 2,
@@ -533,12 +541,16 @@ impl Context {
         let pair = self.eval_lanes(Mode::Roll, &wheels, Opposite::Swap, gp);
         let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
         let single = self.eval_lanes(Mode::Roll, &r, Opposite::Same, gr);
-        let (lanes, rest) = flat.split_at_mut(2 * PLAIN);
-        for (k, v) in pair.plain().iter().enumerate() {
-            lanes[2 * k..2 * k + 2].copy_from_slice(&v.to_array());
+        let (ends, reference) = (
+            pair.table(self.drive_factor, self.brake_factor),
+            single.table(self.drive_factor, self.brake_factor),
+        );
+        for ((row, v), r) in table.chunks_exact_mut(4).zip(ends).zip(reference) {
+            store(v, row);
+            row[2] = r;
         }
-        rest[..PLAIN].copy_from_slice(&single.plain());
-        self.fill_values(&mut flat, request, out, |p, c| match p {
+        let decided = pair.decided() && single.decided();
+        self.fill_values(&mut table, decided, request, out, |p, c| match p {
             Roll3Position::Down => self.value(&pair, 0, c),
             Roll3Position::Reference => self.value(&single, 0, c),
             Roll3Position::Up => self.value(&pair, 1, c),
@@ -546,23 +558,31 @@ impl Context {
         first_undefined(travel, request, out)
     }
 
-    /// The requested values into `out`: those of the plain table `flat` (the three
-    /// positions' plain values, in its first `3 · PLAIN` entries) and the corner's constants,
-    /// which it completes, and the others from `value(position, characteristic)` (NaN where
-    /// undefined).
+    /// The requested values into `out` from `table` (the three positions' [`Raw::table`]
+    /// rows, lanes down, up, reference; see [`TABLE_LEN`]) and the corner's constants, which
+    /// this completes: every value from the table where the lanes are `decided` (no per-lane
+    /// decision needed), else the plain ones and constants from it and the others from
+    /// `value(position, characteristic)` (NaN where undefined).
     #[inline(always)]
     fn fill_values(
         &self,
-        flat: &mut [f64; 3 * PLAIN + 6],
+        table: &mut [f64; TABLE_LEN],
+        decided: bool,
         request: &Roll3Request,
         out: &mut [f64],
         value: impl Fn(Roll3Position, Characteristic) -> Option<f64>,
     ) {
-        let rest = &mut flat[3 * PLAIN..];
+        let rest = &mut table[4 * TABLE..];
         rest[..3].copy_from_slice(&self.free);
         rest[3..].copy_from_slice(&self.depth);
+        if decided {
+            for (o, &i) in out.iter_mut().zip(&request.all) {
+                *o = table[i];
+            }
+            return;
+        }
         for &(slot, i) in &request.flat {
-            out[slot] = flat[i];
+            out[slot] = table[i];
         }
         for &(slot, p, c) in &request.other {
             out[slot] = value(p, c).unwrap_or(f64::NAN);
@@ -1120,8 +1140,11 @@ impl Roll3Position {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Roll3Request {
     slots: Vec<(Roll3Position, Characteristic)>,
-    /// `(slot, entry of the flat table)` of the slots with a plain value (see
-    /// [`Context::roll3_values`]), and the other slots.
+    /// The entry of the table of every slot, in slot order (see [`Context::roll3_values`]),
+    /// for lanes that need no per-lane decision.
+    all: Vec<usize>,
+    /// `(slot, entry of the table)` of the slots with a plain value or a constant, and the
+    /// other slots: for lanes that do need per-lane decisions.
     flat: Vec<(usize, usize)>,
     other: Vec<(usize, Roll3Position, Characteristic)>,
     /// The groups needed at down, reference, up.
@@ -1130,6 +1153,46 @@ pub struct Roll3Request {
 
 /// Number of [`Raw::plain`] values.
 const PLAIN: usize = 12;
+
+/// Number of [`Raw::table`] values: the plain ones, then eight that need a per-lane decision
+/// in general.
+const TABLE: usize = PLAIN + 8;
+
+/// Entries of the table of [`Context::roll3_values`]: [`TABLE`] rows of four lanes (down,
+/// up, reference, unused), then the six constants `free` and `depth`.
+const TABLE_LEN: usize = 4 * TABLE + 6;
+
+/// The index of `c` among [`Raw::table`] (from [`PLAIN`] on where it needs a per-lane
+/// decision in general).
+fn table_index(c: Characteristic) -> Option<usize> {
+    use Characteristic::*;
+    Some(match c {
+        RollCentreHeight => PLAIN,
+        RollCentreLateral => PLAIN + 1,
+        AntiDrive => PLAIN + 2,
+        AntiBrake => PLAIN + 3,
+        FvsaLength => PLAIN + 4,
+        FvsaHeight => PLAIN + 5,
+        SvsaLength => PLAIN + 6,
+        SvsaHeight => PLAIN + 7,
+        _ => return plain_index(c).filter(|&k| k < PLAIN),
+    })
+}
+
+/// The entry of `(p, c)` in the table of [`Context::roll3_values`], and whether it is a
+/// plain value or a constant.
+fn table_entry(p: Roll3Position, c: Characteristic) -> (usize, bool) {
+    if let Some(j) = plain_index(c).filter(|&j| j >= PLAIN) {
+        return (4 * TABLE + (j - PLAIN), true);
+    }
+    let k = table_index(c).expect("every characteristic is in the table");
+    let lane = match p {
+        Roll3Position::Down => 0,
+        Roll3Position::Up => 1,
+        Roll3Position::Reference => 2,
+    };
+    (4 * k + lane, k < PLAIN)
+}
 
 /// The index of `c` among [`Raw::plain`], or among the six constants `free` and `depth`
 /// (from [`PLAIN`] on), if it is one of them.
@@ -1166,20 +1229,19 @@ impl Roll3Request {
         for &(p, c) in &slots {
             groups[p.index()].0 |= Groups::of(c).0;
         }
-        // The flat table: down and up interleaved (2k, 2k + 1), then the reference
-        // (2·PLAIN + k), then the constants (3·PLAIN + j).
-        let (mut flat, mut other) = (Vec::new(), Vec::new());
+        let (mut all, mut flat, mut other) = (Vec::new(), Vec::new(), Vec::new());
         for (slot, &(p, c)) in slots.iter().enumerate() {
-            match (plain_index(c), p) {
-                (Some(j), _) if j >= PLAIN => flat.push((slot, 3 * PLAIN + (j - PLAIN))),
-                (Some(k), Roll3Position::Down) => flat.push((slot, 2 * k)),
-                (Some(k), Roll3Position::Up) => flat.push((slot, 2 * k + 1)),
-                (Some(k), Roll3Position::Reference) => flat.push((slot, 2 * PLAIN + k)),
-                (None, _) => other.push((slot, p, c)),
+            let (entry, plain) = table_entry(p, c);
+            all.push(entry);
+            if plain {
+                flat.push((slot, entry));
+            } else {
+                other.push((slot, p, c));
             }
         }
         Roll3Request {
             slots,
+            all,
             flat,
             other,
             groups,
@@ -1248,6 +1310,49 @@ impl<T: Lane> Raw<T> {
             self.wc_travel,
             self.lca3_travel,
         ]
+    }
+
+    /// The values of [`Raw::plain`], then those of [`table_index`] from [`PLAIN`] on as they
+    /// are where [`Raw::decided`] (no lane at infinity, no vertical side-view line).
+    #[inline(always)]
+    fn table(&self, drive_factor: Option<f64>, brake_factor: Option<f64>) -> [T; TABLE] {
+        let p = self.plain();
+        let anti = |a: &Anti<T>, factor: Option<f64>| match factor {
+            Some(_) => a.value,
+            None => T::splat(0.0),
+        };
+        [
+            p[0],
+            p[1],
+            p[2],
+            p[3],
+            p[4],
+            p[5],
+            p[6],
+            p[7],
+            p[8],
+            p[9],
+            p[10],
+            p[11],
+            self.rc_height,
+            self.rc.x,
+            anti(&self.drive, drive_factor),
+            anti(&self.brake, brake_factor),
+            self.fv_length,
+            self.fv_height,
+            self.sv_length,
+            self.sv_height,
+        ]
+    }
+
+    /// No lane needs a per-lane decision: no point at infinity, no vertical side-view line.
+    #[inline(always)]
+    fn decided(&self) -> bool {
+        self.rc.all_finite
+            && self.fv.all_finite
+            && self.sv.all_finite
+            && self.drive.all_ok
+            && self.brake.all_ok
     }
 
     /// Whether every characteristic of every lane is certainly finite, so that

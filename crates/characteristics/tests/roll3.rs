@@ -333,6 +333,35 @@ fn an_undefined_requested_value_is_an_error_naming_it() {
     assert!(out[0].is_finite());
 }
 
+/// Lanes that need per-lane decisions (the roll centre at infinity at the reference, arms
+/// parallel to the ground): the values requested elsewhere, the roll centre's at the ends
+/// among them, are still roll3's bits, alone and all together, in every instruction set.
+#[test]
+fn values_beside_an_undefined_one_equal_roll3() {
+    let mut p = vulpes();
+    for i in [0, 1, 2] {
+        p[i][2] = 132.32;
+    }
+    for i in [3, 4, 5] {
+        p[i][2] = 275.2;
+    }
+    let corner = Corner::new(&Hardpoints::from_arrays(p), Side::Left, 210.0).unwrap();
+    let a = Analyzer::from_corner(corner, params(Axle::Rear, true));
+    let all = a.roll3(30.0, TravelAt::Lca3).unwrap();
+    assert_eq!(all[1].roll_centre_height, None);
+    assert!(all[0].roll_centre_height.is_some() && all[2].roll_centre_height.is_some());
+    // Every defined value, Characteristic::ALL[c] at position p.
+    let defined: Vec<(usize, usize)> = (0..3)
+        .flat_map(|p| (0..26).map(move |c| (p, c)))
+        .filter(|&(p, c)| all[p].get(Characteristic::ALL[c]).is_some())
+        .collect();
+    assert!(defined.len() > 70, "{}", defined.len());
+    check_values(&a, 30.0, TravelAt::Lca3, &defined);
+    for &one in &defined {
+        check_values(&a, 30.0, TravelAt::Lca3, &[one]);
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(128))]
     /// A symmetric roll sweep at LCA3 (mirror pairs from one solve; with AVX2 two pairs at a
