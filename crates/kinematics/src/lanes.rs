@@ -14,7 +14,7 @@
 //! ```
 
 use crate::hardpoints::Point;
-use std::ops::{Add, Div, Mul, Neg, Sub};
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Sub};
 
 pub mod math;
 
@@ -133,6 +133,18 @@ impl F64x2 {
     pub fn to_array(self) -> [f64; 2] {
         self.0.to_array()
     }
+
+    /// A mask: every bit of lane `i` set where `set[i]`, none elsewhere (for the bitwise
+    /// operations, [`BitAnd`] and [`BitOr`]).
+    ///
+    /// ```
+    /// use hardpoint_kinematics::lanes::F64x2;
+    /// let m = F64x2::mask([false, true]);
+    /// assert_eq!((F64x2::new([1.0, 2.0]) & m).to_array(), [0.0, 2.0]);
+    /// ```
+    pub fn mask(set: [bool; 2]) -> Self {
+        F64x2::new(set.map(|s| f64::from_bits(if s { u64::MAX } else { 0 })))
+    }
 }
 
 macro_rules! binop {
@@ -150,6 +162,31 @@ binop!(Add, add, +);
 binop!(Sub, sub, -);
 binop!(Mul, mul, *);
 binop!(Div, div, /);
+
+/// Bitwise and of the lanes' bit patterns (masks: see [`F64x2::mask`]).
+///
+/// ```
+/// use hardpoint_kinematics::lanes::F64x2;
+/// let m = F64x2::mask([true, false]);
+/// let fill = F64x2::new([0.0, 1.0]);
+/// assert_eq!(((F64x2::new([3.0, 4.0]) & m) | fill).to_array(), [3.0, 1.0]);
+/// ```
+impl BitAnd for F64x2 {
+    type Output = F64x2;
+    #[inline(always)]
+    fn bitand(self, o: F64x2) -> F64x2 {
+        F64x2(self.0 & o.0)
+    }
+}
+
+/// Bitwise or of the lanes' bit patterns (see [`BitAnd`]'s example).
+impl BitOr for F64x2 {
+    type Output = F64x2;
+    #[inline(always)]
+    fn bitor(self, o: F64x2) -> F64x2 {
+        F64x2(self.0 | o.0)
+    }
+}
 
 impl Neg for F64x2 {
     type Output = F64x2;

@@ -120,8 +120,11 @@ pub struct SuspensionProblem {
     /// For each free coordinate: its index in `Hardpoints::coordinates_mut` (`3 point +
     /// axis`) and the sign that maps it into the corner frame.
     var_slots: Vec<(usize, f64)>,
-    /// `(term, weight, bell)` of the terms that have a weight and a target, sorted by the
-    /// bell's power, and where each power's run ends in it (see [`Bells`]).
+    /// The term whose value each slot of an evaluation holds: the terms with a band limit
+    /// first, then the others, each in term order (the bands' constraints then read their
+    /// values four at a time, in order).
+    slot_term: Vec<usize>,
+    /// The weighted bell of every slot (see [`Bells`]).
     bells: Bells,
     lower: Vec<f64>,
     upper: Vec<f64>,
@@ -134,9 +137,8 @@ pub struct SuspensionProblem {
     /// The constraints in the order of `g[1..]`: the bands, then the lower and the upper
     /// limits (each in term order).
     limits: Vec<Limit>,
-    /// The same constraints prepared for [`LocalProblem::evaluate`]: `(term, centre,
-    /// reciprocal scale)` of the bands, the lower and the upper limits.
-    fast_limits: [Vec<(usize, f64, f64)>; 3],
+    /// The same constraints prepared for [`LocalProblem::evaluate`] on slot values.
+    constraints: Constraints,
 }
 
 /// Why a design cannot be evaluated (cheap to create: messages are made only when asked).
@@ -172,34 +174,6 @@ impl SuspensionProblem {
             };
             term_travel.push(i);
         }
-        let roll3 = problem.mode == Mode::Roll
-            && travels
-                .iter()
-                .all(|&t| t == -problem.travel || t == 0.0 || t == problem.travel);
-        let mut request = None;
-        if roll3 {
-            // Index the three positions as down, reference, up.
-            let index = |t: f64| {
-                if t < 0.0 {
-                    0
-                } else if t == 0.0 {
-                    1
-                } else {
-                    2
-                }
-            };
-            for (k, t) in term_travel.iter_mut().enumerate() {
-                *t = index(problem.terms[k].position.travel(problem.travel));
-            }
-            travels = vec![-problem.travel, 0.0, problem.travel];
-            request = Some(Roll3Request::new(
-                problem
-                    .terms
-                    .iter()
-                    .zip(&term_travel)
-                    .map(|(t, &i)| (Roll3Position::ALL[i], t.characteristic)),
-            ));
-        }
         // Scales below this would overflow the scaled constraints of an ordinary value to
         // infinity (a file may give any width > 0 and limits any distance apart).
         const MIN_SCALE: f64 = 1e-9;
@@ -225,6 +199,46 @@ impl SuspensionProblem {
         }
         // Bands first, then lower, then upper limits: one loop of one kind each in `evaluate`.
         limits.sort_by_key(Limit::kind);
+        // The slots: the terms of the bands in their order, then the others.
+        let mut slot_term: Vec<usize> = limits
+            .iter()
+            .filter(|l| l.kind() == 0)
+            .map(Limit::term)
+            .collect();
+        let banded = slot_term.clone();
+        slot_term.extend((0..problem.terms.len()).filter(|k| !banded.contains(k)));
+        let mut term_slot = vec![0; slot_term.len()];
+        for (s, &k) in slot_term.iter().enumerate() {
+            term_slot[k] = s;
+        }
+        let roll3 = problem.mode == Mode::Roll
+            && travels
+                .iter()
+                .all(|&t| t == -problem.travel || t == 0.0 || t == problem.travel);
+        let mut request = None;
+        if roll3 {
+            // Index the three positions as down, reference, up.
+            let index = |t: f64| {
+                if t < 0.0 {
+                    0
+                } else if t == 0.0 {
+                    1
+                } else {
+                    2
+                }
+            };
+            for (k, t) in term_travel.iter_mut().enumerate() {
+                *t = index(problem.terms[k].position.travel(problem.travel));
+            }
+            travels = vec![-problem.travel, 0.0, problem.travel];
+            // In slot order.
+            request = Some(Roll3Request::new(slot_term.iter().map(|&k| {
+                (
+                    Roll3Position::ALL[term_travel[k]],
+                    problem.terms[k].characteristic,
+                )
+            })));
+        }
         Ok(SuspensionProblem {
             base: s.hardpoints,
             base_corner: s.hardpoints.map(|p| signs.apply(p)),
@@ -235,6 +249,7 @@ impl SuspensionProblem {
                 .collect(),
             side,
             bells: Bells::new(
+                slot_term.len(),
                 problem
                     .weights()
                     .into_iter()
@@ -243,7 +258,7 @@ impl SuspensionProblem {
                     .filter_map(|(k, (w, t))| {
                         t.target
                             .filter(|_| w > 0.0)
-                            .map(|target| (k, w, Bell::new(target, t.width, t.flatness)))
+                            .map(|target| (term_slot[k], w, Bell::new(target, t.width, t.flatness)))
                     })
                     .collect(),
             ),
@@ -252,8 +267,9 @@ impl SuspensionProblem {
             travels,
             term_travel,
             roll3: request,
-            fast_limits: fast_limits(&limits),
+            constraints: Constraints::new(&limits, &term_slot),
             limits,
+            slot_term,
             problem: problem.clone(),
         })
     }
@@ -286,8 +302,9 @@ impl SuspensionProblem {
         self.problem.suspension.with_hardpoints(self.hardpoints(x))
     }
 
-    /// Writes the value of each term into `out`, or says why the design cannot be evaluated.
-    /// No allocation for the usual down/reference/up in roll. `#[inline(always)]`: compiled
+    /// Writes the value of each slot's term into `out` (`out.len()` = the number of terms; see
+    /// `slot_term`), or says why the design cannot be evaluated. No allocation for the usual
+    /// down/reference/up in roll. `#[inline(always)]`: compiled
     /// into [`LocalProblem::evaluate`]'s [`simd::dispatch`] (and into `values`).
     #[inline(always)]
     fn term_values(&self, x: &[f64], out: &mut [f64]) -> Result<(), Failure> {
@@ -331,7 +348,7 @@ impl SuspensionProblem {
                 Ok(ctx.characteristics(mode, &this, &other))
             })
             .collect::<Result<Vec<_>, Failure>>()?;
-        for (k, v) in out.iter_mut().enumerate() {
+        for (v, &k) in out.iter_mut().zip(&self.slot_term) {
             *v = self.term_value(&ch, k)?;
         }
         Ok(())
@@ -350,10 +367,23 @@ impl SuspensionProblem {
 
     /// The value of each term, or why the design cannot be evaluated.
     pub fn values(&self, x: &[f64]) -> Result<Vec<f64>, DesignError> {
-        let mut values = vec![0.0; self.problem.terms.len()];
-        self.term_values(x, &mut values)
+        let mut slots = vec![0.0; self.slot_term.len()];
+        self.term_values(x, &mut slots)
             .map_err(|f| DesignError(self.describe(f)))?;
+        let mut values = vec![0.0; slots.len()];
+        for (&v, &k) in slots.iter().zip(&self.slot_term) {
+            values[k] = v;
+        }
         Ok(values)
+    }
+
+    /// Term values in slot order, padded with a zero to whole pairs.
+    fn to_slots(&self, values: &[f64]) -> Vec<f64> {
+        let mut slots = vec![0.0; padded(values.len())];
+        for (s, &k) in slots.iter_mut().zip(&self.slot_term) {
+            *s = values[k];
+        }
+        slots
     }
 
     fn describe(&self, f: Failure) -> String {
@@ -376,14 +406,15 @@ impl SuspensionProblem {
     /// [`LocalProblem::evaluate`] in whatever instruction set its caller is compiled for.
     #[inline(always)]
     fn evaluate_here(&self, x: &[f64], g: &mut [f64]) -> f64 {
-        let n = self.problem.terms.len();
+        let n = self.slot_term.len();
+        // The slot values, zero up to a whole pair.
         let (mut stack, mut heap) = ([0.0; SCRATCH], Vec::new());
-        let values = scratch(&mut stack, &mut heap, n);
-        match self.term_values(x, values) {
+        let slots = scratch(&mut stack, &mut heap, padded(n));
+        match self.term_values(x, &mut slots[..n]) {
             Ok(()) => {
                 g[0] = 1.0;
-                scaled_constraints(&self.fast_limits, values, &mut g[1..]);
-                self.objective_of(values)
+                self.constraints.write(slots, &mut g[1..]);
+                (1.0 - self.bells.sum(slots)).max(0.0)
             }
             _ => {
                 g[0] = -1.0;
@@ -393,10 +424,10 @@ impl SuspensionProblem {
         }
     }
 
-    /// The objective for term values (thesis eq. 164).
-    #[inline(always)]
+    /// The objective for term values (thesis eq. 164), in the order of the problem's terms:
+    /// the same bits as [`LocalProblem::evaluate`] gives for a design with these values.
     pub fn objective_of(&self, values: &[f64]) -> f64 {
-        (1.0 - self.bells.sum(values)).max(0.0)
+        (1.0 - self.bells.sum(&self.to_slots(values))).max(0.0)
     }
 
     /// Evaluates a design fully (for reports).
@@ -404,7 +435,7 @@ impl SuspensionProblem {
         match self.values(x) {
             Ok(values) => {
                 let mut g = vec![0.0; self.limits.len()];
-                scaled_constraints(&self.fast_limits, &values, &mut g);
+                self.constraints.write(&self.to_slots(&values), &mut g);
                 let max_violation = self
                     .limits
                     .iter()
@@ -455,14 +486,20 @@ pub fn bell(x: f64, target: f64, width: f64, flatness: f64) -> f64 {
     Bell::new(target, width, flatness).at(x)
 }
 
-/// A bell-shaped term with its constants prepared: the flatness as a small integer power
-/// where it is one (the usual case), and the reciprocal width.
+/// A bell-shaped term with its constants prepared: the flatness as an integer power where it
+/// is one (the usual case), and the reciprocal width.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Bell {
     target: f64,
     inv_width: f64,
     power: Power,
 }
+
+/// Largest flatness taken as an integer power (its binary digits: [`POWER_BITS`]).
+const MAX_INT_POWER: u32 = 16;
+
+/// Binary digits of the integer powers up to [`MAX_INT_POWER`].
+const POWER_BITS: usize = 5;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Power {
@@ -471,18 +508,24 @@ enum Power {
 }
 
 impl Power {
-    /// `d^k` (`d ≥ 0`).
+    /// `d^k` (`d ≥ 0`). An integer power is the product of the squarings `d^(2^j)` of its
+    /// binary digits, in increasing `j` (`d³ = d · d²`, `d⁴ = (d²)²`, `d⁵ = d · d⁴`): the
+    /// definition [`Bells::sum`] computes four lanes at a time, bit for bit.
     #[inline]
     fn of(self, d: f64) -> f64 {
         match self {
-            Power::Int(1) => d,
-            Power::Int(2) => d * d,
-            Power::Int(3) => d * d * d,
-            Power::Int(4) => {
-                let d2 = d * d;
-                d2 * d2
+            Power::Int(k) => {
+                let mut p = if k & 1 == 1 { d } else { 1.0 };
+                let (mut sq, mut rest) = (d, k >> 1);
+                while rest != 0 {
+                    sq = sq * sq;
+                    if rest & 1 == 1 {
+                        p *= sq;
+                    }
+                    rest >>= 1;
+                }
+                p
             }
-            Power::Int(k) => d.powi(k as i32),
             Power::Real(k) => d.powf(k),
         }
     }
@@ -490,7 +533,7 @@ impl Power {
 
 impl Bell {
     fn new(target: f64, width: f64, flatness: f64) -> Self {
-        let power = if flatness.fract() == 0.0 && (1.0..=16.0).contains(&flatness) {
+        let power = if flatness.fract() == 0.0 && (1.0..=MAX_INT_POWER as f64).contains(&flatness) {
             Power::Int(flatness as u32)
         } else {
             Power::Real(flatness)
@@ -508,86 +551,123 @@ impl Bell {
         math::exp(self.exponent(x))
     }
 
-    /// `−|x − t|^k / m`.
+    /// `−|x − t|^k / m`, as `|x − t|^k · (−1/m)`.
     #[inline]
     fn exponent(&self, x: f64) -> f64 {
-        -self.power.of((x - self.target).abs()) * self.inv_width
+        self.power.of((x - self.target).abs()) * -self.inv_width
     }
 }
 
-/// The weighted terms, sorted by the bell's power: one loop per power with the power known,
-/// instead of a dispatch per term.
+/// `n` rounded up to an even number: the slot values of an evaluation, padded to whole
+/// pairs.
+#[inline(always)]
+fn padded(n: usize) -> usize {
+    2 * n.div_ceil(2)
+}
+
+/// Two slots' bells: targets, `−1/width`, weights and, for each binary digit `j` of the
+/// integer powers, the mask of the lanes whose power has it and 1 in the others (the factor
+/// `d^(2^j)` of a lane is `(d^(2^j) & mask) | fill`: itself or 1).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct BellPair {
+    target: F64x2,
+    neg_inv_width: F64x2,
+    weight: F64x2,
+    digit: [(F64x2, F64x2); POWER_BITS],
+}
+
+/// The weighted bells of every slot, two slots at a time (the `exp` of two lanes is what
+/// `math` offers every processor).
+///
+/// A slot whose bell has an integer power is a lane of `pairs`; the others (no bell: no
+/// target or no weight; or a power that is not an integer of 1 to 16) are lanes of weight 0
+/// there (and power 1, target 0, width ∞: an exponent of −0, a bell of 1, times 0), and the
+/// non-integer powers are summed one by one from `other`.
 #[derive(Clone, Debug)]
 struct Bells {
-    /// `(term, target, 1 / width)` of the bells of integer power 1, 2, 3, 4.
-    int: [Vec<(usize, f64, f64)>; 4],
-    /// `(term, bell)` of the others.
-    other: Vec<(usize, Bell)>,
-    /// The weights, in the order of `int[0]`, …, `int[3]`, `other`.
-    weights: Vec<f64>,
+    pairs: Vec<BellPair>,
+    /// Binary digits of the largest integer power among the lanes.
+    digits: usize,
+    /// `(slot, weight, bell)` of the bells of a power that is not an integer of 1 to 16.
+    other: Vec<(usize, f64, Bell)>,
 }
 
 impl Bells {
-    /// The bells `(term, weight, bell)`.
-    fn new(bells: Vec<(usize, f64, Bell)>) -> Self {
-        let mut int: [Vec<(usize, f64, f64, f64)>; 4] = Default::default();
-        let mut other = Vec::new();
-        for (k, w, b) in bells {
-            match b.power {
-                Power::Int(p @ 1..=4) => int[p as usize - 1].push((k, w, b.target, b.inv_width)),
-                _ => other.push((k, w, b)),
-            }
+    /// The bells `(slot, weight, bell)` of `n` slots (at most one per slot).
+    fn new(n: usize, bells: Vec<(usize, f64, Bell)>) -> Self {
+        let pairs = n.div_ceil(2);
+        let (mut target, mut neg_inv_width, mut weight) = (
+            vec![0.0; 2 * pairs],
+            vec![-0.0; 2 * pairs],
+            vec![0.0; 2 * pairs],
+        );
+        let mut powers = vec![1; 2 * pairs];
+        let (mut digits, mut other) = (1, Vec::new());
+        for (s, w, b) in bells {
+            let Power::Int(k) = b.power else {
+                other.push((s, w, b));
+                continue;
+            };
+            (target[s], neg_inv_width[s], weight[s], powers[s]) = (b.target, -b.inv_width, w, k);
+            digits = digits.max(32 - k.leading_zeros() as usize);
         }
-        let weights = int
-            .iter()
-            .flat_map(|g| g.iter().map(|b| b.1))
-            .chain(other.iter().map(|b| b.1))
-            .collect();
+        let lanes = |v: &[f64], i: usize| F64x2::new([v[2 * i], v[2 * i + 1]]);
         Bells {
-            int: int.map(|g| g.into_iter().map(|(k, _, t, iw)| (k, t, iw)).collect()),
-            other: other.into_iter().map(|(k, _, b)| (k, b)).collect(),
-            weights,
+            pairs: (0..pairs)
+                .map(|i| BellPair {
+                    target: lanes(&target, i),
+                    neg_inv_width: lanes(&neg_inv_width, i),
+                    weight: lanes(&weight, i),
+                    digit: std::array::from_fn(|j| {
+                        let has = [powers[2 * i] >> j & 1 == 1, powers[2 * i + 1] >> j & 1 == 1];
+                        let fill = has.map(|h| if h { 0.0 } else { 1.0 });
+                        (F64x2::mask(has), F64x2::new(fill))
+                    }),
+                })
+                .collect(),
+            digits,
+            other,
         }
     }
 
-    /// `Σ w · bell(values[term])`, each bell as [`Bell::at`] computes it: the exponents of
-    /// every bell first, one loop per power, then their `exp` two at a time.
+    /// `Σ w · bell(slots[s])` over the slots' bells, each bell as [`Bell::at`] computes it:
+    /// two slots at a time (`slots.len()` even, at least the slots; beyond the last slot any
+    /// finite values), the lanes' sums added, then the bells of non-integer power one by one.
     #[inline(always)]
-    fn sum(&self, values: &[f64]) -> f64 {
-        // The exponent of every bell, in the order of `weights`; on the stack for the usual
-        // problem sizes.
-        let (mut stack, mut heap) = ([0.0; SCRATCH], Vec::new());
-        let z = scratch(&mut stack, &mut heap, self.weights.len());
-        #[inline(always)]
-        fn run<'a>(
-            b: &[(usize, f64, f64)],
-            values: &[f64],
-            z: &'a mut [f64],
-            power: impl Fn(f64) -> f64,
-        ) -> &'a mut [f64] {
-            let (head, rest) = z.split_at_mut(b.len());
-            for (z, &(k, t, iw)) in head.iter_mut().zip(b) {
-                *z = -power((values[k] - t).abs()) * iw;
-            }
-            rest
+    fn sum(&self, slots: &[f64]) -> f64 {
+        // The number of digits known to the loop: no loop over them.
+        match self.digits {
+            1 => self.sum_digits::<1>(slots),
+            2 => self.sum_digits::<2>(slots),
+            3 => self.sum_digits::<3>(slots),
+            4 => self.sum_digits::<4>(slots),
+            _ => self.sum_digits::<POWER_BITS>(slots),
         }
-        let [p1, p2, p3, p4] = &self.int;
-        let rest = run(p1, values, z, |d| Power::Int(1).of(d));
-        let rest = run(p2, values, rest, |d| Power::Int(2).of(d));
-        let rest = run(p3, values, rest, |d| Power::Int(3).of(d));
-        let rest = run(p4, values, rest, |d| Power::Int(4).of(d));
-        for (z, (k, b)) in rest.iter_mut().zip(&self.other) {
-            *z = b.exponent(values[*k]);
-        }
-        let (zs, ws) = (z.chunks_exact(2), self.weights.chunks_exact(2));
-        let (zr, wr) = (zs.remainder(), ws.remainder());
+    }
+
+    /// [`Bells::sum`] with `D == self.digits`.
+    #[inline(always)]
+    fn sum_digits<const D: usize>(&self, slots: &[f64]) -> f64 {
         let mut acc = F64x2::splat(0.0);
-        for (z, w) in zs.zip(ws) {
-            acc = acc + F64x2::new([w[0], w[1]]) * math::exp(F64x2::new([z[0], z[1]]));
+        let slots = &slots[..2 * self.pairs.len()];
+        for (i, b) in self.pairs.iter().enumerate() {
+            let d = (F64x2::new([slots[2 * i], slots[2 * i + 1]]) - b.target).abs();
+            // d^k as `Power::of`: the squarings of the digits the lane's power has.
+            let (mask, fill) = b.digit[0];
+            let mut p = (d & mask) | fill;
+            let mut sq = d;
+            for &(mask, fill) in &b.digit[1..D] {
+                sq = sq * sq;
+                p = p * ((sq & mask) | fill);
+            }
+            acc = acc + b.weight * math::exp(p * b.neg_inv_width);
         }
         let [a, b] = acc.to_array();
-        let last: f64 = zr.iter().zip(wr).map(|(&z, &w)| w * math::exp(z)).sum();
-        (a + b) + last
+        let mut total = a + b;
+        for &(s, w, b) in &self.other {
+            total += w * b.at(slots[s]);
+        }
+        total
     }
 }
 
@@ -606,37 +686,88 @@ fn scratch<'a>(stack: &'a mut [f64; SCRATCH], heap: &'a mut Vec<f64>, n: usize) 
     }
 }
 
-/// The scaled constraint value of each limit (in the order of the limits `fast` was prepared
-/// from, [`fast_limits`]) for the term values `values`: `1 − |v − mid| / half` for a band,
-/// `±(v − bound) / scale` for a one-sided limit, the divisions as products with the prepared
-/// reciprocals. The one definition of the constraints, for the optimiser and the reports.
-#[inline(always)]
-fn scaled_constraints(fast: &[Vec<(usize, f64, f64)>; 3], values: &[f64], g: &mut [f64]) {
-    let [bands, lower, upper] = fast;
-    let (gb, rest) = g.split_at_mut(bands.len());
-    let (gl, gu) = rest.split_at_mut(lower.len());
-    for (gi, &(k, mid, inv)) in gb.iter_mut().zip(bands) {
-        *gi = 1.0 - (values[k] - mid).abs() * inv;
-    }
-    for (gi, &(k, bound, inv)) in gl.iter_mut().zip(lower) {
-        *gi = (values[k] - bound) * inv;
-    }
-    for (gi, &(k, bound, inv)) in gu.iter_mut().zip(upper) {
-        *gi = (bound - values[k]) * inv;
-    }
+/// The constraints prepared for slot values: the bands are the first slots (see
+/// `SuspensionProblem::slot_term`), two at a time; the one-sided limits one by one.
+#[derive(Clone, Debug)]
+struct Constraints {
+    /// Number of bands.
+    bands: usize,
+    /// Centre and reciprocal half-width of the bands, two slots per pair (zeros beyond).
+    band_pairs: Vec<(F64x2, F64x2)>,
+    /// `(slot, bound, 1 / scale)` of the lower and of the upper limits.
+    lower: Vec<(usize, f64, f64)>,
+    upper: Vec<(usize, f64, f64)>,
 }
 
-/// `(term, centre, 1 / scale)` of the bands, lower and upper limits among `limits`.
-fn fast_limits(limits: &[Limit]) -> [Vec<(usize, f64, f64)>; 3] {
-    let mut out: [Vec<(usize, f64, f64)>; 3] = Default::default();
-    for l in limits {
-        match *l {
-            Limit::Band { term, mid, half } => out[0].push((term, mid, 1.0 / half)),
-            Limit::Lower { term, bound, scale } => out[1].push((term, bound, 1.0 / scale)),
-            Limit::Upper { term, bound, scale } => out[2].push((term, bound, 1.0 / scale)),
+impl Constraints {
+    /// The constraints of `limits` (sorted by [`Limit::kind`], the bands' terms in the
+    /// first slots in their order), with `term_slot` the slot of each term.
+    fn new(limits: &[Limit], term_slot: &[usize]) -> Self {
+        let (mut mid, mut inv) = (Vec::new(), Vec::new());
+        let (mut lower, mut upper) = (Vec::new(), Vec::new());
+        for l in limits {
+            match *l {
+                Limit::Band { term, mid: m, half } => {
+                    debug_assert_eq!(term_slot[term], mid.len(), "the bands are the first slots");
+                    mid.push(m);
+                    inv.push(1.0 / half);
+                }
+                Limit::Lower { term, bound, scale } => {
+                    lower.push((term_slot[term], bound, 1.0 / scale))
+                }
+                Limit::Upper { term, bound, scale } => {
+                    upper.push((term_slot[term], bound, 1.0 / scale))
+                }
+            }
+        }
+        let bands = mid.len();
+        mid.resize(2 * bands.div_ceil(2), 0.0);
+        inv.resize(mid.len(), 0.0);
+        let pair = |v: &[f64]| F64x2::new([v[0], v[1]]);
+        Constraints {
+            bands,
+            band_pairs: mid
+                .chunks_exact(2)
+                .zip(inv.chunks_exact(2))
+                .map(|(m, i)| (pair(m), pair(i)))
+                .collect(),
+            lower,
+            upper,
         }
     }
-    out
+
+    /// The scaled constraint value of each limit, in the order of the limits, for the slot
+    /// values `slots` (at least an even number covering the bands): `1 − |v − mid| / half`
+    /// for a band, `±(v − bound) / scale` for a one-sided limit, the divisions as products
+    /// with the prepared reciprocals. The one definition of the constraints, for the
+    /// optimiser and the reports.
+    #[inline(always)]
+    fn write(&self, slots: &[f64], g: &mut [f64]) {
+        let (gb, rest) = g.split_at_mut(self.bands);
+        let (gl, gu) = rest.split_at_mut(self.lower.len());
+        /// The two bands of a pair.
+        #[inline(always)]
+        fn band(&(mid, inv): &(F64x2, F64x2), v: &[f64]) -> [f64; 2] {
+            (F64x2::splat(1.0) - (F64x2::new([v[0], v[1]]) - mid).abs() * inv).to_array()
+        }
+        // Index loops over whole pairs, then the last band if the number is odd (iterators
+        // of chunks kept their state in memory here).
+        let whole = self.bands / 2;
+        let (v, pairs) = (&slots[..2 * self.band_pairs.len()], &self.band_pairs[..]);
+        for i in 0..whole {
+            let [a, b] = band(&pairs[i], &v[2 * i..2 * i + 2]);
+            (gb[2 * i], gb[2 * i + 1]) = (a, b);
+        }
+        if self.bands % 2 == 1 {
+            gb[2 * whole] = band(&pairs[whole], &v[2 * whole..2 * whole + 2])[0];
+        }
+        for (gi, &(s, bound, inv)) in gl.iter_mut().zip(&self.lower) {
+            *gi = (slots[s] - bound) * inv;
+        }
+        for (gi, &(s, bound, inv)) in gu.iter_mut().zip(&self.upper) {
+            *gi = (bound - slots[s]) * inv;
+        }
+    }
 }
 
 impl LocalProblem for SuspensionProblem {
@@ -695,14 +826,46 @@ mod tests {
             .enumerate()
             .map(|(k, &f)| (k, 0.1 * (k + 1) as f64, Bell::new(0.3 * k as f64, 0.7, f)))
             .collect();
-        let values: Vec<f64> = (0..flatness.len()).map(|k| 0.25 * k as f64 + 0.1).collect();
+        let mut values: Vec<f64> = (0..flatness.len()).map(|k| 0.25 * k as f64 + 0.1).collect();
         let direct: f64 = bells
             .iter()
             .map(|(k, w, b)| w * bell(values[*k], b.target, 1.0 / b.inv_width, flatness[*k]))
             .sum();
-        let grouped = Bells::new(bells).sum(&values);
+        values.resize(12, 0.0);
+        let grouped = Bells::new(flatness.len(), bells).sum(&values);
         assert!((grouped - direct).abs() < 1e-15, "{grouped} vs {direct}");
         assert!(grouped > 0.1, "the bells are not all zero: {grouped}");
+    }
+
+    /// A bell alone in any lane of either of two pairs, with the other lanes' powers anything: exactly
+    /// `w · bell(x)` (the two-lane powers are `Power::of` bit for bit), for every integer
+    /// power, and `Power::of` is `d^k` to within rounding.
+    #[test]
+    fn one_bell_in_four_lanes_is_the_bell() {
+        let xs = [0.0, 0.37, 1.0, 1.9, 3.25, 12.5, 250.0];
+        for k in 1..=MAX_INT_POWER {
+            for (i, &x) in xs.iter().enumerate() {
+                let d = (x - 0.3f64).abs();
+                let p = Power::Int(k).of(d);
+                assert!(
+                    (p - d.powi(k as i32)).abs() <= 1e-15 * k as f64 * p,
+                    "{d}^{k}"
+                );
+                let lane = i % 4;
+                // Neighbours of other powers and no weight.
+                let mut bells: Vec<_> = (0..4)
+                    .filter(|&l| l != lane)
+                    .map(|l| (l, 0.0, Bell::new(1.0, 2.0, (l + 2) as f64)))
+                    .collect();
+                bells.push((lane, 0.7, Bell::new(0.3, 2.5, k as f64)));
+                let mut slots = [0.5; 4];
+                slots[lane] = x;
+                let sum = Bells::new(4, bells).sum(&slots);
+                assert_eq!(sum, 0.7 * bell(x, 0.3, 2.5, k as f64), "power {k}, x {x}");
+            }
+        }
+        assert_eq!(Power::Int(3).of(1.1), 1.1 * (1.1 * 1.1));
+        assert_eq!(Power::Int(4).of(1.1), (1.1 * 1.1) * (1.1 * 1.1));
     }
 
     /// More bells than the stack buffer holds (the heap path), an odd number of them (one
@@ -721,9 +884,10 @@ mod tests {
             })
             .collect();
         // Values from 0 to 40: exponents down to −40^3.5 / 0.5, far below −708.
-        let values: Vec<f64> = (0..n).map(|k| k as f64).collect();
+        let mut values: Vec<f64> = (0..n).map(|k| k as f64).collect();
         let direct: f64 = bells.iter().map(|(k, w, b)| w * b.at(values[*k])).sum();
-        let grouped = Bells::new(bells).sum(&values);
+        values.resize(padded(n), 0.0);
+        let grouped = Bells::new(n, bells).sum(&values);
         assert!(
             (grouped - direct).abs() <= 1e-15 * direct,
             "{grouped} vs {direct}"
@@ -731,10 +895,11 @@ mod tests {
         assert!(direct > 1.0, "{direct}");
     }
 
-    /// The prepared constraints, in the order of `limits`: bands first, then lower, then
-    /// upper limits, each the scaled distance from its bound(s).
+    /// The prepared constraints, in the order of `limits`: bands first (five: a block and a
+    /// part of one), then lower, then upper limits, each the scaled distance from its
+    /// bound(s).
     #[test]
-    fn fast_limits_are_the_limits() {
+    fn constraints_are_the_limits() {
         let mut limits = vec![
             Limit::Upper {
                 term: 2,
@@ -757,19 +922,33 @@ mod tests {
                 half: 4.0,
             },
         ];
+        // Bands at terms 3 to 5 too.
+        for term in 3..6 {
+            limits.push(Limit::Band {
+                term,
+                mid: term as f64,
+                half: 0.5,
+            });
+        }
         limits.sort_by_key(Limit::kind);
-        let values = [1.1, -2.5, 3.7];
-        let fast = fast_limits(&limits);
-        assert_eq!(fast.iter().map(Vec::len).sum::<usize>(), limits.len());
+        // Slots: the bands' terms 0, 2, 3, 4, 5, then term 1.
+        let term_slot = [0, 5, 1, 2, 3, 4];
+        let c = Constraints::new(&limits, &term_slot);
+        let slots = [1.1, 3.7, 3.2, 4.0, 4.6, -2.5, 0.0, 0.0];
         let mut g = vec![0.0; limits.len()];
-        scaled_constraints(&fast, &values, &mut g);
-        // By hand: bands at terms 0 and 2, the lower limit of term 1, the upper of term 2.
+        c.write(&slots, &mut g);
+        // By hand: bands at terms 0, 2, 3, 4, 5, the lower limit of term 1, the upper of
+        // term 2.
         let want = [
             1.0 - (1.1f64 - 1.0).abs() / 0.25,
             1.0 - (3.7f64 - 2.0).abs() / 4.0,
+            1.0 - (3.2f64 - 3.0).abs() / 0.5,
+            1.0,
+            1.0 - (4.6f64 - 5.0).abs() / 0.5,
             (-2.5 - -2.0) / 0.3,
             (3.0 - 3.7) / 0.5,
         ];
+        assert_eq!(g.len(), want.len());
         for (gi, w) in g.iter().zip(want) {
             assert!((gi - w).abs() < 1e-14, "{gi} vs {w}");
         }

@@ -328,3 +328,68 @@ proptest! {
         prop_assert!(r.f.is_finite() && r.g.iter().all(|v| v.is_finite()));
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, failure_persistence: None, ..ProptestConfig::default() })]
+
+    /// Terms with a band, a one-sided limit or none, in any order, and bells of integer and
+    /// non-integer power: each term's value is the one the wide problem gives (limits change
+    /// no value), each constraint is its limit's formula on its own term's value, in the
+    /// documented order (bands, lower, upper limits, each in term order), and the objective
+    /// is the weighted sum of `bell` term by term.
+    #[test]
+    fn every_limit_and_bell_reads_its_own_term(
+        u in fractions(wide().variables.len()),
+        kinds in proptest::collection::vec(0..4u8, wide().terms.len()),
+        flatness in proptest::collection::vec(prop_oneof![Just(1.0), Just(2.0), Just(3.0), Just(5.0), Just(2.5)], wide().terms.len()),
+    ) {
+        let mut p = wide().clone();
+        for ((t, &kind), &f) in p.terms.iter_mut().zip(&kinds).zip(&flatness) {
+            let (lo, hi) = (t.min, t.max);
+            (t.min, t.max) = match kind {
+                0 => (lo, hi),
+                1 => (lo, None),
+                2 => (None, hi),
+                _ => (None, None),
+            };
+            t.flatness = f;
+        }
+        let sp = SuspensionProblem::new(&p).unwrap();
+        let x = in_box(&sp, &u);
+        let Ok(values) = sp.values(&x) else {
+            return Ok(());
+        };
+        prop_assert_eq!(&values, &wide_sp().values(&x).unwrap());
+        let mut g = vec![f64::NAN; sp.n_constraints()];
+        let f = sp.evaluate(&x, &mut g);
+        let mut want = Vec::new();
+        for (t, &v) in p.terms.iter().zip(&values) {
+            if let (Some(lo), Some(hi)) = (t.min, t.max) {
+                want.push(1.0 - (v - (0.5 * lo + 0.5 * hi)).abs() / (0.5 * (hi - lo)));
+            }
+        }
+        let scale = |t: &Term| t.width.clamp(1e-9, 1.0);
+        for (t, &v) in p.terms.iter().zip(&values) {
+            if let (Some(lo), None) = (t.min, t.max) {
+                want.push((v - lo) / scale(t));
+            }
+        }
+        for (t, &v) in p.terms.iter().zip(&values) {
+            if let (None, Some(hi)) = (t.min, t.max) {
+                want.push((hi - v) / scale(t));
+            }
+        }
+        prop_assert_eq!(g.len(), 1 + want.len());
+        for (gi, w) in g[1..].iter().zip(&want) {
+            prop_assert!((gi - w).abs() <= 1e-12 * w.abs().max(1.0), "{} vs {}", gi, w);
+        }
+        let by_hand: f64 = p
+            .weights()
+            .iter()
+            .zip(&p.terms)
+            .zip(&values)
+            .filter_map(|((&w, t), &v)| t.target.map(|target| w * bell(v, target, t.width, t.flatness)))
+            .sum();
+        prop_assert!((f - (1.0 - by_hand).max(0.0)).abs() <= 1e-14, "{} vs {}", f, 1.0 - by_hand);
+    }
+}
