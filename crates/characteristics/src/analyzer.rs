@@ -1,6 +1,7 @@
 //! Solving positions of the axle and computing their characteristics.
 
 use crate::compute::{Characteristics, Context, PoseData};
+use hardpoint_kinematics::lanes::{FourLanes, Lane4};
 use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{
     Axle, Corner, GeometryError, Mode, Pose, PoseError, Suspension, TravelAt, Vehicle,
@@ -261,52 +262,101 @@ impl Analyzer {
             return None;
         }
         let rack = self.corner.rack_outboard(steer);
-        let single = |t: f64| self.position(t, steer, mode, at);
         // Every entry is written below, in place (a placeholder costs a few stores; a
         // position pushed would be built and then copied).
         let mut out = Vec::with_capacity(n);
         out.resize_with(n, || placeholder(steer));
+        /// The sweep with two pairs at a time in four lanes where both are solved there.
+        struct Four<'a> {
+            a: &'a Analyzer,
+            travels: &'a [f64],
+            steer: f64,
+            rack: f64,
+            out: &'a mut [Result<Position, PoseError>],
+        }
+        impl FourLanes for Four<'_> {
+            type Output = ();
+            #[inline(always)]
+            fn run<Q: Lane4>(self) {
+                let Four {
+                    a,
+                    travels,
+                    steer,
+                    rack,
+                    out,
+                } = self;
+                // `inline(always)`: a closure left out of line is not compiled for AVX.
+                a.sweep_pairs(
+                    travels,
+                    steer,
+                    rack,
+                    out,
+                    #[inline(always)]
+                    |i, out| {
+                        let n = travels.len();
+                        let (t0, t1) = (travels[i], travels[i + 1]);
+                        let travel = [t0, -t0, t1, -t1];
+                        let index = [i, n - 1 - i, i + 1, n - 2 - i];
+                        a.context.mirror_quad_lca3::<Q>(
+                            &a.corner,
+                            Mode::Roll,
+                            travel,
+                            [rack; 4],
+                            |k, p| out[index[k]] = Ok(Position::solved(travel[k], steer, p)),
+                        )
+                    },
+                );
+            }
+        }
+        let four = Four {
+            a: self,
+            travels,
+            steer,
+            rack,
+            out: &mut out,
+        };
+        if isa.four_lanes(four).is_none() {
+            self.sweep_pairs(travels, steer, rack, &mut out, |_, _| false);
+        }
+        Some(out)
+    }
+
+    /// The body of [`Analyzer::symmetric_roll_sweep`] into `out`: positions `i` and
+    /// `n − 1 − i` from one two-lane solve, or, where `quad(i, out)` solves and writes two
+    /// pairs (`i`, `i + 1`) at once, from that; single positions where a pair does not solve.
+    #[inline(always)]
+    fn sweep_pairs(
+        &self,
+        travels: &[f64],
+        steer: f64,
+        rack: f64,
+        out: &mut [Result<Position, PoseError>],
+        mut quad: impl FnMut(usize, &mut [Result<Position, PoseError>]) -> bool,
+    ) {
+        let (mode, at) = (Mode::Roll, TravelAt::Lca3);
+        let n = travels.len();
         let mut i = 0;
         while i < n / 2 {
-            // With AVX2, two pairs at once where both are solved in the four lanes.
-            #[cfg(target_arch = "x86_64")]
-            if isa == Isa::Avx2Fma && i + 1 < n / 2 {
-                let (t0, t1) = (travels[i], travels[i + 1]);
-                let travel = [t0, -t0, t1, -t1];
-                let index = [i, n - 1 - i, i + 1, n - 2 - i];
-                let solved = self.context.mirror_quad_lca3(
-                    &self.corner,
-                    Mode::Roll,
-                    travel,
-                    [rack; 4],
-                    |k, p| out[index[k]] = Ok(Position::solved(travel[k], steer, p)),
-                );
-                if solved {
-                    i += 2;
-                    continue;
-                }
+            if i + 1 < n / 2 && quad(i, out) {
+                i += 2;
+                continue;
             }
-            #[cfg(not(target_arch = "x86_64"))]
-            let _ = isa; // No other instruction set there.
             let t = travels[i];
             let (travel, index) = ([t, -t], [i, n - 1 - i]);
-            let solved = self.context.mirror_pair_lca3(
-                &self.corner,
-                Mode::Roll,
-                travel,
-                [rack, rack],
-                |k, p| out[index[k]] = Ok(Position::solved(travel[k], steer, p)),
-            );
+            let solved =
+                self.context
+                    .mirror_pair_lca3(&self.corner, mode, travel, [rack, rack], |k, p| {
+                        out[index[k]] = Ok(Position::solved(travel[k], steer, p))
+                    });
             if !solved {
-                out[i] = single(t);
-                out[n - 1 - i] = single(-t);
+                out[i] = self.position(t, steer, mode, at);
+                out[n - 1 - i] = self.position(-t, steer, mode, at);
             }
             i += 1;
         }
         if n % 2 == 1 {
-            out[n / 2] = single(travels[n / 2]);
+            out[n / 2] = self.position(travels[n / 2], steer, mode, at);
         }
-        Some(out)
     }
 
     /// Solves a grid of positions: every travel of `travels` at every steer of `steers`.

@@ -1,7 +1,7 @@
 //! The formulas.
 
 use crate::Characteristic;
-use hardpoint_kinematics::lanes::{F64x2, Lane, V3, math};
+use hardpoint_kinematics::lanes::{F64x2, FourLanes, Lane, Lane4, V3, math};
 use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{
     Axle, Corner, Hardpoint, Mode, Point, Pose, PoseError, PoseLanes, TravelAt, Vehicle,
@@ -200,17 +200,23 @@ pub struct Context {
     reference: PoseData,
 }
 
-#[cfg(target_arch = "x86_64")]
-impl WheelLanes<crate::quad::F64x4> {
+impl<Q: Lane4> WheelLanes<Q> {
     /// Lanes 0 and 1 from `pair`, lanes 2 and 3 both `single`.
     #[inline(always)]
     fn join(pair: &WheelLanes<F64x2>, single: &WheelLanes<f64>) -> Self {
-        use crate::quad::{F64x4, join};
         // Functions, not closures: a closure called more than once may be kept out of line,
         // and then not compiled for AVX.
         #[inline(always)]
-        fn plane(a: &(V3<F64x2>, F64x2), b: &(V3<f64>, f64)) -> (V3<F64x4>, F64x4) {
-            (join(&a.0, &b.0), F64x4::join(a.1, b.1))
+        fn join<Q: Lane4>(pair: &V3<F64x2>, p: &V3<f64>) -> V3<Q> {
+            V3::new(
+                Q::join(pair.x, p.x),
+                Q::join(pair.y, p.y),
+                Q::join(pair.z, p.z),
+            )
+        }
+        #[inline(always)]
+        fn plane<Q: Lane4>(a: &(V3<F64x2>, F64x2), b: &(V3<f64>, f64)) -> (V3<Q>, Q) {
+            (join(&a.0, &b.0), Q::join(a.1, b.1))
         }
         let v = join;
         WheelLanes {
@@ -420,19 +426,39 @@ impl Context {
         at: TravelAt,
     ) -> Result<[Characteristics; 3], PoseError> {
         let wheels = self.roll_wheels(corner, travel, at, true)?;
-        #[cfg(not(target_arch = "x86_64"))]
-        let _ = isa; // No other instruction set there.
-        #[cfg(target_arch = "x86_64")]
-        if isa == Isa::Avx2Fma {
-            let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
-            let quad = WheelLanes::join(&wheels, &r);
-            let q = self.eval_lanes(Mode::Roll, &quad, Opposite::Swap, Groups::ALL);
-            if !q.all_finite() {
-                self.finish(&q, 0).check(-travel, 0.0)?;
-                self.finish(&q, 2).check(0.0, 0.0)?;
-                self.finish(&q, 1).check(travel, 0.0)?;
+        /// The three positions in four lanes.
+        struct Four<'a> {
+            ctx: &'a Context,
+            wheels: &'a WheelLanes<F64x2>,
+            travel: f64,
+        }
+        impl FourLanes for Four<'_> {
+            type Output = Result<[Characteristics; 3], PoseError>;
+            #[inline(always)]
+            fn run<Q: Lane4>(self) -> Self::Output {
+                let Four {
+                    ctx,
+                    wheels,
+                    travel,
+                } = self;
+                let r = WheelLanes::<f64>::gather([&ctx.reference, &ctx.reference]);
+                let quad = WheelLanes::<Q>::join(wheels, &r);
+                let q = ctx.eval_lanes(Mode::Roll, &quad, Opposite::Swap, Groups::ALL);
+                if !q.all_finite() {
+                    ctx.finish(&q, 0).check(-travel, 0.0)?;
+                    ctx.finish(&q, 2).check(0.0, 0.0)?;
+                    ctx.finish(&q, 1).check(travel, 0.0)?;
+                }
+                Ok([ctx.finish(&q, 0), ctx.finish(&q, 2), ctx.finish(&q, 1)])
             }
-            return Ok([self.finish(&q, 0), self.finish(&q, 2), self.finish(&q, 1)]);
+        }
+        let four = Four {
+            ctx: self,
+            wheels: &wheels,
+            travel,
+        };
+        if let Some(result) = isa.four_lanes(four) {
+            return result;
         }
         let pair = self.eval_lanes(Mode::Roll, &wheels, Opposite::Swap, Groups::ALL);
         let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
@@ -509,33 +535,62 @@ impl Context {
         let gp = Groups(gd.0 | gu.0);
         // The values of the three positions and the constants in one table (`TABLE_LEN`).
         let mut table = [0.0; TABLE_LEN];
-        #[cfg(not(target_arch = "x86_64"))]
-        let _ = isa; // No other instruction set there.
         // Four lanes pay where the reference and the ends ask for nested sets of groups (every
         // characteristic, say); where they ask for different ones (the ends' camber and toe,
         // the reference's roll centre and anti-features, say) computing the union in every
         // lane costs more than the ends in two lanes and the reference in one.
-        #[cfg(target_arch = "x86_64")]
         let g = Groups(gp.0 | gr.0);
-        #[cfg(target_arch = "x86_64")]
+        /// The three positions in four lanes, every group of `g` in each.
+        struct Four<'a> {
+            ctx: &'a Context,
+            wheels: &'a WheelLanes<F64x2>,
+            g: Groups,
+            table: &'a mut [f64; TABLE_LEN],
+            request: &'a Roll3Request,
+            out: &'a mut [f64],
+        }
+        impl FourLanes for Four<'_> {
+            type Output = ();
+            #[inline(always)]
+            fn run<Q: Lane4>(self) {
+                let Four {
+                    ctx,
+                    wheels,
+                    g,
+                    table,
+                    request,
+                    out,
+                } = self;
+                let r = WheelLanes::<f64>::gather([&ctx.reference, &ctx.reference]);
+                let quad = WheelLanes::<Q>::join(wheels, &r);
+                let q = ctx.eval_lanes(Mode::Roll, &quad, Opposite::Swap, g);
+                let rows = q.table(ctx.drive_factor, ctx.brake_factor);
+                for (row, v) in table.chunks_exact_mut(4).zip(rows) {
+                    row.copy_from_slice(&v.to_array());
+                }
+                ctx.fill_values(table, q.decided(), request, out, |p, c| {
+                    let lane = match p {
+                        Roll3Position::Down => 0,
+                        Roll3Position::Reference => 2,
+                        Roll3Position::Up => 1,
+                    };
+                    ctx.value(&q, lane, c)
+                });
+            }
+        }
         if isa == Isa::Avx2Fma && (g.0 == gp.0 || g.0 == gr.0) {
             let wheels = self.roll_wheels(corner, travel, at, g.planes())?;
-            let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
-            let quad = WheelLanes::join(&wheels, &r);
-            let q = self.eval_lanes(Mode::Roll, &quad, Opposite::Swap, g);
-            let rows = q.table(self.drive_factor, self.brake_factor);
-            for (row, v) in table.chunks_exact_mut(4).zip(rows) {
-                store(v, row);
+            let four = Four {
+                ctx: self,
+                wheels: &wheels,
+                g,
+                table: &mut table,
+                request,
+                out,
+            };
+            if isa.four_lanes(four).is_some() {
+                return first_undefined(travel, request, out);
             }
-            self.fill_values(&mut table, q.decided(), request, out, |p, c| {
-                let lane = match p {
-                    Roll3Position::Down => 0,
-                    Roll3Position::Reference => 2,
-                    Roll3Position::Up => 1,
-                };
-                self.value(&q, lane, c)
-            });
-            return first_undefined(travel, request, out);
         }
         let wheels = self.roll_wheels(corner, travel, at, gp.planes())?;
         let pair = self.eval_lanes(Mode::Roll, &wheels, Opposite::Swap, gp);
@@ -613,12 +668,10 @@ impl Context {
         self.mirror_lanes_lca3::<F64x2, 2>(corner, mode, travel, rack, write)
     }
 
-    /// [`Context::mirror_pair_lca3`] of two pairs at once, in the four lanes of an AVX2
-    /// register: lanes 0 and 1 are one pair, 2 and 3 the other. Only for code that
-    /// `simd::dispatch` runs for `Isa::Avx2Fma` (see `quad`).
-    #[cfg(target_arch = "x86_64")]
+    /// [`Context::mirror_pair_lca3`] of two pairs at once, in four lanes (of one AVX2
+    /// register, in [`FourLanes::run`]): lanes 0 and 1 are one pair, 2 and 3 the other.
     #[inline(always)]
-    pub(crate) fn mirror_quad_lca3(
+    pub(crate) fn mirror_quad_lca3<Q: Lane4>(
         &self,
         corner: &Corner,
         mode: Mode,
@@ -626,7 +679,7 @@ impl Context {
         rack: [f64; 4],
         write: impl FnMut(usize, (Pose, Pose, Characteristics)),
     ) -> bool {
-        self.mirror_lanes_lca3::<crate::quad::F64x4, 4>(corner, mode, travel, rack, write)
+        self.mirror_lanes_lca3::<Q, 4>(corner, mode, travel, rack, write)
     }
 
     /// The pairs of mirror positions in the lanes of `T` (lanes `2m` and `2m + 1` each

@@ -36,8 +36,6 @@ mod analyzer;
 mod characteristic;
 mod compute;
 pub mod curves;
-#[cfg(target_arch = "x86_64")]
-mod quad;
 
 pub use analyzer::{Analyzer, Params, Position};
 pub use characteristic::{Characteristic, UnknownCharacteristic};

@@ -17,6 +17,8 @@ use crate::hardpoints::Point;
 use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Sub};
 
 pub mod math;
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod quad;
 
 /// A lane type: `f64` (one lane) or [`F64x2`] (two).
 pub trait Lane:
@@ -114,6 +116,45 @@ impl Lane for f64 {
     fn add_to_exponent(self, n_bits: Self) -> Self {
         f64::from_bits(self.to_bits().wrapping_add(n_bits.to_bits() << 52))
     }
+}
+
+/// Four lanes, beyond [`Lane`]: what code that [`FourLanes::run`] runs can do with its type.
+pub trait Lane4: Lane {
+    /// Lanes 0 and 1 from `pair`, lanes 2 and 3 both `x`.
+    fn join(pair: F64x2, x: f64) -> Self;
+    /// The lanes as an array.
+    fn to_array(self) -> [f64; 4];
+}
+
+/// A computation in four `f64` lanes, run by
+/// [`Isa::four_lanes`](crate::simd::Isa::four_lanes) with a type that holds them in one
+/// 256-bit AVX register, where the processor has AVX2. The type is private to this crate:
+/// it exists only as `Q` here, so that nothing can make its values where the processor
+/// cannot run them (see the crate's `lanes::quad` module).
+///
+/// ```
+/// use hardpoint_kinematics::lanes::{math, FourLanes, Lane, Lane4};
+/// use hardpoint_kinematics::simd;
+/// struct Exp([f64; 4]);
+/// impl FourLanes for Exp {
+///     type Output = [f64; 4];
+///     fn run<Q: Lane4>(self) -> [f64; 4] {
+///         math::exp(Q::from_fn(|i| self.0[i])).to_array()
+///     }
+/// }
+/// let x = [0.0, 1.0, -2.0, 0.5];
+/// simd::dispatch(|isa| {
+///     // `None` without AVX2 (or in the baseline instruction set).
+///     if let Some(e) = isa.four_lanes(Exp(x)) {
+///         assert_eq!(e, x.map(math::exp));
+///     }
+/// });
+/// ```
+pub trait FourLanes {
+    /// What the computation gives.
+    type Output;
+    /// The computation, generic over the four-lane type.
+    fn run<Q: Lane4>(self) -> Self::Output;
 }
 
 /// Two `f64` lanes, in one SSE2 register on x86-64 (`wide::f64x2`, which nalgebra already

@@ -24,6 +24,7 @@
 //! assert_eq!(sum(&v), simd::with_isa(Isa::Baseline, || sum(&v)));
 //! ```
 
+use crate::lanes::FourLanes;
 use std::cell::Cell;
 use std::sync::atomic::{AtomicU8, Ordering};
 
@@ -59,6 +60,37 @@ impl Isa {
             Isa::Baseline => true,
             Isa::Avx2Fma => avx2_fma_available(),
         }
+    }
+
+    /// Runs `f` in four `f64` lanes of one AVX register ([`FourLanes`]) if this is
+    /// [`Isa::Avx2Fma`] and the processor has it, else gives `None` (the caller then takes
+    /// its two-lane path). Call it from code that [`dispatch`] compiled for this instruction
+    /// set (`isa` its argument), where the four-lane operations are single instructions.
+    ///
+    /// ```
+    /// use hardpoint_kinematics::lanes::{FourLanes, Lane4};
+    /// use hardpoint_kinematics::simd::Isa;
+    /// struct Sum;
+    /// impl FourLanes for Sum {
+    ///     type Output = f64;
+    ///     fn run<Q: Lane4>(self) -> f64 {
+    ///         (Q::from_fn(|i| i as f64) + Q::from_fn(|_| 1.0)).to_array().iter().sum()
+    ///     }
+    /// }
+    /// assert_eq!(Isa::Baseline.four_lanes(Sum), None);
+    /// if Isa::Avx2Fma.is_available() {
+    ///     assert_eq!(Isa::Avx2Fma.four_lanes(Sum), Some(10.0));
+    /// }
+    /// ```
+    #[inline(always)]
+    pub fn four_lanes<F: FourLanes>(self, f: F) -> Option<F::Output> {
+        #[cfg(target_arch = "x86_64")]
+        if self == Isa::Avx2Fma && avx2_fma_available() {
+            // The one place an `F64x4` comes to exist: on a processor with AVX2 and FMA.
+            return Some(f.run::<crate::lanes::quad::F64x4>());
+        }
+        let _ = f;
+        None
     }
 
     fn code(self) -> u8 {

@@ -1,17 +1,22 @@
-//! Four `f64` lanes in one 256-bit AVX register, for the characteristics of three positions
-//! at once where the processor has AVX2 ([`hardpoint_kinematics::simd`]).
+//! Four `f64` lanes in one 256-bit AVX register: the type [`Isa::four_lanes`] runs a
+//! [`FourLanes`] computation with where the processor has AVX2.
 //!
 //! # Safety
-//! Every operation is an AVX or AVX2 intrinsic. A value of [`F64x4`] is only ever made in code
-//! that `simd::dispatch` runs for [`Isa::Avx2Fma`](hardpoint_kinematics::simd::Isa), that is
-//! on a processor it found AVX2 on (`Context::roll3_in` and `Context::roll3_values_in`, in
-//! their `Isa::Avx2Fma` branch): the type is private to this crate so that no other code can.
+//! Every operation is an AVX or AVX2 intrinsic, so a value of [`F64x4`] must only exist on a
+//! processor that has them. The type is private to this crate, and no code of this crate makes
+//! one outside [`Isa::four_lanes`] (which checks the processor first) and this module's
+//! tests (which check it too). Code elsewhere reaches the type only as the type parameter of
+//! [`FourLanes::run`], so its values, and any function of them, exist only where the
+//! processor has AVX2: the type system, not a convention, keeps them there.
 //!
-//! Each operation is the IEEE operation of each lane, as on [`f64`] and
-//! [`F64x2`](hardpoint_kinematics::lanes::F64x2) (no FMA, no reassociation): a lane gives bit
-//! for bit what the same routine gives on one lane.
+//! Each operation is the IEEE operation of each lane, as on [`f64`] and [`F64x2`] (no FMA,
+//! no reassociation): a lane gives bit for bit what the same routine gives on one lane.
+//!
+//! [`Isa::four_lanes`]: crate::simd::Isa::four_lanes
+//! [`FourLanes`]: super::FourLanes
+//! [`FourLanes::run`]: super::FourLanes::run
 
-use hardpoint_kinematics::lanes::{F64x2, Lane, V3};
+use super::{F64x2, Lane, Lane4};
 use std::arch::x86_64::*;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -21,24 +26,23 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 #[derive(Clone, Copy)]
 pub(crate) struct F64x4(__m256d);
 
-// SAFETY (every `unsafe` block below): see the module's documentation; the intrinsics need
-// AVX (the integer ones AVX2), which the processor has wherever an `F64x4` exists.
-
-impl F64x4 {
-    /// Lanes 0 and 1 from `pair`, lanes 2 and 3 both `x`.
+impl Lane4 for F64x4 {
     #[inline(always)]
-    pub(crate) fn join(pair: F64x2, x: f64) -> Self {
+    fn join(pair: F64x2, x: f64) -> Self {
         let [a, b] = pair.to_array();
         unsafe { F64x4(_mm256_setr_pd(a, b, x, x)) }
     }
-
-    /// The lanes as an array.
     #[inline(always)]
     fn to_array(self) -> [f64; 4] {
         // SAFETY: both are 32 bytes of plain `f64`s, any bit pattern valid.
         unsafe { std::mem::transmute::<__m256d, [f64; 4]>(self.0) }
     }
+}
 
+// SAFETY (every `unsafe` block below): see the module's documentation; the intrinsics need
+// AVX (the integer ones AVX2), which the processor has wherever an `F64x4` exists.
+
+impl F64x4 {
     /// The sign bit of every lane.
     #[inline(always)]
     fn sign() -> __m256d {
@@ -51,16 +55,6 @@ impl F64x4 {
         let m = unsafe { _mm256_movemask_pd(mask) };
         if all { m == 0b1111 } else { m != 0 }
     }
-}
-
-/// Lanes 0 and 1 from `pair`, lanes 2 and 3 both `p` ([`F64x4::join`]).
-#[inline(always)]
-pub(crate) fn join(pair: &V3<F64x2>, p: &V3<f64>) -> V3<F64x4> {
-    V3::new(
-        F64x4::join(pair.x, p.x),
-        F64x4::join(pair.y, p.y),
-        F64x4::join(pair.z, p.z),
-    )
 }
 
 macro_rules! binop {
@@ -170,8 +164,8 @@ impl Lane for F64x4 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use hardpoint_kinematics::lanes::math;
-    use hardpoint_kinematics::simd::{self, Isa};
+    use crate::lanes::math;
+    use crate::simd::{self, Isa};
 
     /// Values that exercise every branch of the lane operations: signs, zeros, the
     /// polynomial ranges of `math` and beyond, huge, tiny, infinite and NaN.
