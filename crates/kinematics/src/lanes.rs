@@ -14,7 +14,7 @@
 //! ```
 
 use crate::hardpoints::Point;
-use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Sub};
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 pub mod math;
 #[cfg(target_arch = "x86_64")]
@@ -60,6 +60,11 @@ pub trait Lane:
     /// the exponent field, exact as long as the result is a normal number (the caller's
     /// duty; see [`math::exp`]).
     fn add_to_exponent(self, n_bits: Self) -> Self;
+    /// Bitwise and of the lanes' bit patterns (with a mask of all ones or all zeros per
+    /// lane, a lane kept or zeroed).
+    fn bitand(self, o: Self) -> Self;
+    /// Bitwise or of the lanes' bit patterns.
+    fn bitor(self, o: Self) -> Self;
 }
 
 impl Lane for f64 {
@@ -116,14 +121,29 @@ impl Lane for f64 {
     fn add_to_exponent(self, n_bits: Self) -> Self {
         f64::from_bits(self.to_bits().wrapping_add(n_bits.to_bits() << 52))
     }
+    #[inline(always)]
+    fn bitand(self, o: Self) -> Self {
+        f64::from_bits(self.to_bits() & o.to_bits())
+    }
+    #[inline(always)]
+    fn bitor(self, o: Self) -> Self {
+        f64::from_bits(self.to_bits() | o.to_bits())
+    }
 }
 
 /// Four lanes, beyond [`Lane`]: what code that [`FourLanes::run`] runs can do with its type.
 pub trait Lane4: Lane {
     /// Lanes 0 and 1 from `pair`, lanes 2 and 3 both `x`.
     fn join(pair: F64x2, x: f64) -> Self;
+    /// The lanes from an array.
+    fn from_array(a: [f64; 4]) -> Self;
     /// The lanes as an array.
     fn to_array(self) -> [f64; 4];
+    /// Lane `i` is `base[idx[i]]` (one gather instruction).
+    ///
+    /// # Panics
+    /// If an index is not less than `base.len()`.
+    fn gather(base: &[f64], idx: [u32; 4]) -> Self;
 }
 
 /// A computation in four `f64` lanes, run by
@@ -174,18 +194,6 @@ impl F64x2 {
     pub fn to_array(self) -> [f64; 2] {
         self.0.to_array()
     }
-
-    /// A mask: every bit of lane `i` set where `set[i]`, none elsewhere (for the bitwise
-    /// operations, [`BitAnd`] and [`BitOr`]).
-    ///
-    /// ```
-    /// use hardpoint_kinematics::lanes::F64x2;
-    /// let m = F64x2::mask([false, true]);
-    /// assert_eq!((F64x2::new([1.0, 2.0]) & m).to_array(), [0.0, 2.0]);
-    /// ```
-    pub fn mask(set: [bool; 2]) -> Self {
-        F64x2::new(set.map(|s| f64::from_bits(if s { u64::MAX } else { 0 })))
-    }
 }
 
 macro_rules! binop {
@@ -203,31 +211,6 @@ binop!(Add, add, +);
 binop!(Sub, sub, -);
 binop!(Mul, mul, *);
 binop!(Div, div, /);
-
-/// Bitwise and of the lanes' bit patterns (masks: see [`F64x2::mask`]).
-///
-/// ```
-/// use hardpoint_kinematics::lanes::F64x2;
-/// let m = F64x2::mask([true, false]);
-/// let fill = F64x2::new([0.0, 1.0]);
-/// assert_eq!(((F64x2::new([3.0, 4.0]) & m) | fill).to_array(), [3.0, 1.0]);
-/// ```
-impl BitAnd for F64x2 {
-    type Output = F64x2;
-    #[inline(always)]
-    fn bitand(self, o: F64x2) -> F64x2 {
-        F64x2(self.0 & o.0)
-    }
-}
-
-/// Bitwise or of the lanes' bit patterns (see [`BitAnd`]'s example).
-impl BitOr for F64x2 {
-    type Output = F64x2;
-    #[inline(always)]
-    fn bitor(self, o: F64x2) -> F64x2 {
-        F64x2(self.0 | o.0)
-    }
-}
 
 impl Neg for F64x2 {
     type Output = F64x2;
@@ -298,6 +281,14 @@ impl Lane for F64x2 {
         let [a, b] = self.to_array();
         let [na, nb] = n_bits.to_array();
         F64x2::new([a.add_to_exponent(na), b.add_to_exponent(nb)])
+    }
+    #[inline(always)]
+    fn bitand(self, o: Self) -> Self {
+        F64x2(self.0 & o.0)
+    }
+    #[inline(always)]
+    fn bitor(self, o: Self) -> Self {
+        F64x2(self.0 | o.0)
     }
 }
 

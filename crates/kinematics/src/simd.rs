@@ -113,9 +113,29 @@ thread_local! {
     static FORCED: Cell<u8> = const { Cell::new(UNKNOWN) };
 }
 
+/// Whether the processor has AVX2 and FMA: `UNKNOWN` until first asked, then `BASELINE`
+/// (no) or `AVX2_FMA` (yes). A load and a compare where [`Isa::four_lanes`] asks, instead of
+/// the call that `is_x86_feature_detected!` makes.
 #[cfg(target_arch = "x86_64")]
+static DETECTED: AtomicU8 = AtomicU8::new(UNKNOWN);
+
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
 fn avx2_fma_available() -> bool {
-    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+    match DETECTED.load(Ordering::Relaxed) {
+        AVX2_FMA => true,
+        BASELINE => false,
+        _ => detect(),
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[cold]
+fn detect() -> bool {
+    let yes =
+        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
+    DETECTED.store(if yes { AVX2_FMA } else { BASELINE }, Ordering::Relaxed);
+    yes
 }
 
 #[cfg(not(target_arch = "x86_64"))]

@@ -3,8 +3,9 @@
 use crate::optimiser::LocalProblem;
 use crate::problem::{Problem, Term};
 use hardpoint_characteristics::{Characteristics, Context, PoseData, Roll3Position, Roll3Request};
-use hardpoint_kinematics::lanes::{F64x2, Lane, math};
-use hardpoint_kinematics::{Corner, Hardpoints, Mode, Side, Suspension, simd};
+use hardpoint_kinematics::lanes::{F64x2, FourLanes, Lane, Lane4, math};
+use hardpoint_kinematics::simd::{self, Isa};
+use hardpoint_kinematics::{Corner, Hardpoints, Mode, Side, Suspension};
 
 /// Objective value returned for a design that cannot be evaluated (does not assemble at a
 /// required position, or a characteristic is undefined): worse than any real design (≤ 1).
@@ -120,6 +121,9 @@ pub struct SuspensionProblem {
     /// For each free coordinate: its index in `Hardpoints::coordinates_mut` (`3 point +
     /// axis`) and the sign that maps it into the corner frame.
     var_slots: Vec<(usize, f64)>,
+    /// The same mapping four coordinates at a time, for all 30 coordinates (see
+    /// [`CoordBlock`]).
+    coord_blocks: Vec<CoordBlock>,
     /// The term whose value each slot of an evaluation holds: the terms with a band limit
     /// first, then the others, each in term order (the bands' constraints then read their
     /// values four at a time, in order).
@@ -239,14 +243,17 @@ impl SuspensionProblem {
                 )
             })));
         }
+        let base_corner = s.hardpoints.map(|p| signs.apply(p));
+        let var_slots: Vec<(usize, f64)> = problem
+            .variables
+            .iter()
+            .map(|v| (3 * v.hardpoint.index() + v.axis, signs.0[v.axis]))
+            .collect();
         Ok(SuspensionProblem {
             base: s.hardpoints,
-            base_corner: s.hardpoints.map(|p| signs.apply(p)),
-            var_slots: problem
-                .variables
-                .iter()
-                .map(|v| (3 * v.hardpoint.index() + v.axis, signs.0[v.axis]))
-                .collect(),
+            coord_blocks: CoordBlock::blocks(&base_corner, &var_slots),
+            base_corner,
+            var_slots,
             side,
             bells: Bells::new(
                 slot_term.len(),
@@ -307,13 +314,24 @@ impl SuspensionProblem {
     /// down/reference/up in roll. `#[inline(always)]`: compiled
     /// into [`LocalProblem::evaluate`]'s [`simd::dispatch`] (and into `values`).
     #[inline(always)]
-    fn term_values(&self, x: &[f64], out: &mut [f64]) -> Result<(), Failure> {
+    fn term_values(&self, isa: Isa, x: &[f64], out: &mut [f64]) -> Result<(), Failure> {
         // In the corner frame directly: each free coordinate times its axis sign (exact, as
-        // `AxisSigns::apply`).
+        // `AxisSigns::apply`); four coordinates at a time where the processor has AVX2.
         let mut hp = self.base_corner;
-        let coordinates = hp.coordinates_mut();
-        for (&(i, sign), &xi) in self.var_slots.iter().zip(x) {
-            coordinates[i] = xi * sign;
+        let placed = x.len() >= self.lower.len()
+            && !x.is_empty()
+            && isa
+                .four_lanes(CoordBlock::place(
+                    &self.coord_blocks,
+                    x,
+                    hp.coordinates_mut(),
+                ))
+                .is_some();
+        if !placed {
+            let coordinates = hp.coordinates_mut();
+            for (&(i, sign), &xi) in self.var_slots.iter().zip(x) {
+                coordinates[i] = xi * sign;
+            }
         }
         let s = &self.problem.suspension;
         // Results are borrowed where they were made: moving them out costs a copy each.
@@ -368,7 +386,7 @@ impl SuspensionProblem {
     /// The value of each term, or why the design cannot be evaluated.
     pub fn values(&self, x: &[f64]) -> Result<Vec<f64>, DesignError> {
         let mut slots = vec![0.0; self.slot_term.len()];
-        self.term_values(x, &mut slots)
+        self.term_values(Isa::Baseline, x, &mut slots)
             .map_err(|f| DesignError(self.describe(f)))?;
         let mut values = vec![0.0; slots.len()];
         for (&v, &k) in slots.iter().zip(&self.slot_term) {
@@ -377,7 +395,7 @@ impl SuspensionProblem {
         Ok(values)
     }
 
-    /// Term values in slot order, padded with a zero to whole pairs.
+    /// Term values in slot order, padded with zeros to whole blocks of four.
     fn to_slots(&self, values: &[f64]) -> Vec<f64> {
         let mut slots = vec![0.0; padded(values.len())];
         for (s, &k) in slots.iter_mut().zip(&self.slot_term) {
@@ -405,16 +423,16 @@ impl SuspensionProblem {
 
     /// [`LocalProblem::evaluate`] in whatever instruction set its caller is compiled for.
     #[inline(always)]
-    fn evaluate_here(&self, x: &[f64], g: &mut [f64]) -> f64 {
+    fn evaluate_here(&self, isa: Isa, x: &[f64], g: &mut [f64]) -> f64 {
         let n = self.slot_term.len();
-        // The slot values, zero up to a whole pair.
+        // The slot values, zero up to a whole block of four.
         let (mut stack, mut heap) = ([0.0; SCRATCH], Vec::new());
         let slots = scratch(&mut stack, &mut heap, padded(n));
-        match self.term_values(x, &mut slots[..n]) {
+        match self.term_values(isa, x, &mut slots[..n]) {
             Ok(()) => {
                 g[0] = 1.0;
-                self.constraints.write(slots, &mut g[1..]);
-                (1.0 - self.bells.sum(slots)).max(0.0)
+                self.constraints.write(slots, &mut g[1..], isa);
+                (1.0 - self.bells.sum(slots, isa)).max(0.0)
             }
             _ => {
                 g[0] = -1.0;
@@ -427,7 +445,8 @@ impl SuspensionProblem {
     /// The objective for term values (thesis eq. 164), in the order of the problem's terms:
     /// the same bits as [`LocalProblem::evaluate`] gives for a design with these values.
     pub fn objective_of(&self, values: &[f64]) -> f64 {
-        (1.0 - self.bells.sum(&self.to_slots(values))).max(0.0)
+        // Two lanes at a time: the same bits as four, outside the dispatch.
+        (1.0 - self.bells.sum(&self.to_slots(values), Isa::Baseline)).max(0.0)
     }
 
     /// Evaluates a design fully (for reports).
@@ -435,7 +454,8 @@ impl SuspensionProblem {
         match self.values(x) {
             Ok(values) => {
                 let mut g = vec![0.0; self.limits.len()];
-                self.constraints.write(&self.to_slots(&values), &mut g);
+                self.constraints
+                    .write(&self.to_slots(&values), &mut g, Isa::Baseline);
                 let max_violation = self
                     .limits
                     .iter()
@@ -558,34 +578,101 @@ impl Bell {
     }
 }
 
-/// `n` rounded up to an even number: the slot values of an evaluation, padded to whole
-/// pairs.
-#[inline(always)]
-fn padded(n: usize) -> usize {
-    2 * n.div_ceil(2)
+/// Four of the 30 corner-frame coordinates of a design: each either its base value or
+/// `x[idx] · sign` for the free coordinate `idx` of the design vector `x`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct CoordBlock {
+    /// The design-vector index of each free lane (0 in the others, read and discarded).
+    idx: [u32; 4],
+    /// Every bit set in the free lanes, none in the others.
+    free: [f64; 4],
+    /// The sign into the corner frame of each free lane.
+    sign: [f64; 4],
+    /// The base value of each fixed lane, zero bits in the free ones.
+    base: [f64; 4],
 }
 
-/// Two slots' bells: targets, `−1/width`, weights and, for each binary digit `j` of the
+impl CoordBlock {
+    /// The blocks of the coordinates `base` with the free ones `var_slots` (`(coordinate,
+    /// sign)` of each design variable in order; a later one wins, as in the plain loop).
+    fn blocks(base: &Hardpoints, var_slots: &[(usize, f64)]) -> Vec<CoordBlock> {
+        let mut base = *base;
+        let coordinates = *base.coordinates_mut();
+        let mut blocks = vec![
+            CoordBlock {
+                idx: [0; 4],
+                free: [0.0; 4],
+                sign: [1.0; 4],
+                base: [0.0; 4],
+            };
+            coordinates.len().div_ceil(4)
+        ];
+        for (c, &v) in coordinates.iter().enumerate() {
+            blocks[c / 4].base[c % 4] = v;
+        }
+        for (k, &(c, sign)) in var_slots.iter().enumerate() {
+            let b = &mut blocks[c / 4];
+            b.idx[c % 4] = k as u32;
+            b.free[c % 4] = f64::from_bits(u64::MAX);
+            b.sign[c % 4] = sign;
+            b.base[c % 4] = 0.0;
+        }
+        blocks
+    }
+
+    /// The design `x`'s coordinates into `out`, in four lanes ([`Isa::four_lanes`]); the
+    /// caller makes sure `x` holds every design variable (the gathers check it, too).
+    fn place<'a>(
+        blocks: &'a [CoordBlock],
+        x: &'a [f64],
+        out: &'a mut [f64; 30],
+    ) -> impl FourLanes<Output = ()> + 'a {
+        struct Place<'a>(&'a [CoordBlock], &'a [f64], &'a mut [f64; 30]);
+        impl FourLanes for Place<'_> {
+            type Output = ();
+            #[inline(always)]
+            fn run<Q: Lane4>(self) {
+                let Place(blocks, x, out) = self;
+                for (b, o) in blocks.iter().zip(out.chunks_mut(4)) {
+                    let v = Q::gather(x, b.idx) * Q::from_array(b.sign);
+                    let v = v.bitand(Q::from_array(b.free)).bitor(Q::from_array(b.base));
+                    o.copy_from_slice(&v.to_array()[..o.len()]);
+                }
+            }
+        }
+        Place(blocks, x, out)
+    }
+}
+
+/// `n` rounded up to a multiple of four: the slot values of an evaluation, padded to whole
+/// blocks of four (the bells') and so of two (the bands').
+#[inline(always)]
+fn padded(n: usize) -> usize {
+    4 * n.div_ceil(4)
+}
+
+/// Four slots' bells: targets, `−1/width`, weights and, for each binary digit `j` of the
 /// integer powers, the mask of the lanes whose power has it and 1 in the others (the factor
 /// `d^(2^j)` of a lane is `(d^(2^j) & mask) | fill`: itself or 1).
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct BellPair {
-    target: F64x2,
-    neg_inv_width: F64x2,
-    weight: F64x2,
-    digit: [(F64x2, F64x2); POWER_BITS],
+struct BellBlock {
+    target: [f64; 4],
+    neg_inv_width: [f64; 4],
+    weight: [f64; 4],
+    digit: [([f64; 4], [f64; 4]); POWER_BITS],
 }
 
-/// The weighted bells of every slot, two slots at a time (the `exp` of two lanes is what
-/// `math` offers every processor).
+/// The weighted bells of every slot, four slots at a time: in the four lanes of one AVX
+/// register where the processor has them ([`Isa::four_lanes`]), else as two pairs with one
+/// accumulator each, so that both add the same numbers in the same order.
 ///
-/// A slot whose bell has an integer power is a lane of `pairs`; the others (no bell: no
+/// A slot whose bell has an integer power is a lane of `blocks`; the others (no bell: no
 /// target or no weight; or a power that is not an integer of 1 to 16) are lanes of weight 0
 /// there (and power 1, target 0, width ∞: an exponent of −0, a bell of 1, times 0), and the
 /// non-integer powers are summed one by one from `other`.
 #[derive(Clone, Debug)]
 struct Bells {
-    pairs: Vec<BellPair>,
+    blocks: Vec<BellBlock>,
     /// Binary digits of the largest integer power among the lanes.
     digits: usize,
     /// `(slot, weight, bell)` of the bells of a power that is not an integer of 1 to 16.
@@ -595,13 +682,10 @@ struct Bells {
 impl Bells {
     /// The bells `(slot, weight, bell)` of `n` slots (at most one per slot).
     fn new(n: usize, bells: Vec<(usize, f64, Bell)>) -> Self {
-        let pairs = n.div_ceil(2);
-        let (mut target, mut neg_inv_width, mut weight) = (
-            vec![0.0; 2 * pairs],
-            vec![-0.0; 2 * pairs],
-            vec![0.0; 2 * pairs],
-        );
-        let mut powers = vec![1; 2 * pairs];
+        let lanes = 4 * n.div_ceil(4);
+        let (mut target, mut neg_inv_width, mut weight) =
+            (vec![0.0; lanes], vec![-0.0; lanes], vec![0.0; lanes]);
+        let mut powers = vec![1; lanes];
         let (mut digits, mut other) = (1, Vec::new());
         for (s, w, b) in bells {
             let Power::Int(k) = b.power else {
@@ -611,17 +695,18 @@ impl Bells {
             (target[s], neg_inv_width[s], weight[s], powers[s]) = (b.target, -b.inv_width, w, k);
             digits = digits.max(32 - k.leading_zeros() as usize);
         }
-        let lanes = |v: &[f64], i: usize| F64x2::new([v[2 * i], v[2 * i + 1]]);
+        let four = |v: &[f64], i: usize| std::array::from_fn(|l| v[4 * i + l]);
         Bells {
-            pairs: (0..pairs)
-                .map(|i| BellPair {
-                    target: lanes(&target, i),
-                    neg_inv_width: lanes(&neg_inv_width, i),
-                    weight: lanes(&weight, i),
+            blocks: (0..lanes / 4)
+                .map(|i| BellBlock {
+                    target: four(&target, i),
+                    neg_inv_width: four(&neg_inv_width, i),
+                    weight: four(&weight, i),
                     digit: std::array::from_fn(|j| {
-                        let has = [powers[2 * i] >> j & 1 == 1, powers[2 * i + 1] >> j & 1 == 1];
-                        let fill = has.map(|h| if h { 0.0 } else { 1.0 });
-                        (F64x2::mask(has), F64x2::new(fill))
+                        let has: [bool; 4] =
+                            std::array::from_fn(|l| powers[4 * i + l] >> j & 1 == 1);
+                        let mask = has.map(|h| f64::from_bits(if h { u64::MAX } else { 0 }));
+                        (mask, has.map(|h| if h { 0.0 } else { 1.0 }))
                     }),
                 })
                 .collect(),
@@ -630,45 +715,95 @@ impl Bells {
         }
     }
 
-    /// `Σ w · bell(slots[s])` over the slots' bells, each bell as [`Bell::at`] computes it:
-    /// two slots at a time (`slots.len()` even, at least the slots; beyond the last slot any
-    /// finite values), the lanes' sums added, then the bells of non-integer power one by one.
+    /// `Σ w · bell(slots[s])` over the slots' bells, each bell as [`Bell::at`] computes it,
+    /// in the instruction set `isa` (the same bits in every one): four slots at a time
+    /// (`slots.len()` a multiple of four, at least the slots; beyond the last slot any
+    /// finite values), lane `l`'s terms added in lane `l`, the lanes' sums added as
+    /// `(l0 + l1) + (l2 + l3)`, then the bells of non-integer power one by one.
     #[inline(always)]
-    fn sum(&self, slots: &[f64]) -> f64 {
+    fn sum(&self, slots: &[f64], isa: Isa) -> f64 {
         // The number of digits known to the loop: no loop over them.
-        match self.digits {
-            1 => self.sum_digits::<1>(slots),
-            2 => self.sum_digits::<2>(slots),
-            3 => self.sum_digits::<3>(slots),
-            4 => self.sum_digits::<4>(slots),
-            _ => self.sum_digits::<POWER_BITS>(slots),
-        }
-    }
-
-    /// [`Bells::sum`] with `D == self.digits`.
-    #[inline(always)]
-    fn sum_digits<const D: usize>(&self, slots: &[f64]) -> f64 {
-        let mut acc = F64x2::splat(0.0);
-        let slots = &slots[..2 * self.pairs.len()];
-        for (i, b) in self.pairs.iter().enumerate() {
-            let d = (F64x2::new([slots[2 * i], slots[2 * i + 1]]) - b.target).abs();
-            // d^k as `Power::of`: the squarings of the digits the lane's power has.
-            let (mask, fill) = b.digit[0];
-            let mut p = (d & mask) | fill;
-            let mut sq = d;
-            for &(mask, fill) in &b.digit[1..D] {
-                sq = sq * sq;
-                p = p * ((sq & mask) | fill);
-            }
-            acc = acc + b.weight * math::exp(p * b.neg_inv_width);
-        }
-        let [a, b] = acc.to_array();
-        let mut total = a + b;
+        let lanes = match self.digits {
+            1 => self.sum_digits::<1>(slots, isa),
+            2 => self.sum_digits::<2>(slots, isa),
+            3 => self.sum_digits::<3>(slots, isa),
+            4 => self.sum_digits::<4>(slots, isa),
+            _ => self.sum_digits::<POWER_BITS>(slots, isa),
+        };
+        let mut total = lanes;
         for &(s, w, b) in &self.other {
             total += w * b.at(slots[s]);
         }
         total
     }
+
+    /// The lanes' part of [`Bells::sum`] with `D == self.digits`.
+    #[inline(always)]
+    fn sum_digits<const D: usize>(&self, slots: &[f64], isa: Isa) -> f64 {
+        let slots = &slots[..4 * self.blocks.len()];
+        /// The blocks in four lanes.
+        struct Four<'a, const D: usize>(&'a [BellBlock], &'a [f64]);
+        impl<const D: usize> FourLanes for Four<'_, D> {
+            type Output = f64;
+            #[inline(always)]
+            fn run<Q: Lane4>(self) -> f64 {
+                let Four(blocks, slots) = self;
+                let mut acc = Q::splat(0.0);
+                for (i, b) in blocks.iter().enumerate() {
+                    let v = [
+                        slots[4 * i],
+                        slots[4 * i + 1],
+                        slots[4 * i + 2],
+                        slots[4 * i + 3],
+                    ];
+                    let d = (Q::from_array(v) - Q::from_array(b.target)).abs();
+                    // d^k as `Power::of`: the squarings of the digits the lane's power has.
+                    let (mask, fill) = b.digit[0];
+                    let mut p = d.bitand(Q::from_array(mask)).bitor(Q::from_array(fill));
+                    let mut sq = d;
+                    for &(mask, fill) in &b.digit[1..D] {
+                        sq = sq * sq;
+                        p = p * sq.bitand(Q::from_array(mask)).bitor(Q::from_array(fill));
+                    }
+                    let z = p * Q::from_array(b.neg_inv_width);
+                    acc = acc + Q::from_array(b.weight) * math::exp(z);
+                }
+                let a = acc.to_array();
+                (a[0] + a[1]) + (a[2] + a[3])
+            }
+        }
+        if let Some(sum) = isa.four_lanes(Four::<D>(&self.blocks, slots)) {
+            return sum;
+        }
+        // Two pairs per block, lanes 0–1 and 2–3, each with its accumulator: the same
+        // operations on the same lanes as above.
+        let (mut lo, mut hi) = (F64x2::splat(0.0), F64x2::splat(0.0));
+        for (i, b) in self.blocks.iter().enumerate() {
+            lo = lo + pair_term::<D>(b, 0, [slots[4 * i], slots[4 * i + 1]]);
+            hi = hi + pair_term::<D>(b, 1, [slots[4 * i + 2], slots[4 * i + 3]]);
+        }
+        let ([l0, l1], [l2, l3]) = (lo.to_array(), hi.to_array());
+        (l0 + l1) + (l2 + l3)
+    }
+}
+
+/// Lanes `2h` and `2h + 1` of a block of four: `w · bell(v)` of its two slots at values `v`
+/// (as [`Bells::sum_digits`] in four lanes), with `D` binary digits of the powers.
+#[inline(always)]
+fn pair_term<const D: usize>(b: &BellBlock, h: usize, v: [f64; 2]) -> F64x2 {
+    #[inline(always)]
+    fn half(a: &[f64; 4], h: usize) -> F64x2 {
+        F64x2::new([a[2 * h], a[2 * h + 1]])
+    }
+    let d = (F64x2::new(v) - half(&b.target, h)).abs();
+    let (mask, fill) = b.digit[0];
+    let mut p = d.bitand(half(&mask, h)).bitor(half(&fill, h));
+    let mut sq = d;
+    for (mask, fill) in &b.digit[1..D] {
+        sq = sq * sq;
+        p = p * sq.bitand(half(mask, h)).bitor(half(fill, h));
+    }
+    half(&b.weight, h) * math::exp(p * half(&b.neg_inv_width, h))
 }
 
 /// Length of the stack buffers of [`scratch`]: more than the usual problem's terms.
@@ -687,13 +822,13 @@ fn scratch<'a>(stack: &'a mut [f64; SCRATCH], heap: &'a mut Vec<f64>, n: usize) 
 }
 
 /// The constraints prepared for slot values: the bands are the first slots (see
-/// `SuspensionProblem::slot_term`), two at a time; the one-sided limits one by one.
+/// `SuspensionProblem::slot_term`), four at a time; the one-sided limits one by one.
 #[derive(Clone, Debug)]
 struct Constraints {
     /// Number of bands.
     bands: usize,
-    /// Centre and reciprocal half-width of the bands, two slots per pair (zeros beyond).
-    band_pairs: Vec<(F64x2, F64x2)>,
+    /// Centre and reciprocal half-width of the bands, four slots per block (zeros beyond).
+    band_blocks: Vec<([f64; 4], [f64; 4])>,
     /// `(slot, bound, 1 / scale)` of the lower and of the upper limits.
     lower: Vec<(usize, f64, f64)>,
     upper: Vec<(usize, f64, f64)>,
@@ -721,15 +856,15 @@ impl Constraints {
             }
         }
         let bands = mid.len();
-        mid.resize(2 * bands.div_ceil(2), 0.0);
+        mid.resize(padded(bands), 0.0);
         inv.resize(mid.len(), 0.0);
-        let pair = |v: &[f64]| F64x2::new([v[0], v[1]]);
+        let four = |v: &[f64]| [v[0], v[1], v[2], v[3]];
         Constraints {
             bands,
-            band_pairs: mid
-                .chunks_exact(2)
-                .zip(inv.chunks_exact(2))
-                .map(|(m, i)| (pair(m), pair(i)))
+            band_blocks: mid
+                .chunks_exact(4)
+                .zip(inv.chunks_exact(4))
+                .map(|(m, i)| (four(m), four(i)))
                 .collect(),
             lower,
             upper,
@@ -737,29 +872,45 @@ impl Constraints {
     }
 
     /// The scaled constraint value of each limit, in the order of the limits, for the slot
-    /// values `slots` (at least an even number covering the bands): `1 − |v − mid| / half`
-    /// for a band, `±(v − bound) / scale` for a one-sided limit, the divisions as products
-    /// with the prepared reciprocals. The one definition of the constraints, for the
-    /// optimiser and the reports.
+    /// values `slots` (padded to whole blocks of four), in the instruction set `isa` (the
+    /// same bits in every one): `1 − |v − mid| / half` for a band, `±(v − bound) / scale`
+    /// for a one-sided limit, the divisions as products with the prepared reciprocals. The
+    /// one definition of the constraints, for the optimiser and the reports.
     #[inline(always)]
-    fn write(&self, slots: &[f64], g: &mut [f64]) {
+    fn write(&self, slots: &[f64], g: &mut [f64], isa: Isa) {
         let (gb, rest) = g.split_at_mut(self.bands);
         let (gl, gu) = rest.split_at_mut(self.lower.len());
-        /// The two bands of a pair.
-        #[inline(always)]
-        fn band(&(mid, inv): &(F64x2, F64x2), v: &[f64]) -> [f64; 2] {
-            (F64x2::splat(1.0) - (F64x2::new([v[0], v[1]]) - mid).abs() * inv).to_array()
+        let v = &slots[..4 * self.band_blocks.len()];
+        /// The bands of whole blocks in four lanes, and the block of the rest.
+        struct Four<'a>(&'a [([f64; 4], [f64; 4])], &'a [f64], &'a mut [f64]);
+        impl FourLanes for Four<'_> {
+            type Output = ();
+            #[inline(always)]
+            fn run<Q: Lane4>(self) {
+                let Four(blocks, v, gb) = self;
+                let i = gb.len() / 4;
+                let mut out = gb.chunks_exact_mut(4);
+                for (i, ((mid, inv), o)) in blocks.iter().zip(&mut out).enumerate() {
+                    let x = Q::from_array([v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]]);
+                    let d = (x - Q::from_array(*mid)).abs();
+                    o.copy_from_slice(&(Q::splat(1.0) - d * Q::from_array(*inv)).to_array());
+                }
+                let tail = out.into_remainder();
+                if !tail.is_empty() {
+                    let (mid, inv) = &blocks[i];
+                    let x = Q::from_array([v[4 * i], v[4 * i + 1], v[4 * i + 2], v[4 * i + 3]]);
+                    let d = (x - Q::from_array(*mid)).abs();
+                    let r = (Q::splat(1.0) - d * Q::from_array(*inv)).to_array();
+                    tail.copy_from_slice(&r[..tail.len()]);
+                }
+            }
         }
-        // Index loops over whole pairs, then the last band if the number is odd (iterators
-        // of chunks kept their state in memory here).
-        let whole = self.bands / 2;
-        let (v, pairs) = (&slots[..2 * self.band_pairs.len()], &self.band_pairs[..]);
-        for i in 0..whole {
-            let [a, b] = band(&pairs[i], &v[2 * i..2 * i + 2]);
-            (gb[2 * i], gb[2 * i + 1]) = (a, b);
-        }
-        if self.bands % 2 == 1 {
-            gb[2 * whole] = band(&pairs[whole], &v[2 * whole..2 * whole + 2])[0];
+        if isa.four_lanes(Four(&self.band_blocks, v, gb)).is_none() {
+            // One at a time: the same operations on the same values.
+            for (k, gk) in gb.iter_mut().enumerate() {
+                let (mid, inv) = &self.band_blocks[k / 4];
+                *gk = 1.0 - (v[k] - mid[k % 4]).abs() * inv[k % 4];
+            }
         }
         for (gi, &(s, bound, inv)) in gl.iter_mut().zip(&self.lower) {
             *gi = (slots[s] - bound) * inv;
@@ -793,7 +944,7 @@ impl LocalProblem for SuspensionProblem {
     fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64 {
         simd::dispatch(
             #[inline(always)]
-            |_| self.evaluate_here(x, g),
+            |isa| self.evaluate_here(isa, x, g),
         )
     }
 
@@ -832,13 +983,19 @@ mod tests {
             .map(|(k, w, b)| w * bell(values[*k], b.target, 1.0 / b.inv_width, flatness[*k]))
             .sum();
         values.resize(12, 0.0);
-        let grouped = Bells::new(flatness.len(), bells).sum(&values);
+        let b = Bells::new(flatness.len(), bells);
+        let grouped = b.sum(&values, Isa::Baseline);
         assert!((grouped - direct).abs() < 1e-15, "{grouped} vs {direct}");
         assert!(grouped > 0.1, "the bells are not all zero: {grouped}");
+        assert_eq!(
+            b.sum(&values, Isa::Avx2Fma),
+            grouped,
+            "four lanes, the same bits"
+        );
     }
 
-    /// A bell alone in any lane of either of two pairs, with the other lanes' powers anything: exactly
-    /// `w · bell(x)` (the two-lane powers are `Power::of` bit for bit), for every integer
+    /// A bell alone in any lane of a block, with the other lanes' powers anything: exactly
+    /// `w · bell(x)` in two and in four lanes (their powers are `Power::of` bit for bit), for every integer
     /// power, and `Power::of` is `d^k` to within rounding.
     #[test]
     fn one_bell_in_four_lanes_is_the_bell() {
@@ -860,12 +1017,61 @@ mod tests {
                 bells.push((lane, 0.7, Bell::new(0.3, 2.5, k as f64)));
                 let mut slots = [0.5; 4];
                 slots[lane] = x;
-                let sum = Bells::new(4, bells).sum(&slots);
-                assert_eq!(sum, 0.7 * bell(x, 0.3, 2.5, k as f64), "power {k}, x {x}");
+                let b = Bells::new(4, bells);
+                for isa in [Isa::Baseline, Isa::Avx2Fma] {
+                    let sum = b.sum(&slots, isa);
+                    assert_eq!(sum, 0.7 * bell(x, 0.3, 2.5, k as f64), "power {k}, x {x}");
+                }
             }
         }
         assert_eq!(Power::Int(3).of(1.1), 1.1 * (1.1 * 1.1));
         assert_eq!(Power::Int(4).of(1.1), (1.1 * 1.1) * (1.1 * 1.1));
+    }
+
+    /// The four-lane placement of a design's coordinates is the plain loop's, bit for bit,
+    /// whatever the free coordinates, their order and their signs (every sign is +1 in the
+    /// example problems' SAE frame, so this is where −1 is checked).
+    #[test]
+    fn coordinates_in_four_lanes_are_the_plain_loop() {
+        let base = Hardpoints::from_arrays(std::array::from_fn(|i| {
+            std::array::from_fn(|a| (10 * i + a) as f64 + 0.25)
+        }));
+        let mut state = 7u64;
+        let mut next = move |n: u64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 33) % n
+        };
+        for _ in 0..200 {
+            // A random subset of the 30 coordinates in a random order, random signs.
+            let mut coords: Vec<usize> = (0..30).collect();
+            for i in (1..30).rev() {
+                coords.swap(i, next(i as u64 + 1) as usize);
+            }
+            coords.truncate(1 + next(30) as usize);
+            let slots: Vec<(usize, f64)> = coords
+                .iter()
+                .map(|&c| (c, if next(2) == 0 { 1.0 } else { -1.0 }))
+                .collect();
+            let x: Vec<f64> = (0..slots.len())
+                .map(|k| next(1000) as f64 * 0.37 - k as f64)
+                .collect();
+            let blocks = CoordBlock::blocks(&base, &slots);
+            let mut plain = base;
+            for (&(c, sign), &xi) in slots.iter().zip(&x) {
+                plain.coordinates_mut()[c] = xi * sign;
+            }
+            let mut four = base;
+            let ran = Isa::Avx2Fma
+                .four_lanes(CoordBlock::place(&blocks, &x, four.coordinates_mut()))
+                .is_some();
+            assert_eq!(ran, Isa::Avx2Fma.is_available());
+            if ran {
+                let bits = |h: &mut Hardpoints| h.coordinates_mut().map(f64::to_bits);
+                assert_eq!(bits(&mut four), bits(&mut plain), "{slots:?}");
+            }
+        }
     }
 
     /// More bells than the stack buffer holds (the heap path), an odd number of them (one
@@ -887,7 +1093,13 @@ mod tests {
         let mut values: Vec<f64> = (0..n).map(|k| k as f64).collect();
         let direct: f64 = bells.iter().map(|(k, w, b)| w * b.at(values[*k])).sum();
         values.resize(padded(n), 0.0);
-        let grouped = Bells::new(n, bells).sum(&values);
+        let b = Bells::new(n, bells);
+        let grouped = b.sum(&values, Isa::Baseline);
+        assert_eq!(
+            b.sum(&values, Isa::Avx2Fma),
+            grouped,
+            "four lanes, the same bits"
+        );
         assert!(
             (grouped - direct).abs() <= 1e-15 * direct,
             "{grouped} vs {direct}"
@@ -936,7 +1148,10 @@ mod tests {
         let c = Constraints::new(&limits, &term_slot);
         let slots = [1.1, 3.7, 3.2, 4.0, 4.6, -2.5, 0.0, 0.0];
         let mut g = vec![0.0; limits.len()];
-        c.write(&slots, &mut g);
+        c.write(&slots, &mut g, Isa::Baseline);
+        let mut g4 = vec![0.0; limits.len()];
+        c.write(&slots, &mut g4, Isa::Avx2Fma);
+        assert_eq!(g, g4, "four lanes, the same bits");
         // By hand: bands at terms 0, 2, 3, 4, 5, the lower limit of term 1, the upper of
         // term 2.
         let want = [

@@ -33,9 +33,27 @@ impl Lane4 for F64x4 {
         unsafe { F64x4(_mm256_setr_pd(a, b, x, x)) }
     }
     #[inline(always)]
+    fn from_array(a: [f64; 4]) -> Self {
+        unsafe { F64x4(_mm256_loadu_pd(a.as_ptr())) }
+    }
+    #[inline(always)]
     fn to_array(self) -> [f64; 4] {
         // SAFETY: both are 32 bytes of plain `f64`s, any bit pattern valid.
         unsafe { std::mem::transmute::<__m256d, [f64; 4]>(self.0) }
+    }
+    #[inline(always)]
+    fn gather(base: &[f64], idx: [u32; 4]) -> Self {
+        // Every index ≤ len − 1 and ≤ i32::MAX (the instruction's indices are signed):
+        // max(idx, last) is `last` in every lane, unsigned.
+        let last = base.len().wrapping_sub(1).min(i32::MAX as usize) as u32;
+        unsafe {
+            let i = _mm_loadu_si128(idx.as_ptr().cast());
+            let l = _mm_set1_epi32(last as i32);
+            let ok = _mm_movemask_epi8(_mm_cmpeq_epi32(_mm_max_epu32(i, l), l)) == 0xffff;
+            assert!(ok && !base.is_empty(), "gather index out of bounds");
+            // SAFETY: every `base[idx[k]]` is in bounds (just checked).
+            F64x4(_mm256_i32gather_pd::<8>(base.as_ptr(), i))
+        }
     }
 }
 
@@ -159,6 +177,14 @@ impl Lane for F64x4 {
             )))
         }
     }
+    #[inline(always)]
+    fn bitand(self, o: Self) -> Self {
+        unsafe { F64x4(_mm256_and_pd(self.0, o.0)) }
+    }
+    #[inline(always)]
+    fn bitor(self, o: Self) -> Self {
+        unsafe { F64x4(_mm256_or_pd(self.0, o.0)) }
+    }
 }
 
 #[cfg(test)]
@@ -240,6 +266,21 @@ mod tests {
                         assert_eq!(bits(a.get(2)), bits(w[2]));
                     }
                 }
+                let (x, y) = ([1.5, -0.0, 3.0, f64::NAN], [-2.0, 7.0, 0.25, 1.0]);
+                let (a, b) = (F64x4::from_array(x), F64x4::from_array(y));
+                assert_eq!(a.to_array().map(bits), x.map(bits));
+                let and = [0, 1, 2, 3].map(|i| bits(x[i]) & bits(y[i]));
+                let or = [0, 1, 2, 3].map(|i| bits(x[i]) | bits(y[i]));
+                assert_eq!(a.bitand(b).to_array().map(bits), and);
+                assert_eq!(a.bitor(b).to_array().map(bits), or);
+                let base = [10.0, 11.0, 12.0, 13.0, 14.0];
+                let g = F64x4::gather(&base, [4, 0, 0, 2]).to_array();
+                assert_eq!(g, [14.0, 10.0, 10.0, 12.0]);
+                for bad in [[5, 0, 0, 0], [0, 0, 0, u32::MAX], [0, 1 << 31, 0, 0]] {
+                    let r = std::panic::catch_unwind(|| F64x4::gather(&base, bad));
+                    assert!(r.is_err(), "{bad:?} is out of bounds");
+                }
+                assert!(std::panic::catch_unwind(|| F64x4::gather(&[], [0; 4])).is_err());
                 let j = F64x4::join(F64x2::new([1.0, -2.0]), 0.5);
                 assert_eq!(j.to_array(), [1.0, -2.0, 0.5, 0.5]);
                 assert_eq!(F64x4::splat(-0.0).to_array().map(bits), [bits(-0.0); 4]);
