@@ -136,11 +136,22 @@ fn store<T: Lane>(v: T, row: &mut [f64]) {
 /// reference, up) for [`Context::roll3_values`].
 #[inline(always)]
 fn first_undefined(travel: f64, request: &Roll3Request, out: &[f64]) -> Result<(), PoseError> {
-    // Not short-circuiting: one test of all values that the compiler can vectorise.
-    if out.iter().fold(true, |all, v| all & v.is_finite()) {
+    // Four partial sums (vector additions): finite only if every value is (a NaN or an
+    // infinity makes its sum NaN or infinite).
+    let mut acc = [0.0f64; 4];
+    let chunks = out.chunks_exact(4);
+    for (a, v) in acc.iter_mut().zip(chunks.remainder()) {
+        *a = *v;
+    }
+    for c in chunks {
+        for k in 0..4 {
+            acc[k] += c[k];
+        }
+    }
+    if ((acc[0] + acc[1]) + (acc[2] + acc[3])).is_finite() {
         return Ok(());
     }
-    // Some value is undefined or not finite: the first of them.
+    // Some value is undefined or not finite (or a sum overflowed): the first of them.
     for p in Roll3Position::ALL {
         for (k, &(q, c)) in request.slots.iter().enumerate() {
             if q == p && !out[k].is_finite() {
@@ -333,10 +344,14 @@ impl Context {
             hp[Hardpoint::Uca2] - hp[Hardpoint::Uca1],
         ];
         let r = corner.reference_pose();
-        let a = r.axis;
-        let upright = [r.lca3, r.uca3, r.tr2];
-        let free = |i: usize| (upright[i] - r.wcn).cross(&a).norm();
-        let depth = |i: usize| (upright[i] - r.wcn).dot(&a);
+        // |d × a| and d · a of d = LCA3, UCA3 − WCN in two lanes and of TR2 − WCN in one
+        // (the operations of nalgebra's `cross`, `norm` and `dot`, in their order).
+        let (l, u, t) = (r.lca3 - r.wcn, r.uca3 - r.wcn, r.tr2 - r.wcn);
+        let d2 = V3::<F64x2>::from_lanes([[l.x, l.y, l.z], [u.x, u.y, u.z]]);
+        let d1 = V3::<f64>::new(t.x, t.y, t.z);
+        let (a2, a1) = (V3::<F64x2>::splat(&r.axis), V3::<f64>::splat(&r.axis));
+        let [free_l, free_u] = d2.cross(&a2).norm_squared().sqrt().to_array();
+        let [depth_l, depth_u] = d2.dot(&a2).to_array();
         Context {
             axle,
             drive_inboard: vehicle.drive_inboard,
@@ -351,8 +366,8 @@ impl Context {
             reference_cp: r.cp,
             reference_wcn_z: r.wcn.z,
             reference_lca3_z: r.lca3.z,
-            free: [free(0), free(1), free(2)],
-            depth: [depth(0), depth(1), depth(2)],
+            free: [free_l, free_u, d1.cross(&a1).norm_squared().sqrt()],
+            depth: [depth_l, depth_u, d1.dot(&a1)],
             reference: PoseData {
                 pose: r,
                 planes: PlaneLanes::new(&pivots, &V3::splat(&r.lca3), &V3::splat(&r.uca3)),
@@ -568,7 +583,8 @@ impl Context {
                 for (row, v) in table.chunks_exact_mut(4).zip(rows) {
                     row.copy_from_slice(&v.to_array());
                 }
-                ctx.fill_values(table, q.decided(), request, out, |p, c| {
+                // In four lanes already: AVX2 it is.
+                ctx.fill_values(Isa::Avx2Fma, table, q.decided(), request, out, |p, c| {
                     let lane = match p {
                         Roll3Position::Down => 0,
                         Roll3Position::Reference => 2,
@@ -605,7 +621,7 @@ impl Context {
             row[2] = r;
         }
         let decided = pair.decided() && single.decided();
-        self.fill_values(&mut table, decided, request, out, |p, c| match p {
+        self.fill_values(isa, &mut table, decided, request, out, |p, c| match p {
             Roll3Position::Down => self.value(&pair, 0, c),
             Roll3Position::Reference => self.value(&single, 0, c),
             Roll3Position::Up => self.value(&pair, 1, c),
@@ -621,6 +637,7 @@ impl Context {
     #[inline(always)]
     fn fill_values(
         &self,
+        isa: Isa,
         table: &mut [f64; TABLE_LEN],
         decided: bool,
         request: &Roll3Request,
@@ -631,8 +648,30 @@ impl Context {
         rest[..3].copy_from_slice(&self.free);
         rest[3..].copy_from_slice(&self.depth);
         if decided {
-            for (o, &i) in out.iter_mut().zip(&request.all) {
-                *o = table[i];
+            /// Four values per gather instruction.
+            struct Gather<'a>(&'a [f64; TABLE_LEN], &'a [[u32; 4]], &'a mut [f64]);
+            impl FourLanes for Gather<'_> {
+                type Output = ();
+                #[inline(always)]
+                fn run<Q: Lane4>(self) {
+                    let Gather(table, blocks, out) = self;
+                    let mut whole = out.chunks_exact_mut(4);
+                    for (o, &idx) in (&mut whole).zip(blocks) {
+                        o.copy_from_slice(&Q::gather(table, idx).to_array());
+                    }
+                    // The last, partial block (if any) one by one.
+                    let rest = whole.into_remainder();
+                    if let (false, Some(last)) = (rest.is_empty(), blocks.last()) {
+                        for (o, &i) in rest.iter_mut().zip(last) {
+                            *o = table[i as usize];
+                        }
+                    }
+                }
+            }
+            if isa.four_lanes(Gather(table, &request.all4, out)).is_none() {
+                for (o, &i) in out.iter_mut().zip(&request.all) {
+                    *o = table[i];
+                }
             }
             return;
         }
@@ -1196,6 +1235,8 @@ pub struct Roll3Request {
     /// The entry of the table of every slot, in slot order (see [`Context::roll3_values`]),
     /// for lanes that need no per-lane decision.
     all: Vec<usize>,
+    /// The same four at a time (the last block padded with entry 0).
+    all4: Vec<[u32; 4]>,
     /// `(slot, entry of the table)` of the slots with a plain value or a constant, and the
     /// other slots: for lanes that do need per-lane decisions.
     flat: Vec<(usize, usize)>,
@@ -1292,9 +1333,14 @@ impl Roll3Request {
                 other.push((slot, p, c));
             }
         }
+        let all4 = all
+            .chunks(4)
+            .map(|c| std::array::from_fn(|k| c.get(k).map_or(0, |&e| e as u32)))
+            .collect();
         Roll3Request {
             slots,
             all,
+            all4,
             flat,
             other,
             groups,
