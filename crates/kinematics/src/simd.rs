@@ -3,8 +3,9 @@
 //! The default build is portable x86-64 (SSE2). Where the processor has AVX2 and FMA (every
 //! x86-64 since 2013–2015), [`dispatch`] runs a computation compiled for them instead: the
 //! same arithmetic in three-operand VEX instructions, which saves the register copies that
-//! two-operand SSE2 needs, and, where the code asks for it (the characteristics crate),
-//! four `f64` lanes per 256-bit instruction instead of two. No FMA is ever formed (Rust does
+//! two-operand SSE2 needs, and, where the code asks for it ([`Isa::four_lanes`]: the
+//! characteristics' three positions and sweeps, the optimiser's bells, constraints and
+//! coordinates), four `f64` lanes per 256-bit instruction instead of two. No FMA is ever formed (Rust does
 //! not contract `a * b + c`, and the code never asks for it) and every operation stays the
 //! IEEE operation of each lane, so every instruction set gives the same results **bit for
 //! bit**; the tests check it on every hot path. An evaluation of the optimiser (corner,
