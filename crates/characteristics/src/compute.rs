@@ -1465,26 +1465,13 @@ impl<T: Lane> Raw<T> {
         // side-view lines: the full check decides.
         let flags =
             self.rc.all_finite && self.fv.all_finite && self.sv.all_finite && self.drive.all_ok;
-        let sum = self.camber
-            + self.toe
-            + self.caster
-            + self.kingpin
-            + self.camber_body
-            + self.caster_trail
-            + self.scrub
-            + self.offset
-            + self.half_track
-            + self.wheelbase
-            + self.wc_travel
-            + self.lca3_travel
-            + self.rc.x
-            + self.rc_height
-            + self.fv_length
-            + self.fv_height
-            + self.sv_length
-            + self.sv_height
-            + self.drive.value
-            + self.brake.value;
+        // Added as a tree, not in a row: a chain of 19 dependent additions kept the
+        // evaluation's last instructions waiting (the order does not matter for the test).
+        let sum = (((self.camber + self.toe) + (self.caster + self.kingpin))
+            + ((self.camber_body + self.caster_trail) + (self.scrub + self.offset)))
+            + (((self.half_track + self.wheelbase) + (self.wc_travel + self.lca3_travel))
+                + ((self.rc.x + self.rc_height) + (self.fv_length + self.fv_height)))
+            + ((self.sv_length + self.sv_height) + (self.drive.value + self.brake.value));
         flags && self.brake.all_ok && sum.all_finite()
     }
 }

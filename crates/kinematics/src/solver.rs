@@ -491,7 +491,12 @@ impl Corner {
         // coordinates, false for NaN and infinity, and at most too strict (a sum ≤ 1 km² puts
         // every coordinate within); the exact test, coordinate by coordinate, only when it
         // fails.
-        let sum: f64 = hp.0.iter().map(|p| p.x * p.x + p.y * p.y + p.z * p.z).sum();
+        // Summed as a tree (the test does not depend on the order): a row of 30 dependent
+        // additions was a long wait at the start of every evaluation.
+        let sq = |p: &Point| p.x * p.x + p.y * p.y + p.z * p.z;
+        let s = hp.0.map(|p| sq(&p));
+        let sum =
+            (((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]))) + (s[8] + s[9]);
         let all_within = sum <= MAX_LENGTH * MAX_LENGTH;
         if !all_within {
             let within = |x: f64| x.abs() <= MAX_LENGTH;
