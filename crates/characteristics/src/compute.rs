@@ -669,8 +669,8 @@ impl Context {
                 }
             }
             if isa.four_lanes(Gather(table, &request.all4, out)).is_none() {
-                for (o, &i) in out.iter_mut().zip(&request.all) {
-                    *o = table[i];
+                for (o, &i) in out.iter_mut().zip(request.all4.iter().flatten()) {
+                    *o = table[i as usize];
                 }
             }
             return;
@@ -1232,10 +1232,9 @@ impl Roll3Position {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Roll3Request {
     slots: Vec<(Roll3Position, Characteristic)>,
-    /// The entry of the table of every slot, in slot order (see [`Context::roll3_values`]),
-    /// for lanes that need no per-lane decision.
-    all: Vec<usize>,
-    /// The same four at a time (the last block padded with entry 0).
+    /// The entry of the table of every slot, in slot order, four at a time (the last block
+    /// padded with entry 0; see [`Context::roll3_values`]), for lanes that need no per-lane
+    /// decision.
     all4: Vec<[u32; 4]>,
     /// `(slot, entry of the table)` of the slots with a plain value or a constant, and the
     /// other slots: for lanes that do need per-lane decisions.
@@ -1339,7 +1338,6 @@ impl Roll3Request {
             .collect();
         Roll3Request {
             slots,
-            all,
             all4,
             flat,
             other,

@@ -310,8 +310,8 @@ impl SuspensionProblem {
     }
 
     /// Writes the value of each slot's term into `out` (`out.len()` = the number of terms; see
-    /// `slot_term`), or says why the design cannot be evaluated. No allocation for the usual
-    /// down/reference/up in roll. `#[inline(always)]`: compiled
+    /// `slot_term`), or says why the design cannot be evaluated, in the instruction set `isa`.
+    /// No allocation for the usual down/reference/up in roll. `#[inline(always)]`: compiled
     /// into [`LocalProblem::evaluate`]'s [`simd::dispatch`] (and into `values`).
     #[inline(always)]
     fn term_values(&self, isa: Isa, x: &[f64], out: &mut [f64]) -> Result<(), Failure> {
@@ -1074,9 +1074,9 @@ mod tests {
         }
     }
 
-    /// More bells than the stack buffer holds (the heap path), an odd number of them (one
-    /// `exp` outside the pairs), and exponents beyond `exp`'s fast range: still the sum of
-    /// `bell` term by term.
+    /// More bells than the stack buffer holds (the heap path), a number that leaves the last
+    /// block of four part empty, and exponents beyond `exp`'s fast range: still the sum of
+    /// `bell` term by term, in both instruction sets.
     #[test]
     fn many_bells_sum_the_terms() {
         let n = SCRATCH + 9;
