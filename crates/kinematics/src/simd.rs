@@ -5,12 +5,13 @@
 //! same arithmetic in three-operand VEX instructions, which saves the register copies that
 //! two-operand SSE2 needs, and, where the code asks for it ([`Isa::four_lanes`]: the
 //! characteristics' three positions and sweeps, the optimiser's bells, constraints and
-//! coordinates), four `f64` lanes per 256-bit instruction instead of two. No FMA is ever formed (Rust does
-//! not contract `a * b + c`, and the code never asks for it) and every operation stays the
-//! IEEE operation of each lane, so every instruction set gives the same results **bit for
-//! bit**; the tests check it on every hot path. An evaluation of the optimiser (corner,
-//! three positions, every characteristic) takes ~2,400 instructions with AVX2 against ~3,200
-//! without, a 61-position sweep ~30,000 against ~52,000 (BENCHMARKS.md).
+//! coordinates), four `f64` lanes per 256-bit instruction instead of two. No FMA is ever
+//! formed (Rust does not contract `a * b + c`, and the code never asks for it) and every
+//! operation stays the IEEE operation of each lane, so every instruction set gives the same
+//! results **bit for bit**; the tests check it on every hot path. An evaluation of the corner,
+//! three positions and every characteristic takes ~2,400 instructions with AVX2 against
+//! ~3,200 without, the wide problem's objective and constraints ~3,300 against ~4,700, a
+//! 61-position sweep ~30,000 against ~52,000 (BENCHMARKS.md).
 //!
 //! `Context::roll3`, `Context::roll3_values` and the analyzer's symmetric sweeps dispatch
 //! themselves; the optimiser's evaluation and `hardpoint bench` run whole in [`dispatch`]. To
