@@ -669,8 +669,8 @@ impl Context {
                 }
             }
             if isa.four_lanes(Gather(table, &request.all4, out)).is_none() {
-                for (o, &i) in out.iter_mut().zip(request.all4.iter().flatten()) {
-                    *o = table[i as usize];
+                for (o, &i) in out.iter_mut().zip(&request.all) {
+                    *o = table[i];
                 }
             }
             return;
@@ -1232,9 +1232,11 @@ impl Roll3Position {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Roll3Request {
     slots: Vec<(Roll3Position, Characteristic)>,
-    /// The entry of the table of every slot, in slot order, four at a time (the last block
-    /// padded with entry 0; see [`Context::roll3_values`]), for lanes that need no per-lane
-    /// decision.
+    /// The entry of the table of every slot, in slot order (see [`Context::roll3_values`]),
+    /// for lanes that need no per-lane decision: one by one for SSE2 and four at a time (the
+    /// last block padded with entry 0) for AVX2. Both, because the SSE2 path reading the
+    /// blocks took ~100 more instructions on `wide.toml` (4,799 against 4,705).
+    all: Vec<usize>,
     all4: Vec<[u32; 4]>,
     /// `(slot, entry of the table)` of the slots with a plain value or a constant, and the
     /// other slots: for lanes that do need per-lane decisions.
@@ -1332,12 +1334,13 @@ impl Roll3Request {
                 other.push((slot, p, c));
             }
         }
-        let all4 = all
+        let all4: Vec<[u32; 4]> = all
             .chunks(4)
             .map(|c| std::array::from_fn(|k| c.get(k).map_or(0, |&e| e as u32)))
             .collect();
         Roll3Request {
             slots,
+            all,
             all4,
             flat,
             other,
