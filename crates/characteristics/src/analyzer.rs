@@ -232,7 +232,7 @@ impl Analyzer {
     /// ([`Context::mirror_pair_lca3`]). `None` for any other sweep.
     ///
     /// In the processor's best instruction set (`simd::dispatch`); with AVX2, two pairs at a
-    /// time in the four lanes of one register ([`Context::mirror_quad_lca3`]).
+    /// time in the four lanes of one register ([`Context::mirror_lanes_lca3`]).
     #[inline(never)]
     fn symmetric_roll_sweep(
         &self,
@@ -297,7 +297,7 @@ impl Analyzer {
                         let (t0, t1) = (travels[i], travels[i + 1]);
                         let travel = [t0, -t0, t1, -t1];
                         let index = [i, n - 1 - i, i + 1, n - 2 - i];
-                        a.context.mirror_quad_lca3::<Q>(
+                        a.context.mirror_lanes_lca3::<Q, 4>(
                             &a.corner,
                             Mode::Roll,
                             travel,

@@ -707,24 +707,11 @@ impl Context {
         self.mirror_lanes_lca3::<F64x2, 2>(corner, mode, travel, rack, write)
     }
 
-    /// [`Context::mirror_pair_lca3`] of two pairs at once, in four lanes (of one AVX2
-    /// register, in [`FourLanes::run`]): lanes 0 and 1 are one pair, 2 and 3 the other.
-    #[inline(always)]
-    pub(crate) fn mirror_quad_lca3<Q: Lane4>(
-        &self,
-        corner: &Corner,
-        mode: Mode,
-        travel: [f64; 4],
-        rack: [f64; 4],
-        write: impl FnMut(usize, (Pose, Pose, Characteristics)),
-    ) -> bool {
-        self.mirror_lanes_lca3::<Q, 4>(corner, mode, travel, rack, write)
-    }
-
     /// The pairs of mirror positions in the lanes of `T` (lanes `2m` and `2m + 1` each
-    /// other's opposite wheels), as [`Context::mirror_pair_lca3`] describes for one pair.
+    /// other's opposite wheels), as [`Context::mirror_pair_lca3`] describes for one pair:
+    /// two pairs at once in four lanes (of one AVX2 register, in [`FourLanes::run`]).
     #[inline(always)]
-    fn mirror_lanes_lca3<T: Lane, const N: usize>(
+    pub(crate) fn mirror_lanes_lca3<T: Lane, const N: usize>(
         &self,
         corner: &Corner,
         mode: Mode,
