@@ -456,9 +456,7 @@ impl Context {
                     wheels,
                     travel,
                 } = self;
-                let r = WheelLanes::<f64>::gather([&ctx.reference, &ctx.reference]);
-                let quad = WheelLanes::<Q>::join(wheels, &r);
-                let q = ctx.eval_lanes(Mode::Roll, &quad, Opposite::Swap, Groups::ALL);
+                let q = ctx.eval_roll_four::<Q>(wheels, Groups::ALL);
                 if !q.all_finite() {
                     ctx.finish(&q, 0).check(-travel, 0.0)?;
                     ctx.finish(&q, 2).check(0.0, 0.0)?;
@@ -576,9 +574,7 @@ impl Context {
                     request,
                     out,
                 } = self;
-                let r = WheelLanes::<f64>::gather([&ctx.reference, &ctx.reference]);
-                let quad = WheelLanes::<Q>::join(wheels, &r);
-                let q = ctx.eval_lanes(Mode::Roll, &quad, Opposite::Swap, g);
+                let q = ctx.eval_roll_four::<Q>(wheels, g);
                 let rows = q.table(ctx.drive_factor, ctx.brake_factor);
                 for (row, v) in table.chunks_exact_mut(4).zip(rows) {
                     row.copy_from_slice(&v.to_array());
@@ -627,6 +623,15 @@ impl Context {
             Roll3Position::Up => self.value(&pair, 1, c),
         });
         first_undefined(travel, request, out)
+    }
+
+    /// The groups `g` of the roll positions in four lanes: the ends `wheels` (down, up) in
+    /// lanes 0 and 1, the reference in lanes 2 and 3 (for [`FourLanes::run`]).
+    #[inline(always)]
+    fn eval_roll_four<Q: Lane4>(&self, wheels: &WheelLanes<F64x2>, g: Groups) -> Raw<Q> {
+        let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
+        let quad = WheelLanes::<Q>::join(wheels, &r);
+        self.eval_lanes(Mode::Roll, &quad, Opposite::Swap, g)
     }
 
     /// The requested values into `out` from `table` (the three positions' [`Raw::table`]
