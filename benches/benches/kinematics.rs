@@ -2,10 +2,10 @@
 //!
 //! `cargo bench -p hardpoint-benches -- --measurement-time 3` runs them all.
 
-use criterion::{Criterion, criterion_group, criterion_main};
-use hardpoint_characteristics::{Analyzer, Params};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use hardpoint_characteristics::{Analyzer, DesignBatch, Params};
 use hardpoint_kinematics::simd::{self, Isa};
-use hardpoint_kinematics::{Corner, Mode, Suspension, TravelAt};
+use hardpoint_kinematics::{Corner, Hardpoint, Hardpoints, Mode, Suspension, TravelAt};
 use std::hint::black_box;
 
 fn vulpes() -> Suspension {
@@ -57,6 +57,45 @@ fn benches(c: &mut Criterion) {
     c.bench_function("evaluation/prepare+roll3_baseline", |b| {
         simd::with_isa(Isa::Baseline, || b.iter(evaluation))
     });
+
+    // Four designs per call (`DesignBatch`, four lanes of one AVX2 register per design where
+    // the processor has AVX2): VulpesR with the upper ball joint 0, 1, 2 and 3 mm higher, as
+    // an optimiser's finite differences or a design study ask for them; reported per design.
+    let designs: Vec<Hardpoints> = (0..4)
+        .map(|i| {
+            let mut d = hp;
+            d[Hardpoint::Uca3].z += f64::from(i);
+            d
+        })
+        .collect();
+    let batch = DesignBatch::new(side, radius, susp.axle, &susp.vehicle);
+    let mut out = batch.roll3_all(&designs, 30.0, TravelAt::Lca3);
+    assert!(out.iter().all(Result::is_ok));
+    let mut group = c.benchmark_group("evaluation_batch");
+    group.throughput(Throughput::Elements(4));
+    group.bench_function("prepare+roll3_x4", |b| {
+        b.iter(|| {
+            batch.roll3(
+                black_box(&designs),
+                black_box(30.0),
+                TravelAt::Lca3,
+                &mut out,
+            )
+        })
+    });
+    group.bench_function("prepare+roll3_x4_baseline", |b| {
+        simd::with_isa(Isa::Baseline, || {
+            b.iter(|| {
+                batch.roll3(
+                    black_box(&designs),
+                    black_box(30.0),
+                    TravelAt::Lca3,
+                    &mut out,
+                )
+            })
+        })
+    });
+    group.finish();
 
     // A 61-position travel sweep in roll, −30..30 mm step 1, on a prepared corner (and in the
     // baseline instruction set).

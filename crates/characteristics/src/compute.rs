@@ -7,6 +7,10 @@ use hardpoint_kinematics::{
     Axle, Corner, Hardpoint, Mode, Point, Pose, PoseError, PoseLanes, TravelAt, Vehicle,
 };
 
+mod batch;
+
+pub use batch::{DesignBatch, DesignError, DesignResult};
+
 /// Relative size below which a homogeneous point is taken to be at infinity.
 const PARALLEL_EPS: f64 = 1e-12;
 
@@ -184,9 +188,10 @@ fn anti_factor(axle: Axle, vehicle: &Vehicle, bias: f64) -> Option<f64> {
     Some(s * vehicle.wheelbase / vehicle.cg_height * bias * 100.0)
 }
 
-/// What the characteristics of one corner need besides its poses, computed once per corner.
+/// What the characteristics need of the axle and the vehicle: the same for every design of
+/// one car.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Context {
+struct Shared {
     axle: Axle,
     drive_inboard: bool,
     brake_inboard: bool,
@@ -195,6 +200,39 @@ pub struct Context {
     brake_factor: Option<f64>,
     /// `+1` front, `−1` rear: the sign of the wheelbase change.
     wheelbase_sign: f64,
+}
+
+impl Shared {
+    /// The axle and vehicle part of a [`Context`].
+    #[inline(always)]
+    fn new(axle: Axle, vehicle: &Vehicle) -> Self {
+        Shared {
+            axle,
+            drive_inboard: vehicle.drive_inboard,
+            brake_inboard: vehicle.brake_inboard,
+            drive_factor: anti_factor(axle, vehicle, vehicle.drive_bias),
+            brake_factor: anti_factor(axle, vehicle, vehicle.brake_bias),
+            wheelbase_sign: match axle {
+                Axle::Front => 1.0,
+                Axle::Rear => -1.0,
+            },
+        }
+    }
+}
+
+/// What the characteristics read of a corner's reference pose, in every lane (the
+/// displacements are measured from it).
+struct Refs<T> {
+    cp_x: T,
+    cp_y: T,
+    wcn_z: T,
+    lca3_z: T,
+}
+
+/// What the characteristics of one corner need besides its poses, computed once per corner.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Context {
+    shared: Shared,
     /// LCA1, LCA2 − LCA1, UCA1, UCA2 − UCA1 (corner frame): the arm planes' pivots and axes.
     pivots: [Point; 4],
     reference_cp: Point,
@@ -353,15 +391,7 @@ impl Context {
         let [free_l, free_u] = d2.cross(&a2).norm_squared().sqrt().to_array();
         let [depth_l, depth_u] = d2.dot(&a2).to_array();
         Context {
-            axle,
-            drive_inboard: vehicle.drive_inboard,
-            brake_inboard: vehicle.brake_inboard,
-            drive_factor: anti_factor(axle, vehicle, vehicle.drive_bias),
-            brake_factor: anti_factor(axle, vehicle, vehicle.brake_bias),
-            wheelbase_sign: match axle {
-                Axle::Front => 1.0,
-                Axle::Rear => -1.0,
-            },
+            shared: Shared::new(axle, vehicle),
             pivots,
             reference_cp: r.cp,
             reference_wcn_z: r.wcn.z,
@@ -377,7 +407,7 @@ impl Context {
 
     /// The axle the corner is on.
     pub fn axle(&self) -> Axle {
-        self.axle
+        self.shared.axle
     }
 
     /// The reference pose (travel 0, steer 0), prepared.
@@ -575,7 +605,7 @@ impl Context {
                     out,
                 } = self;
                 let q = ctx.eval_roll_four::<Q>(wheels, g);
-                let rows = q.table(ctx.drive_factor, ctx.brake_factor);
+                let rows = q.table(ctx.shared.drive_factor, ctx.shared.brake_factor);
                 for (row, v) in table.chunks_exact_mut(4).zip(rows) {
                     row.copy_from_slice(&v.to_array());
                 }
@@ -609,8 +639,8 @@ impl Context {
         let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
         let single = self.eval_lanes(Mode::Roll, &r, Opposite::Same, gr);
         let (ends, reference) = (
-            pair.table(self.drive_factor, self.brake_factor),
-            single.table(self.drive_factor, self.brake_factor),
+            pair.table(self.shared.drive_factor, self.shared.brake_factor),
+            single.table(self.shared.drive_factor, self.shared.brake_factor),
         );
         for ((row, v), r) in table.chunks_exact_mut(4).zip(ends).zip(reference) {
             store(v, row);
@@ -880,6 +910,43 @@ impl Context {
         g: Groups,
     ) -> Raw<T> {
         let c = T::splat;
+        let refs = Refs {
+            cp_x: c(self.reference_cp.x),
+            cp_y: c(self.reference_cp.y),
+            wcn_z: c(self.reference_wcn_z),
+            lca3_z: c(self.reference_lca3_z),
+        };
+        self.shared.eval(&refs, mode, w, o, g)
+    }
+
+    /// Characteristic `c` of lane `i` of `r`, as [`Context::finish`] gives it.
+    #[inline(always)]
+    fn value<T: Lane>(&self, r: &Raw<T>, i: usize, c: Characteristic) -> Option<f64> {
+        self.shared.value(r, i, c, &self.free, &self.depth)
+    }
+
+    /// The characteristics of lane `i` of `r`: the per-lane decisions (points at infinity,
+    /// vertical side-view lines).
+    #[inline(always)]
+    fn finish<T: Lane>(&self, r: &Raw<T>, i: usize) -> Characteristics {
+        self.shared.finish(r, i, &self.free, &self.depth)
+    }
+}
+
+impl Shared {
+    /// The characteristics of the positions in the lanes of `T`: the wheel `w` with the
+    /// opposite wheel `o` (in its own, mirrored, corner frame), of corners with the reference
+    /// values `refs`.
+    #[inline(always)]
+    fn eval<T: Lane>(
+        &self,
+        refs: &Refs<T>,
+        mode: Mode,
+        w: &WheelLanes<T>,
+        o: Opposite<'_, T>,
+        g: Groups,
+    ) -> Raw<T> {
+        let c = T::splat;
         // What a group that is not needed leaves in its fields.
         let zero = c(0.0);
         let (a, cp, lca3, uca3, wcn) = (w.axis, w.cp, w.lca3, w.uca3, w.wcn);
@@ -1048,10 +1115,10 @@ impl Context {
             caster_trail,
             scrub,
             offset,
-            half_track: cp.y - c(self.reference_cp.y),
-            wheelbase: c(self.wheelbase_sign) * (cp.x - c(self.reference_cp.x)),
-            wc_travel: wcn.z - c(self.reference_wcn_z),
-            lca3_travel: lca3.z - c(self.reference_lca3_z),
+            half_track: cp.y - refs.cp_y,
+            wheelbase: c(self.wheelbase_sign) * (cp.x - refs.cp_x),
+            wc_travel: wcn.z - refs.wcn_z,
+            lca3_travel: lca3.z - refs.lca3_z,
             rc,
             fv,
             sv,
@@ -1065,9 +1132,16 @@ impl Context {
         }
     }
 
-    /// Characteristic `c` of lane `i` of `r`, as [`Context::finish`] gives it.
+    /// Characteristic `c` of lane `i` of `r`, as [`Shared::finish`] gives it.
     #[inline(always)]
-    fn value<T: Lane>(&self, r: &Raw<T>, i: usize, c: Characteristic) -> Option<f64> {
+    fn value<T: Lane>(
+        &self,
+        r: &Raw<T>,
+        i: usize,
+        c: Characteristic,
+        free: &[f64; 3],
+        depth: &[f64; 3],
+    ) -> Option<f64> {
         use Characteristic::*;
         Some(match c {
             Camber => r.camber.get(i),
@@ -1082,12 +1156,12 @@ impl Context {
             AntiBrake => return r.brake.get(i, self.brake_factor),
             HalfTrackChange => r.half_track.get(i),
             WheelbaseChange => r.wheelbase.get(i),
-            Lca3FreeRadius => self.free[0],
-            Uca3FreeRadius => self.free[1],
-            Tr2FreeRadius => self.free[2],
-            Lca3WcnDistance => self.depth[0],
-            Uca3WcnDistance => self.depth[1],
-            Tr2WcnDistance => self.depth[2],
+            Lca3FreeRadius => free[0],
+            Uca3FreeRadius => free[1],
+            Tr2FreeRadius => free[2],
+            Lca3WcnDistance => depth[0],
+            Uca3WcnDistance => depth[1],
+            Tr2WcnDistance => depth[2],
             CamberBody => r.camber_body.get(i),
             KingpinOffset => r.offset.get(i),
             FvsaLength => return r.fv.get(i).map(|_| r.fv_length.get(i)),
@@ -1099,10 +1173,17 @@ impl Context {
         })
     }
 
-    /// The characteristics of lane `i` of `r`: the per-lane decisions (points at infinity,
+    /// The characteristics of lane `i` of `r` of a corner with the free radii `free` and
+    /// wheel-centre-plane distances `depth`: the per-lane decisions (points at infinity,
     /// vertical side-view lines).
     #[inline(always)]
-    fn finish<T: Lane>(&self, r: &Raw<T>, i: usize) -> Characteristics {
+    fn finish<T: Lane>(
+        &self,
+        r: &Raw<T>,
+        i: usize,
+        free: &[f64; 3],
+        depth: &[f64; 3],
+    ) -> Characteristics {
         let anti = |a: &Anti<T>, factor| a.get(i, factor);
         let (rc, fv, sv) = (r.rc.get(i), r.fv.get(i), r.sv.get(i));
         Characteristics {
@@ -1118,12 +1199,12 @@ impl Context {
             anti_brake: anti(&r.brake, self.brake_factor),
             half_track_change: r.half_track.get(i),
             wheelbase_change: r.wheelbase.get(i),
-            lca3_free_radius: self.free[0],
-            uca3_free_radius: self.free[1],
-            tr2_free_radius: self.free[2],
-            lca3_wcn_distance: self.depth[0],
-            uca3_wcn_distance: self.depth[1],
-            tr2_wcn_distance: self.depth[2],
+            lca3_free_radius: free[0],
+            uca3_free_radius: free[1],
+            tr2_free_radius: free[2],
+            lca3_wcn_distance: depth[0],
+            uca3_wcn_distance: depth[1],
+            tr2_wcn_distance: depth[2],
             camber_body: r.camber_body.get(i),
             kingpin_offset: r.offset.get(i),
             fvsa_length: fv.map(|_| r.fv_length.get(i)),
@@ -1586,14 +1667,26 @@ impl<T: Lane> PlaneLanes<T> {
     /// so they are subtracted once per corner; the same bits as per pose).
     #[inline(always)]
     fn new(pivots: &[Point; 4], lca3: &V3<T>, uca3: &V3<T>) -> Self {
+        let p = pivots;
+        let lanes = [
+            V3::splat(&p[0]),
+            V3::splat(&p[1]),
+            V3::splat(&p[2]),
+            V3::splat(&p[3]),
+        ];
+        PlaneLanes::of_lanes(&lanes, lca3, uca3)
+    }
+
+    /// [`PlaneLanes::new`] with pivots of their own in every lane (one corner per lane).
+    #[inline(always)]
+    fn of_lanes(pivots: &[V3<T>; 4], lca3: &V3<T>, uca3: &V3<T>) -> Self {
         // A function and plain indexing, not a closure and `array::map`: called twice, or
         // through `map`'s own functions, they were kept out of line (and not compiled for
         // AVX).
         #[inline(always)]
-        fn plane<T: Lane>(a: &Point, axis: &Point, c: &V3<T>) -> (V3<T>, T) {
-            let a = V3::splat(a);
-            let n = V3::splat(axis).cross(&(*c - a));
-            (n, n.dot(&a))
+        fn plane<T: Lane>(a: &V3<T>, axis: &V3<T>, c: &V3<T>) -> (V3<T>, T) {
+            let n = axis.cross(&(*c - *a));
+            (n, n.dot(a))
         }
         PlaneLanes {
             lower: plane(&pivots[0], &pivots[1], lca3),

@@ -39,5 +39,8 @@ pub mod curves;
 
 pub use analyzer::{Analyzer, Params, Position};
 pub use characteristic::{Characteristic, UnknownCharacteristic};
-pub use compute::{Characteristics, Context, PoseData, Roll3Position, Roll3Request, compute};
+pub use compute::{
+    Characteristics, Context, DesignBatch, DesignError, DesignResult, PoseData, Roll3Position,
+    Roll3Request, compute,
+};
 pub use curves::{Curve, Derived, Grid, Quantity, SweepSpec};

@@ -38,5 +38,5 @@ pub mod suspension;
 pub use frame::{AxisSigns, Frame, Side};
 pub use hardpoints::{Hardpoint, Hardpoints, Point, UnknownHardpoint};
 pub use io::write_atomic;
-pub use solver::{Corner, GeometryError, Joint, Pose, PoseError, PoseLanes, TravelAt};
+pub use solver::{Corner, CornerLanes, GeometryError, Joint, Pose, PoseError, PoseLanes, TravelAt};
 pub use suspension::{Analysis, Axle, FileError, Mode, Suspension, Vehicle, Wheel};

@@ -318,12 +318,371 @@ impl Pose {
     }
 }
 
-/// A circle in space: centre, and two orthogonal in-plane radius vectors (length = radius).
+/// A circle in space in every lane: centre, and two orthogonal in-plane radius vectors
+/// (length = radius).
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Circle {
-    centre: Point,
-    e1: Point,
-    e2: Point,
+struct Circle<T> {
+    centre: V3<T>,
+    e1: V3<T>,
+    e2: V3<T>,
+}
+
+/// The constants of a corner's mechanism that the pose solve reads (thesis §2.1.1), of the
+/// corner in each lane of `T`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Mechanism<T> {
+    /// LCA3 circle about LCA1–LCA2, `e1` through the reference LCA3.
+    lower: Circle<T>,
+    /// `1 / (e1.z² + e2.z²)` of the lower circle.
+    lower_inv_r2z: T,
+    /// Branch sign of the lower arm.
+    lower_sign: T,
+    /// UCA3 circle about UCA1–UCA2, `e1` through the reference UCA3.
+    upper: Circle<T>,
+    /// `1 / r_u²` of the upper circle.
+    upper_inv_r2: T,
+    upper_sign: T,
+    /// |UCA3 − LCA3|² and 1 / |UCA3 − LCA3|.
+    kingpin_len2: T,
+    kingpin_inv_len: T,
+    /// Distance from LCA3 along the kingpin axis to TR2's projection on it.
+    steer_arm_offset: T,
+    /// Distance of TR2 from the kingpin axis, its square and its inverse.
+    steer_arm_radius2: T,
+    steer_arm_inv_radius: T,
+    /// |TR2 − TR1|² at the reference.
+    tie_rod_len2: T,
+    tie_rod_sign: T,
+    /// WCN in the upright frame (kingpin, steering arm, normal) relative to LCA3.
+    wcn_local: V3<T>,
+    /// The unit spin axis (SPN → WCN) in the upright frame.
+    spin_local: V3<T>,
+    /// |WCN − SPN|: SPN is WCN less this times the unit spin axis.
+    spin_len: T,
+    wheel_radius: T,
+    /// The reference height of LCA3 and the reference TR1.
+    lca3_z: T,
+    tr1: V3<T>,
+}
+
+/// What [`Corner::new`] tests, in every lane (see [`Checks::pass`]).
+struct Checks<T> {
+    /// Sum of all squared coordinates.
+    sum: T,
+    wheel_radius: T,
+    /// Squared distances of the pairs of [`PAIRS`].
+    pairs: [T; 5],
+    /// WCN's lateral coordinate, and WCN's less SPN's.
+    wcn_y: T,
+    wcn_spn_y: T,
+    /// Squared radii of the arm circles and the lower circle's `e2.z`.
+    lower_r2: T,
+    lower_b: T,
+    upper_r2: T,
+    /// LCA3's in-plane coordinate along the upper circle's `e2` (times r_u).
+    qy: T,
+    steer_arm_radius2: T,
+    v_perp2: T,
+    y_ref: T,
+    reference_cp: V3<T>,
+}
+
+use Hardpoint::{Lca1, Lca2, Lca3, Spn, Tr1, Tr2, Uca1, Uca2, Uca3, Wcn};
+
+/// The pairs of hardpoints that must be apart, and what breaks where they are not.
+const PAIRS: [(Hardpoint, Hardpoint, &str); 5] = [
+    (Lca1, Lca2, "the lower arm pivot axis is undefined"),
+    (Uca1, Uca2, "the upper arm pivot axis is undefined"),
+    (Lca3, Uca3, "the kingpin axis is undefined"),
+    (Tr1, Tr2, "the tie rod has zero length"),
+    (Wcn, Spn, "the spin axis is undefined"),
+];
+
+const EPS2: f64 = LENGTH_EPS * LENGTH_EPS;
+
+impl<T: Lane> Checks<T> {
+    /// Whether every lane passes every test, the range of the coordinates by the fast bound
+    /// of [`Corner::new`] (at most too strict). Each test is evaluated (no early exit): a
+    /// handful of compares, one branch.
+    #[inline(always)]
+    fn pass(&self) -> bool {
+        let c = T::splat;
+        let eps2 = c(EPS2);
+        let [p0, p1, p2, p3, p4] = self.pairs;
+        let pairs = p0.all_ge(eps2) && p1.all_ge(eps2) && p2.all_ge(eps2);
+        let pairs = pairs && p3.all_ge(eps2) && p4.all_ge(eps2);
+        let cp = &self.reference_cp;
+        c(MAX_LENGTH * MAX_LENGTH).all_ge(self.sum)
+            && c(0.0).all_lt(self.wheel_radius)
+            && c(MAX_LENGTH).all_ge(self.wheel_radius)
+            && pairs
+            && c(0.0).all_lt(self.wcn_y)
+            && c(0.0).all_lt(self.wcn_spn_y)
+            && self.lower_r2.all_ge(eps2)
+            && self.lower_b.abs().all_ge(c(LENGTH_EPS))
+            && self.upper_r2.all_ge(eps2)
+            && (self.qy * self.qy).all_ge(eps2 * self.upper_r2)
+            && self.steer_arm_radius2.all_ge(eps2)
+            && self.v_perp2.all_ge(eps2)
+            && (self.y_ref * self.y_ref).all_ge(eps2 * self.v_perp2)
+            && cp.x.all_finite()
+            && cp.y.all_finite()
+            && cp.z.all_finite()
+    }
+}
+
+impl<T: Lane> Mechanism<T> {
+    /// The closed-form pose at LCA3 travel `t` and corner-frame rack displacement `rack` of
+    /// the corner in each lane (see [`Corner::solve_lca3_lanes`]).
+    #[inline(always)]
+    fn solve(&self, t: T, rack: T) -> Result<PoseLanes<T>, Joint> {
+        let c = T::splat;
+        // 1. Lower arm: z(θ) = c_z + a cosθ + b sinθ with (a, b) = (e1.z, e2.z).
+        let lo = &self.lower;
+        let (a, b) = (lo.e1.z, lo.e2.z);
+        let s = (self.lca3_z + t) - lo.centre.z;
+        let disc = (a * a + b * b) - s * s;
+        if disc.any_negative_or_nan() {
+            return Err(Joint::Lca3);
+        }
+        let root = self.lower_sign * disc.sqrt();
+        let inv = self.lower_inv_r2z;
+        let cos = (s * a - root * b) * inv;
+        let sin = (s * b + root * a) * inv;
+        let lca3 = lo.centre + lo.e1.scale(cos) + lo.e2.scale(sin);
+
+        // 2. Upper arm: circle (radius r_u about its centre) ∩ sphere(LCA3, kingpin length).
+        // In-plane coordinates in units of r_u (e1, e2 have length r_u): the unit circle meets
+        // the circle about (qx, qy) where |p − q|² = (L² − distance of LCA3 from the plane)/r_u².
+        let up = &self.upper;
+        let q = lca3 - up.centre;
+        let inv_r2u = self.upper_inv_r2;
+        let qx = q.dot(&up.e1) * inv_r2u;
+        let qy = q.dot(&up.e2) * inv_r2u;
+        let q2 = qx * qx + qy * qy;
+        // k = (1 − ρ² + |q|²)/2 with ρ² = (L² − |q_3d|²)/r_u² + |q|²: the |q|² cancel.
+        let k = c(0.5) * (c(1.0) - (self.kingpin_len2 - q.norm_squared()) * inv_r2u);
+        let disc = q2 - k * k;
+        if disc.any_negative_or_nan() || q2.any_zero() {
+            return Err(Joint::Uca3);
+        }
+        let root = self.upper_sign * disc.sqrt();
+        let inv = c(1.0) / q2;
+        let u = (k * qx - root * qy) * inv;
+        let w = (k * qy + root * qx) * inv;
+        let uca3 = up.centre + up.e1.scale(u) + up.e2.scale(w);
+
+        // 3. Tie rod: steering-arm circle about the kingpin axis ∩ sphere(TR1, tie-rod length).
+        let kp = (uca3 - lca3).scale(self.kingpin_inv_len);
+        let centre = lca3 + kp.scale(self.steer_arm_offset);
+        let tr1 = V3::new(self.tr1.x, self.tr1.y + rack, self.tr1.z);
+        let w = tr1 - centre;
+        let h = w.dot(&kp);
+        let w_perp = w - kp.scale(h);
+        let p2 = w_perp.norm_squared();
+        let rs2 = self.steer_arm_radius2;
+        // In the plane ⟂ kp through the centre, with b1 = w⊥/|w⊥| and b2 = kp × b1,
+        // TR2 − centre = x b1 + y b2 with x = k/|w⊥|, y = ±√(rs² |w⊥|² − k²)/|w⊥|.
+        let k = c(0.5) * (rs2 - (self.tie_rod_len2 - h * h) + p2);
+        let disc = rs2 * p2 - k * k;
+        if disc.any_negative_or_nan() || p2.any_zero() {
+            return Err(Joint::Tr2);
+        }
+        let root = self.tie_rod_sign * disc.sqrt();
+        // TR2 − centre = (k w⊥ + root (kp × w⊥)) / |w⊥|², of length rs.
+        let arm = (w_perp.scale(k) + kp.cross(&w_perp).scale(root)).scale(c(1.0) / p2);
+        let tr2 = centre + arm;
+        let m = arm.scale(self.steer_arm_inv_radius);
+
+        // 4. Upright frame carries WCN, SPN and the spin axis.
+        let n = kp.cross(&m);
+        let wcn = lca3 + carry(&kp, &m, &n, &self.wcn_local);
+        let axis = carry(&kp, &m, &n, &self.spin_local);
+        let spn = wcn - axis.scale(self.spin_len);
+        // Contact patch: d = −ẑ + (ẑ·a) a, |d| = sqrt(a_x² + a_y²) (see `contact_patch_axis`).
+        let h2 = axis.x * axis.x + axis.y * axis.y;
+        let d = V3::new(axis.z * axis.x, axis.z * axis.y, -h2);
+        let cp = wcn + d.scale(self.wheel_radius / h2.sqrt());
+        Ok(PoseLanes {
+            lca3,
+            uca3,
+            tr1,
+            tr2,
+            wcn,
+            spn,
+            axis,
+            cp,
+        })
+    }
+}
+
+/// The circle that `outer` describes about the axis `inner1`–`inner2`, in every lane; `e1`
+/// points to `outer`. Returns the circle and its radius squared.
+#[inline(always)]
+fn arm_circle<T: Lane>(inner1: &V3<T>, inner2: &V3<T>, outer: &V3<T>) -> (Circle<T>, T) {
+    let d = *inner1 - *inner2;
+    let axis = d.scale(T::splat(1.0) / d.norm_squared().sqrt());
+    let rel = *outer - *inner1;
+    let centre = *inner1 + axis.scale(rel.dot(&axis));
+    let e1 = *outer - centre;
+    let r2 = e1.norm_squared();
+    let e2 = axis.cross(&e1);
+    (Circle { centre, e1, e2 }, r2)
+}
+
+/// `v` in every lane.
+#[inline(always)]
+fn splat3<T: Lane>(v: &V3<f64>) -> V3<T> {
+    V3::new(T::splat(v.x), T::splat(v.y), T::splat(v.z))
+}
+
+impl Mechanism<f64> {
+    /// The same corner in every lane of `T`.
+    #[inline(always)]
+    fn splat<T: Lane>(&self) -> Mechanism<T> {
+        let c = T::splat;
+        let circle = |k: &Circle<f64>| Circle {
+            centre: splat3(&k.centre),
+            e1: splat3(&k.e1),
+            e2: splat3(&k.e2),
+        };
+        Mechanism {
+            lower: circle(&self.lower),
+            lower_inv_r2z: c(self.lower_inv_r2z),
+            lower_sign: c(self.lower_sign),
+            upper: circle(&self.upper),
+            upper_inv_r2: c(self.upper_inv_r2),
+            upper_sign: c(self.upper_sign),
+            kingpin_len2: c(self.kingpin_len2),
+            kingpin_inv_len: c(self.kingpin_inv_len),
+            steer_arm_offset: c(self.steer_arm_offset),
+            steer_arm_radius2: c(self.steer_arm_radius2),
+            steer_arm_inv_radius: c(self.steer_arm_inv_radius),
+            tie_rod_len2: c(self.tie_rod_len2),
+            tie_rod_sign: c(self.tie_rod_sign),
+            wcn_local: splat3(&self.wcn_local),
+            spin_local: splat3(&self.spin_local),
+            spin_len: c(self.spin_len),
+            wheel_radius: c(self.wheel_radius),
+            lca3_z: c(self.lca3_z),
+            tr1: splat3(&self.tr1),
+        }
+    }
+}
+
+/// The mechanism of the corner with hardpoints `p` (corner frame, [`Hardpoint::ALL`] order)
+/// in every lane, its reference contact patch and spin axis, and what [`Corner::new`] tests
+/// of it: one routine for one corner (`T = f64`) and for several at once.
+#[inline(always)]
+fn prepare<T: Lane>(p: [V3<T>; 10], wheel_radius: T) -> (Mechanism<T>, V3<T>, V3<T>, Checks<T>) {
+    let c = T::splat;
+    let [lca1, lca2, lca3, uca1, uca2, uca3, tr1, tr2, wcn, spn] = p;
+    // Summed as a tree (the test does not depend on the order): a row of 30 dependent
+    // additions was a long wait at the start of every evaluation.
+    let s = [
+        lca1.norm_squared(),
+        lca2.norm_squared(),
+        lca3.norm_squared(),
+        uca1.norm_squared(),
+        uca2.norm_squared(),
+        uca3.norm_squared(),
+        tr1.norm_squared(),
+        tr2.norm_squared(),
+        wcn.norm_squared(),
+        spn.norm_squared(),
+    ];
+    let sum = (((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]))) + (s[8] + s[9]);
+    let kingpin_len2 = (lca3 - uca3).norm_squared();
+    let tie_rod_len2 = (tr1 - tr2).norm_squared();
+    let spin = wcn - spn;
+    let spin_len2 = spin.norm_squared();
+    let pairs = [
+        (lca1 - lca2).norm_squared(),
+        (uca1 - uca2).norm_squared(),
+        kingpin_len2,
+        tie_rod_len2,
+        spin_len2,
+    ];
+
+    // 1. Lower arm circle; the branch continuous with θ = 0 (see `solve_lca3`).
+    let (lower, lower_r2) = arm_circle(&lca1, &lca2, &lca3);
+    let b = lower.e2.z;
+    // `±1` with the sign of `x`, a bit operation (`x` is never zero or NaN where the corner
+    // passes the tests).
+    let sign = |x: T| c(1.0).copysign(x);
+    let lower_sign = -sign(b);
+
+    // 2. Upper arm circle and kingpin sphere.
+    let (upper, upper_r2) = arm_circle(&uca1, &uca2, &uca3);
+    let kingpin = uca3 - lca3;
+    let kingpin_inv_len = c(1.0) / kingpin_len2.sqrt();
+    // The in-plane coordinate of LCA3 along e2 (times r_u): zero at a dead point.
+    let qy = (lca3 - upper.centre).dot(&upper.e2);
+    let upper_sign = sign(-qy);
+
+    // 3. Upright frame and steering arm.
+    let kp = kingpin.scale(kingpin_inv_len);
+    let rel = tr2 - lca3;
+    let steer_arm_offset = rel.dot(&kp);
+    let arm = rel - kp.scale(steer_arm_offset);
+    let steer_arm_radius2 = arm.norm_squared();
+    let steer_arm_inv_radius = c(1.0) / steer_arm_radius2.sqrt();
+    let m = arm.scale(steer_arm_inv_radius);
+    let n = kp.cross(&m);
+    // Branch of TR2: the sign of its component along kp × (TR1 − c)⊥.
+    let centre = lca3 + kp.scale(steer_arm_offset);
+    let v = tr1 - centre;
+    let v_perp = v - kp.scale(v.dot(&kp));
+    let v_perp2 = v_perp.norm_squared();
+    // y_ref · |v⊥|: its sign is the branch, its size (over |v⊥|) the distance from the dead
+    // point.
+    let y_ref = (tr2 - centre).dot(&kp.cross(&v_perp));
+
+    let spin_len = spin_len2.sqrt();
+    let spin_inv_len = c(1.0) / spin_len;
+    // As `contact_patch` computes it, so that the reference pose is reproducible.
+    let axis = V3::new(spin.x / spin_len, spin.y / spin_len, spin.z / spin_len);
+    let h2 = axis.x * axis.x + axis.y * axis.y;
+    let d = V3::new(axis.z * axis.x, axis.z * axis.y, -h2);
+    let reference_cp = wcn + d.scale(wheel_radius / h2.sqrt());
+    let local = |d: &V3<T>| V3::new(d.dot(&kp), d.dot(&m), d.dot(&n));
+    let mech = Mechanism {
+        lower,
+        lower_inv_r2z: c(1.0) / (lower.e1.z * lower.e1.z + b * b),
+        lower_sign,
+        upper,
+        upper_inv_r2: c(1.0) / upper_r2,
+        upper_sign,
+        kingpin_len2,
+        kingpin_inv_len,
+        steer_arm_offset,
+        steer_arm_radius2,
+        steer_arm_inv_radius,
+        tie_rod_len2,
+        tie_rod_sign: sign(y_ref),
+        wcn_local: local(&(wcn - lca3)),
+        spin_local: local(&spin).scale(spin_inv_len),
+        spin_len,
+        wheel_radius,
+        lca3_z: lca3.z,
+        tr1,
+    };
+    let checks = Checks {
+        sum,
+        wheel_radius,
+        pairs,
+        wcn_y: wcn.y,
+        wcn_spn_y: wcn.y - spn.y,
+        lower_r2,
+        lower_b: b,
+        upper_r2,
+        qy,
+        steer_arm_radius2,
+        v_perp2,
+        y_ref,
+        reference_cp,
+    };
+    (mech, reference_cp, axis, checks)
 }
 
 /// A corner prepared for solving: the constants of its mechanism (thesis §2.1.1).
@@ -354,48 +713,13 @@ pub struct Corner {
     reference: Hardpoints,
     /// Contact patch of the reference pose.
     reference_cp: Point,
-    side: Side,
-    wheel_radius: f64,
-    /// LCA3 circle about LCA1–LCA2, `e1` through the reference LCA3.
-    lower: Circle,
-    /// `1 / (e1.z² + e2.z²)` of the lower circle.
-    lower_inv_r2z: f64,
-    /// Branch sign of the lower arm.
-    lower_sign: f64,
-    /// UCA3 circle about UCA1–UCA2, `e1` through the reference UCA3.
-    upper: Circle,
-    /// `1 / r_u²` of the upper circle.
-    upper_inv_r2: f64,
-    upper_sign: f64,
-    /// |UCA3 − LCA3|² and 1 / |UCA3 − LCA3|.
-    kingpin_len2: f64,
-    kingpin_inv_len: f64,
-    /// Distance from LCA3 along the kingpin axis to TR2's projection on it.
-    steer_arm_offset: f64,
-    /// Distance of TR2 from the kingpin axis, its square and its inverse.
-    steer_arm_radius2: f64,
-    steer_arm_inv_radius: f64,
-    /// |TR2 − TR1|² at the reference.
-    tie_rod_len2: f64,
-    tie_rod_sign: f64,
-    /// WCN in the upright frame (kingpin, steering arm, normal) relative to LCA3.
-    wcn_local: Point,
-    /// The unit spin axis (SPN → WCN) in the upright frame.
-    spin_local: Point,
-    /// |WCN − SPN|: SPN is WCN less this times the unit spin axis.
-    spin_len: f64,
     /// The unit spin axis of the reference pose.
     reference_axis: Point,
+    side: Side,
+    mech: Mechanism<f64>,
 }
 
 use crate::frame::Side;
-
-/// `±1` with the sign of `x` (`x` is never zero or NaN where it is used: each caller has
-/// rejected those cases as dead points first). A bit operation, no branch.
-#[inline]
-fn sign(x: f64) -> f64 {
-    1.0f64.copysign(x)
-}
 
 /// The contact patch of a wheel of radius `radius` with centre `wcn` and unit spin axis `a`.
 #[inline(always)]
@@ -466,14 +790,8 @@ impl<T: Lane> PoseLanes<T> {
 
 /// The vector with coordinates `l` in the basis `(e1, e2, e3)` of every lane.
 #[inline(always)]
-fn carry<T: Lane>(e1: &V3<T>, e2: &V3<T>, e3: &V3<T>, l: &Point) -> V3<T> {
-    e1.scale(T::splat(l.x)) + e2.scale(T::splat(l.y)) + e3.scale(T::splat(l.z))
-}
-
-/// The coordinates of `d` in the orthonormal basis `(e1, e2, e3)`.
-#[inline(always)]
-fn local_coords(d: &Point, e1: &Point, e2: &Point, e3: &Point) -> Point {
-    Point::new(d.dot(e1), d.dot(e2), d.dot(e3))
+fn carry<T: Lane>(e1: &V3<T>, e2: &V3<T>, e3: &V3<T>, l: &V3<T>) -> V3<T> {
+    e1.scale(l.x) + e2.scale(l.y) + e3.scale(l.z)
 }
 
 impl Corner {
@@ -485,7 +803,6 @@ impl Corner {
     /// it is compiled into each caller's [`simd::dispatch`](crate::simd::dispatch).
     #[inline(always)]
     pub fn new(hp: &Hardpoints, side: Side, wheel_radius: f64) -> Result<Corner, GeometryError> {
-        use Hardpoint::*;
         // Every coordinate finite and within 1 km (beyond it products in the solver and the
         // characteristics could overflow). The fast path is one test of the sum of all squared
         // coordinates, false for NaN and infinity, and at most too strict (a sum ≤ 1 km² puts
@@ -516,14 +833,6 @@ impl Corner {
         if !(wheel_radius > 0.0 && wheel_radius <= MAX_LENGTH) {
             return Err(GeometryError::WheelRadius(wheel_radius));
         }
-        const EPS2: f64 = LENGTH_EPS * LENGTH_EPS;
-        const PAIRS: [(Hardpoint, Hardpoint, &str); 5] = [
-            (Lca1, Lca2, "the lower arm pivot axis is undefined"),
-            (Uca1, Uca2, "the upper arm pivot axis is undefined"),
-            (Lca3, Uca3, "the kingpin axis is undefined"),
-            (Tr1, Tr2, "the tie rod has zero length"),
-            (Wcn, Spn, "the spin axis is undefined"),
-        ];
         // All five apart: one branch-free test, the culprit searched only when it fails.
         let apart =
             |&(a, b, _): &(Hardpoint, Hardpoint, &str)| (hp[a] - hp[b]).norm_squared() >= EPS2;
@@ -545,7 +854,7 @@ impl Corner {
         }
 
         // 1. Lower arm circle.
-        let (lower, _) = arm_circle(hp, Lca1, Lca2, Lca3)?;
+        let (lower, _) = arm_circle_of(hp, Lca1, Lca2, Lca3)?;
         let b = lower.e2.z;
         if b.abs() < LENGTH_EPS {
             return Err(GeometryError::Reference(
@@ -556,7 +865,7 @@ impl Corner {
         let lower_sign = -sign(b);
 
         // 2. Upper arm circle and kingpin sphere.
-        let (upper, upper_r2) = arm_circle(hp, Uca1, Uca2, Uca3)?;
+        let (upper, upper_r2) = arm_circle_of(hp, Uca1, Uca2, Uca3)?;
         let kingpin = hp[Uca3] - hp[Lca3];
         // (Lengths squared as the pair test above computes them, which the compiler reuses.)
         let kingpin_len2 = (hp[Lca3] - hp[Uca3]).norm_squared();
@@ -621,28 +930,38 @@ impl Corner {
                 "the spin axis is vertical: the wheel lies flat and has no contact patch",
             ));
         }
+        let v = |p: &Point| V3::new(p.x, p.y, p.z);
+        let circle = |k: &ArmCircle| Circle {
+            centre: v(&k.centre),
+            e1: v(&k.e1),
+            e2: v(&k.e2),
+        };
         Ok(Corner {
             reference: *hp,
             reference_cp,
-            side,
-            wheel_radius,
-            lower,
-            lower_inv_r2z: 1.0 / (lower.e1.z * lower.e1.z + b * b),
-            lower_sign,
-            upper,
-            upper_inv_r2: 1.0 / upper_r2,
-            upper_sign,
-            kingpin_len2,
-            kingpin_inv_len,
-            steer_arm_offset,
-            steer_arm_radius2,
-            steer_arm_inv_radius,
-            tie_rod_len2,
-            tie_rod_sign: sign(y_ref),
-            wcn_local: local_coords(&(hp[Wcn] - hp[Lca3]), &kp, &m, &n),
-            spin_local: local_coords(&spin, &kp, &m, &n) * spin_inv_len,
-            spin_len,
             reference_axis,
+            side,
+            mech: Mechanism {
+                lower: circle(&lower),
+                lower_inv_r2z: 1.0 / (lower.e1.z * lower.e1.z + b * b),
+                lower_sign,
+                upper: circle(&upper),
+                upper_inv_r2: 1.0 / upper_r2,
+                upper_sign,
+                kingpin_len2,
+                kingpin_inv_len,
+                steer_arm_offset,
+                steer_arm_radius2,
+                steer_arm_inv_radius,
+                tie_rod_len2,
+                tie_rod_sign: sign(y_ref),
+                wcn_local: v(&local_coords(&(hp[Wcn] - hp[Lca3]), &kp, &m, &n)),
+                spin_local: v(&(local_coords(&spin, &kp, &m, &n) * spin_inv_len)),
+                spin_len,
+                wheel_radius,
+                lca3_z: hp[Lca3].z,
+                tr1: v(&hp[Tr1]),
+            },
         })
     }
 
@@ -658,7 +977,7 @@ impl Corner {
 
     /// The loaded wheel radius (mm).
     pub fn wheel_radius(&self) -> f64 {
-        self.wheel_radius
+        self.mech.wheel_radius
     }
 
     /// The rack displacement in this corner's frame (positive outboard) for a steer input
@@ -692,8 +1011,9 @@ impl Corner {
     /// The range of LCA3 travel (mm) the lower arm allows: the lowest and highest point of its
     /// circle relative to the reference.
     pub fn lca3_travel_range(&self) -> (f64, f64) {
-        let r = self.lower.e1.z.hypot(self.lower.e2.z);
-        let z0 = self.reference[Hardpoint::Lca3].z - self.lower.centre.z;
+        let lower = &self.mech.lower;
+        let r = lower.e1.z.hypot(lower.e2.z);
+        let z0 = self.reference[Hardpoint::Lca3].z - lower.centre.z;
         (-r - z0, r - z0)
     }
 
@@ -818,93 +1138,14 @@ impl Corner {
     /// ```
     #[inline(always)]
     pub fn solve_lca3_lanes<T: Lane>(&self, t: T, rack: T) -> Result<PoseLanes<T>, Joint> {
-        let hp = &self.reference;
-        let c = T::splat;
-        let v = V3::<T>::splat;
-        // 1. Lower arm: z(θ) = c_z + a cosθ + b sinθ with (a, b) = (e1.z, e2.z).
-        let lo = &self.lower;
-        let (a, b) = (lo.e1.z, lo.e2.z);
-        let s = (c(hp[Hardpoint::Lca3].z) + t) - c(lo.centre.z);
-        let disc = c(a * a + b * b) - s * s;
-        if disc.any_negative_or_nan() {
-            return Err(Joint::Lca3);
-        }
-        let root = c(self.lower_sign) * disc.sqrt();
-        let inv = c(self.lower_inv_r2z);
-        let cos = (s * c(a) - root * c(b)) * inv;
-        let sin = (s * c(b) + root * c(a)) * inv;
-        let lca3 = v(&lo.centre) + v(&lo.e1).scale(cos) + v(&lo.e2).scale(sin);
-
-        // 2. Upper arm: circle (radius r_u about its centre) ∩ sphere(LCA3, kingpin length).
-        // In-plane coordinates in units of r_u (e1, e2 have length r_u): the unit circle meets
-        // the circle about (qx, qy) where |p − q|² = (L² − distance of LCA3 from the plane)/r_u².
-        let up = &self.upper;
-        let q = lca3 - v(&up.centre);
-        let inv_r2u = c(self.upper_inv_r2);
-        let qx = q.dot(&v(&up.e1)) * inv_r2u;
-        let qy = q.dot(&v(&up.e2)) * inv_r2u;
-        let q2 = qx * qx + qy * qy;
-        // k = (1 − ρ² + |q|²)/2 with ρ² = (L² − |q_3d|²)/r_u² + |q|²: the |q|² cancel.
-        let k = c(0.5) * (c(1.0) - (c(self.kingpin_len2) - q.norm_squared()) * inv_r2u);
-        let disc = q2 - k * k;
-        if disc.any_negative_or_nan() || q2.any_zero() {
-            return Err(Joint::Uca3);
-        }
-        let root = c(self.upper_sign) * disc.sqrt();
-        let inv = c(1.0) / q2;
-        let u = (k * qx - root * qy) * inv;
-        let w = (k * qy + root * qx) * inv;
-        let uca3 = v(&up.centre) + v(&up.e1).scale(u) + v(&up.e2).scale(w);
-
-        // 3. Tie rod: steering-arm circle about the kingpin axis ∩ sphere(TR1, tie-rod length).
-        let kp = (uca3 - lca3).scale(c(self.kingpin_inv_len));
-        let centre = lca3 + kp.scale(c(self.steer_arm_offset));
-        let tr1_ref = &hp[Hardpoint::Tr1];
-        let tr1 = V3::new(c(tr1_ref.x), c(tr1_ref.y) + rack, c(tr1_ref.z));
-        let w = tr1 - centre;
-        let h = w.dot(&kp);
-        let w_perp = w - kp.scale(h);
-        let p2 = w_perp.norm_squared();
-        let rs2 = c(self.steer_arm_radius2);
-        // In the plane ⟂ kp through the centre, with b1 = w⊥/|w⊥| and b2 = kp × b1,
-        // TR2 − centre = x b1 + y b2 with x = k/|w⊥|, y = ±√(rs² |w⊥|² − k²)/|w⊥|.
-        let k = c(0.5) * (rs2 - (c(self.tie_rod_len2) - h * h) + p2);
-        let disc = rs2 * p2 - k * k;
-        if disc.any_negative_or_nan() || p2.any_zero() {
-            return Err(Joint::Tr2);
-        }
-        let root = c(self.tie_rod_sign) * disc.sqrt();
-        // TR2 − centre = (k w⊥ + root (kp × w⊥)) / |w⊥|², of length rs.
-        let arm = (w_perp.scale(k) + kp.cross(&w_perp).scale(root)).scale(c(1.0) / p2);
-        let tr2 = centre + arm;
-        let m = arm.scale(c(self.steer_arm_inv_radius));
-
-        // 4. Upright frame carries WCN, SPN and the spin axis.
-        let n = kp.cross(&m);
-        let wcn = lca3 + carry(&kp, &m, &n, &self.wcn_local);
-        let axis = carry(&kp, &m, &n, &self.spin_local);
-        let spn = wcn - axis.scale(c(self.spin_len));
-        // Contact patch: d = −ẑ + (ẑ·a) a, |d| = sqrt(a_x² + a_y²) (see `contact_patch_axis`).
-        let h2 = axis.x * axis.x + axis.y * axis.y;
-        let d = V3::new(axis.z * axis.x, axis.z * axis.y, -h2);
-        let cp = wcn + d.scale(c(self.wheel_radius) / h2.sqrt());
-        Ok(PoseLanes {
-            lca3,
-            uca3,
-            tr1,
-            tr2,
-            wcn,
-            spn,
-            axis,
-            cp,
-        })
+        self.mech.splat::<T>().solve(t, rack)
     }
 
     /// The contact patch of a wheel with centre `wcn` and spin-axis point `spn`: the lowest
     /// point (body vertical) of the circle of the wheel radius about the spin axis.
     #[inline]
     pub fn contact_patch(&self, wcn: &Point, spn: &Point) -> Point {
-        contact_patch_axis(wcn, &(wcn - spn).normalize(), self.wheel_radius)
+        contact_patch_axis(wcn, &(wcn - spn).normalize(), self.mech.wheel_radius)
     }
 
     /// Finds the LCA3 travel that puts the wheel centre at `travel` above its reference height,
@@ -1069,6 +1310,102 @@ impl Corner {
     }
 }
 
+/// Several corners at once, one in each lane of `T` (e.g. candidate designs of one
+/// optimisation): each lane is bit for bit what [`Corner::new`] and
+/// [`Corner::solve_lca3_lanes`] give for its corner alone, for about the price of one corner
+/// where the lanes are those of one register.
+///
+/// It has no error of its own: [`CornerLanes::new`] declines (`None`) when some lane is not
+/// a corner that [`Corner::new`] would accept straight away, and [`Corner::new`] of that
+/// lane's points then says what is wrong (or, for coordinates near the 1 km limit, which
+/// the fast test here does not decide, accepts them).
+///
+/// ```
+/// use hardpoint_kinematics::lanes::{F64x2, Lane};
+/// use hardpoint_kinematics::{Corner, CornerLanes, Hardpoint, Suspension};
+/// let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
+/// let (a, side, radius) = (susp.corner_hardpoints()?, susp.side()?, susp.wheel.radius);
+/// let mut b = a;
+/// b[Hardpoint::Uca3].z += 5.0;
+/// let both = CornerLanes::<F64x2>::new(&[a, b], radius).unwrap();
+/// let up = both.solve_lca3(F64x2::splat(30.0), F64x2::splat(0.0)).unwrap();
+/// let alone = Corner::new(&b, side, radius)?.solve_lca3(30.0, 0.0)?;
+/// assert_eq!(up.get(1, 30.0, 0.0), alone);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CornerLanes<T> {
+    mech: Mechanism<T>,
+    reference: [V3<T>; 10],
+    reference_cp: V3<T>,
+    reference_axis: V3<T>,
+}
+
+impl<T: Lane> CornerLanes<T> {
+    /// The corners with hardpoints `designs[i]` (corner frame) in lane `i`, all with wheel
+    /// radius `wheel_radius`; `None` unless `designs` has (at least) [`Lane::LANES`] entries
+    /// and every lane passes the tests of [`Corner::new`] (see [`CornerLanes`]).
+    #[inline(always)]
+    pub fn new(designs: &[Hardpoints], wheel_radius: f64) -> Option<Self> {
+        let designs = designs.get(..T::LANES)?;
+        #[inline(always)]
+        fn point<T: Lane>(designs: &[Hardpoints], h: usize) -> V3<T> {
+            V3::new(
+                T::from_fn(|i| designs[i].0[h].x),
+                T::from_fn(|i| designs[i].0[h].y),
+                T::from_fn(|i| designs[i].0[h].z),
+            )
+        }
+        let d = designs;
+        let reference = [
+            point(d, 0),
+            point(d, 1),
+            point(d, 2),
+            point(d, 3),
+            point(d, 4),
+            point(d, 5),
+            point(d, 6),
+            point(d, 7),
+            point(d, 8),
+            point(d, 9),
+        ];
+        let (mech, reference_cp, reference_axis, checks) =
+            prepare(reference, T::splat(wheel_radius));
+        checks.pass().then_some(CornerLanes {
+            mech,
+            reference,
+            reference_cp,
+            reference_axis,
+        })
+    }
+
+    /// The reference hardpoints of every lane, in [`Hardpoint::ALL`] order.
+    #[inline(always)]
+    pub fn reference(&self) -> &[V3<T>; 10] {
+        &self.reference
+    }
+
+    /// The contact patch of every lane's reference pose ([`Pose::cp`]).
+    #[inline(always)]
+    pub fn reference_cp(&self) -> &V3<T> {
+        &self.reference_cp
+    }
+
+    /// The unit spin axis of every lane's reference pose ([`Pose::axis`]).
+    #[inline(always)]
+    pub fn reference_axis(&self) -> &V3<T> {
+        &self.reference_axis
+    }
+
+    /// The closed-form pose of every lane's corner at LCA3 travel `t` and corner-frame rack
+    /// displacement `rack`, or the first joint that does not assemble in some lane: as
+    /// [`Corner::solve_lca3_lanes`] (which see for what it does not check).
+    #[inline(always)]
+    pub fn solve_lca3(&self, t: T, rack: T) -> Result<PoseLanes<T>, Joint> {
+        self.mech.solve(t, rack)
+    }
+}
+
 /// A pose whose points are not all finite is degenerate (in practice: a spin axis so close
 /// to vertical that the wheel has no lowest point, and the contact patch is at infinity).
 #[inline]
@@ -1113,33 +1450,6 @@ fn retravel(e: PoseError, travel: f64) -> PoseError {
         },
         other => other,
     }
-}
-
-/// The circle that `outer` describes about the axis `inner1`–`inner2`; `e1` points to `outer`.
-/// Returns the circle and its radius squared.
-#[inline(always)]
-fn arm_circle(
-    hp: &Hardpoints,
-    inner1: Hardpoint,
-    inner2: Hardpoint,
-    outer: Hardpoint,
-) -> Result<(Circle, f64), GeometryError> {
-    let d = hp[inner1] - hp[inner2];
-    let axis = d * (1.0 / d.norm());
-    let rel = hp[outer] - hp[inner1];
-    let centre = hp[inner1] + axis * rel.dot(&axis);
-    let e1 = hp[outer] - centre;
-    let r2 = e1.norm_squared();
-    if r2 < LENGTH_EPS * LENGTH_EPS {
-        return Err(GeometryError::OnAxis {
-            point: outer,
-            a: inner1,
-            b: inner2,
-            what: "the arm has no lever to move it",
-        });
-    }
-    let e2 = axis.cross(&e1);
-    Ok((Circle { centre, e1, e2 }, r2))
 }
 
 #[cfg(test)]
@@ -1198,4 +1508,52 @@ mod tests {
             }
         }
     }
+}
+
+/// A circle in space (one corner's [`Circle`], as [`Corner::new`] computes it).
+#[derive(Clone, Copy)]
+struct ArmCircle {
+    centre: Point,
+    e1: Point,
+    e2: Point,
+}
+/// `±1` with the sign of `x` (`x` is never zero or NaN where it is used: each caller has
+/// rejected those cases as dead points first). A bit operation, no branch.
+#[inline]
+fn sign(x: f64) -> f64 {
+    1.0f64.copysign(x)
+}
+
+/// The coordinates of `d` in the orthonormal basis `(e1, e2, e3)`.
+#[inline(always)]
+fn local_coords(d: &Point, e1: &Point, e2: &Point, e3: &Point) -> Point {
+    Point::new(d.dot(e1), d.dot(e2), d.dot(e3))
+}
+
+/// The circle that `outer` describes about the axis `inner1`–`inner2`; `e1` points to
+/// `outer`. Returns the circle and its radius squared: [`arm_circle`] of one corner, with
+/// the error that names the points.
+#[inline(always)]
+fn arm_circle_of(
+    hp: &Hardpoints,
+    inner1: Hardpoint,
+    inner2: Hardpoint,
+    outer: Hardpoint,
+) -> Result<(ArmCircle, f64), GeometryError> {
+    let d = hp[inner1] - hp[inner2];
+    let axis = d * (1.0 / d.norm());
+    let rel = hp[outer] - hp[inner1];
+    let centre = hp[inner1] + axis * rel.dot(&axis);
+    let e1 = hp[outer] - centre;
+    let r2 = e1.norm_squared();
+    if r2 < LENGTH_EPS * LENGTH_EPS {
+        return Err(GeometryError::OnAxis {
+            point: outer,
+            a: inner1,
+            b: inner2,
+            what: "the arm has no lever to move it",
+        });
+    }
+    let e2 = axis.cross(&e1);
+    Ok((ArmCircle { centre, e1, e2 }, r2))
 }

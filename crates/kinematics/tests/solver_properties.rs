@@ -865,3 +865,58 @@ fn vulpes_known_answers() {
         );
     }
 }
+
+/// `CornerLanes` (the corner preparation written once for lanes) gives each lane bit for bit
+/// what `Corner::new` (written for one corner, with its errors) gives: the reference contact
+/// patch and spin axis and the solved poses; and it declines exactly where `Corner::new`
+/// refuses one of the corners.
+#[test]
+fn corner_lanes_equal_single_corners() {
+    use hardpoint_kinematics::CornerLanes;
+    use hardpoint_kinematics::lanes::F64x2;
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    let big = prop::array::uniform10(prop::array::uniform3(-60.0f64..60.0));
+    let strategy = (perturbation(), big, -40.0f64..40.0, -15.0f64..15.0);
+    run("corner lanes", 512, strategy, |(a, b, t, rack)| {
+        let mut hp = [base, base];
+        for (h, d) in hp.iter_mut().zip([&a, &b]) {
+            for (p, d) in h.0.iter_mut().zip(d) {
+                *p += Point::from(*d);
+            }
+        }
+        let single = hp.map(|h| Corner::new(&h, Side::Left, r));
+        let lanes = CornerLanes::<F64x2>::new(&hp, r);
+        let (Ok(c0), Ok(c1), Some(lanes)) = (&single[0], &single[1], &lanes) else {
+            prop_assert!(
+                lanes.is_none() && single.iter().any(Result::is_err),
+                "lanes {}, single {:?}",
+                lanes.is_some(),
+                single.iter().map(Result::is_ok).collect::<Vec<_>>()
+            );
+            return Ok(());
+        };
+        for (i, c) in [c0, c1].into_iter().enumerate() {
+            let reference = c.reference_pose();
+            prop_assert_eq!(bits(&lanes.reference_cp().get(i)), bits(&reference.cp));
+            prop_assert_eq!(bits(&lanes.reference_axis().get(i)), bits(&reference.axis));
+        }
+        let (t2, rack2) = (F64x2::new([t, -t]), F64x2::new([rack, 0.5 * rack]));
+        let got = lanes.solve_lca3(t2, rack2);
+        let want = [
+            c0.solve_lca3_lanes(t, rack).map(|p| p.get(0, t, rack)),
+            c1.solve_lca3_lanes(-t, 0.5 * rack)
+                .map(|p| p.get(0, -t, 0.5 * rack)),
+        ];
+        match (got, want) {
+            (Ok(g), [Ok(w0), Ok(w1)]) => {
+                prop_assert_eq!(pose_bits(&g.get(0, t, rack)), pose_bits(&w0));
+                prop_assert_eq!(pose_bits(&g.get(1, -t, 0.5 * rack)), pose_bits(&w1));
+            }
+            (Err(_), w) => prop_assert!(w.iter().any(Result::is_err)),
+            (Ok(_), w) => prop_assert!(false, "lanes assemble, single corners {w:?}"),
+        }
+        Ok(())
+    });
+}
