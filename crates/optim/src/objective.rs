@@ -2,7 +2,9 @@
 
 use crate::optimiser::LocalProblem;
 use crate::problem::{Problem, Term};
-use hardpoint_characteristics::{Characteristics, Context, PoseData, Roll3Position, Roll3Request};
+use hardpoint_characteristics::{
+    Characteristics, Context, DesignBatch, DesignResult, PoseData, Roll3Position, Roll3Request,
+};
 use hardpoint_kinematics::lanes::{F64x2, FourLanes, Lane, Lane4, math};
 use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{Corner, Hardpoints, Mode, Side, Suspension};
@@ -143,6 +145,8 @@ pub struct SuspensionProblem {
     limits: Vec<Limit>,
     /// The same constraints prepared for [`LocalProblem::evaluate`] on slot values.
     constraints: Constraints,
+    /// The designs of this problem's car, for [`LocalProblem::evaluate_many`] four at a time.
+    batch: DesignBatch,
 }
 
 /// Why a design cannot be evaluated (cheap to create: messages are made only when asked).
@@ -275,6 +279,7 @@ impl SuspensionProblem {
             term_travel,
             roll3: request,
             constraints: Constraints::new(&limits, &term_slot),
+            batch: DesignBatch::new(side, s.wheel.radius, s.axle, &s.vehicle),
             limits,
             slot_term,
             problem: problem.clone(),
@@ -440,6 +445,38 @@ impl SuspensionProblem {
                 INFEASIBLE_OBJECTIVE
             }
         }
+    }
+
+    /// The objective and constraints (into `g`) of a design with the characteristics `ch` at
+    /// down, reference and up, whose every value is defined and finite (what
+    /// [`DesignBatch::roll3_four`] gives): the slots of `request` read from them, then as
+    /// [`SuspensionProblem::evaluate_here`].
+    fn evaluate_characteristics(
+        &self,
+        request: &Roll3Request,
+        ch: &[Characteristics; 3],
+        g: &mut [f64],
+    ) -> f64 {
+        let n = self.slot_term.len();
+        let (mut stack, mut heap) = ([0.0; SCRATCH], Vec::new());
+        let slots = scratch(&mut stack, &mut heap, padded(n));
+        for (v, &(position, c)) in slots.iter_mut().zip(request.slots()) {
+            let i = match position {
+                Roll3Position::Down => 0,
+                Roll3Position::Reference => 1,
+                Roll3Position::Up => 2,
+            };
+            // Defined: `roll3_four` checked every value.
+            *v = ch[i].get(c).unwrap_or(f64::NAN);
+        }
+        simd::dispatch(
+            #[inline(always)]
+            |isa| {
+                g[0] = 1.0;
+                self.constraints.write(slots, &mut g[1..], isa);
+                (1.0 - self.bells.sum(slots, isa)).max(0.0)
+            },
+        )
     }
 
     /// The objective for term values (thesis eq. 164), in the order of the problem's terms:
@@ -946,6 +983,57 @@ impl LocalProblem for SuspensionProblem {
             #[inline(always)]
             |isa| self.evaluate_here(isa, x, g),
         )
+    }
+
+    /// Four designs at a time where the problem is the optimiser's usual one (down, reference
+    /// and up in roll, [`SuspensionProblem`]'s `roll3_values` path): their characteristics in
+    /// the lanes of one [`DesignBatch`] call, then each design's objective and constraints from
+    /// its values as [`LocalProblem::evaluate`] computes them. `roll3_values` gives each value
+    /// bit for bit as [`Context::roll3`] does, so each point gets what `evaluate` gives it; a
+    /// group of four with a design that fails (or where the processor has no AVX2) is evaluated
+    /// one by one.
+    fn evaluate_many(&self, xs: &[f64], fs: &mut [f64], gs: &mut [f64]) {
+        let (n, m) = (self.dim(), self.n_constraints());
+        let k = fs.len();
+        let mut done = 0;
+        if let Some(request) = &self.roll3 {
+            let travel = self.problem.travel;
+            let fast = self.problem.travel_at == hardpoint_kinematics::TravelAt::Lca3
+                && travel != 0.0
+                && travel.is_finite()
+                && simd::isa() == Isa::Avx2Fma;
+            while fast && done + 4 <= k {
+                let x = &xs[done * n..(done + 4) * n];
+                let mut hp = [self.base_corner; 4];
+                for (d, h) in hp.iter_mut().enumerate() {
+                    let coordinates = h.coordinates_mut();
+                    let xd = &x[d * n..(d + 1) * n];
+                    for (&(i, sign), &xi) in self.var_slots.iter().zip(xd) {
+                        coordinates[i] = xi * sign;
+                    }
+                }
+                let mut out: [DesignResult; 4] = std::array::from_fn(|_| {
+                    Err(hardpoint_characteristics::DesignError::Pose(
+                        hardpoint_kinematics::PoseError::NotFinite { travel, steer: 0.0 },
+                    ))
+                });
+                let lanes = self
+                    .batch
+                    .roll3_four(&hp, travel, self.problem.travel_at, &mut out);
+                for (d, r) in out.iter().enumerate() {
+                    let j = done + d;
+                    let g = &mut gs[j * m..(j + 1) * m];
+                    fs[j] = match r {
+                        Ok(ch) if lanes => self.evaluate_characteristics(request, ch, g),
+                        _ => self.evaluate(&xs[j * n..(j + 1) * n], g),
+                    };
+                }
+                done += 4;
+            }
+        }
+        for j in done..k {
+            fs[j] = self.evaluate(&xs[j * n..(j + 1) * n], &mut gs[j * m..(j + 1) * m]);
+        }
     }
 
     fn max_violation(&self, _x: &[f64], g: &[f64]) -> f64 {

@@ -39,6 +39,18 @@ pub trait LocalProblem: Sync {
     /// The objective at `x` (inside the bounds); writes the constraint values (`≥ 0` is
     /// feasible) into `g` (length `n_constraints`). Must return finite values.
     fn evaluate(&self, x: &[f64], g: &mut [f64]) -> f64;
+    /// [`LocalProblem::evaluate`] of `k = fs.len()` points at once: point `j` is
+    /// `xs[j·dim..(j+1)·dim]`, its objective goes to `fs[j]` and its constraints to
+    /// `gs[j·m..(j+1)·m]` (`m = n_constraints`; the slices must be that long). Each point must
+    /// get bit for bit what `evaluate` gives it: problems that evaluate several points for less
+    /// than as many calls (a finite-difference gradient asks for `dim` points at once) override
+    /// it; the default calls `evaluate` for each.
+    fn evaluate_many(&self, xs: &[f64], fs: &mut [f64], gs: &mut [f64]) {
+        let (n, m) = (self.dim(), self.n_constraints());
+        for (j, f) in fs.iter_mut().enumerate() {
+            *f = self.evaluate(&xs[j * n..(j + 1) * n], &mut gs[j * m..(j + 1) * m]);
+        }
+    }
     /// The largest constraint violation in the problem's own units (0 if feasible; ∞ for a
     /// point that cannot be evaluated at all, e.g. a design that does not assemble, which then
     /// ranks after every point that can).
@@ -157,6 +169,18 @@ pub struct Evaluator<'a> {
     scratch: Vec<f64>,
 }
 
+/// `x` clamped into `[lo, hi]` into `out`, a NaN coordinate replaced by its interval's middle.
+fn clamp_into(x: &[f64], lo: &[f64], hi: &[f64], out: &mut [f64]) {
+    for (i, s) in out.iter_mut().enumerate() {
+        let v = x[i];
+        *s = if v.is_nan() {
+            0.5 * (lo[i] + hi[i])
+        } else {
+            v.clamp(lo[i], hi[i])
+        };
+    }
+}
+
 /// What ranks infeasible points, within a run ([`Evaluator`]) and across runs: the largest
 /// violation of the constraints as given, `max(0, −g_i)` (comparable across constraints), or
 /// infinity when the problem's own `max_violation` is infinite (a design that does not
@@ -191,23 +215,48 @@ impl<'a> Evaluator<'a> {
     /// in [`Evaluator::constraints`] until the next call.
     pub fn eval(&mut self, x: &[f64]) -> f64 {
         let (lo, hi) = (self.problem.lower(), self.problem.upper());
-        for (i, s) in self.scratch.iter_mut().enumerate() {
-            let v = x[i];
-            *s = if v.is_nan() {
-                0.5 * (lo[i] + hi[i])
-            } else {
-                v.clamp(lo[i], hi[i])
-            };
-        }
+        clamp_into(x, lo, hi, &mut self.scratch);
         let f = self.problem.evaluate(&self.scratch, &mut self.g);
+        let (scratch, g) = (
+            std::mem::take(&mut self.scratch),
+            std::mem::take(&mut self.g),
+        );
+        self.record(&scratch, f, &g);
+        (self.scratch, self.g) = (scratch, g);
+        f
+    }
+
+    /// [`Evaluator::eval`] of `fs.len()` points at once ([`LocalProblem::evaluate_many`]):
+    /// point `j` is `xs[j·dim..]`, clamped into the bounds in place; its objective goes to
+    /// `fs[j]`, its constraints to `gs[j·m..]`. The same counts and best point as that many
+    /// calls of `eval` in order.
+    pub fn eval_many(&mut self, xs: &mut [f64], fs: &mut [f64], gs: &mut [f64]) {
+        let (n, m) = (self.problem.dim(), self.problem.n_constraints());
+        let (lo, hi) = (self.problem.lower(), self.problem.upper());
+        let k = fs.len();
+        let mut x = vec![0.0; n];
+        for j in 0..k {
+            let xj = &mut xs[j * n..(j + 1) * n];
+            clamp_into(xj, lo, hi, &mut x);
+            xj.copy_from_slice(&x);
+        }
+        self.problem
+            .evaluate_many(&xs[..k * n], fs, &mut gs[..k * m]);
+        for j in 0..k {
+            self.record(&xs[j * n..(j + 1) * n], fs[j], &gs[j * m..(j + 1) * m]);
+        }
+    }
+
+    /// Counts an evaluation at `x` (inside the bounds) and keeps it if it is the best so far.
+    fn record(&mut self, x: &[f64], f: f64, g: &[f64]) {
         self.evaluations += 1;
         // Feasibility in the problem's units; infeasible points ranked by `scaled_violation`.
-        let max_violation = self.problem.max_violation(&self.scratch, &self.g);
+        let max_violation = self.problem.max_violation(x, g);
         let feasible = max_violation <= self.problem.feasibility_tol();
         let viol = if feasible {
             0.0
         } else {
-            scaled_violation(max_violation, &self.g).max(f64::MIN_POSITIVE)
+            scaled_violation(max_violation, g).max(f64::MIN_POSITIVE)
         };
         let better = match &self.best {
             None => true,
@@ -221,15 +270,14 @@ impl<'a> Evaluator<'a> {
         if better {
             match &mut self.best {
                 Some((bx, bf, bg, bv)) => {
-                    bx.copy_from_slice(&self.scratch);
-                    bg.copy_from_slice(&self.g);
+                    bx.copy_from_slice(x);
+                    bg.copy_from_slice(g);
                     *bf = f;
                     *bv = viol;
                 }
-                None => self.best = Some((self.scratch.clone(), f, self.g.clone(), viol)),
+                None => self.best = Some((x.to_vec(), f, g.to_vec(), viol)),
             }
         }
-        f
     }
 
     /// The constraints of the last evaluation.

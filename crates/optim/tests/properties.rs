@@ -393,3 +393,49 @@ proptest! {
         prop_assert!((f - (1.0 - by_hand).max(0.0)).abs() <= 1e-14, "{} vs {}", f, 1.0 - by_hand);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+    /// `evaluate_many` (four designs per `DesignBatch` call where the processor has AVX2, what
+    /// finite differences use) gives every point bit for bit what `evaluate` gives it, for
+    /// any number of points, in every instruction set: points of the whole box (some designs
+    /// there do not assemble) and points near the start (which all do).
+    #[test]
+    fn evaluate_many_equals_evaluate(
+        u in proptest::collection::vec(fractions(wide_sp().dim()), 0..10),
+        near in any::<bool>(),
+    ) {
+        let sp = wide_sp();
+        let (n, m) = (sp.dim(), sp.n_constraints());
+        let start = sp.start_point();
+        let xs: Vec<f64> = u
+            .iter()
+            .flat_map(|u| {
+                if near {
+                    // Within 2 % of the box of the start.
+                    let x: Vec<f64> = start
+                        .iter()
+                        .zip(u)
+                        .zip(sp.lower().iter().zip(sp.upper()))
+                        .map(|((&s, &t), (&l, &h))| (s + 0.02 * (t - 0.5) * (h - l)).clamp(l, h))
+                        .collect();
+                    x
+                } else {
+                    in_box(sp, u)
+                }
+            })
+            .collect();
+        let k = u.len();
+        for isa in [Isa::Baseline, Isa::Avx2Fma].into_iter().filter(|i| i.is_available()) {
+            let (mut fs, mut gs) = (vec![0.0; k], vec![0.0; k * m]);
+            simd::with_isa(isa, || sp.evaluate_many(&xs, &mut fs, &mut gs));
+            for j in 0..k {
+                let mut g = vec![0.0; m];
+                let f = simd::with_isa(isa, || sp.evaluate(&xs[j * n..(j + 1) * n], &mut g));
+                prop_assert_eq!(f.to_bits(), fs[j].to_bits(), "point {} of {}, {:?}", j, k, isa);
+                let bits = |g: &[f64]| g.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                prop_assert_eq!(bits(&g), bits(&gs[j * m..(j + 1) * m]), "point {}, {:?}", j, isa);
+            }
+        }
+    }
+}

@@ -33,6 +33,11 @@ pub(crate) struct Cache<'a> {
     /// Constraint Jacobian, row-major `m × n`, valid when `jac_valid`.
     jac: Vec<f64>,
     jac_valid: bool,
+    /// The points of a gradient (each `n` long, one after the other), their objectives and
+    /// constraints (each `m` long): kept between gradients (no allocation per gradient).
+    points: Vec<f64>,
+    fs: Vec<f64>,
+    gs: Vec<f64>,
 }
 
 impl<'a> Cache<'a> {
@@ -60,6 +65,9 @@ impl<'a> Cache<'a> {
             g: vec![0.0; m],
             jac: vec![0.0; m * n],
             jac_valid: false,
+            points: Vec::new(),
+            fs: Vec::new(),
+            gs: Vec::new(),
         }
     }
 
@@ -108,16 +116,41 @@ impl<'a> Cache<'a> {
         }
         let problem = self.ev.problem();
         let (lo, hi) = (problem.lower(), problem.upper());
-        let mut xp = self.x.clone();
-        let mut gb = vec![0.0; m];
-        for i in 0..n {
-            let (x, h) = (self.x[i], self.step[i]);
-            // The difference is taken between a and b, one of which may be x itself.
-            let (a, b) = match self.differences {
-                Differences::Forward if x + h <= hi[i] => (x, x + h),
-                Differences::Forward => ((x - h).max(lo[i]), x),
-                Differences::Central => ((x - h).max(lo[i]), (x + h).min(hi[i])),
-            };
+        // The ends of each difference, one of which may be x itself; then every point that is
+        // not x evaluated in one call (in the order one call per point took: b, then a, per
+        // coordinate), so that the problem can share work between them.
+        let ends: Vec<(f64, f64)> = (0..n)
+            .map(|i| {
+                let (x, h) = (self.x[i], self.step[i]);
+                match self.differences {
+                    Differences::Forward if x + h <= hi[i] => (x, x + h),
+                    Differences::Forward => ((x - h).max(lo[i]), x),
+                    Differences::Central => ((x - h).max(lo[i]), (x + h).min(hi[i])),
+                }
+            })
+            .collect();
+        self.points.clear();
+        for (i, &(a, b)) in ends.iter().enumerate() {
+            let x = self.x[i];
+            if b <= a {
+                continue;
+            }
+            for end in [b, a] {
+                if end != x {
+                    self.points.extend_from_slice(&self.x);
+                    let k = self.points.len() - n;
+                    self.points[k + i] = end;
+                }
+            }
+        }
+        let k = self.points.len() / n.max(1);
+        self.fs.resize(k, 0.0);
+        self.gs.resize(k * m, 0.0);
+        self.ev
+            .eval_many(&mut self.points, &mut self.fs, &mut self.gs);
+        let mut next = 0;
+        for (i, &(a, b)) in ends.iter().enumerate() {
+            let x = self.x[i];
             if b <= a {
                 grad[i] = 0.0;
                 for k in 0..m {
@@ -125,26 +158,26 @@ impl<'a> Cache<'a> {
                 }
                 continue;
             }
-            let fb = if b == x {
-                gb.copy_from_slice(&self.g);
-                self.f
-            } else {
-                xp[i] = b;
-                let f = self.ev.eval(&xp);
-                gb.copy_from_slice(self.ev.constraints());
-                f
+            let mut take = |end: f64| -> (f64, usize) {
+                if end == x {
+                    (self.f, usize::MAX)
+                } else {
+                    next += 1;
+                    (self.fs[next - 1], next - 1)
+                }
             };
-            let (fa, ga) = if a == x {
-                (self.f, &self.g[..])
-            } else {
-                xp[i] = a;
-                (self.ev.eval(&xp), self.ev.constraints())
+            let ((fb, jb), (fa, ja)) = (take(b), take(a));
+            let g_of = |j: usize, k: usize| {
+                if j == usize::MAX {
+                    self.g[k]
+                } else {
+                    self.gs[j * m + k]
+                }
             };
-            xp[i] = x;
             let d = b - a;
             grad[i] = (fb - fa) / d;
             for k in 0..m {
-                self.jac[k * n + i] = (gb[k] - ga[k]) / d;
+                self.jac[k * n + i] = (g_of(jb, k) - g_of(ja, k)) / d;
             }
         }
         self.jac_valid = true;
