@@ -169,15 +169,20 @@ pub struct Evaluator<'a> {
     scratch: Vec<f64>,
 }
 
-/// `x` clamped into `[lo, hi]` into `out`, a NaN coordinate replaced by its interval's middle.
+/// `v` clamped into `[lo, hi]`, NaN replaced by the interval's middle.
+#[inline]
+fn clamped(v: f64, lo: f64, hi: f64) -> f64 {
+    if v.is_nan() {
+        0.5 * (lo + hi)
+    } else {
+        v.clamp(lo, hi)
+    }
+}
+
+/// `x` clamped into `[lo, hi]` into `out` ([`clamped`] per coordinate).
 fn clamp_into(x: &[f64], lo: &[f64], hi: &[f64], out: &mut [f64]) {
     for (i, s) in out.iter_mut().enumerate() {
-        let v = x[i];
-        *s = if v.is_nan() {
-            0.5 * (lo[i] + hi[i])
-        } else {
-            v.clamp(lo[i], hi[i])
-        };
+        *s = clamped(x[i], lo[i], hi[i]);
     }
 }
 
@@ -234,11 +239,10 @@ impl<'a> Evaluator<'a> {
         let (n, m) = (self.problem.dim(), self.problem.n_constraints());
         let (lo, hi) = (self.problem.lower(), self.problem.upper());
         let k = fs.len();
-        let mut x = vec![0.0; n];
         for j in 0..k {
-            let xj = &mut xs[j * n..(j + 1) * n];
-            clamp_into(xj, lo, hi, &mut x);
-            xj.copy_from_slice(&x);
+            for (i, v) in xs[j * n..(j + 1) * n].iter_mut().enumerate() {
+                *v = clamped(*v, lo[i], hi[i]);
+            }
         }
         self.problem
             .evaluate_many(&xs[..k * n], fs, &mut gs[..k * m]);

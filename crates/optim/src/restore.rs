@@ -107,6 +107,20 @@ impl LocalProblem for LeastViolation<'_> {
         }
         t[0] + self.weight * f
     }
+    /// The inner problem's `evaluate_many` of the points' design parts, then as `evaluate`.
+    fn evaluate_many(&self, zs: &[f64], fs: &mut [f64], gs: &mut [f64]) {
+        let (d, m) = (self.lower.len(), self.inner.n_constraints());
+        let n = d - 1;
+        let xs: Vec<f64> = zs.chunks(d).flat_map(|z| z[..n].iter().copied()).collect();
+        self.inner.evaluate_many(&xs, fs, gs);
+        for (j, f) in fs.iter_mut().enumerate() {
+            let t = zs[j * d + n];
+            for gi in &mut gs[j * m..(j + 1) * m] {
+                *gi += t;
+            }
+            *f = t + self.weight * *f;
+        }
+    }
     fn feasibility_tol(&self) -> f64 {
         self.inner.feasibility_tol()
     }

@@ -134,6 +134,18 @@ impl LocalProblem for UnitBox<'_> {
     fn evaluate(&self, u: &[f64], g: &mut [f64]) -> f64 {
         self.with_x(u, |x| self.inner.evaluate(x, g))
     }
+    /// The inner problem's `evaluate_many` of the points, each mapped as in `evaluate`.
+    fn evaluate_many(&self, us: &[f64], fs: &mut [f64], gs: &mut [f64]) {
+        let (lo, hi) = (self.inner.lower(), self.inner.upper());
+        let n = lo.len();
+        let mut xs = vec![0.0; us.len()];
+        for (x, u) in xs.chunks_exact_mut(n.max(1)).zip(us.chunks_exact(n.max(1))) {
+            for i in 0..n {
+                x[i] = (lo[i] + u[i] * self.width[i]).clamp(lo[i], hi[i]);
+            }
+        }
+        self.inner.evaluate_many(&xs, fs, gs);
+    }
     fn max_violation(&self, u: &[f64], g: &[f64]) -> f64 {
         self.with_x(u, |x| self.inner.max_violation(x, g))
     }
