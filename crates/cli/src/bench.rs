@@ -1,8 +1,8 @@
 //! `hardpoint bench`: time the core from the command line.
 
 use crate::error::CliError;
-use hardpoint_characteristics::Context;
-use hardpoint_kinematics::{Corner, Suspension, simd};
+use hardpoint_characteristics::{Context, DesignBatch};
+use hardpoint_kinematics::{Corner, Hardpoint, Hardpoints, Suspension, simd};
 use hardpoint_optim::{LocalProblem, Problem, SuspensionProblem};
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
@@ -18,6 +18,11 @@ pub struct Args {
     /// Number of evaluations.
     #[arg(long, default_value_t = 1_000_000)]
     pub evals: u64,
+    /// For a suspension file: evaluate four designs per call (`DesignBatch`: the file's
+    /// corner with its upper ball joint 0, 1, 2 and 3 mm higher), as an optimiser's finite
+    /// differences do, and print the time per design.
+    #[arg(long)]
+    pub batch: bool,
 }
 
 /// Whether the file is a problem file: a top-level `suspension = …` key.
@@ -45,6 +50,9 @@ pub fn run(args: Args) -> Result<(), CliError> {
         .map_err(|e| CliError::input(format!("{file}: {e}")))?;
     let travel = susp.analysis.travel;
     let at = susp.analysis.travel_at;
+    if args.batch {
+        return run_batch(&args, &susp, &hp, side);
+    }
     // One evaluation = what an optimiser pays per candidate: prepare the corner from its
     // hardpoints, solve the down and up poses (roll), compute every characteristic at all three.
     // As the optimiser does it (`SuspensionProblem::evaluate`): in the processor's best
@@ -79,6 +87,48 @@ pub fn run(args: Args) -> Result<(), CliError> {
             args.evals,
             at,
             elapsed.as_secs_f64(),
+            simd::isa().name()
+        ),
+    )
+}
+
+/// `hardpoint bench SUSPENSION.toml --batch`: N designs' evaluations, four per
+/// [`DesignBatch::roll3`] call.
+fn run_batch(
+    args: &Args,
+    susp: &Suspension,
+    hp: &Hardpoints,
+    side: hardpoint_kinematics::Side,
+) -> Result<(), CliError> {
+    let file = args.file.display().to_string();
+    let (travel, at) = (susp.analysis.travel, susp.analysis.travel_at);
+    let designs: Vec<Hardpoints> = (0..4)
+        .map(|i| {
+            let mut d = *hp;
+            d[Hardpoint::Uca3].z += f64::from(i);
+            d
+        })
+        .collect();
+    let batch = DesignBatch::new(side, susp.wheel.radius, susp.axle, &susp.vehicle);
+    let mut out = batch.roll3_all(&designs, travel, at);
+    if let Some(Err(e)) = out.iter().find(|r| r.is_err()) {
+        return Err(CliError::input(format!("{file}: {e}")));
+    }
+    let calls = args.evals.div_ceil(4);
+    let (elapsed, ns) = time(calls, || {
+        batch.roll3(black_box(&designs), black_box(travel), at, &mut out);
+        Ok(match black_box(&out)[0] {
+            Ok([d, _, _]) => d.camber,
+            Err(_) => 0.0,
+        })
+    })?;
+    crate::output::emit(
+        None,
+        &format!(
+            "{file}: {} evaluations (4 designs per call: prepare corner + 3 roll poses at ±{travel} mm ({at}) + every characteristic) in {:.3} s: {:.1} ns per evaluation ({})\n",
+            4 * calls,
+            elapsed.as_secs_f64(),
+            ns / 4.0,
             simd::isa().name()
         ),
     )

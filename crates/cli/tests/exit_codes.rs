@@ -133,6 +133,20 @@ fn bench_times_a_problem_file_and_a_suspension_file() {
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
     assert!(text(&o.stdout).contains("20 evaluations (prepare corner"));
+    // Four designs per call: whole calls, so 22 designs become 24.
+    let o = hardpoint(&[
+        "bench",
+        root.join("suspension.toml").to_str().unwrap(),
+        "--evals",
+        "22",
+        "--batch",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stdout).contains("24 evaluations (4 designs per call: prepare corner"),
+        "{}",
+        text(&o.stdout)
+    );
 }
 
 /// `HARDPOINT_SIMD=baseline` keeps the process on SSE2, and `bench` says which instruction
