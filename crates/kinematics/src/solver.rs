@@ -365,7 +365,8 @@ struct Mechanism<T> {
     tr1: V3<T>,
 }
 
-/// What [`Corner::new`] tests, in every lane (see [`Checks::pass`]).
+/// The quantities [`Corner::new`] tests, in every lane, for [`CornerLanes::new`]'s
+/// [`Checks::pass`].
 struct Checks<T> {
     /// Sum of all squared coordinates.
     sum: T,
@@ -402,8 +403,7 @@ const EPS2: f64 = LENGTH_EPS * LENGTH_EPS;
 
 impl<T: Lane> Checks<T> {
     /// Whether every lane passes every test, the range of the coordinates by the fast bound
-    /// of [`Corner::new`] (at most too strict). Each test is evaluated (no early exit): a
-    /// handful of compares, one branch.
+    /// of [`Corner::new`] (at most too strict): a compare (and a branch) per test.
     #[inline(always)]
     fn pass(&self) -> bool {
         let c = T::splat;
@@ -572,7 +572,10 @@ impl Mechanism<f64> {
 
 /// The mechanism of the corner with hardpoints `p` (corner frame, [`Hardpoint::ALL`] order)
 /// in every lane, its reference contact patch and spin axis, and what [`Corner::new`] tests
-/// of it: one routine for one corner (`T = f64`) and for several at once.
+/// of it: [`CornerLanes::new`]. The same operations in the same order as [`Corner::new`]'s
+/// scalar code, so each lane has its bits (`corner_lanes_equal_single_corners`); that code
+/// is not built on this one, which for `T = f64` compiled to 60–70 more instructions in the
+/// optimiser's objective.
 #[inline(always)]
 fn prepare<T: Lane>(p: [V3<T>; 10], wheel_radius: T) -> (Mechanism<T>, V3<T>, V3<T>, Checks<T>) {
     let c = T::splat;
@@ -1452,6 +1455,54 @@ fn retravel(e: PoseError, travel: f64) -> PoseError {
     }
 }
 
+/// A circle in space (one corner's [`Circle`], as [`Corner::new`] computes it).
+#[derive(Clone, Copy)]
+struct ArmCircle {
+    centre: Point,
+    e1: Point,
+    e2: Point,
+}
+/// `±1` with the sign of `x` (`x` is never zero or NaN where it is used: each caller has
+/// rejected those cases as dead points first). A bit operation, no branch.
+#[inline]
+fn sign(x: f64) -> f64 {
+    1.0f64.copysign(x)
+}
+
+/// The coordinates of `d` in the orthonormal basis `(e1, e2, e3)`.
+#[inline(always)]
+fn local_coords(d: &Point, e1: &Point, e2: &Point, e3: &Point) -> Point {
+    Point::new(d.dot(e1), d.dot(e2), d.dot(e3))
+}
+
+/// The circle that `outer` describes about the axis `inner1`–`inner2`; `e1` points to
+/// `outer`. Returns the circle and its radius squared: [`arm_circle`] of one corner, with
+/// the error that names the points.
+#[inline(always)]
+fn arm_circle_of(
+    hp: &Hardpoints,
+    inner1: Hardpoint,
+    inner2: Hardpoint,
+    outer: Hardpoint,
+) -> Result<(ArmCircle, f64), GeometryError> {
+    let d = hp[inner1] - hp[inner2];
+    let axis = d * (1.0 / d.norm());
+    let rel = hp[outer] - hp[inner1];
+    let centre = hp[inner1] + axis * rel.dot(&axis);
+    let e1 = hp[outer] - centre;
+    let r2 = e1.norm_squared();
+    if r2 < LENGTH_EPS * LENGTH_EPS {
+        return Err(GeometryError::OnAxis {
+            point: outer,
+            a: inner1,
+            b: inner2,
+            what: "the arm has no lever to move it",
+        });
+    }
+    let e2 = axis.cross(&e1);
+    Ok((ArmCircle { centre, e1, e2 }, r2))
+}
+
 #[cfg(test)]
 mod tests {
     use crate::{Suspension, TravelAt};
@@ -1508,52 +1559,4 @@ mod tests {
             }
         }
     }
-}
-
-/// A circle in space (one corner's [`Circle`], as [`Corner::new`] computes it).
-#[derive(Clone, Copy)]
-struct ArmCircle {
-    centre: Point,
-    e1: Point,
-    e2: Point,
-}
-/// `±1` with the sign of `x` (`x` is never zero or NaN where it is used: each caller has
-/// rejected those cases as dead points first). A bit operation, no branch.
-#[inline]
-fn sign(x: f64) -> f64 {
-    1.0f64.copysign(x)
-}
-
-/// The coordinates of `d` in the orthonormal basis `(e1, e2, e3)`.
-#[inline(always)]
-fn local_coords(d: &Point, e1: &Point, e2: &Point, e3: &Point) -> Point {
-    Point::new(d.dot(e1), d.dot(e2), d.dot(e3))
-}
-
-/// The circle that `outer` describes about the axis `inner1`–`inner2`; `e1` points to
-/// `outer`. Returns the circle and its radius squared: [`arm_circle`] of one corner, with
-/// the error that names the points.
-#[inline(always)]
-fn arm_circle_of(
-    hp: &Hardpoints,
-    inner1: Hardpoint,
-    inner2: Hardpoint,
-    outer: Hardpoint,
-) -> Result<(ArmCircle, f64), GeometryError> {
-    let d = hp[inner1] - hp[inner2];
-    let axis = d * (1.0 / d.norm());
-    let rel = hp[outer] - hp[inner1];
-    let centre = hp[inner1] + axis * rel.dot(&axis);
-    let e1 = hp[outer] - centre;
-    let r2 = e1.norm_squared();
-    if r2 < LENGTH_EPS * LENGTH_EPS {
-        return Err(GeometryError::OnAxis {
-            point: outer,
-            a: inner1,
-            b: inner2,
-            what: "the arm has no lever to move it",
-        });
-    }
-    let e2 = axis.cross(&e1);
-    Ok((ArmCircle { centre, e1, e2 }, r2))
 }
