@@ -73,27 +73,17 @@ fn benches(c: &mut Criterion) {
     assert!(out.iter().all(Result::is_ok));
     let mut group = c.benchmark_group("evaluation_batch");
     group.throughput(Throughput::Elements(4));
-    group.bench_function("prepare+roll3_x4", |b| {
-        b.iter(|| {
-            batch.roll3(
-                black_box(&designs),
-                black_box(30.0),
-                TravelAt::Lca3,
-                &mut out,
-            )
-        })
-    });
+    let mut roll3_x4 = || {
+        batch.roll3(
+            black_box(&designs),
+            black_box(30.0),
+            TravelAt::Lca3,
+            &mut out,
+        )
+    };
+    group.bench_function("prepare+roll3_x4", |b| b.iter(&mut roll3_x4));
     group.bench_function("prepare+roll3_x4_baseline", |b| {
-        simd::with_isa(Isa::Baseline, || {
-            b.iter(|| {
-                batch.roll3(
-                    black_box(&designs),
-                    black_box(30.0),
-                    TravelAt::Lca3,
-                    &mut out,
-                )
-            })
-        })
+        simd::with_isa(Isa::Baseline, || b.iter(&mut roll3_x4))
     });
     group.finish();
 
