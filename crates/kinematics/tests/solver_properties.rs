@@ -837,6 +837,59 @@ fn wheel_centre_travel_near_its_peak() {
     assert!((p.lca3_travel - t).abs() < 1e-6);
 }
 
+/// A wheel-centre travel just below the peak of the wheel centre's rise, which the test's
+/// own solver used to miss.
+///
+/// For this corner (VulpesR perturbed by a few mm) at steer −50.56 mm the wheel-centre height
+/// rises with LCA3 travel to ~165.2752 mm near LCA3 travel 173 mm and then falls. The requested
+/// 165.27412 mm is met twice, at LCA3 travel 172.8712 mm and a few tenths of a millimetre
+/// later. The Newton solver's scan, in 2 mm steps, went from 172 mm (0.063 mm short) to
+/// 174 mm (0.074 mm short) with no sign change, walked on to the end of the arm's range and
+/// found nothing, while the library gave the first crossing: `reach_limits_agree` failed once
+/// in CI with "the library assembles ... well inside its reach, Newton does not".
+///
+/// Regression test: the scan now also reads the height's slope and looks for the extremum
+/// where the height stops approaching the target. Both solvers now give the first crossing,
+/// and the Newton solver's LCA3 solve confirms the library's pose.
+#[test]
+fn wheel_centre_travel_just_below_its_peak() {
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    let d = [
+        [-4.6268322026776465, -2.4752976857893274, 8.315285189006802],
+        [-5.02194922633388, 8.625072926696934, 5.120608583884671],
+        [0.0, -4.084348059361748, -6.871198836901884],
+        [0.0, 0.7932706272666338, 7.262563658275803],
+        [-8.508868688165936, 0.2836309006096203, -5.327728036043604],
+        [-7.1017113451505836, 2.219096299298547, -8.501815179407732],
+        [3.834699048771879, -1.9870335709273086, -6.412679352110038],
+        [-6.951125663076684, 4.653434137499237, -6.209820934391144],
+        [5.888379496092425, -6.126926687236174, -6.826749161215541],
+        [0.0, 0.0, 0.0],
+    ];
+    let (hp, corner) = perturbed(&base, r, &d).unwrap();
+    let (travel, steer) = (165.27412031341152, -50.56480013469908);
+    let rack = corner.rack_outboard(steer);
+    let z0 = hp[Hardpoint::Wcn].z;
+    // The height at 172 and 174 mm of LCA3 travel is below the target, and above it at 173.
+    for (t, above) in [(172.0, false), (173.0, true), (174.0, false)] {
+        let q = newton_pose(&hp.to_arrays(), r, t, rack).unwrap();
+        assert_eq!(q[3][2] - z0 > travel, above, "LCA3 travel {t}");
+    }
+    let (q, t) = newton_pose_wheel_centre(&hp.to_arrays(), r, travel, rack)
+        .expect("the Newton solver finds the crossing below the peak");
+    assert!((t - 172.8712).abs() < 1e-3, "{t}");
+    assert!((q[3][2] - z0 - travel).abs() <= 1e-9);
+    let p = corner
+        .solve(travel, steer, TravelAt::WheelCentre)
+        .expect("the travel is reachable");
+    assert!((p.lca3_travel - t).abs() < 1e-6, "{} vs {t}", p.lca3_travel);
+    let at_lib = newton_pose(&hp.to_arrays(), r, p.lca3_travel, rack).unwrap();
+    let (e, at) = max_diff(&six(&p), &at_lib);
+    assert!(e <= AGREE_TOL, "{at} differs by {e:e} mm");
+}
+
 #[test]
 fn vulpes_known_answers() {
     let susp = vulpes();

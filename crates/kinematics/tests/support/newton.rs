@@ -33,6 +33,8 @@ pub const MIN_STEP: f64 = 1e-4;
 pub const RESIDUAL_TOL: f64 = 1e-12;
 /// Tolerance of the wheel-centre travel root find (mm of wheel-centre height).
 pub const WC_TOL: f64 = 1e-11;
+/// LCA3 travel (mm) over which the wheel-centre root find reads the height's slope.
+const SLOPE_PROBE: f64 = 1e-4;
 /// Largest joint movement accepted from one Newton step (mm): guards against jumping to the
 /// other assembly branch.
 const MAX_MOVE: f64 = 12.0;
@@ -311,6 +313,12 @@ impl NewtonCorner {
     /// The state whose wheel centre is `travel` mm above its reference height at rack `rack`:
     /// continuation to the rack at LCA3 travel 0, a scan in LCA3 travel in [`MAX_STEP`] steps
     /// to bracket the height, then bisection to [`WC_TOL`].
+    ///
+    /// Near the top of the wheel centre's rise (the lower arm's arc turning over) a target just
+    /// below the peak is met twice, a fraction of a millimetre apart, and a step of the scan can
+    /// pass over both crossings without a sign change. So the scan also watches the slope: where
+    /// the height stops moving towards the target within a step, it bisects on the slope's sign
+    /// for the extremum and, if that reaches the target, brackets the first crossing before it.
     pub fn solve_wheel_centre(&self, travel: f64, rack: f64) -> Option<State> {
         if !travel.is_finite() {
             return None;
@@ -332,11 +340,18 @@ impl NewtonCorner {
             return None;
         }
         let dir = if -g0 / ratio > 0.0 { 1.0 } else { -1.0 };
+        // Whether the height moves towards the target when the travel goes on in `dir` from
+        // `s` (`None` at the end of the branch).
+        let approaching = |s: &State, gs: f64| {
+            self.track(s, s.t + dir * SLOPE_PROBE, rack)
+                .map(|p| g(&p).abs() < gs.abs())
+        };
         let (mut a, mut ga) = (base, g0);
+        let mut a_approaching = approaching(&a, ga);
         let (mut b, mut gb);
         let mut step = MAX_STEP;
         let mut steps = 0;
-        loop {
+        'scan: loop {
             steps += 1;
             if steps > 1000 {
                 return None;
@@ -358,8 +373,36 @@ impl NewtonCorner {
                 gb = gn;
                 break;
             }
+            let next_approaching = approaching(&next, gn);
+            if a_approaching == Some(true) && next_approaching == Some(false) {
+                // An extremum of the height in (a, next): bisect on the slope's sign.
+                let (mut lo, mut glo, mut hi) = (a, ga, next);
+                for _ in 0..200 {
+                    let tm = 0.5 * (lo.t + hi.t);
+                    if tm == lo.t || tm == hi.t {
+                        break;
+                    }
+                    let m = self.track(&lo, tm, rack)?;
+                    let gm = g(&m);
+                    if gm.abs() <= WC_TOL {
+                        return Some(m);
+                    }
+                    if gm.signum() != ga.signum() {
+                        // The first crossing lies in (lo, m): the height approached the target
+                        // all the way from `a` to `lo`.
+                        (a, ga, b, gb) = (lo, glo, m, gm);
+                        break 'scan;
+                    }
+                    match approaching(&m, gm) {
+                        Some(true) => (lo, glo) = (m, gm),
+                        Some(false) => hi = m,
+                        None => break,
+                    }
+                }
+            }
             a = next;
             ga = gn;
+            a_approaching = next_approaching;
         }
         // Bisection on the bracket [a, b]; each midpoint is reached from the nearer converged
         // end, which is less than MAX_STEP away.
