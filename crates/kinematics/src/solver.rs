@@ -1235,6 +1235,12 @@ impl Corner {
     /// The robust path: march from the reference towards the root in 64 steps up to the end
     /// of the lower arm's range (or the first pose that does not assemble), take the first
     /// sign change and refine it by the Illinois method.
+    ///
+    /// A target just below a peak of the height is met twice, perhaps less than a step apart,
+    /// with no sign change between the samples. So the march also reads the height's slope at
+    /// each sample: where the height stops moving towards the target within a step, the
+    /// extremum is found by bisection on the slope's sign and, if it reaches the target, the
+    /// first crossing is bracketed before it.
     fn wheel_centre_bracketed(
         &self,
         g: &dyn Fn(f64) -> Result<(Pose, f64), PoseError>,
@@ -1248,7 +1254,12 @@ impl Corner {
         // did and march on in steps eight times smaller, so a crossing just before the
         // assembly limit is not missed.
         let mut h = end / STEPS as f64;
+        // Whether the height moves towards the target when the travel goes on towards `end`
+        // from `t` (`None` where the probe does not assemble).
+        let probe = 1e-4 * end.signum();
+        let approaching = |t: f64, r: f64| g(t + probe).ok().map(|(_, rp)| rp.abs() < r.abs());
         let (mut a, mut fa) = (0.0, r0);
+        let mut a_approaching = approaching(a, fa);
         let mut bracket = None;
         let mut blocked = None;
         while bracket.is_none() && blocked.is_none() {
@@ -1264,13 +1275,43 @@ impl Corner {
                     }
                     if r.signum() != fa.signum() {
                         bracket = Some((a, fa, t, r));
-                    } else if t == end {
+                        continue;
+                    }
+                    let t_approaching = approaching(t, r);
+                    if a_approaching == Some(true) && t_approaching == Some(false) {
+                        // An extremum of the height in (a, t): bisect on the slope's sign.
+                        let (mut lo, mut flo, mut hi) = (a, fa, t);
+                        for _ in 0..200 {
+                            let m = 0.5 * (lo + hi);
+                            if m == lo || m == hi {
+                                break;
+                            }
+                            let Ok((pose, rm)) = g(m) else { break };
+                            if rm.abs() <= TRAVEL_TOL {
+                                return Ok(pose);
+                            }
+                            if rm.signum() != fa.signum() {
+                                // The height approached the target all the way to `lo`.
+                                bracket = Some((lo, flo, m, rm));
+                                break;
+                            }
+                            match approaching(m, rm) {
+                                Some(true) => (lo, flo) = (m, rm),
+                                Some(false) => hi = m,
+                                None => break,
+                            }
+                        }
+                        if bracket.is_some() {
+                            continue;
+                        }
+                    }
+                    if t == end {
                         blocked = Some(PoseError::WheelCentreTravel {
                             travel: 0.0,
                             steer: 0.0,
                         });
                     } else {
-                        (a, fa) = (t, r);
+                        (a, fa, a_approaching) = (t, r, t_approaching);
                     }
                 }
                 Err(e) => {

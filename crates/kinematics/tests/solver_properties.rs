@@ -890,6 +890,56 @@ fn wheel_centre_travel_just_below_its_peak() {
     assert!(e <= AGREE_TOL, "{at} differs by {e:e} mm");
 }
 
+/// A reachable wheel-centre travel the library reported as unreachable: its march stepped
+/// over a narrow peak.
+///
+/// For this corner (VulpesR perturbed by a few mm) at steer −63.37 mm the wheel-centre height
+/// peaks ~0.065 mm above the requested 168.2284 mm, between LCA3 travels 161.82 mm and
+/// ~163.05 mm, and the lower arm's range ends at ~168.4 mm. The secant path does not converge
+/// on the rising side; the march, in 64 steps of ~2.6 mm over the range, saw only heights
+/// below the target and returned "the lower arm cannot lift the ball joint that far". Found by
+/// `reach_limits_agree` with `PROPTEST_CASES=60000`.
+///
+/// Regression test: the march now also reads the height's slope at each sample and looks for
+/// the extremum where the height stops approaching the target.
+#[test]
+fn wheel_centre_travel_below_a_narrow_peak() {
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    let d = [
+        [0.0, -6.230708865592448, 8.866055950633001],
+        [4.262105348442419, 6.615236823249757, 1.5641867277231765],
+        [0.0, -6.310726660164736, 9.459264285373065],
+        [0.0, -3.447487930993336, 6.723531535161877],
+        [0.0, 0.0, 5.315559372429559],
+        [3.073111255425394, 2.9860868520200663, -0.9489885785221974],
+        [0.0, -8.75587434338398, -1.4309109172701127],
+        [0.0, 4.861710990801932, 0.7553676323627078],
+        [-3.160266416605914, 6.65092768676569, 0.2965895452514192],
+        [0.0, 0.0, 0.0],
+    ];
+    let (hp, corner) = perturbed(&base, r, &d).unwrap();
+    let (travel, steer) = (168.2284491903818, -63.372241064188835);
+    let rack = corner.rack_outboard(steer);
+    let z0 = hp[Hardpoint::Wcn].z;
+    // Below the target at 161.5 and 163.5 mm of LCA3 travel, above it at 162.5 mm.
+    for (t, above) in [(161.5, false), (162.5, true), (163.5, false)] {
+        let q = newton_pose(&hp.to_arrays(), r, t, rack).unwrap();
+        assert_eq!(q[3][2] - z0 > travel, above, "LCA3 travel {t}");
+    }
+    let (_, t) = newton_pose_wheel_centre(&hp.to_arrays(), r, travel, rack).unwrap();
+    assert!((t - 161.8215).abs() < 1e-3, "{t}");
+    let p = corner
+        .solve(travel, steer, TravelAt::WheelCentre)
+        .expect("the travel is reachable");
+    assert!((p.lca3_travel - t).abs() < 1e-6, "{} vs {t}", p.lca3_travel);
+    assert!((p.wcn.z - z0 - travel).abs() <= GEOMETRY_TOL);
+    let at_lib = newton_pose(&hp.to_arrays(), r, p.lca3_travel, rack).unwrap();
+    let (e, at) = max_diff(&six(&p), &at_lib);
+    assert!(e <= AGREE_TOL, "{at} differs by {e:e} mm");
+}
+
 #[test]
 fn vulpes_known_answers() {
     let susp = vulpes();
