@@ -940,6 +940,55 @@ fn wheel_centre_travel_below_a_narrow_peak() {
     assert!(e <= AGREE_TOL, "{at} differs by {e:e} mm");
 }
 
+/// A pose past a gap where the corner does not assemble, which the test's own solver used to
+/// reach on the other tie-rod branch.
+///
+/// For this corner (VulpesR perturbed by a few mm) the straight path from the reference to
+/// LCA3 travel 132.12 mm and steer 69.94 mm leaves the tie rod's reach at steer ~64.6 mm
+/// (travel ~122.1 mm) and comes back into it at ~65.2 mm, short of the end. The closed form gives a pose at the end
+/// (where both branches exist; the library cannot know how a user got there); the Newton
+/// solver's 2 mm continuation steps jumped the gap and landed on the other branch, TR2 15 mm
+/// away, and `reach_limits_agree` failed on the difference. Found with
+/// `PROPTEST_CASES=60000`.
+///
+/// Regression test: a continuation step is now accepted only if two half steps reach the same
+/// solution, so the Newton solver stops at the gap.
+#[test]
+fn newton_continuation_does_not_jump_a_gap() {
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    let d = [
+        [-3.7356210481124332, 1.3205068806649178, -7.440391958989103],
+        [-7.709116207174132, 0.5883718958638999, 6.059988302254784],
+        [-0.7341304282043752, 3.0957296078790866, 4.951183283043194],
+        [3.8416936471807874, -5.590118388091246, -5.2299017479345755],
+        [-2.5887880368789378, 0.5208797169351247, 4.2198598571042805],
+        [4.674419131888874, 2.8650988032445452, 3.105214035550872],
+        [-8.64567591989563, 6.8992507238878815, 7.87215481231914],
+        [-1.5490504549371282, -9.524798253253936, -4.878879365438888],
+        [0.0, 0.0, 0.0],
+        [0.0, 0.0, 0.0],
+    ];
+    let (hp, corner) = perturbed(&base, r, &d).unwrap();
+    let (travel, steer) = (132.12098207259876, 69.94398984992226);
+    let rack = corner.rack_outboard(steer);
+    let (hp3, f) = (hp.to_arrays(), travel / steer);
+    // Along the straight path both solvers agree up to the gap; neither assembles in it.
+    for s in [10.0, 40.0, 62.0] {
+        let p = corner.solve(s * f, s, TravelAt::Lca3).unwrap();
+        let q = newton_pose(&hp3, r, s * f, corner.rack_outboard(s)).unwrap();
+        let (e, at) = max_diff(&six(&p), &q);
+        assert!(e <= AGREE_TOL, "{at} differs by {e:e} mm at steer {s}");
+    }
+    let gap = 64.9;
+    assert!(corner.solve(gap * f, gap, TravelAt::Lca3).is_err());
+    assert!(newton_pose(&hp3, r, gap * f, corner.rack_outboard(gap)).is_none());
+    // Past the gap the closed form assembles, the continuation does not.
+    assert!(corner.solve(travel, steer, TravelAt::Lca3).is_ok());
+    assert!(newton_pose(&hp3, r, travel, rack).is_none());
+}
+
 #[test]
 fn vulpes_known_answers() {
     let susp = vulpes();

@@ -12,7 +12,9 @@
 //!   9×9 elimination with partial pivoting, by continuation from the reference position in
 //!   steps of at most [`MAX_STEP`] mm (halved on failure), so the solution stays on the
 //!   assembly branch continuous with the reference. Each step converges to a residual below
-//!   [`RESIDUAL_TOL`] mm.
+//!   [`RESIDUAL_TOL`] mm, and is accepted only if two half steps reach the same solution: a
+//!   step must not jump over a gap where the corner does not assemble (past a fold, onto
+//!   the other branch).
 //! * **Upright.** WCN and SPN are carried as coordinates in the (non-orthogonal) basis
 //!   (UCA3 − TR2, LCA3 − TR2, their cross product) about the centroid of the joint triangle.
 //! * **Wheel-centre travel.** A scan in LCA3 travel brackets the requested wheel-centre
@@ -278,7 +280,10 @@ impl NewtonCorner {
             } else {
                 (from.t + s_next * dt, from.rack + s_next * dr)
             };
-            match self.newton(&cur.x, tt, rr) {
+            match self
+                .newton(&cur.x, tt, rr)
+                .filter(|x| self.continuous(&cur, x, tt, rr))
+            {
                 Some(x) => {
                     cur = State { t: tt, rack: rr, x };
                     s = s_next;
@@ -293,6 +298,16 @@ impl NewtonCorner {
             }
         }
         Some(cur)
+    }
+
+    /// Whether the step from `from` to `x` (at travel `t`, rack `rack`) is also reached in two
+    /// half steps: otherwise it jumped over a gap where the corner does not assemble, or to
+    /// another root.
+    fn continuous(&self, from: &State, x: &[f64; 9], t: f64, rack: f64) -> bool {
+        let (tm, rm) = (0.5 * (from.t + t), 0.5 * (from.rack + rack));
+        self.newton(&from.x, tm, rm)
+            .and_then(|xm| self.newton(&xm, t, rack))
+            .is_some_and(|x2| x2.iter().zip(x).all(|(a, b)| (a - b).abs() <= 1e-6))
     }
 
     /// The state at LCA3 travel `t` and rack `rack`, by continuation from the reference.
@@ -341,10 +356,12 @@ impl NewtonCorner {
         }
         let dir = if -g0 / ratio > 0.0 { 1.0 } else { -1.0 };
         // Whether the height moves towards the target when the travel goes on in `dir` from
-        // `s` (`None` at the end of the branch).
-        let approaching = |s: &State, gs: f64| {
-            self.track(s, s.t + dir * SLOPE_PROBE, rack)
-                .map(|p| g(&p).abs() < gs.abs())
+        // `s`: probed ahead, or behind at the end of the branch (`None` if neither assembles).
+        let approaching = |s: &State, gs: f64| match self.track(s, s.t + dir * SLOPE_PROBE, rack) {
+            Some(p) => Some(g(&p).abs() < gs.abs()),
+            None => self
+                .track(s, s.t - dir * SLOPE_PROBE, rack)
+                .map(|p| g(&p).abs() > gs.abs()),
         };
         let (mut a, mut ga) = (base, g0);
         let mut a_approaching = approaching(&a, ga);
