@@ -1255,9 +1255,13 @@ impl Corner {
         // assembly limit is not missed.
         let mut h = end / STEPS as f64;
         // Whether the height moves towards the target when the travel goes on towards `end`
-        // from `t` (`None` where the probe does not assemble).
+        // from `t`: probed ahead, or behind where the corner does not assemble ahead (at the
+        // end of the arm's range); `None` where neither probe assembles.
         let probe = 1e-4 * end.signum();
-        let approaching = |t: f64, r: f64| g(t + probe).ok().map(|(_, rp)| rp.abs() < r.abs());
+        let approaching = |t: f64, r: f64| match g(t + probe) {
+            Ok((_, ahead)) => Some(ahead.abs() < r.abs()),
+            Err(_) => g(t - probe).ok().map(|(_, behind)| behind.abs() > r.abs()),
+        };
         let (mut a, mut fa) = (0.0, r0);
         let mut a_approaching = approaching(a, fa);
         let mut bracket = None;

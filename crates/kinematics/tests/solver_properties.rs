@@ -940,6 +940,51 @@ fn wheel_centre_travel_below_a_narrow_peak() {
     assert!(e <= AGREE_TOL, "{at} differs by {e:e} mm");
 }
 
+/// The same as [`wheel_centre_travel_below_a_narrow_peak`] with the peak at the very end of
+/// the lower arm's range, where the slope cannot be probed ahead.
+///
+/// For this corner (VulpesR perturbed by a few mm, no steer) the wheel-centre height rises
+/// to ~0.25 mm above the requested 169.0589 mm near LCA3 travel 160.5 mm and falls below it
+/// again before the range ends (~161 mm): the march's last sample, at the end, was below the
+/// target, and its slope probe ahead did not assemble. Found by `reach_limits_agree` with
+/// `PROPTEST_CASES=60000`. The slope is now probed behind where it cannot be probed ahead.
+#[test]
+fn wheel_centre_travel_below_a_peak_at_the_end_of_the_range() {
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    let d = [
+        [-6.10392061748328, 8.96827675160834, -9.84586597223346],
+        [0.0, 0.0, 9.218315115442827],
+        [0.0, -8.474668157682759, 2.8022752745478536],
+        [0.0, -7.83611471332867, 7.315415954449009],
+        [0.0, -1.4934949093605712, 2.535606696846459],
+        [0.0, 2.681259335765042, -9.232364233985534],
+        [0.0, 0.0, 0.0],
+        [0.0, 9.560764746183002, 0.0],
+        [0.0, 9.064320435749226, 0.0],
+        [0.0, 0.0, 0.0],
+    ];
+    let (hp, corner) = perturbed(&base, r, &d).unwrap();
+    let travel = 169.05892245684038;
+    let z0 = hp[Hardpoint::Wcn].z;
+    for (t, above) in [(160.0, false), (160.5, true), (161.0, false)] {
+        let q = newton_pose(&hp.to_arrays(), r, t, 0.0).unwrap();
+        assert_eq!(q[3][2] - z0 > travel, above, "LCA3 travel {t}");
+    }
+    assert!(corner.solve(161.5, 0.0, TravelAt::Lca3).is_err());
+    let (_, t) = newton_pose_wheel_centre(&hp.to_arrays(), r, travel, 0.0).unwrap();
+    assert!((t - 160.1458).abs() < 1e-3, "{t}");
+    let p = corner
+        .solve(travel, 0.0, TravelAt::WheelCentre)
+        .expect("the travel is reachable");
+    assert!((p.lca3_travel - t).abs() < 1e-6, "{} vs {t}", p.lca3_travel);
+    assert!((p.wcn.z - z0 - travel).abs() <= GEOMETRY_TOL);
+    let at_lib = newton_pose(&hp.to_arrays(), r, p.lca3_travel, 0.0).unwrap();
+    let (e, at) = max_diff(&six(&p), &at_lib);
+    assert!(e <= AGREE_TOL, "{at} differs by {e:e} mm");
+}
+
 /// A pose past a gap where the corner does not assemble, which the test's own solver used to
 /// reach on the other tie-rod branch.
 ///
