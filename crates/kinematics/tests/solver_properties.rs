@@ -837,6 +837,47 @@ fn wheel_centre_travel_near_its_peak() {
     assert!((p.lca3_travel - t).abs() < 1e-6);
 }
 
+/// Checks a wheel-centre travel `travel` at `steer` that the corner `d` (VulpesR perturbed)
+/// meets just below a peak of the wheel-centre height: the Newton solver's heights at the
+/// LCA3 travels of `samples` lie above the target or not as given (the peak between them),
+/// both solvers find the first crossing, near LCA3 travel `first` (to 1e-3 mm), at the
+/// requested height, and the Newton solver's LCA3 solve confirms the library's pose. Returns
+/// the corner for further checks.
+fn assert_first_crossing_below_a_peak(
+    d: &[[f64; 3]; 10],
+    travel: f64,
+    steer: f64,
+    samples: [(f64, bool); 3],
+    first: f64,
+) -> Corner {
+    let susp = vulpes();
+    let base = susp.corner_hardpoints().unwrap();
+    let r = susp.wheel.radius;
+    let (hp, corner) = perturbed(&base, r, d).unwrap();
+    let (hp3, rack, z0) = (
+        hp.to_arrays(),
+        corner.rack_outboard(steer),
+        hp[Hardpoint::Wcn].z,
+    );
+    for (t, above) in samples {
+        let q = newton_pose(&hp3, r, t, rack).unwrap();
+        assert_eq!(q[3][2] - z0 > travel, above, "LCA3 travel {t}");
+    }
+    let (q, t) = newton_pose_wheel_centre(&hp3, r, travel, rack)
+        .expect("the Newton solver finds the crossing below the peak");
+    assert!((t - first).abs() < 1e-3, "{t}");
+    assert!((q[3][2] - z0 - travel).abs() <= GEOMETRY_TOL);
+    let p = corner
+        .solve(travel, steer, TravelAt::WheelCentre)
+        .expect("the travel is reachable");
+    assert!((p.lca3_travel - t).abs() < 1e-6, "{} vs {t}", p.lca3_travel);
+    assert!((p.wcn.z - z0 - travel).abs() <= GEOMETRY_TOL);
+    let at_lib = newton_pose(&hp3, r, p.lca3_travel, rack).unwrap();
+    let (e, at) = max_diff(&six(&p), &at_lib);
+    assert!(e <= AGREE_TOL, "{at} differs by {e:e} mm");
+    corner
+}
+
 /// A wheel-centre travel just below the peak of the wheel centre's rise, which the test's
 /// own solver used to miss.
 ///
@@ -853,9 +894,6 @@ fn wheel_centre_travel_near_its_peak() {
 /// and the Newton solver's LCA3 solve confirms the library's pose.
 #[test]
 fn wheel_centre_travel_just_below_its_peak() {
-    let susp = vulpes();
-    let base = susp.corner_hardpoints().unwrap();
-    let r = susp.wheel.radius;
     let d = [
         [-4.6268322026776465, -2.4752976857893274, 8.315285189006802],
         [-5.02194922633388, 8.625072926696934, 5.120608583884671],
@@ -868,26 +906,15 @@ fn wheel_centre_travel_just_below_its_peak() {
         [5.888379496092425, -6.126926687236174, -6.826749161215541],
         [0.0, 0.0, 0.0],
     ];
-    let (hp, corner) = perturbed(&base, r, &d).unwrap();
-    let (travel, steer) = (165.27412031341152, -50.56480013469908);
-    let rack = corner.rack_outboard(steer);
-    let z0 = hp[Hardpoint::Wcn].z;
     // The height at 172 and 174 mm of LCA3 travel is below the target, and above it at 173.
-    for (t, above) in [(172.0, false), (173.0, true), (174.0, false)] {
-        let q = newton_pose(&hp.to_arrays(), r, t, rack).unwrap();
-        assert_eq!(q[3][2] - z0 > travel, above, "LCA3 travel {t}");
-    }
-    let (q, t) = newton_pose_wheel_centre(&hp.to_arrays(), r, travel, rack)
-        .expect("the Newton solver finds the crossing below the peak");
-    assert!((t - 172.8712).abs() < 1e-3, "{t}");
-    assert!((q[3][2] - z0 - travel).abs() <= 1e-9);
-    let p = corner
-        .solve(travel, steer, TravelAt::WheelCentre)
-        .expect("the travel is reachable");
-    assert!((p.lca3_travel - t).abs() < 1e-6, "{} vs {t}", p.lca3_travel);
-    let at_lib = newton_pose(&hp.to_arrays(), r, p.lca3_travel, rack).unwrap();
-    let (e, at) = max_diff(&six(&p), &at_lib);
-    assert!(e <= AGREE_TOL, "{at} differs by {e:e} mm");
+    let samples = [(172.0, false), (173.0, true), (174.0, false)];
+    assert_first_crossing_below_a_peak(
+        &d,
+        165.27412031341152,
+        -50.56480013469908,
+        samples,
+        172.8712,
+    );
 }
 
 /// A reachable wheel-centre travel the library reported as unreachable: its march stepped
@@ -904,9 +931,6 @@ fn wheel_centre_travel_just_below_its_peak() {
 /// the extremum where the height stops approaching the target.
 #[test]
 fn wheel_centre_travel_below_a_narrow_peak() {
-    let susp = vulpes();
-    let base = susp.corner_hardpoints().unwrap();
-    let r = susp.wheel.radius;
     let d = [
         [0.0, -6.230708865592448, 8.866055950633001],
         [4.262105348442419, 6.615236823249757, 1.5641867277231765],
@@ -919,25 +943,15 @@ fn wheel_centre_travel_below_a_narrow_peak() {
         [-3.160266416605914, 6.65092768676569, 0.2965895452514192],
         [0.0, 0.0, 0.0],
     ];
-    let (hp, corner) = perturbed(&base, r, &d).unwrap();
-    let (travel, steer) = (168.2284491903818, -63.372241064188835);
-    let rack = corner.rack_outboard(steer);
-    let z0 = hp[Hardpoint::Wcn].z;
     // Below the target at 161.5 and 163.5 mm of LCA3 travel, above it at 162.5 mm.
-    for (t, above) in [(161.5, false), (162.5, true), (163.5, false)] {
-        let q = newton_pose(&hp.to_arrays(), r, t, rack).unwrap();
-        assert_eq!(q[3][2] - z0 > travel, above, "LCA3 travel {t}");
-    }
-    let (_, t) = newton_pose_wheel_centre(&hp.to_arrays(), r, travel, rack).unwrap();
-    assert!((t - 161.8215).abs() < 1e-3, "{t}");
-    let p = corner
-        .solve(travel, steer, TravelAt::WheelCentre)
-        .expect("the travel is reachable");
-    assert!((p.lca3_travel - t).abs() < 1e-6, "{} vs {t}", p.lca3_travel);
-    assert!((p.wcn.z - z0 - travel).abs() <= GEOMETRY_TOL);
-    let at_lib = newton_pose(&hp.to_arrays(), r, p.lca3_travel, rack).unwrap();
-    let (e, at) = max_diff(&six(&p), &at_lib);
-    assert!(e <= AGREE_TOL, "{at} differs by {e:e} mm");
+    let samples = [(161.5, false), (162.5, true), (163.5, false)];
+    assert_first_crossing_below_a_peak(
+        &d,
+        168.2284491903818,
+        -63.372241064188835,
+        samples,
+        161.8215,
+    );
 }
 
 /// The same as [`wheel_centre_travel_below_a_narrow_peak`] with the peak at the very end of
@@ -950,9 +964,6 @@ fn wheel_centre_travel_below_a_narrow_peak() {
 /// `PROPTEST_CASES=60000`. The slope is now probed behind where it cannot be probed ahead.
 #[test]
 fn wheel_centre_travel_below_a_peak_at_the_end_of_the_range() {
-    let susp = vulpes();
-    let base = susp.corner_hardpoints().unwrap();
-    let r = susp.wheel.radius;
     let d = [
         [-6.10392061748328, 8.96827675160834, -9.84586597223346],
         [0.0, 0.0, 9.218315115442827],
@@ -965,24 +976,10 @@ fn wheel_centre_travel_below_a_peak_at_the_end_of_the_range() {
         [0.0, 9.064320435749226, 0.0],
         [0.0, 0.0, 0.0],
     ];
-    let (hp, corner) = perturbed(&base, r, &d).unwrap();
-    let travel = 169.05892245684038;
-    let z0 = hp[Hardpoint::Wcn].z;
-    for (t, above) in [(160.0, false), (160.5, true), (161.0, false)] {
-        let q = newton_pose(&hp.to_arrays(), r, t, 0.0).unwrap();
-        assert_eq!(q[3][2] - z0 > travel, above, "LCA3 travel {t}");
-    }
+    let samples = [(160.0, false), (160.5, true), (161.0, false)];
+    let corner = assert_first_crossing_below_a_peak(&d, 169.05892245684038, 0.0, samples, 160.1458);
+    // The lower arm's range ends before 161.5 mm.
     assert!(corner.solve(161.5, 0.0, TravelAt::Lca3).is_err());
-    let (_, t) = newton_pose_wheel_centre(&hp.to_arrays(), r, travel, 0.0).unwrap();
-    assert!((t - 160.1458).abs() < 1e-3, "{t}");
-    let p = corner
-        .solve(travel, 0.0, TravelAt::WheelCentre)
-        .expect("the travel is reachable");
-    assert!((p.lca3_travel - t).abs() < 1e-6, "{} vs {t}", p.lca3_travel);
-    assert!((p.wcn.z - z0 - travel).abs() <= GEOMETRY_TOL);
-    let at_lib = newton_pose(&hp.to_arrays(), r, p.lca3_travel, 0.0).unwrap();
-    let (e, at) = max_diff(&six(&p), &at_lib);
-    assert!(e <= AGREE_TOL, "{at} differs by {e:e} mm");
 }
 
 /// A pose past a gap where the corner does not assemble, which the test's own solver used to
@@ -990,8 +987,9 @@ fn wheel_centre_travel_below_a_peak_at_the_end_of_the_range() {
 ///
 /// For this corner (VulpesR perturbed by a few mm) the straight path from the reference to
 /// LCA3 travel 132.12 mm and steer 69.94 mm leaves the tie rod's reach at steer ~64.6 mm
-/// (travel ~122.1 mm) and comes back into it at ~65.2 mm, short of the end. The closed form gives a pose at the end
-/// (where both branches exist; the library cannot know how a user got there); the Newton
+/// (travel ~122.1 mm) and comes back into it at ~65.2 mm, short of the end. The closed form
+/// gives a pose at the end (where both branches exist; the library cannot know how a user got
+/// there); the Newton
 /// solver's 2 mm continuation steps jumped the gap and landed on the other branch, TR2 15 mm
 /// away, and `reach_limits_agree` failed on the difference. Found with
 /// `PROPTEST_CASES=60000`.
