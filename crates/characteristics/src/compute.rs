@@ -43,7 +43,9 @@ pub struct Characteristics {
     /// both contact patches, each side's instant centre is where its lower and upper arm planes
     /// cut that plane (parallel arms: the IC is at infinity, and the CP–IC line is parallel to
     /// the arms); the CP–IC lines of both sides meet at the roll centre. Signed distance from
-    /// the ground line, positive above. `None` when the two CP–IC lines are parallel.
+    /// the ground line through both contact patches, positive above, in both modes (in bump
+    /// mode too, where the other angles are body-referenced). `None` when the two CP–IC lines
+    /// are parallel.
     pub roll_centre_height: Option<f64>,
     /// Lateral position of the roll centre (mm) from the vehicle centreline, positive towards
     /// the modelled corner. `None` as for the height.
@@ -957,14 +959,20 @@ impl Shared {
         };
         let cpo = V3::new(ocp.x, -ocp.y, ocp.z);
 
-        // Ground frame: x_g = x, z_g = n = (0, ny, nz), y_g = n × x = (0, nz, −ny).
+        // The normal of the ground line through both contact patches in the front view:
+        // n ∝ (0, −d_z, d_y), d = CP − CP_other. The roll centre's height is measured from
+        // this line in every mode (thesis §2.2.4); under a rack displacement the two contact
+        // patches are at different heights even in bump mode.
+        #[inline(always)]
+        fn ground_normal<T: Lane>(cp: &V3<T>, cpo: &V3<T>) -> (T, T) {
+            let (dy, dz) = (cp.y - cpo.y, cp.z - cpo.z);
+            let inv = T::splat(1.0) / (dz * dz + dy * dy).sqrt();
+            (-dz * inv, dy * inv)
+        }
+        // Ground frame of the angles: x_g = x, z_g = n = (0, ny, nz), y_g = n × x = (0, nz, −ny):
+        // the ground line in roll mode, the body horizontal in bump mode.
         let (ny, nz) = match mode {
-            Mode::Roll => {
-                // n ∝ (0, −d_z, d_y), d = CP − CP_other.
-                let (dy, dz) = (cp.y - cpo.y, cp.z - cpo.z);
-                let inv = c(1.0) / (dz * dz + dy * dy).sqrt();
-                (-dz * inv, dy * inv)
-            }
+            Mode::Roll => ground_normal(&cp, &cpo),
             Mode::Bump => (c(0.0), c(1.0)),
         };
         // v·n and v·y_g of a vector v (functions, not closures, here and below: a closure
@@ -1097,7 +1105,11 @@ impl Shared {
             (p.x - cp.y) * ny + (p.y - cp.z) * nz
         }
         let (rc_height, fv_length, fv_height) = if g.has(Groups::FRONT) {
-            (height(&rc, &cp, n), cp.y - fv.x, height(&fv, &cp, n))
+            let n_rc = match mode {
+                Mode::Roll => n,
+                Mode::Bump => ground_normal(&cp, &cpo),
+            };
+            (height(&rc, &cp, n_rc), cp.y - fv.x, height(&fv, &cp, n))
         } else {
             (zero, zero, zero)
         };

@@ -27,6 +27,13 @@
 //! (the opposite wheel being the mirror image at the opposite travel); in [`Mode::Bump`](hardpoint_kinematics::Mode::Bump) it is
 //! the body-horizontal plane through the contact patch.
 //!
+//! In bump mode the characteristics are therefore body-referenced by definition — camber,
+//! toe, caster, kingpin, trail, scrub radius, kingpin offset and the front-view swing arm's
+//! height — also under a rack displacement, when the two contact patches are no longer at the
+//! same height. The roll centre is not: its height is always measured from the ground line
+//! through both contact patches (thesis §2.2.4; Milliken), so at travel 0 both modes give the
+//! same roll centre with any rack displacement.
+//!
 //! Signs follow SAE J670 / Milliken. Where the FS-BMK thesis prints another sign, the
 //! characteristic's documentation says so. See [`Characteristics`] for each definition.
 
