@@ -11,6 +11,7 @@
 //! * [`jobs`] — background work off the UI thread (the camber grid, the optimiser).
 //! * [`optimise`] — the Optimise view: problem tables, background multi-start, results.
 //! * [`app`] — the application and its layout; [`screenshot`] renders it headless.
+//! * [`args`] — the command line of `hardpoint-gui`.
 //!
 //! The UI is drawn by [`HardpointApp::show`] into any [`eframe::egui::Ui`], so the same
 //! code runs in the window and in egui_kittest's harness (tests, `--screenshot`).
@@ -18,6 +19,7 @@
 
 pub mod analysis;
 pub mod app;
+pub mod args;
 pub mod document;
 mod editor;
 pub mod files;

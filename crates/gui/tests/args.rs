@@ -1,0 +1,189 @@
+//! The command line of `hardpoint-gui`: `--name value` and `--name=value` alike, as in the
+//! `hardpoint` CLI; usage errors name the argument and exit with 2; help and version exit 0.
+
+use clap::Parser;
+use clap::error::ErrorKind;
+use hardpoint_gui::View;
+use hardpoint_gui::args::{Args, Size};
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn parse(args: &[&str]) -> Result<Args, clap::Error> {
+    Args::try_parse_from(std::iter::once("hardpoint-gui").chain(args.iter().copied()))
+}
+
+#[test]
+fn equals_and_space_forms_give_the_same_arguments() {
+    let expected = Args {
+        file: Some(PathBuf::from("car.toml")),
+        screenshot: Some(PathBuf::from("OUT.png")),
+        view: View::Curves,
+        size: Size {
+            width: 1600,
+            height: 1000,
+        },
+        optimise: Some(4.0),
+    };
+    let equals = parse(&[
+        "--size=1600x1000",
+        "--screenshot=OUT.png",
+        "--view=curves",
+        "--optimise=4",
+        "car.toml",
+    ])
+    .unwrap();
+    let spaced = parse(&[
+        "car.toml",
+        "--size",
+        "1600x1000",
+        "--screenshot",
+        "OUT.png",
+        "--view",
+        "curves",
+        "--optimise",
+        "4",
+    ])
+    .unwrap();
+    assert_eq!(equals, expected);
+    assert_eq!(spaced, expected);
+}
+
+#[test]
+fn defaults_without_arguments() {
+    let a = parse(&[]).unwrap();
+    assert_eq!(a.file, None);
+    assert_eq!(a.screenshot, None);
+    assert_eq!(a.view, View::Analysis);
+    assert_eq!(a.size.points(), [1600.0, 1000.0]);
+    assert_eq!(a.optimise, None);
+}
+
+#[test]
+fn views_and_sizes_in_the_accepted_spellings() {
+    for (s, v) in [
+        ("analysis", View::Analysis),
+        ("Curves", View::Curves),
+        ("optimise", View::Optimise),
+        ("optimize", View::Optimise),
+    ] {
+        assert_eq!(parse(&["--view", s]).unwrap().view, v, "{s}");
+    }
+    for s in ["800x600", "800X600", "800×600", " 800 x 600 "] {
+        let size = parse(&["--size", s]).unwrap().size;
+        assert_eq!((size.width, size.height), (800, 600), "{s}");
+    }
+    assert_eq!(parse(&["--optimise=0.5"]).unwrap().optimise, Some(0.5));
+}
+
+#[test]
+fn bad_values_are_refused_with_a_message_naming_the_argument() {
+    for (args, says) in [
+        (
+            &["--size=10x10"][..],
+            "width and height must be 200 to 8192 pixels",
+        ),
+        (&["--size", "1600"], "expected WIDTHxHEIGHT"),
+        (
+            &["--size=wide x 9"],
+            "`wide` is not a whole number of pixels",
+        ),
+        (&["--view=nowhere"], "expected analysis, curves or optimise"),
+        (&["--optimise=0"], "must be 0.1 to 3600 seconds"),
+        (&["--optimise=-3"], "must be 0.1 to 3600 seconds"),
+        (&["--optimise=0.01"], "must be 0.1 to 3600 seconds"),
+        (&["--optimise=1e9"], "must be 0.1 to 3600 seconds"),
+        (&["--optimise=inf"], "must be 0.1 to 3600 seconds"),
+        (&["--optimise", "NaN"], "must be 0.1 to 3600 seconds"),
+        (&["--optimise=soon"], "not a number of seconds"),
+    ] {
+        let e = parse(args).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::ValueValidation, "{args:?}: {e}");
+        let text = e.to_string();
+        let name = args[0].split('=').next().unwrap();
+        assert!(
+            text.contains(says) && text.contains(name),
+            "{args:?}: {text}"
+        );
+    }
+}
+
+#[test]
+fn unknown_options_missing_values_and_a_second_file_are_usage_errors() {
+    for (args, kind) in [
+        (&["--colour=red"][..], ErrorKind::UnknownArgument),
+        (&["--view"], ErrorKind::InvalidValue),
+        (&["a.toml", "b.toml"], ErrorKind::UnknownArgument),
+    ] {
+        let e = parse(args).unwrap_err();
+        assert_eq!(e.kind(), kind, "{args:?}: {e}");
+        assert!(e.use_stderr(), "{args:?}");
+    }
+    for (args, kind) in [
+        (&["--help"][..], ErrorKind::DisplayHelp),
+        (&["-h"], ErrorKind::DisplayHelp),
+        (&["--version"], ErrorKind::DisplayVersion),
+    ] {
+        let e = parse(args).unwrap_err();
+        assert_eq!(e.kind(), kind, "{args:?}");
+        assert!(!e.use_stderr(), "{args:?}");
+    }
+}
+
+fn gui(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hardpoint-gui"))
+        .args(args)
+        .output()
+        .expect("run hardpoint-gui")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8_lossy(b).into_owned()
+}
+
+/// The binary: none of these needs a display or a graphics adapter.
+#[test]
+fn the_binary_exits_0_for_help_and_2_for_usage_errors_in_either_form() {
+    for args in [&["--help"][..], &["--version"]] {
+        let o = gui(args);
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {}", text(&o.stderr));
+        assert!(!o.stdout.is_empty(), "{args:?} printed nothing");
+    }
+    let help = text(&gui(&["--help"]).stdout);
+    for option in ["--screenshot", "--view", "--size", "--optimise", "[FILE]"] {
+        assert!(help.contains(option), "{option} missing from\n{help}");
+    }
+    for (args, says) in [
+        (
+            &["--size=10x10"][..],
+            "width and height must be 200 to 8192 pixels",
+        ),
+        (
+            &["--size", "10x10"],
+            "width and height must be 200 to 8192 pixels",
+        ),
+        (&["--view=nowhere"], "expected analysis, curves or optimise"),
+        (&["--optimise=0"], "must be 0.1 to 3600 seconds"),
+        (&["--frobnicate"], "--frobnicate"),
+    ] {
+        let o = gui(args);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(says), "{args:?}: {err}");
+    }
+    // A file that does not exist, headless, with `=` forms: the file's error, exit 2.
+    let missing = std::env::temp_dir().join("hardpoint-gui-args-test-missing.toml");
+    let out = std::env::temp_dir().join("hardpoint-gui-args-test.png");
+    let o = gui(&[
+        missing.to_str().unwrap(),
+        &format!("--screenshot={}", out.display()),
+        "--view=curves",
+        "--size=640x480",
+    ]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("hardpoint-gui-args-test-missing.toml"),
+        "{err}"
+    );
+    assert!(!out.exists(), "{} was written", out.display());
+}
