@@ -1,14 +1,14 @@
 //! Inputs found by the `pose_solver` fuzz target (`fuzz/`), kept as regression tests.
 //!
 //! `Corner::new` accepts these corners (they assemble), but at their reference the
-//! characteristics are not finite. Suspension files reject such geometries since the
+//! characteristics were not finite. Suspension files reject such geometries since the
 //! fuzzing (spin axis over 60° from lateral, kingpin over 60° from vertical: see
 //! `crates/kinematics/tests/fuzz_regressions.rs`); the fixes in the formulas are described on
-//! each test, which is ignored until they land:
-//! `cargo test -p hardpoint-characteristics --test fuzz_regressions -- --ignored`.
+//! each test. Each test states the outcome of every position it solves: a position whose
+//! characteristics are all finite, or the error that names the undefined one.
 
 use hardpoint_characteristics::{Analyzer, Params};
-use hardpoint_kinematics::{Axle, Corner, Hardpoints, Mode, Side, TravelAt, Vehicle};
+use hardpoint_kinematics::{Axle, Corner, Hardpoints, Mode, PoseError, Side, TravelAt, Vehicle};
 
 fn vehicle() -> Vehicle {
     Vehicle {
@@ -21,11 +21,10 @@ fn vehicle() -> Vehicle {
     }
 }
 
-/// Panics naming every characteristic that is `Some` but not finite.
-fn assert_finite(a: &Analyzer, travel: f64, mode: Mode, at: TravelAt) {
-    let Ok(p) = a.position(travel, 0.0, mode, at) else {
-        return;
-    };
+/// The position at `travel` (rack centred): its error, or, when it solves, a panic naming
+/// every characteristic that is `Some` but not finite.
+fn finite_or_error(a: &Analyzer, travel: f64, mode: Mode, at: TravelAt) -> Result<(), PoseError> {
+    let p = a.position(travel, 0.0, mode, at)?;
     let bad: Vec<String> = p
         .characteristics
         .iter()
@@ -35,6 +34,7 @@ fn assert_finite(a: &Analyzer, travel: f64, mode: Mode, at: TravelAt) {
         })
         .collect();
     assert!(bad.is_empty(), "travel {travel}, {mode}, {at}: {bad:?}");
+    Ok(())
 }
 
 /// A wheel lying flat: SPN 1.34 km below WCN (VulpesR with offsets), so the spin axis is
@@ -88,8 +88,10 @@ fn flat_wheel_has_finite_camber() {
     );
     for t in [0.0, 0.6227112994474523, -0.6227112994474523] {
         for at in [TravelAt::Lca3, TravelAt::WheelCentre] {
-            assert_finite(&a, t, Mode::Roll, at);
-            assert_finite(&a, t, Mode::Bump, at);
+            for mode in [Mode::Roll, Mode::Bump] {
+                let r = finite_or_error(&a, t, mode, at);
+                assert_eq!(r, Ok(()), "travel {t}, {mode}, {at}");
+            }
         }
     }
 }
@@ -157,5 +159,12 @@ fn horizontal_kingpin_has_finite_or_undefined_trail() {
             vehicle: vehicle(),
         },
     );
-    assert_finite(&a, 0.0, Mode::Roll, TravelAt::Lca3);
+    assert_eq!(
+        finite_or_error(&a, 0.0, Mode::Roll, TravelAt::Lca3),
+        Err(PoseError::Undefined {
+            characteristic: "caster_trail",
+            travel: 0.0,
+            steer: 0.0
+        })
+    );
 }

@@ -1,8 +1,6 @@
 //! Inputs found by the fuzz targets in `fuzz/` (cargo-fuzz), kept as regression tests.
 //!
-//! Each test names the target and what went wrong. Tests marked `#[ignore]` reproduce a
-//! finding whose fix belongs in the solver's formulas (see the reason); run them with
-//! `cargo test -p hardpoint-kinematics --test fuzz_regressions -- --ignored`.
+//! Each test names the target and what went wrong, and states the outcome the fix gives.
 
 use hardpoint_kinematics::{Corner, Hardpoints, Side, Suspension, TravelAt};
 
@@ -118,13 +116,14 @@ fn near_vertical_spin_axis_gives_a_finite_contact_patch() {
     )
     .expect("the corner assembles");
     for steer in [-2.6922502071341245e-199, 1e-3] {
-        if let Ok(pose) = corner.solve(0.0, steer, TravelAt::Lca3) {
-            let cp = pose.cp;
-            assert!(
-                cp.x.is_finite() && cp.y.is_finite() && cp.z.is_finite(),
-                "steer {steer}: {cp:?}"
-            );
-        }
+        let cp = corner
+            .solve(0.0, steer, TravelAt::Lca3)
+            .expect("the pose assembles")
+            .cp;
+        assert!(
+            cp.x.is_finite() && cp.y.is_finite() && cp.z.is_finite(),
+            "steer {steer}: {cp:?}"
+        );
     }
 }
 
@@ -236,20 +235,13 @@ fn spin_axis_vertical_to_rounding_is_a_geometry_error() {
             8.043060020243092e-5,
         ],
     ];
-    match Corner::new(
+    let e = Corner::new(
         &Hardpoints::from_arrays(p),
         Side::Right,
         0.00047679227941141775,
-    ) {
-        Err(e) => assert!(e.to_string().contains("spin axis is vertical"), "{e}"),
-        Ok(c) => {
-            let cp = c.reference_pose().cp;
-            assert!(
-                cp.x.is_finite() && cp.y.is_finite() && cp.z.is_finite(),
-                "{cp:?}"
-            );
-        }
-    }
+    )
+    .expect_err("a geometry error");
+    assert!(e.to_string().contains("spin axis is vertical"), "{e}");
 }
 
 /// `Corner::new` tests every coordinate against ±`MAX_LENGTH` with one test of the sum of the

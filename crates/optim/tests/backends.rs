@@ -236,11 +236,24 @@ fn suspension_bounds_are_never_left() {
                 );
             }
         }
-        // Fixed coordinates never move: the design's WCN is the file's.
-        let hp = sp.hardpoints(&out.runs[0].result.x);
-        assert_eq!(hp, sp.hardpoints(&out.runs[0].result.x));
-        assert_eq!(hp.0[8], sp.problem().suspension.hardpoints.0[8]);
-        assert_eq!(hp.0[0].x, sp.problem().suspension.hardpoints.0[0].x);
+        // The design's hardpoints carry the run's value in each free coordinate and the
+        // file's value in every other one (the WCN is never free in the wide problem).
+        let x = &out.runs[0].result.x;
+        let hp = sp.hardpoints(x);
+        let file = sp.problem().suspension.hardpoints;
+        let vars = &sp.problem().variables;
+        for (h, p) in file.iter() {
+            for axis in 0..3 {
+                let free = vars.iter().position(|v| v.hardpoint == h && v.axis == axis);
+                let want = free.map_or(p[axis], |i| x[i]);
+                assert_eq!(hp[h][axis], want, "{name}: {h:?} axis {axis}");
+            }
+        }
+        assert_eq!(hp.0[8], file.0[8]);
+        assert!(
+            x.iter().zip(sp.start_point()).any(|(a, b)| *a != b),
+            "{name}: never moved"
+        );
     }
 }
 
