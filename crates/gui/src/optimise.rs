@@ -15,8 +15,8 @@ use hardpoint_characteristics::Characteristic;
 use hardpoint_characteristics::curves::{Curve, Key};
 use hardpoint_kinematics::{Hardpoint, Suspension};
 use hardpoint_optim::{
-    Evaluation, MultiStart, Outcome, Problem, Registry, SuspensionProblem, Term, Variable, bell,
-    multistart, report,
+    Evaluation, MultiStart, Outcome, Problem, ProblemSpec, Registry, SuspensionProblem, Term,
+    Variable, bell, multistart, report,
 };
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -194,65 +194,17 @@ impl OptimiseState {
     }
 }
 
-/// Parses a problem text naming `suspension = "suspension.toml"` with `susp` (the current
-/// document) as its suspension: it is written to a private temporary folder so the library's
-/// parser and validation run unchanged.
+/// Parses a problem text with `susp` (the current document) as its suspension, whatever
+/// suspension file the text names.
 pub fn problem_with_suspension(
     text: &str,
     file: &str,
     name: &str,
     susp: &Suspension,
 ) -> Result<Problem, String> {
-    let dir = std::env::temp_dir().join(format!("hardpoint-gui-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let spath = dir.join("suspension.toml");
-    hardpoint_kinematics::write_atomic(&spath, susp.to_toml_string().as_bytes())
-        .map_err(|e| format!("cannot write {}: {e}", spath.display()))?;
-    let mut p = Problem::from_toml_str(text, file, &dir, name).map_err(|e| e.to_string())?;
-    p.suspension = susp.clone();
-    Ok(p)
-}
-
-/// Why the problem cannot run, one message per problem found.
-pub fn validate(p: &Problem) -> Vec<String> {
-    let mut out = vec![];
-    if p.variables.is_empty() {
-        out.push("no free coordinate: tick 'free' for at least one".into());
-    }
-    for v in &p.variables {
-        if v.lower > v.upper || v.lower.is_nan() || v.upper.is_nan() {
-            out.push(format!(
-                "{}: lower {} > upper {}",
-                v.label(),
-                v.lower,
-                v.upper
-            ));
-        }
-    }
-    if !p.terms.iter().any(|t| t.significance > 0.0) {
-        out.push("no term has a significance > 0: nothing to optimise".into());
-    }
-    for t in &p.terms {
-        let l = t.label();
-        if t.significance < 0.0 {
-            out.push(format!("{l}: significance must be ≥ 0"));
-        }
-        if t.significance > 0.0 && t.target.is_none() {
-            out.push(format!("{l}: a target is needed when significance > 0"));
-        }
-        if t.width.is_nan() || t.width <= 0.0 {
-            out.push(format!("{l}: width must be > 0"));
-        }
-        if t.flatness.is_nan() || t.flatness <= 0.0 {
-            out.push(format!("{l}: flatness must be > 0"));
-        }
-        if let (Some(a), Some(b)) = (t.min, t.max)
-            && a > b
-        {
-            out.push(format!("{l}: lower limit {a} > upper limit {b}"));
-        }
-    }
-    out
+    let spec = ProblemSpec::parse(text, file).map_err(|e| e.to_string())?;
+    let path = spec.suspension.clone();
+    Ok(spec.resolve(name, path, susp.clone()))
 }
 
 fn fmt_opt(v: Option<f64>) -> String {
@@ -322,7 +274,7 @@ impl HardpointApp {
         let Some(problem) = self.optim.problem.clone() else {
             return;
         };
-        let errors = validate(&problem);
+        let errors = problem.issues();
         if let Some(e) = errors.first() {
             self.message(Level::Error, format!("cannot optimise: {e}"));
             return;
@@ -695,7 +647,7 @@ impl HardpointApp {
         let Some(p) = &mut self.optim.problem else {
             return;
         };
-        let errors = validate(p);
+        let errors = p.issues();
         for e in &errors {
             ui.colored_label(Color32::from_rgb(255, 200, 90), format!("⚠ {e}"));
         }

@@ -42,4 +42,4 @@ pub use optimiser::{
     BackendError, Budget, Evaluator, Factory, LocalProblem, LocalResult, LocalStatus, Optimiser,
     Registry,
 };
-pub use problem::{PositionSpec, Problem, Term, Variable};
+pub use problem::{Issue, PositionSpec, Problem, ProblemSpec, Term, Variable};

@@ -1,13 +1,19 @@
 //! The problem file: validation errors name the term or bound; the objective of a
 //! hand-computed design.
 
-use hardpoint_optim::{LocalProblem, Problem, SuspensionProblem};
+use hardpoint_kinematics::Suspension;
+use hardpoint_optim::{LocalProblem, Problem, ProblemSpec, SuspensionProblem};
 use std::path::Path;
 
 const EXAMPLES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/vulpes-r");
 
+/// The problem of `text` (named `p.toml` in errors) with the suspension it names in the
+/// examples folder.
 fn parse(text: &str) -> Result<Problem, String> {
-    Problem::from_toml_str(text, "p.toml", Path::new(EXAMPLES), "p").map_err(|e| e.to_string())
+    let spec = ProblemSpec::parse(text, "p.toml").map_err(|e| e.to_string())?;
+    let path = Path::new(EXAMPLES).join(&spec.suspension);
+    let susp = Suspension::load(&path).map_err(|e| e.to_string())?;
+    Ok(spec.resolve("p", path, susp))
 }
 
 const HEAD: &str = "suspension = \"suspension.toml\"\n[bounds]\nLCA3 = { z = [-190.0, -90.0] }\n";
@@ -114,9 +120,6 @@ fn every_validation_error_names_what_is_wrong() {
         &with_term(&GOOD.replace("[-1.5, -0.5]", "[-1.5]")),
         &["term[1].limits", "found 1"],
     );
-    // The suspension it names.
-    let e = parse(&with_term(GOOD).replace("suspension.toml", "missing.toml")).unwrap_err();
-    assert!(e.contains("missing.toml") && e.contains("p.toml"), "{e}");
     // Location: line and column of the offending value.
     let e = parse(&with_term(&GOOD.replace("width = 0.5", "width = 0"))).unwrap_err();
     assert!(e.starts_with("p.toml:11:"), "{e}");
@@ -210,4 +213,53 @@ fn weights_are_the_normalised_significances() {
     assert!(
         (w[0] - 0.31).abs() < 5e-3 && (w[1] - 0.345).abs() < 5e-3 && (w[4] - 0.103).abs() < 5e-3
     );
+}
+
+/// Parsing reads no file: a problem naming a suspension that does not exist parses, and
+/// `Problem::load` says which suspension it could not read, and for which problem.
+#[test]
+fn parsing_reads_no_file_and_loading_names_the_missing_suspension() {
+    let text = with_term(GOOD).replace("suspension.toml", "missing.toml");
+    let spec = ProblemSpec::parse(&text, "p.toml").unwrap();
+    assert_eq!(spec.suspension, Path::new("missing.toml"));
+    assert_eq!(spec.travel, None);
+    let dir = std::env::temp_dir().join(format!("hardpoint-problem-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("p.toml");
+    std::fs::write(&path, &text).unwrap();
+    let e = Problem::load(&path).unwrap_err().to_string();
+    std::fs::remove_dir_all(&dir).ok();
+    assert!(e.contains("missing.toml") && e.contains("p.toml"), "{e}");
+}
+
+/// `Problem::issues` applies the parser's rules to a problem edited in code, and lists every
+/// broken one with its key.
+#[test]
+fn issues_lists_every_broken_rule_of_an_edited_problem() {
+    let mut p = parse(&with_term(GOOD)).unwrap();
+    assert_eq!(p.issues(), vec![]);
+    p.variables[0].lower = 10.0;
+    p.variables[0].upper = -10.0;
+    p.terms[0].width = 0.0;
+    p.terms.push(p.terms[0].clone());
+    p.terms[1].width = 1.0;
+    p.terms[1].target = None;
+    let keys: Vec<String> = p.issues().into_iter().map(|i| i.to_string()).collect();
+    assert_eq!(keys.len(), 3, "{keys:?}");
+    assert!(
+        keys[0].starts_with("bounds.LCA3.z: lower bound 10"),
+        "{keys:?}"
+    );
+    assert!(
+        keys[1].starts_with("term[1].width: must be > 0"),
+        "{keys:?}"
+    );
+    assert!(
+        keys[2].starts_with("term[2].target: a term with significance > 0"),
+        "{keys:?}"
+    );
+    p.terms.clear();
+    p.variables.clear();
+    let keys: Vec<String> = p.issues().into_iter().map(|i| i.key).collect();
+    assert_eq!(keys, ["term", "bounds"]);
 }
