@@ -6,7 +6,7 @@ use crate::app::HardpointApp;
 use crate::files::PendingAction;
 use crate::scene::colors;
 use eframe::egui::{self, Color32, RichText, Ui};
-use egui_plot::{Legend, Line, LineStyle, Plot, Points, VLine};
+use egui_plot::{GridInput, GridMark, Legend, Line, LineStyle, Plot, Points, VLine};
 use hardpoint_characteristics::Characteristic;
 use hardpoint_characteristics::curves::{Key, Quantity};
 use hardpoint_kinematics::Mode;
@@ -209,12 +209,13 @@ impl HardpointApp {
                 .height(h)
                 // Labels every 1-2-5 step that leaves room for them: the default powers of
                 // ten labelled only 0 on a ±30 mm travel axis, and camber only at whole degrees.
-                .x_grid_spacer(egui_plot::uniform_grid_spacer(|input| {
-                    nice_steps(input.bounds.1 - input.bounds.0, w, 70.0)
-                }))
-                .y_grid_spacer(egui_plot::uniform_grid_spacer(|input| {
-                    nice_steps(input.bounds.1 - input.bounds.0, h, 30.0)
-                }))
+                .x_grid_spacer(grid_spacer(w, X_GAP))
+                .y_grid_spacer(grid_spacer(h, Y_GAP))
+                // Each label with the decimals of its own step: egui_plot's default rounds
+                // the decimals of log10(step), so the 0.5 steps of a ±1 mm axis read
+                // "1, 0, 0, -0, -1".
+                .x_axis_formatter(|mark, _| tick_label(mark.value, mark.step_size))
+                .y_axis_formatter(|mark, _| tick_label(mark.value, mark.step_size))
                 .x_axis_label(axis.label())
                 .y_axis_label(title)
                 .allow_scroll(false)
@@ -269,6 +270,45 @@ impl HardpointApp {
     }
 }
 
+/// The least distance in points between labelled ticks of the x and y axes; a little more than
+/// egui_plot's own minimum (60 and 20 points), at which it starts fading labels in.
+const X_GAP: f64 = 70.0;
+const Y_GAP: f64 = 30.0;
+
+/// The grid of an axis `length` points long: [`nice_steps`] of the visible span.
+fn grid_spacer(length: f32, gap: f64) -> impl Fn(GridInput) -> Vec<GridMark> {
+    egui_plot::uniform_grid_spacer(move |input| {
+        nice_steps(input.bounds.1 - input.bounds.0, length, gap)
+    })
+}
+
+/// Decimal places that write every multiple of `step` exactly (at most 12): 20 → 0,
+/// 0.5 → 1, 0.02 → 2, 0.25 → 2.
+fn step_decimals(step: f64) -> usize {
+    let step = step.abs();
+    if !step.is_normal() {
+        return 0;
+    }
+    (0..12)
+        .find(|&d| {
+            let scaled = step * 10f64.powi(d as i32);
+            (scaled - scaled.round()).abs() <= 1e-6 * scaled
+        })
+        .unwrap_or(12)
+}
+
+/// The label of a tick at `value` on a grid of `step`: the decimals the step needs, and `0`
+/// (never `-0`) for a value that rounds to zero.
+fn tick_label(value: f64, step: f64) -> String {
+    let d = step_decimals(step);
+    let text = format!("{value:.d$}");
+    if text.bytes().all(|b| matches!(b, b'-' | b'0' | b'.')) {
+        "0".into()
+    } else {
+        text
+    }
+}
+
 /// Grid steps `[fine, medium, labelled]` for an axis spanning `span` over `length` points: the
 /// labelled step is the smallest of 1, 2, 5 × 10ⁿ that puts its ticks at least `gap` points
 /// apart (egui_plot labels x ticks 60 points or more apart, y ticks 20).
@@ -285,12 +325,117 @@ fn nice_steps(span: f64, length: f32, gap: f64) -> [f64; 3] {
 
 #[cfg(test)]
 mod tests {
-    use super::nice_steps;
+    use super::{GridInput, X_GAP, Y_GAP, grid_spacer, nice_steps, step_decimals, tick_label};
+
+    /// The labels egui_plot draws on an axis showing `bounds` over `length` points: the marks
+    /// of the plot's grid whose step is more than `min_spacing` points (egui_plot's
+    /// `label_spacing.min`) apart, formatted as the plot formats them;
+    /// each must read back as its tick's value.
+    fn axis_labels(bounds: (f64, f64), length: f32, gap: f64, min_spacing: f64) -> Vec<String> {
+        let per_point = (bounds.1 - bounds.0) / f64::from(length);
+        grid_spacer(length, gap)(GridInput {
+            bounds,
+            base_step_size: per_point,
+        })
+        .into_iter()
+        .filter(|m| m.step_size / per_point > min_spacing)
+        .map(|m| {
+            let label = tick_label(m.value, m.step_size);
+            let read = label.parse::<f64>().unwrap_or(f64::NAN);
+            assert!(
+                (read - m.value).abs() < 1e-9 * m.step_size.max(1.0),
+                "`{label}` for a tick at {} (step {})",
+                m.value,
+                m.step_size
+            );
+            label
+        })
+        .collect()
+    }
+
+    /// Consecutive labels differ and none is `-0`.
+    fn check_labels(labels: &[String], what: &str) {
+        assert!(!labels.is_empty(), "{what}: no labels");
+        for l in labels {
+            let minus_zero = l
+                .strip_prefix(['-', '\u{2212}'])
+                .is_some_and(|rest| rest.trim_matches(['0', '.']).is_empty());
+            assert!(!minus_zero, "{what}: `{l}` in {labels:?}");
+        }
+        for pair in labels.windows(2) {
+            assert_ne!(pair[0], pair[1], "{what}: repeated label in {labels:?}");
+        }
+    }
+
+    #[test]
+    fn tick_labels_carry_the_decimals_of_their_step() {
+        let labels = |from: f64, to: f64, step: f64| -> Vec<String> {
+            let n = ((to - from) / step).round() as i32;
+            (0..=n)
+                .map(|i| tick_label(from + f64::from(i) * step, step))
+                .collect()
+        };
+        assert_eq!(labels(0.0, 0.4, 0.1), ["0", "0.1", "0.2", "0.3", "0.4"]);
+        assert_eq!(
+            labels(-1.5, 1.5, 0.5),
+            ["-1.5", "-1.0", "-0.5", "0", "0.5", "1.0", "1.5"]
+        );
+        assert_eq!(
+            labels(-0.04, 0.04, 0.02),
+            ["-0.04", "-0.02", "0", "0.02", "0.04"]
+        );
+        assert_eq!(labels(-40.0, 40.0, 20.0), ["-40", "-20", "0", "20", "40"]);
+        assert_eq!(tick_label(-0.0, 1.0), "0");
+        assert_eq!(tick_label(-1e-17, 0.1), "0");
+        assert_eq!(tick_label(0.30000000000000004, 0.1), "0.3");
+        assert_eq!(tick_label(0.75, 0.25), "0.75");
+        for (step, d) in [
+            (20.0, 0),
+            (1.0, 0),
+            (0.5, 1),
+            (0.2, 1),
+            (0.02, 2),
+            (0.25, 2),
+            (5e-4, 4),
+        ] {
+            assert_eq!(step_decimals(step), d, "step {step}");
+        }
+    }
+
+    #[test]
+    fn axis_labels_of_small_ranges_are_distinct_and_never_minus_zero() {
+        // The half-track change of VulpesR (−5 … +1 mm) on a plot 340 points high: the 0.5 mm
+        // ticks between the labelled whole millimetres are far enough apart to be labelled.
+        let half_track = axis_labels((-5.3, 1.3), 340.0, Y_GAP, 20.0);
+        check_labels(&half_track, "half-track");
+        assert!(half_track.contains(&"-0.5".to_string()), "{half_track:?}");
+        for bounds in [
+            (0.0, 0.4),
+            (-1.5, 1.5),
+            (-5.3, 1.3),
+            (-0.083, 0.052),
+            (-2.7, -0.9),
+            (8.0, 57.0),
+            (-0.0004, 0.0003),
+        ] {
+            for length in (150..=700).step_by(10) {
+                let length = length as f32;
+                check_labels(
+                    &axis_labels(bounds, length, Y_GAP, 20.0),
+                    &format!("y {bounds:?} over {length}"),
+                );
+                check_labels(
+                    &axis_labels(bounds, 2.0 * length, X_GAP, 60.0),
+                    &format!("x {bounds:?} over {}", 2.0 * length),
+                );
+            }
+        }
+    }
 
     #[test]
     fn nice_steps_label_a_travel_axis_every_20_mm() {
         // ±30 mm (plus margins) over 290 points: 70 points are 15.6 mm, so 20 mm.
-        assert_eq!(nice_steps(66.0, 290.0, 70.0), [2.0, 10.0, 20.0]);
+        assert_eq!(nice_steps(66.0, 290.0, X_GAP), [2.0, 10.0, 20.0]);
         // Wider plot: 10 mm; the steer axis of ±20 mm: 10 mm on 400 points, 20 on 300.
         assert_eq!(nice_steps(66.0, 600.0, 70.0), [1.0, 5.0, 10.0]);
         assert_eq!(nice_steps(44.0, 400.0, 70.0), [1.0, 5.0, 10.0]);
