@@ -10,6 +10,7 @@ use crate::output;
 use hardpoint_characteristics::curves::{Grid, Key, Variable};
 use hardpoint_kinematics::{Axle, TravelAt};
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
 use std::path::Path;
@@ -195,16 +196,42 @@ fn axis_label(along: Variable, at: TravelAt) -> String {
     }
 }
 
-/// Decimal places for ticks spanning `range`.
-fn tick_decimals(range: f64) -> usize {
-    if range.is_nan() || range <= 0.0 {
-        return 2;
+/// The number of labels plotters aims for on each axis (its default, set explicitly on the
+/// mesh so that [`tick_step`] finds the ticks the mesh draws).
+const LABELS: usize = 11;
+
+/// The step between the labelled ticks plotters draws on an axis from `lo` to `hi`.
+fn tick_step(lo: f64, hi: f64) -> f64 {
+    let ticks = RangedCoordf64::from(lo..hi).key_points(LABELS);
+    match ticks[..] {
+        [a, b, ..] => b - a,
+        _ => (hi - lo).abs(),
     }
-    (-(range / 8.0).log10()).ceil().clamp(0.0, 7.0) as usize
 }
 
+/// Decimal places that write every multiple of `step` exactly (at most 12): 20 → 0,
+/// 0.5 → 1, 0.02 → 2, 0.25 → 2.
+fn tick_decimals(step: f64) -> usize {
+    let step = step.abs();
+    if !step.is_normal() {
+        return 0;
+    }
+    (0..12)
+        .find(|&d| {
+            let scaled = step * 10f64.powi(d as i32);
+            (scaled - scaled.round()).abs() <= 1e-6 * scaled
+        })
+        .unwrap_or(12)
+}
+
+/// A tick label with `d` decimals; `0` (never `-0` or `0.00`) for a value that rounds to zero.
 fn tick(v: f64, d: usize) -> String {
-    output::fixed(v, d)
+    let text = output::fixed(v, d);
+    if text.bytes().all(|b| matches!(b, b'0' | b'.')) {
+        "0".into()
+    } else {
+        text
+    }
 }
 
 /// The index of the curve whose fixed value is nearest 0.
@@ -372,8 +399,8 @@ fn draw_chart<DB: DrawingBackend>(
         // No corner is free: make room above the data.
         y1 = y0 + (y1 - y0) / (1.0 - box_h);
     }
-    let yd = tick_decimals(y1 - y0);
-    let xd = tick_decimals(x1 - x0).min(2);
+    let yd = tick_decimals(tick_step(y0, y1));
+    let xd = tick_decimals(tick_step(x0, x1));
 
     let mut chart = ChartBuilder::on(area)
         .caption(&title, (FONT, 22, FontStyle::Bold))
@@ -387,6 +414,8 @@ fn draw_chart<DB: DrawingBackend>(
         .x_desc(axis_label(along, plot.travel_at))
         .y_desc(value_label(label, key.unit()))
         .label_style((FONT, 16))
+        .x_labels(LABELS)
+        .y_labels(LABELS)
         .axis_desc_style((FONT, 18))
         .x_label_formatter(&|v| tick(*v, xd))
         .y_label_formatter(&|v| tick(*v, yd))
@@ -520,5 +549,99 @@ fn legend_position(
     match (0..4).find(|&k| counts[k] == 0) {
         Some(k) => (corner(k), false),
         None => (corner(if counts[1] < counts[0] { 1 } else { 0 }), true),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tick labels of an axis from `lo` to `hi`, as the chart writes them.
+    fn labels(lo: f64, hi: f64) -> Vec<String> {
+        let d = tick_decimals(tick_step(lo, hi));
+        RangedCoordf64::from(lo..hi)
+            .key_points(LABELS)
+            .into_iter()
+            .map(|v| tick(v, d))
+            .collect()
+    }
+
+    /// Consecutive labels differ, none is `-0`, and there are no more decimals than the step
+    /// needs (the last digit of some label is not 0).
+    fn check(lo: f64, hi: f64) {
+        let l = labels(lo, hi);
+        assert!(l.len() >= 2, "{lo}..{hi}: {l:?}");
+        for t in &l {
+            let minus_zero = t
+                .strip_prefix('-')
+                .is_some_and(|rest| rest.trim_matches(['0', '.']).is_empty());
+            assert!(!minus_zero, "{lo}..{hi}: `{t}` in {l:?}");
+        }
+        for pair in l.windows(2) {
+            assert_ne!(pair[0], pair[1], "{lo}..{hi}: repeated label in {l:?}");
+        }
+        if l.iter().any(|t| t.contains('.')) {
+            assert!(
+                l.iter().any(|t| t.contains('.') && !t.ends_with('0')),
+                "{lo}..{hi}: more decimals than the step needs in {l:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn tick_labels_carry_the_decimals_of_their_step() {
+        assert_eq!(
+            labels(0.0, 0.4),
+            [
+                "0", "0.05", "0.10", "0.15", "0.20", "0.25", "0.30", "0.35", "0.40"
+            ]
+        );
+        assert_eq!(
+            labels(-1.5, 1.5),
+            ["-1.5", "-1.0", "-0.5", "0", "0.5", "1.0", "1.5"]
+        );
+        // An axis of whole steps has no decimals.
+        assert_eq!(labels(-0.3, 7.9), ["0", "1", "2", "3", "4", "5", "6", "7"]);
+        assert_eq!(
+            labels(-33.0, 33.0),
+            ["-30", "-20", "-10", "0", "10", "20", "30"]
+        );
+        // A travel axis of a few hundredths of a millimetre.
+        assert_eq!(labels(-0.02, 0.02).len(), 9);
+        for (step, d) in [
+            (20.0, 0),
+            (1.0, 0),
+            (0.5, 1),
+            (0.2, 1),
+            (0.02, 2),
+            (0.25, 2),
+            (5e-4, 4),
+        ] {
+            assert_eq!(tick_decimals(step), d, "step {step}");
+        }
+        assert_eq!(tick(-0.0001, 2), "0");
+        assert_eq!(tick(-0.0, 0), "0");
+    }
+
+    #[test]
+    fn tick_labels_of_small_ranges_are_distinct_and_never_minus_zero() {
+        for (lo, hi) in [
+            (0.0, 0.4),
+            (-1.5, 1.5),
+            (-5.3, 1.3),
+            (-0.083, 0.052),
+            (-2.7, -0.9),
+            (-0.02, 0.02),
+            (8.0, 57.0),
+            (-0.0004, 0.0003),
+        ] {
+            check(lo, hi);
+            // Ranges around it, as padding and headroom change them.
+            for k in 1..=40 {
+                let f = 1.0 + f64::from(k) * 0.05;
+                check(lo * f, hi * f);
+                check(lo, hi + (hi - lo) * f64::from(k) * 0.03);
+            }
+        }
     }
 }

@@ -460,6 +460,77 @@ fn svg_plot_has_a_line_per_curve_axes_with_units_legend_and_reference() {
     );
 }
 
+/// The numeric labels of an SVG plot's axes, `(anchor, text)` in drawing order: the y axis's
+/// are anchored at their end, the x axis's in their middle.
+fn numeric_labels(svg: &str) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    for chunk in svg.split("<text ").skip(1) {
+        let Some((attrs, rest)) = chunk.split_once('>') else {
+            continue;
+        };
+        let text = rest.split("</text>").next().unwrap_or("").trim();
+        let anchor = attrs
+            .split("text-anchor=\"")
+            .nth(1)
+            .and_then(|a| a.split('"').next())
+            .unwrap_or("");
+        if text.parse::<f64>().is_ok() {
+            out.push((anchor.to_string(), text.to_string()));
+        }
+    }
+    out
+}
+
+#[test]
+fn svg_plot_tick_labels_of_small_ranges_are_distinct_and_never_minus_zero() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("small.svg");
+    // A travel range of hundredths of a millimetre: camber and half-track change vary in the
+    // fourth decimal.
+    ok(&[
+        "sweep",
+        &example_str(),
+        "--travel",
+        "-0.02:0.02:0.002",
+        "--plot",
+        "camber,half_track_change",
+        "--plot-out",
+        svg.to_str().unwrap(),
+    ]);
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let labels = numeric_labels(&text);
+    for axis in ["end", "middle"] {
+        let l: Vec<&str> = labels
+            .iter()
+            .filter(|(a, _)| a == axis)
+            .map(|(_, t)| t.as_str())
+            .collect();
+        assert!(l.len() >= 10, "{axis}: {l:?}");
+        for t in &l {
+            let minus_zero = t
+                .strip_prefix('-')
+                .is_some_and(|rest| rest.trim_matches(['0', '.']).is_empty());
+            assert!(!minus_zero, "{axis}: `{t}` in {l:?}");
+        }
+        for pair in l.windows(2) {
+            assert_ne!(pair[0], pair[1], "{axis}: repeated label in {l:?}");
+        }
+    }
+    // The x ticks every 0.005 mm, with the three decimals that step needs.
+    let x: Vec<&str> = labels
+        .iter()
+        .filter(|(a, _)| a == "middle")
+        .map(|(_, t)| t.as_str())
+        .take(9)
+        .collect();
+    assert_eq!(
+        x,
+        [
+            "-0.020", "-0.015", "-0.010", "-0.005", "0", "0.005", "0.010", "0.015", "0.020"
+        ]
+    );
+}
+
 #[test]
 fn png_plot_decodes_and_compare_overlays_a_second_suspension() {
     let dir = tempfile::tempdir().unwrap();
