@@ -318,7 +318,7 @@ impl HardpointApp {
             };
             let sp = match SuspensionProblem::new(&problem) {
                 Ok(sp) => sp,
-                Err(e) => return fail(e.0),
+                Err(e) => return fail(e.to_string()),
             };
             let opt = match Registry::builtin().create(&backend) {
                 Ok(o) => o,

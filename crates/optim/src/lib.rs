@@ -35,11 +35,11 @@ pub use multistart::{
     start_point,
 };
 pub use objective::{
-    DesignError, Evaluation, FEASIBILITY_TOL, INFEASIBLE_CONSTRAINT, INFEASIBLE_OBJECTIVE,
+    Evaluation, EvaluationError, FEASIBILITY_TOL, INFEASIBLE_CONSTRAINT, INFEASIBLE_OBJECTIVE,
     SuspensionProblem, bell,
 };
 pub use optimiser::{
-    BackendError, Budget, Evaluator, Factory, LocalProblem, LocalResult, LocalStatus, Optimiser,
-    Registry,
+    BackendError, BackendInfo, Budget, Evaluator, Factory, LocalProblem, LocalResult, LocalStatus,
+    Optimiser, Registry,
 };
 pub use problem::{Issue, PositionSpec, Problem, ProblemSpec, Term, Variable};

@@ -7,7 +7,7 @@ use hardpoint_characteristics::{
 };
 use hardpoint_kinematics::lanes::{F64x2, FourLanes, Lane, Lane4, math};
 use hardpoint_kinematics::simd::{self, Isa};
-use hardpoint_kinematics::{Corner, Hardpoints, Mode, Side, Suspension};
+use hardpoint_kinematics::{Corner, GeometryError, Hardpoints, Mode, Side, Suspension};
 
 /// Objective value returned for a design that cannot be evaluated (does not assemble at a
 /// required position, or a characteristic is undefined): worse than any real design (≤ 1).
@@ -152,23 +152,25 @@ pub struct SuspensionProblem {
 /// Why a design cannot be evaluated (cheap to create: messages are made only when asked).
 #[derive(Clone, Copy, Debug)]
 enum Failure {
-    Geometry(hardpoint_kinematics::GeometryError),
+    Geometry(GeometryError),
     Pose(hardpoint_kinematics::PoseError),
     NotFinite(usize),
     Undefined(usize),
 }
 
-/// A design that does not assemble or whose characteristics are undefined.
+/// Why a design of the problem cannot be evaluated: it does not assemble at a position the
+/// terms need, or a characteristic a term reads is undefined or not finite there. The message
+/// names the term and the position.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("{0}")]
-pub struct DesignError(pub String);
+pub struct EvaluationError(pub String);
 
 impl SuspensionProblem {
     /// Prepares a problem. Fails if the suspension's frame/side cannot be determined.
-    pub fn new(problem: &Problem) -> Result<Self, DesignError> {
+    pub fn new(problem: &Problem) -> Result<Self, GeometryError> {
         let s = &problem.suspension;
-        let signs = s.signs().map_err(|e| DesignError(e.to_string()))?;
-        let side = s.side().map_err(|e| DesignError(e.to_string()))?;
+        let signs = s.signs()?;
+        let side = s.side()?;
         let mut travels: Vec<f64> = Vec::new();
         let mut term_travel = Vec::new();
         for t in &problem.terms {
@@ -389,10 +391,10 @@ impl SuspensionProblem {
     }
 
     /// The value of each term, or why the design cannot be evaluated.
-    pub fn values(&self, x: &[f64]) -> Result<Vec<f64>, DesignError> {
+    pub fn values(&self, x: &[f64]) -> Result<Vec<f64>, EvaluationError> {
         let mut slots = vec![0.0; self.slot_term.len()];
         self.term_values(Isa::Baseline, x, &mut slots)
-            .map_err(|f| DesignError(self.describe(f)))?;
+            .map_err(|f| EvaluationError(self.describe(f)))?;
         let mut values = vec![0.0; slots.len()];
         for (&v, &k) in slots.iter().zip(&self.slot_term) {
             values[k] = v;

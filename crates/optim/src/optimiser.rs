@@ -373,8 +373,8 @@ pub enum BackendError {
 }
 
 impl Registry {
-    /// An empty registry.
-    pub fn new() -> Self {
+    /// A registry without backends (see [`Registry::builtin`] for the built-in ones).
+    pub fn empty() -> Self {
         Registry {
             entries: BTreeMap::new(),
         }
@@ -383,7 +383,7 @@ impl Registry {
     /// The built-in backends: `cobyla`, `slsqp-rs`, `nelder-mead`, and `slsqp`, `isres` (feature
     /// `nlopt`).
     pub fn builtin() -> Self {
-        let mut r = Registry::new();
+        let mut r = Registry::empty();
         r.register("cobyla", "COBYLA (pure-Rust port of NLopt's), linear approximations of objective and constraints", || {
             Box::new(crate::backends::Cobyla::default())
         });
@@ -469,18 +469,37 @@ impl Registry {
             .collect()
     }
 
-    /// Every name with a one-line description, including backends not built.
-    pub fn describe(&self) -> Vec<(String, String, bool)> {
+    /// Every backend with its one-line description, including those this build lacks.
+    pub fn describe(&self) -> Vec<BackendInfo> {
         self.entries
             .iter()
-            .map(|(n, e)| match e {
-                Entry::Available { about, .. } => (n.clone(), about.clone(), true),
-                Entry::NeedsFeature { about, .. } => (n.clone(), about.clone(), false),
+            .map(|(name, e)| {
+                let (about, available) = match e {
+                    Entry::Available { about, .. } => (about, true),
+                    Entry::NeedsFeature { about, .. } => (about, false),
+                };
+                BackendInfo {
+                    name: name.clone(),
+                    about: about.clone(),
+                    available,
+                }
             })
             .collect()
     }
 }
 
+/// A backend a [`Registry`] knows, as [`Registry::describe`] lists it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct BackendInfo {
+    /// The name `create` takes.
+    pub name: String,
+    /// A one-line description.
+    pub about: String,
+    /// Whether this build can create it (otherwise a cargo feature brings it).
+    pub available: bool,
+}
+
+/// The built-in backends, as [`Registry::builtin`].
 impl Default for Registry {
     fn default() -> Self {
         Registry::builtin()

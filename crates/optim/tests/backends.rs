@@ -82,9 +82,10 @@ fn builtin_backends_include_the_pure_rust_ones() {
             .to_string();
         assert!(e.contains("feature `nlopt`"), "{e}");
         let about = Registry::builtin().describe();
-        let slsqp = about.iter().find(|(n, _, _)| n == "slsqp").unwrap();
+        let slsqp = about.iter().find(|b| b.name == "slsqp").unwrap();
+        assert!(!slsqp.available);
         assert!(
-            slsqp.1.contains("slsqp-rs"),
+            slsqp.about.contains("slsqp-rs"),
             "points to the build-free twin: {slsqp:?}"
         );
     }
