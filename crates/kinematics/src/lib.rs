@@ -1,8 +1,13 @@
 //! # hardpoint-kinematics
 //!
-//! Exact, closed-form kinematics of a double-wishbone suspension corner: the ten-hardpoint
-//! model, the vehicle frames files are written in, the suspension file format and the pose
-//! solver for bump/droop travel and steering-rack displacement.
+//! Exact kinematics of a double-wishbone suspension corner: the ten-hardpoint model, the
+//! vehicle frames files are written in, the suspension file format and the pose solver for
+//! bump/droop travel and steering-rack displacement.
+//!
+//! A pose at a given LCA3 travel is solved in closed form (circle–sphere intersections, no
+//! iteration). A pose at a given wheel-centre travel ([`TravelAt::WheelCentre`], the default)
+//! is a one-dimensional root find of that closed form over LCA3 travel, to
+//! [`solver::TRAVEL_TOL`] (1e-9 mm) of wheel-centre height.
 //!
 //! ```
 //! use hardpoint_kinematics::{Suspension, TravelAt};
