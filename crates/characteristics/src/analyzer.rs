@@ -160,7 +160,7 @@ impl Analyzer {
                 Err(e) => return Err(opposite_error(*e, other_travel, steer)),
             }
         };
-        let characteristics = self.characteristics(pose, other, mode);
+        let characteristics = self.characteristics(mode, pose, other);
         characteristics.check(travel, steer)?;
         Ok(Position {
             travel,
@@ -498,17 +498,15 @@ impl Analyzer {
         let corner = &self.corner;
         let mut out = Vec::with_capacity(points.len());
         for chunk in points.chunks(2) {
-            let prepared = |r: Result<Pose, PoseError>, s| {
-                r.map(|p| c.prepare(&p)).map_err(|e| e.with_steer(s))
-            };
+            let prepared = |r: Result<Pose, PoseError>| r.map(|p| c.prepare(&p));
             match *chunk {
                 [(t0, s0), (t1, s1)] => {
                     let rack = [corner.rack_outboard(s0), corner.rack_outboard(s1)];
                     let [p0, p1] = corner.solve_rack_pair([t0, t1], rack, at);
-                    out.push(prepared(p0, s0));
-                    out.push(prepared(p1, s1));
+                    out.push(prepared(p0));
+                    out.push(prepared(p1));
                 }
-                [(t0, s0)] => out.push(corner.solve(t0, s0, at).map(|p| c.prepare(&p))),
+                [(t0, s0)] => out.push(prepared(corner.solve(t0, s0, at))),
                 _ => unreachable!("chunks of one or two"),
             }
         }
@@ -611,8 +609,9 @@ impl Analyzer {
         out
     }
 
-    /// The characteristics of `pose` with the opposite wheel at `other` (its own frame).
-    pub fn characteristics(&self, pose: &Pose, other: &Pose, mode: Mode) -> Characteristics {
+    /// The characteristics of `pose` in `mode` with the opposite wheel at `other` (in its
+    /// own, mirrored, corner frame): the argument order of [`Context::characteristics`].
+    pub fn characteristics(&self, mode: Mode, pose: &Pose, other: &Pose) -> Characteristics {
         self.context.characteristics_of_poses(mode, pose, other)
     }
 

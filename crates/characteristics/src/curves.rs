@@ -780,7 +780,7 @@ struct Basis {
 impl Basis {
     fn new(analyzer: &Analyzer) -> Self {
         let r = analyzer.corner().reference_pose();
-        let toe0 = analyzer.characteristics(&r, &r, Mode::Bump).toe;
+        let toe0 = analyzer.characteristics(Mode::Bump, &r, &r).toe;
         Basis {
             toe0,
             cp0_y: r.cp.y,

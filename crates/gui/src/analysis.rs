@@ -91,7 +91,7 @@ pub fn current(model: &Model, motion: Motion) -> Result<Current, PoseError> {
     let mode = model.susp.analysis.mode;
     let other = model
         .analyzer
-        .characteristics(&position.other, &position.pose, mode);
+        .characteristics(mode, &position.other, &position.pose);
     Ok(Current {
         position,
         other,

@@ -169,8 +169,8 @@ pub enum PoseError {
 }
 
 impl PoseError {
-    /// The same error with `steer` as its steer: errors of poses solved with a corner-frame
-    /// rack displacement report the user's steer instead.
+    /// The same error with `steer` as its steer (e.g. the opposite wheel's error reported
+    /// with the steer the user asked for).
     pub fn with_steer(self, steer: f64) -> PoseError {
         match self {
             PoseError::Unreachable { joint, travel, .. } => PoseError::Unreachable {
@@ -993,6 +993,14 @@ impl Corner {
         }
     }
 
+    /// The steer (the vehicle's rack displacement, positive towards its right) of a
+    /// corner-frame rack displacement, as errors report it: the inverse of
+    /// [`Corner::rack_outboard`], with a zero rack reported as 0 (not −0).
+    fn steer_of_rack(&self, rack_outboard: f64) -> f64 {
+        let steer = self.rack_outboard(rack_outboard);
+        if steer == 0.0 { 0.0 } else { steer }
+    }
+
     /// The reference pose (travel 0, steer 0): the input points themselves.
     #[inline]
     pub fn reference_pose(&self) -> Pose {
@@ -1024,16 +1032,13 @@ impl Corner {
     /// (rack displacement in mm, positive towards the vehicle's right).
     #[inline]
     pub fn solve(&self, travel: f64, steer: f64, at: TravelAt) -> Result<Pose, PoseError> {
-        let pose = self.solve_rack(travel, self.rack_outboard(steer), at);
-        match &pose {
-            Err(e) => Err(e.with_steer(steer)),
-            Ok(_) => pose,
-        }
+        self.solve_rack(travel, self.rack_outboard(steer), at)
     }
 
     /// Like [`Corner::solve`], but with the rack displacement given in this corner's frame
     /// (positive outboard). The mirrored opposite corner of an axle is solved with the negated
-    /// rack displacement of this one.
+    /// rack displacement of this one. An error's `steer` is the vehicle's rack displacement
+    /// of this corner, as every [`PoseError`] reports it.
     #[inline]
     pub fn solve_rack(
         &self,
@@ -1044,7 +1049,7 @@ impl Corner {
         if !(travel.is_finite() && rack_outboard.is_finite()) {
             return Err(PoseError::NotFinite {
                 travel,
-                steer: rack_outboard,
+                steer: self.steer_of_rack(rack_outboard),
             });
         }
         let pose = match at {
@@ -1053,7 +1058,7 @@ impl Corner {
         };
         // Checked where it is, returned as it is (no copies of the pose).
         match &pose {
-            Ok(p) if !all_finite(p) => Err(degenerate(travel, rack_outboard)),
+            Ok(p) if !all_finite(p) => Err(degenerate(travel, self.steer_of_rack(rack_outboard))),
             _ => pose,
         }
     }
@@ -1072,7 +1077,7 @@ impl Corner {
             Err(joint) => Err(PoseError::Unreachable {
                 joint,
                 travel: t,
-                steer: rack,
+                steer: self.steer_of_rack(rack),
             }),
         }
     }
@@ -1114,8 +1119,12 @@ impl Corner {
             TravelAt::Lca3 if finite => {
                 let [a, b] = self.solve_lca3_pair(travel, rack_outboard);
                 [
-                    a.and_then(|p| check_finite(p, travel[0], rack_outboard[0])),
-                    b.and_then(|p| check_finite(p, travel[1], rack_outboard[1])),
+                    a.and_then(|p| {
+                        check_finite(p, travel[0], self.steer_of_rack(rack_outboard[0]))
+                    }),
+                    b.and_then(|p| {
+                        check_finite(p, travel[1], self.steer_of_rack(rack_outboard[1]))
+                    }),
                 ]
             }
             _ => [0, 1].map(|i| self.solve_rack(travel[i], rack_outboard[i], at)),
@@ -1164,7 +1173,7 @@ impl Corner {
         let z_ref = self.reference[Hardpoint::Wcn].z;
         let fail = PoseError::WheelCentreTravel {
             travel,
-            steer: rack,
+            steer: self.steer_of_rack(rack),
         };
         let g = |t: f64| -> Result<(Pose, f64), PoseError> {
             let p = self.solve_lca3(t, rack).map_err(|e| retravel(e, travel))?;
