@@ -1,28 +1,27 @@
-//! Arbitrary bytes as a problem file next to a valid copy of the VulpesR suspension:
-//! `Problem::from_toml_str` must return a value or an error, never panic. For a problem that
-//! loads, a few designs are evaluated: the objective is in [0, 1] (or exactly
-//! `INFEASIBLE_OBJECTIVE`), every constraint is finite and the weights sum to 1.
+//! Arbitrary bytes as a problem file, resolved against the VulpesR suspension held in memory:
+//! `ProblemSpec::parse` must return a value or an error, never panic, and reads no file (so
+//! any suspension path is fine). A spec that parses breaks none of the rules of
+//! `Problem::issues` once resolved (the parser enforces the same ones); its weights are
+//! finite and sum to 1; and at a few designs the objective is in [0, 1] (or exactly
+//! `INFEASIBLE_OBJECTIVE`), every constraint is finite and `evaluate_design` agrees.
 #![no_main]
 
+use hardpoint_kinematics::Suspension;
 use hardpoint_optim::{
-    INFEASIBLE_OBJECTIVE, LocalProblem, Problem, SuspensionProblem, start_point,
+    INFEASIBLE_OBJECTIVE, LocalProblem, ProblemSpec, SuspensionProblem, start_point,
 };
 use libfuzzer_sys::fuzz_target;
-use std::path::PathBuf;
 use std::sync::OnceLock;
 
-const SUSPENSION: &str = include_str!("../../examples/vulpes-r/suspension.toml");
-
-/// A folder with `suspension.toml` (and `vulpes.toml`), made once per process.
-fn dir() -> &'static PathBuf {
-    static DIR: OnceLock<PathBuf> = OnceLock::new();
-    DIR.get_or_init(|| {
-        let d = std::env::temp_dir().join(format!("hardpoint-fuzz-{}", std::process::id()));
-        std::fs::create_dir_all(&d).expect("temp folder");
-        for name in ["suspension.toml", "vulpes.toml"] {
-            std::fs::write(d.join(name), SUSPENSION).expect("suspension copy");
-        }
-        d
+/// The VulpesR suspension, parsed once per process.
+fn suspension() -> &'static Suspension {
+    static SUSPENSION: OnceLock<Suspension> = OnceLock::new();
+    SUSPENSION.get_or_init(|| {
+        Suspension::from_toml_str(
+            include_str!("../../examples/vulpes-r/suspension.toml"),
+            "suspension.toml",
+        )
+        .expect("the VulpesR suspension loads")
     })
 }
 
@@ -30,18 +29,21 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    // The suspension path is read from disk: keep it inside the folder (no absolute or
-    // parent paths, no escapes that could spell one), so the fuzzer cannot open /dev/zero.
-    if text.contains(['/', '\\']) {
-        return;
-    }
-    let problem = match Problem::from_toml_str(text, "fuzz.toml", dir(), "fuzz") {
-        Ok(p) => p,
+    let spec = match ProblemSpec::parse(text, "fuzz.toml") {
+        Ok(s) => s,
         Err(e) => {
+            // The message is built (and so its location computed) without panicking.
             let _ = e.to_string();
             return;
         }
     };
+    let path = spec.suspension.clone();
+    let problem = spec.resolve("fuzz", path, suspension().clone());
+    let issues = problem.issues();
+    assert!(
+        issues.is_empty(),
+        "a problem that parsed breaks rules: {issues:?}"
+    );
     let w = problem.weights();
     let sum: f64 = w.iter().sum();
     assert!(
