@@ -1,15 +1,24 @@
-//! Rendered snapshots of the three views (wgpu; a software adapter such as Mesa's lavapipe or
-//! llvmpipe is enough). Skipped, with a message, when the machine has no adapter at all.
+//! Rendered snapshots of the three views (wgpu; a software adapter such as Mesa's llvmpipe or
+//! lavapipe is enough). On a machine with no adapter at all they are skipped with a message,
+//! unless the environment variable `CI` is set (to anything but `0` or `false`): CI installs
+//! Mesa, so there a missing adapter fails them.
 //! Create or update the references with `UPDATE_SNAPSHOTS=1 cargo test -p hardpoint-gui
 //! --test snapshots`.
 
 use eframe::egui::Vec2;
 use egui_kittest::SnapshotOptions;
 use hardpoint_gui::{HardpointApp, View, screenshot};
+use std::process::Command;
+
+/// Whether `CI` asks for a missing adapter to fail the snapshots.
+fn on_ci() -> bool {
+    std::env::var("CI").is_ok_and(|v| !matches!(v.trim(), "" | "0" | "false"))
+}
 
 fn snapshot(view: View) {
     let rs = match screenshot::render_state() {
         Ok(rs) => rs,
+        Err(e) if on_ci() => panic!("CI is set, and the {} snapshot has {e}", view.key()),
         Err(e) => {
             eprintln!("skipping the {} snapshot: {e}", view.key());
             return;
@@ -20,10 +29,11 @@ fn snapshot(view: View) {
     app.show_frame_time = false;
     let mut h = screenshot::harness(app, Vec2::new(1280.0, 800.0), rs);
     screenshot::settle(&mut h, 8);
-    // Software rasterisers differ slightly in anti-aliasing.
-    let options = SnapshotOptions::new()
-        .threshold(2.0)
-        .max_failed_pixels(2000);
+    // Measured against these references: Mesa's llvmpipe (OpenGL through EGL, as on CI)
+    // renders them pixel for pixel; lavapipe (Vulkan) differs in at most 28 pixels of a view,
+    // none by more than a per-pixel threshold of 0.6. One changed digit of a number in the
+    // editor changes 15 to 31 pixels above any threshold up to 10, so no pixel may fail.
+    let options = SnapshotOptions::new().threshold(0.6).max_failed_pixels(0);
     h.snapshot_options(view.key(), &options);
 }
 
@@ -40,4 +50,43 @@ fn curves_view() {
 #[test]
 fn optimise_view() {
     snapshot(View::Optimise);
+}
+
+/// Runs this test binary's `curves_view` with no graphics backend to choose from (wgpu's
+/// browser backend only, which the harness leaves out), `CI` set to `ci` or unset.
+fn curves_view_without_an_adapter(ci: Option<&str>) -> std::process::Output {
+    let mut cmd = Command::new(std::env::current_exe().expect("the test binary"));
+    cmd.args(["--exact", "curves_view", "--nocapture", "--test-threads=1"])
+        .env("WGPU_BACKEND", "webgpu")
+        .env_remove("CI")
+        .env_remove("UPDATE_SNAPSHOTS");
+    if let Some(v) = ci {
+        cmd.env("CI", v);
+    }
+    cmd.output().expect("run the snapshot test binary")
+}
+
+#[test]
+fn a_missing_adapter_fails_on_ci_and_skips_elsewhere() {
+    let text = |o: &std::process::Output| {
+        format!(
+            "{}{}",
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        )
+    };
+    for ci in ["true", "1"] {
+        let o = curves_view_without_an_adapter(Some(ci));
+        assert!(!o.status.success(), "CI={ci} passed:\n{}", text(&o));
+        assert!(text(&o).contains("no graphics adapter"), "{}", text(&o));
+    }
+    for ci in [None, Some("false")] {
+        let o = curves_view_without_an_adapter(ci);
+        assert!(o.status.success(), "CI={ci:?} failed:\n{}", text(&o));
+        assert!(
+            text(&o).contains("skipping the curves snapshot"),
+            "{}",
+            text(&o)
+        );
+    }
 }
