@@ -231,8 +231,8 @@ impl Analyzer {
     /// are each other's opposite wheels and come from one two-lane solve
     /// ([`Context::mirror_pair_lca3`]). `None` for any other sweep.
     ///
-    /// In the processor's best instruction set (`simd::dispatch`); with AVX2, two pairs at a
-    /// time in the four lanes of one register ([`Context::mirror_lanes_lca3`]).
+    /// In the processor's best instruction set (`simd::dispatch`), two pairs at a time in
+    /// four lanes ([`Context::mirror_lanes_lca3`]).
     #[inline(never)]
     fn symmetric_roll_sweep(
         &self,
@@ -315,9 +315,7 @@ impl Analyzer {
             rack,
             out: &mut out,
         };
-        if isa.four_lanes(four).is_none() {
-            self.sweep_pairs(travels, steer, rack, &mut out, |_, _| false);
-        }
+        isa.four_lanes(four);
         Some(out)
     }
 

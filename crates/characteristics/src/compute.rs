@@ -460,10 +460,8 @@ impl Context {
         )
     }
 
-    /// [`Context::roll3`] compiled for `isa`: with AVX2, the three positions in the four
-    /// lanes of one `quad::F64x4` evaluation (down, up, reference, reference); else the two
-    /// ends in a [`F64x2`] and the reference alone. The same bits either way (each lane is
-    /// the same IEEE arithmetic).
+    /// [`Context::roll3`] compiled for `isa`: the three positions in four lanes (down, up,
+    /// reference, reference) of one evaluation ([`Isa::four_lanes`]).
     #[inline(always)]
     fn roll3_in(
         &self,
@@ -502,24 +500,7 @@ impl Context {
             wheels: &wheels,
             travel,
         };
-        if let Some(result) = isa.four_lanes(four) {
-            return result;
-        }
-        let pair = self.eval_lanes(Mode::Roll, &wheels, Opposite::Swap, Groups::ALL);
-        let r = WheelLanes::<f64>::gather([&self.reference, &self.reference]);
-        let single = self.eval_lanes(Mode::Roll, &r, Opposite::Same, Groups::ALL);
-        if !(pair.all_finite() && single.all_finite()) {
-            // Some value may not be finite: the full check, in the order of the positions.
-            self.finish(&pair, 0).check(-travel, 0.0)?;
-            self.finish(&single, 0).check(0.0, 0.0)?;
-            self.finish(&pair, 1).check(travel, 0.0)?;
-        }
-        // Made in the result itself, not moved into it.
-        Ok([
-            self.finish(&pair, 0),
-            self.finish(&single, 0),
-            self.finish(&pair, 1),
-        ])
+        isa.four_lanes(four)
     }
 
     /// The characteristics `request` asks for at the three positions of [`Context::roll3`],
@@ -587,6 +568,7 @@ impl Context {
         let g = Groups(gp.0 | gr.0);
         /// The three positions in four lanes, every group of `g` in each.
         struct Four<'a> {
+            isa: Isa,
             ctx: &'a Context,
             wheels: &'a WheelLanes<F64x2>,
             g: Groups,
@@ -599,6 +581,7 @@ impl Context {
             #[inline(always)]
             fn run<Q: Lane4>(self) {
                 let Four {
+                    isa,
                     ctx,
                     wheels,
                     g,
@@ -611,8 +594,7 @@ impl Context {
                 for (row, v) in table.chunks_exact_mut(4).zip(rows) {
                     row.copy_from_slice(&v.to_array());
                 }
-                // In four lanes already: AVX2 it is.
-                ctx.fill_values(Isa::Avx2Fma, table, q.decided(), request, out, |p, c| {
+                ctx.fill_values(isa, table, q.decided(), request, out, |p, c| {
                     let lane = match p {
                         Roll3Position::Down => 0,
                         Roll3Position::Reference => 2,
@@ -622,9 +604,10 @@ impl Context {
                 });
             }
         }
-        if isa == Isa::Avx2Fma && (g.0 == gp.0 || g.0 == gr.0) {
+        if g.0 == gp.0 || g.0 == gr.0 {
             let wheels = self.roll_wheels(corner, travel, at, g.planes())?;
             let four = Four {
+                isa,
                 ctx: self,
                 wheels: &wheels,
                 g,
@@ -632,9 +615,8 @@ impl Context {
                 request,
                 out,
             };
-            if isa.four_lanes(four).is_some() {
-                return first_undefined(travel, request, out);
-            }
+            isa.four_lanes(four);
+            return first_undefined(travel, request, out);
         }
         let wheels = self.roll_wheels(corner, travel, at, gp.planes())?;
         let pair = self.eval_lanes(Mode::Roll, &wheels, Opposite::Swap, gp);
@@ -705,11 +687,7 @@ impl Context {
                     }
                 }
             }
-            if isa.four_lanes(Gather(table, &request.all4, out)).is_none() {
-                for (o, &i) in out.iter_mut().zip(&request.all) {
-                    *o = table[i];
-                }
-            }
+            isa.four_lanes(Gather(table, &request.all4, out));
             return;
         }
         for &(slot, i) in &request.flat {
@@ -746,7 +724,7 @@ impl Context {
 
     /// The pairs of mirror positions in the lanes of `T` (lanes `2m` and `2m + 1` each
     /// other's opposite wheels), as [`Context::mirror_pair_lca3`] describes for one pair:
-    /// two pairs at once in four lanes (of one AVX2 register, in [`FourLanes::run`]).
+    /// two pairs at once in four lanes (in [`FourLanes::run`]).
     #[inline(always)]
     pub(crate) fn mirror_lanes_lca3<T: Lane, const N: usize>(
         &self,
@@ -1318,10 +1296,8 @@ impl Roll3Position {
 pub struct Roll3Request {
     slots: Vec<(Roll3Position, Characteristic)>,
     /// The entry of the table of every slot, in slot order (see [`Context::roll3_values`]),
-    /// for lanes that need no per-lane decision: one by one for SSE2 and four at a time (the
-    /// last block padded with entry 0) for AVX2. Both, because the SSE2 path reading the
-    /// blocks took ~100 more instructions on `wide.toml` (4,799 against 4,705).
-    all: Vec<usize>,
+    /// four at a time (the last block padded with entry 0), for lanes that need no per-lane
+    /// decision.
     all4: Vec<[u32; 4]>,
     /// `(slot, entry of the table)` of the slots with a plain value or a constant, and the
     /// other slots: for lanes that do need per-lane decisions.
@@ -1425,7 +1401,6 @@ impl Roll3Request {
             .collect();
         Roll3Request {
             slots,
-            all,
             all4,
             flat,
             other,

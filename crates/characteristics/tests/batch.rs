@@ -1,7 +1,8 @@
 //! `DesignBatch::roll3` gives every design bit for bit (values and errors) what it gets alone
 //! — `Corner::new`, `Context::new`, `Context::roll3` — for random designs, some of which do
-//! not prepare or assemble, in every instruction set; and with AVX2 four valid designs take
-//! the four-lane path (so the comparison tests it, not only the one-by-one fallback).
+//! not prepare or assemble, in every instruction set; and four valid designs take the
+//! four-lane path in every instruction set (so the comparison tests it, not only the
+//! one-by-one fallback).
 
 use hardpoint_characteristics::{Context, DesignBatch, DesignError, DesignResult};
 use hardpoint_kinematics::simd::{self, Isa};
@@ -109,12 +110,14 @@ fn four_valid_designs_take_the_four_lanes_and_a_broken_one_does_not() {
         ));
         4
     ];
-    let lanes = batch.roll3_four(&designs, 30.0, TravelAt::Lca3, &mut out);
-    assert_eq!(lanes, Isa::Avx2Fma.is_available());
-    if lanes {
+    for isa in isas() {
+        let lanes = simd::with_isa(isa, || {
+            batch.roll3_four(&designs, 30.0, TravelAt::Lca3, &mut out)
+        });
+        assert!(lanes, "{isa:?}: four valid designs take the four lanes");
         for (hp, got) in designs.iter().zip(&out) {
             let want = alone(hp, Axle::Rear, &v, 30.0, TravelAt::Lca3);
-            assert_eq!(format!("{got:?}"), format!("{want:?}"));
+            assert_eq!(format!("{got:?}"), format!("{want:?}"), "{isa:?}");
         }
     }
     // Travel 0 (the reference is the input itself) and the wheel-centre travel: one by one.

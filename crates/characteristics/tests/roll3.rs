@@ -3,8 +3,8 @@
 //! values and errors — for random corners, travels and both travel measures; and
 //! `Analyzer::position` itself (both wheels in one two-lane solve) gives bit for bit what the
 //! general path gives: two single solves and `Context::characteristics` of the two poses.
-//! `roll3` and `roll3_values` are checked in every instruction set (`simd::with_isa`): with
-//! AVX2 they take four lanes at once, without it two and one.
+//! `roll3` and `roll3_values` are checked in every instruction set (`simd::with_isa`): four
+//! lanes in one AVX2 register, or in two SSE2 pairs.
 
 use hardpoint_characteristics::{
     Analyzer, Characteristic, Characteristics, Params, Roll3Position, Roll3Request,
@@ -364,8 +364,8 @@ fn values_beside_an_undefined_one_equal_roll3() {
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(128))]
-    /// A symmetric roll sweep at LCA3 (mirror pairs from one solve; with AVX2 two pairs at a
-    /// time in four lanes) gives bit for bit the single positions, in every instruction set,
+    /// A symmetric roll sweep at LCA3 (mirror pairs from one solve, two pairs at a time in
+    /// four lanes) gives bit for bit the single positions, in every instruction set,
     /// for random corners and random symmetric travels: odd and even counts, the reference,
     /// and travels beyond the reach (whose pairs, or quads, fall back to single positions).
     #[test]

@@ -17,6 +17,7 @@ use crate::hardpoints::Point;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 pub mod math;
+pub(crate) mod pairs;
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod quad;
 
@@ -147,10 +148,10 @@ pub trait Lane4: Lane {
 }
 
 /// A computation in four `f64` lanes, run by
-/// [`Isa::four_lanes`](crate::simd::Isa::four_lanes) with a type that holds them in one
-/// 256-bit AVX register, where the processor has AVX2. The type is private to this crate:
-/// it exists only as `Q` here, so that nothing can make its values where the processor
-/// cannot run them (see the crate's `lanes::quad` module).
+/// [`Isa::four_lanes`](crate::simd::Isa::four_lanes): with a type that holds them in one
+/// 256-bit AVX register where the processor has AVX2, else with two SSE2 pairs. Both types
+/// are private to this crate: they exist only as `Q` here, so that nothing can make the AVX
+/// one's values where the processor cannot run them (see the crate's `lanes::quad` module).
 ///
 /// ```
 /// use hardpoint_kinematics::lanes::{math, FourLanes, Lane, Lane4};
@@ -163,12 +164,8 @@ pub trait Lane4: Lane {
 ///     }
 /// }
 /// let x = [0.0, 1.0, -2.0, 0.5];
-/// simd::dispatch(|isa| {
-///     // `None` without AVX2 (or in the baseline instruction set).
-///     if let Some(e) = isa.four_lanes(Exp(x)) {
-///         assert_eq!(e, x.map(math::exp));
-///     }
-/// });
+/// let e = simd::dispatch(|isa| isa.four_lanes(Exp(x)));
+/// assert_eq!(e, x.map(math::exp));
 /// ```
 pub trait FourLanes {
     /// What the computation gives.
@@ -392,5 +389,97 @@ impl<T: Lane> Sub for V3<T> {
     #[inline(always)]
     fn sub(self, o: Self) -> Self {
         V3::new(self.x - o.x, self.y - o.y, self.z - o.z)
+    }
+}
+
+/// Tests of the four-lane types against `f64`, lane by lane (each type's module runs them).
+#[cfg(test)]
+pub(crate) mod checks {
+    use super::{F64x2, Lane, Lane4, math};
+
+    /// Values that exercise every branch of the lane operations: signs, zeros, the
+    /// polynomial ranges of `math` and beyond, huge, tiny, infinite and NaN.
+    const VALUES: [f64; 16] = [
+        0.0,
+        -0.0,
+        0.1,
+        -0.29,
+        0.31,
+        -0.9,
+        1.0,
+        -1.5,
+        3.0e-320,
+        -1.0e300,
+        700.0,
+        -745.5,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+        12.5,
+    ];
+
+    fn bits(x: f64) -> u64 {
+        x.to_bits()
+    }
+
+    /// Every lane operation of `Q`, and `math`'s functions, bit for bit those of `f64`, lane
+    /// by lane; the gathers check their indices.
+    pub(crate) fn four_lanes_are_f64_lanes<Q: Lane4>() {
+        for w in VALUES.windows(4) {
+            for v in VALUES.windows(4).rev() {
+                let (a, b) = (Q::from_fn(|i| w[i]), Q::from_fn(|i| v[i]));
+                let lanes = |x: Q| x.to_array().map(bits);
+                let each = |f: &dyn Fn(f64, f64) -> f64| [0, 1, 2, 3].map(|i| bits(f(w[i], v[i])));
+                assert_eq!(lanes(a + b), each(&|x, y| x + y));
+                assert_eq!(lanes(a - b), each(&|x, y| x - y));
+                assert_eq!(lanes(a * b), each(&|x, y| x * y));
+                assert_eq!(lanes(a / b), each(&|x, y| x / y));
+                assert_eq!(lanes(-a), each(&|x, _| -x));
+                assert_eq!(lanes(a.sqrt()), each(&|x, _| x.sqrt()));
+                assert_eq!(lanes(a.abs()), each(&|x, _| x.abs()));
+                assert_eq!(lanes(a.copysign(b)), each(&|x, y| x.copysign(y)));
+                assert_eq!(lanes(math::atan(a)), each(&|x, _| math::atan(x)));
+                assert_eq!(lanes(math::asin(a)), each(&|x, _| math::asin(x)));
+                assert_eq!(lanes(math::exp(a)), each(&|x, _| math::exp(x)));
+                let n = Q::from_fn(|i| f64::from_bits((i as u64).wrapping_sub(2)));
+                assert_eq!(
+                    lanes(a.add_to_exponent(n)),
+                    [0, 1, 2, 3].map(|i| bits(w[i].add_to_exponent(n.get(i))))
+                );
+                assert_eq!(
+                    lanes(a.swap()),
+                    [w[1], w[0], w[3], w[2]].map(bits),
+                    "pairs exchanged"
+                );
+                let all = |f: &dyn Fn(f64, f64) -> bool| (0..4).all(|i| f(w[i], v[i]));
+                assert_eq!(a.all_lt(b), all(&|x, y| x.all_lt(y)));
+                assert_eq!(a.all_ge(b), all(&|x, y| x.all_ge(y)));
+                assert_eq!(a.all_finite(), all(&|x, _| x.all_finite()));
+                assert_eq!(
+                    a.any_negative_or_nan(),
+                    !all(&|x, _| !x.any_negative_or_nan())
+                );
+                assert_eq!(a.any_zero(), !all(&|x, _| !x.any_zero()));
+                assert_eq!(bits(a.get(2)), bits(w[2]));
+            }
+        }
+        let (x, y) = ([1.5, -0.0, 3.0, f64::NAN], [-2.0, 7.0, 0.25, 1.0]);
+        let (a, b) = (Q::from_array(x), Q::from_array(y));
+        assert_eq!(a.to_array().map(bits), x.map(bits));
+        let and = [0, 1, 2, 3].map(|i| bits(x[i]) & bits(y[i]));
+        let or = [0, 1, 2, 3].map(|i| bits(x[i]) | bits(y[i]));
+        assert_eq!(a.bitand(b).to_array().map(bits), and);
+        assert_eq!(a.bitor(b).to_array().map(bits), or);
+        let base = [10.0, 11.0, 12.0, 13.0, 14.0];
+        let g = Q::gather(&base, [4, 0, 0, 2]).to_array();
+        assert_eq!(g, [14.0, 10.0, 10.0, 12.0]);
+        for bad in [[5, 0, 0, 0], [0, 0, 0, u32::MAX], [0, 1 << 31, 0, 0]] {
+            let r = std::panic::catch_unwind(|| Q::gather(&base, bad));
+            assert!(r.is_err(), "{bad:?} is out of bounds");
+        }
+        assert!(std::panic::catch_unwind(|| Q::gather(&[], [0; 4])).is_err());
+        let j = Q::join(F64x2::new([1.0, -2.0]), 0.5);
+        assert_eq!(j.to_array(), [1.0, -2.0, 0.5, 0.5]);
+        assert_eq!(Q::splat(-0.0).to_array().map(bits), [bits(-0.0); 4]);
     }
 }

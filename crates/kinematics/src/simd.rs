@@ -3,15 +3,13 @@
 //! The default build is portable x86-64 (SSE2). Where the processor has AVX2 and FMA (every
 //! x86-64 since 2013–2015), [`dispatch`] runs a computation compiled for them instead: the
 //! same arithmetic in three-operand VEX instructions, which saves the register copies that
-//! two-operand SSE2 needs, and, where the code asks for it ([`Isa::four_lanes`]: the
-//! characteristics' three positions and sweeps, the optimiser's bells, constraints and
-//! coordinates), four `f64` lanes per 256-bit instruction instead of two. No FMA is ever
-//! formed (Rust does not contract `a * b + c`, and the code never asks for it) and every
-//! operation stays the IEEE operation of each lane, so every instruction set gives the same
-//! results **bit for bit**; the tests check it on every hot path. An evaluation of the corner,
-//! three positions and every characteristic takes ~2,400 instructions with AVX2 against
-//! ~3,200 without, the wide problem's objective and constraints ~3,300 against ~4,700, a
-//! 61-position sweep ~30,000 against ~52,000 (BENCHMARKS.md).
+//! two-operand SSE2 needs, and the four-lane computations ([`Isa::four_lanes`]: the
+//! characteristics' three positions and sweeps, batches of four designs, the optimiser's
+//! bells, constraints and coordinates) in one 256-bit register instead of two SSE2 pairs. No
+//! FMA is ever formed (Rust does not contract `a * b + c`, and the code never asks for it)
+//! and every operation stays the IEEE operation of each lane, so every instruction set gives
+//! the same results **bit for bit**; the tests check it on every hot path. BENCHMARKS.md has
+//! the instruction counts of both.
 //!
 //! `Context::roll3`, `Context::roll3_values` and the analyzer's symmetric sweeps dispatch
 //! themselves; the optimiser's evaluation and `hardpoint bench` run whole in [`dispatch`]. To
@@ -64,10 +62,11 @@ impl Isa {
         }
     }
 
-    /// Runs `f` in four `f64` lanes of one AVX register ([`FourLanes`]) if this is
-    /// [`Isa::Avx2Fma`] and the processor has it, else gives `None` (the caller then takes
-    /// its two-lane path). Call it from code that [`dispatch`] compiled for this instruction
-    /// set (`isa` its argument), where the four-lane operations are single instructions.
+    /// Runs `f` in four `f64` lanes ([`FourLanes`]): in one AVX register if this is
+    /// [`Isa::Avx2Fma`] and the processor has it, else in two SSE2 pairs. The same bits either
+    /// way: every lane operation is the IEEE operation of that lane. Call it from code that
+    /// [`dispatch`] compiled for this instruction set (`isa` its argument), where the
+    /// four-lane operations are single instructions.
     ///
     /// ```
     /// use hardpoint_kinematics::lanes::{FourLanes, Lane4};
@@ -79,20 +78,19 @@ impl Isa {
     ///         (Q::from_fn(|i| i as f64) + Q::from_fn(|_| 1.0)).to_array().iter().sum()
     ///     }
     /// }
-    /// assert_eq!(Isa::Baseline.four_lanes(Sum), None);
+    /// assert_eq!(Isa::Baseline.four_lanes(Sum), 10.0);
     /// if Isa::Avx2Fma.is_available() {
-    ///     assert_eq!(Isa::Avx2Fma.four_lanes(Sum), Some(10.0));
+    ///     assert_eq!(Isa::Avx2Fma.four_lanes(Sum), 10.0);
     /// }
     /// ```
     #[inline(always)]
-    pub fn four_lanes<F: FourLanes>(self, f: F) -> Option<F::Output> {
+    pub fn four_lanes<F: FourLanes>(self, f: F) -> F::Output {
         #[cfg(target_arch = "x86_64")]
         if self == Isa::Avx2Fma && avx2_fma_available() {
             // The one place an `F64x4` comes to exist: on a processor with AVX2 and FMA.
-            return Some(f.run::<crate::lanes::quad::F64x4>());
+            return f.run::<crate::lanes::quad::F64x4>();
         }
-        let _ = f;
-        None
+        f.run::<crate::lanes::pairs::F64x2x2>()
     }
 
     fn code(self) -> u8 {

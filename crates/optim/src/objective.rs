@@ -5,7 +5,7 @@ use crate::problem::{Problem, Term};
 use hardpoint_characteristics::{
     Characteristics, Context, DesignBatch, DesignResult, PoseData, Roll3Position, Roll3Request,
 };
-use hardpoint_kinematics::lanes::{F64x2, FourLanes, Lane, Lane4, math};
+use hardpoint_kinematics::lanes::{FourLanes, Lane4, math};
 use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{Corner, GeometryError, Hardpoints, Mode, Side, Suspension};
 
@@ -322,24 +322,7 @@ impl SuspensionProblem {
     /// into [`LocalProblem::evaluate`]'s [`simd::dispatch`] (and into `values`).
     #[inline(always)]
     fn term_values(&self, isa: Isa, x: &[f64], out: &mut [f64]) -> Result<(), Failure> {
-        // In the corner frame directly: each free coordinate times its axis sign (exact, as
-        // `AxisSigns::apply`); four coordinates at a time where the processor has AVX2.
-        let mut hp = self.base_corner;
-        let placed = x.len() >= self.lower.len()
-            && !x.is_empty()
-            && isa
-                .four_lanes(CoordBlock::place(
-                    &self.coord_blocks,
-                    x,
-                    hp.coordinates_mut(),
-                ))
-                .is_some();
-        if !placed {
-            let coordinates = hp.coordinates_mut();
-            for (&(i, sign), &xi) in self.var_slots.iter().zip(x) {
-                coordinates[i] = xi * sign;
-            }
-        }
+        let hp = self.corner_hardpoints(isa, x);
         let s = &self.problem.suspension;
         // Results are borrowed where they were made: moving them out costs a copy each.
         let corner = Corner::new(&hp, self.side, s.wheel.radius);
@@ -377,6 +360,21 @@ impl SuspensionProblem {
             *v = self.term_value(&ch, k)?;
         }
         Ok(())
+    }
+
+    /// The corner-frame hardpoints of design `x`: each free coordinate times its axis sign
+    /// (exact, as `AxisSigns::apply`), four coordinates at a time, the others the base's.
+    #[inline(always)]
+    fn corner_hardpoints(&self, isa: Isa, x: &[f64]) -> Hardpoints {
+        let mut hp = self.base_corner;
+        if !self.var_slots.is_empty() {
+            isa.four_lanes(CoordBlock::place(
+                &self.coord_blocks,
+                x,
+                hp.coordinates_mut(),
+            ));
+        }
+        hp
     }
 
     /// The value of term `k` from the characteristics at the problem's travels.
@@ -811,38 +809,8 @@ impl Bells {
                 (a[0] + a[1]) + (a[2] + a[3])
             }
         }
-        if let Some(sum) = isa.four_lanes(Four::<D>(&self.blocks, slots)) {
-            return sum;
-        }
-        // Two pairs per block, lanes 0–1 and 2–3, each with its accumulator: the same
-        // operations on the same lanes as above.
-        let (mut lo, mut hi) = (F64x2::splat(0.0), F64x2::splat(0.0));
-        for (i, b) in self.blocks.iter().enumerate() {
-            lo = lo + pair_term::<D>(b, 0, [slots[4 * i], slots[4 * i + 1]]);
-            hi = hi + pair_term::<D>(b, 1, [slots[4 * i + 2], slots[4 * i + 3]]);
-        }
-        let ([l0, l1], [l2, l3]) = (lo.to_array(), hi.to_array());
-        (l0 + l1) + (l2 + l3)
+        isa.four_lanes(Four::<D>(&self.blocks, slots))
     }
-}
-
-/// Lanes `2h` and `2h + 1` of a block of four: `w · bell(v)` of its two slots at values `v`
-/// (as [`Bells::sum_digits`] in four lanes), with `D` binary digits of the powers.
-#[inline(always)]
-fn pair_term<const D: usize>(b: &BellBlock, h: usize, v: [f64; 2]) -> F64x2 {
-    #[inline(always)]
-    fn half(a: &[f64; 4], h: usize) -> F64x2 {
-        F64x2::new([a[2 * h], a[2 * h + 1]])
-    }
-    let d = (F64x2::new(v) - half(&b.target, h)).abs();
-    let (mask, fill) = b.digit[0];
-    let mut p = d.bitand(half(&mask, h)).bitor(half(&fill, h));
-    let mut sq = d;
-    for (mask, fill) in &b.digit[1..D] {
-        sq = sq * sq;
-        p = p * sq.bitand(half(mask, h)).bitor(half(fill, h));
-    }
-    half(&b.weight, h) * math::exp(p * half(&b.neg_inv_width, h))
 }
 
 /// Length of the stack buffers of [`scratch`]: more than the usual problem's terms.
@@ -944,13 +912,7 @@ impl Constraints {
                 }
             }
         }
-        if isa.four_lanes(Four(&self.band_blocks, v, gb)).is_none() {
-            // One at a time: the same operations on the same values.
-            for (k, gk) in gb.iter_mut().enumerate() {
-                let (mid, inv) = &self.band_blocks[k / 4];
-                *gk = 1.0 - (v[k] - mid[k % 4]).abs() * inv[k % 4];
-            }
-        }
+        isa.four_lanes(Four(&self.band_blocks, v, gb));
         for (gi, &(s, bound, inv)) in gl.iter_mut().zip(&self.lower) {
             *gi = (slots[s] - bound) * inv;
         }
@@ -992,8 +954,7 @@ impl LocalProblem for SuspensionProblem {
     /// the lanes of one [`DesignBatch`] call, then each design's objective and constraints from
     /// its values as [`LocalProblem::evaluate`] computes them. `roll3_values` gives each value
     /// bit for bit as [`Context::roll3`] does, so each point gets what `evaluate` gives it; a
-    /// group of four with a design that fails (or where the processor has no AVX2) is evaluated
-    /// one by one.
+    /// group of four with a design that fails is evaluated one by one.
     fn evaluate_many(&self, xs: &[f64], fs: &mut [f64], gs: &mut [f64]) {
         let (n, m) = (self.dim(), self.n_constraints());
         let k = fs.len();
@@ -1002,18 +963,12 @@ impl LocalProblem for SuspensionProblem {
             let travel = self.problem.travel;
             let fast = self.problem.travel_at == hardpoint_kinematics::TravelAt::Lca3
                 && travel != 0.0
-                && travel.is_finite()
-                && simd::isa() == Isa::Avx2Fma;
+                && travel.is_finite();
             while fast && done + 4 <= k {
                 let x = &xs[done * n..(done + 4) * n];
-                let mut hp = [self.base_corner; 4];
-                for (d, h) in hp.iter_mut().enumerate() {
-                    let coordinates = h.coordinates_mut();
-                    let xd = &x[d * n..(d + 1) * n];
-                    for (&(i, sign), &xi) in self.var_slots.iter().zip(xd) {
-                        coordinates[i] = xi * sign;
-                    }
-                }
+                let hp: [Hardpoints; 4] = std::array::from_fn(|d| {
+                    self.corner_hardpoints(Isa::Baseline, &x[d * n..(d + 1) * n])
+                });
                 let mut out: [DesignResult; 4] = std::array::from_fn(|_| {
                     Err(hardpoint_characteristics::DesignError::Pose(
                         hardpoint_kinematics::PoseError::NotFinite { travel, steer: 0.0 },
@@ -1085,8 +1040,8 @@ mod tests {
     }
 
     /// A bell alone in any lane of a block, with the other lanes' powers anything: exactly
-    /// `w · bell(x)` in two and in four lanes (their powers are `Power::of` bit for bit), for every integer
-    /// power, and `Power::of` is `d^k` to within rounding.
+    /// `w · bell(x)` in four lanes of either instruction set (their powers are `Power::of`
+    /// bit for bit), for every integer power, and `Power::of` is `d^k` to within rounding.
     #[test]
     fn one_bell_in_four_lanes_is_the_bell() {
         let xs = [0.0, 0.37, 1.0, 1.9, 3.25, 12.5, 250.0];
@@ -1152,14 +1107,11 @@ mod tests {
             for (&(c, sign), &xi) in slots.iter().zip(&x) {
                 plain.coordinates_mut()[c] = xi * sign;
             }
-            let mut four = base;
-            let ran = Isa::Avx2Fma
-                .four_lanes(CoordBlock::place(&blocks, &x, four.coordinates_mut()))
-                .is_some();
-            assert_eq!(ran, Isa::Avx2Fma.is_available());
-            if ran {
+            for isa in [Isa::Baseline, Isa::Avx2Fma] {
+                let mut four = base;
+                isa.four_lanes(CoordBlock::place(&blocks, &x, four.coordinates_mut()));
                 let bits = |h: &mut Hardpoints| h.coordinates_mut().map(f64::to_bits);
-                assert_eq!(bits(&mut four), bits(&mut plain), "{slots:?}");
+                assert_eq!(bits(&mut four), bits(&mut plain), "{isa:?}, {slots:?}");
             }
         }
     }

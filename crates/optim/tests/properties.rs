@@ -150,7 +150,7 @@ proptest! {
     }
 
     /// One evaluation gives the same bits in every instruction set `simd::dispatch` can
-    /// choose here (with AVX2 the characteristics take four lanes where they pay), for random
+    /// choose here (four lanes in one AVX2 register or in two SSE2 pairs), for random
     /// designs and for problems asking for random characteristics at random positions.
     #[test]
     fn evaluate_is_the_same_bits_in_every_instruction_set(
@@ -396,8 +396,7 @@ proptest! {
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
-    /// `evaluate_many` (four designs per `DesignBatch` call where the processor has AVX2, what
-    /// finite differences use) gives every point bit for bit what `evaluate` gives it, for
+    /// `evaluate_many` (four designs per `DesignBatch` call, what finite differences use) gives every point bit for bit what `evaluate` gives it, for
     /// any number of points, in every instruction set: points of the whole box (some designs
     /// there do not assemble) and points near the start (which all do).
     #[test]

@@ -25,11 +25,11 @@ pub enum DesignError {
 /// a design-of-experiments study or a tolerance analysis asks for.
 ///
 /// [`DesignBatch::roll3`] gives each design exactly (bit for bit) what [`Corner::new`],
-/// [`Context::new`] and [`Context::roll3`] give it alone. Where the processor has AVX2
-/// (`hardpoint_kinematics::simd`), four designs share each instruction: one per lane of
-/// [`CornerLanes`] and of the characteristics, instead of the two poses of one design per
-/// register; elsewhere, and for any design of four that does not prepare, solve or evaluate
-/// cleanly (its error is then found alone), the designs are evaluated one by one.
+/// [`Context::new`] and [`Context::roll3`] give it alone. Four designs share each
+/// instruction: one per lane of [`CornerLanes`] and of the characteristics (one AVX2
+/// register where the processor has it, two SSE2 pairs elsewhere). A group of four with a
+/// design that does not prepare, solve or evaluate cleanly is evaluated one by one, so that
+/// the error is the one that design gets alone.
 ///
 /// ```
 /// use hardpoint_characteristics::{Context, DesignBatch};
@@ -134,8 +134,8 @@ impl DesignBatch {
         out
     }
 
-    /// Four designs in the four lanes of one AVX2 register; `false` (nothing written) where
-    /// the processor has no AVX2, the travel is not one the lanes solve like single poses
+    /// Four designs in four lanes ([`Isa::four_lanes`](hardpoint_kinematics::simd::Isa::four_lanes));
+    /// `false` (nothing written) where the travel is not one the lanes solve like single poses
     /// (travel 0, where the reference is the input itself, or not finite, or at the wheel
     /// centre), or some design does not prepare, assemble or evaluate cleanly.
     #[inline(always)]
@@ -183,7 +183,6 @@ impl DesignBatch {
                 })
             },
         )
-        .unwrap_or(false)
     }
 
     /// The body of [`DesignBatch::roll3_four`] in the lanes of `Q`.
