@@ -431,6 +431,101 @@ impl<T: Lane> Checks<T> {
     }
 }
 
+impl Checks<f64> {
+    /// The first test of [`Checks::pass`] that the corner with hardpoints `hp` fails, as the
+    /// error [`Corner::new`] reports, in the order the tests build on one another; except
+    /// that where the fast bound on the coordinates fails, they are checked one by one (the
+    /// bound is at most too strict).
+    #[allow(
+        clippy::neg_cmp_op_on_partial_ord,
+        reason = "`!(a >= b)` is true for NaN, as the test in `pass` fails for it"
+    )]
+    fn first_failure(&self, hp: &Hardpoints) -> Option<GeometryError> {
+        if !(self.sum <= MAX_LENGTH * MAX_LENGTH) {
+            let finite = |p: &Point| p.x.is_finite() && p.y.is_finite() && p.z.is_finite();
+            if let Some((h, _)) = hp.iter().find(|(_, p)| !finite(p)) {
+                return Some(GeometryError::NotFinite(h));
+            }
+            let within = |x: f64| x.abs() <= MAX_LENGTH;
+            if let Some((h, _)) = hp
+                .iter()
+                .find(|(_, p)| !(within(p.x) && within(p.y) && within(p.z)))
+            {
+                return Some(GeometryError::TooFar(h));
+            }
+        }
+        let r = self.wheel_radius;
+        if !(r > 0.0 && r <= MAX_LENGTH) {
+            return Some(GeometryError::WheelRadius(r));
+        }
+        for (&(a, b, what), d2) in PAIRS.iter().zip(self.pairs) {
+            if !(d2 >= EPS2) {
+                return Some(GeometryError::Coincident { a, b, what });
+            }
+        }
+        if !(self.wcn_y > 0.0) {
+            return Some(GeometryError::Inboard {
+                point: Wcn,
+                lateral: self.wcn_y,
+            });
+        }
+        if !(self.wcn_spn_y > 0.0) {
+            return Some(GeometryError::Side(
+                "SPN must be inboard of WCN (it marks the inboard direction of the spin axis)",
+            ));
+        }
+        let no_lever = |point, a, b| GeometryError::OnAxis {
+            point,
+            a,
+            b,
+            what: "the arm has no lever to move it",
+        };
+        if !(self.lower_r2 >= EPS2) {
+            return Some(no_lever(Lca3, Lca1, Lca2));
+        }
+        if !(self.lower_b.abs() >= LENGTH_EPS) {
+            return Some(GeometryError::Reference(
+                "the lower arm is at the top or bottom of its arc (LCA3 cannot move both up and down)",
+            ));
+        }
+        if !(self.upper_r2 >= EPS2) {
+            return Some(no_lever(Uca3, Uca1, Uca2));
+        }
+        if !(self.qy * self.qy >= EPS2 * self.upper_r2) {
+            return Some(GeometryError::Reference(
+                "the upper arm and the kingpin are at a dead point (UCA3's two solutions coincide)",
+            ));
+        }
+        if !(self.steer_arm_radius2 >= EPS2) {
+            return Some(GeometryError::OnAxis {
+                point: Tr2,
+                a: Lca3,
+                b: Uca3,
+                what: "the upright is not a rigid triangle and cannot be steered",
+            });
+        }
+        if !(self.v_perp2 >= EPS2) {
+            return Some(GeometryError::Reference(
+                "TR1 lies on the kingpin axis, so the tie rod cannot steer the upright",
+            ));
+        }
+        if !(self.y_ref * self.y_ref >= EPS2 * self.v_perp2) {
+            return Some(GeometryError::Reference(
+                "the tie rod and the steering arm are in line (dead point of the steering)",
+            ));
+        }
+        // Not finite only when a_x² + a_y² is 0: a spin axis vertical to within 1e-154 (a
+        // fuzz finding: its reference contact patch was infinite).
+        let cp = &self.reference_cp;
+        if !(cp.x.is_finite() && cp.y.is_finite() && cp.z.is_finite()) {
+            return Some(GeometryError::Reference(
+                "the spin axis is vertical: the wheel lies flat and has no contact patch",
+            ));
+        }
+        None
+    }
+}
+
 impl<T: Lane> Mechanism<T> {
     /// The closed-form pose at LCA3 travel `t` and corner-frame rack displacement `rack` of
     /// the corner in each lane (see [`Corner::solve_lca3_lanes`]).
@@ -572,10 +667,8 @@ impl Mechanism<f64> {
 
 /// The mechanism of the corner with hardpoints `p` (corner frame, [`Hardpoint::ALL`] order)
 /// in every lane, its reference contact patch and spin axis, and what [`Corner::new`] tests
-/// of it: [`CornerLanes::new`]. The same operations in the same order as [`Corner::new`]'s
-/// scalar code, so each lane has its bits (`corner_lanes_equal_single_corners`); that code
-/// is not built on this one, which for `T = f64` compiled to 60–70 more instructions in the
-/// optimiser's objective.
+/// of it: [`Corner::new`] (`T = f64`) and [`CornerLanes::new`], so each lane has the bits
+/// of its corner alone (`corner_lanes_equal_single_corners`).
 #[inline(always)]
 fn prepare<T: Lane>(p: [V3<T>; 10], wheel_radius: T) -> (Mechanism<T>, V3<T>, V3<T>, Checks<T>) {
     let c = T::splat;
@@ -806,165 +899,17 @@ impl Corner {
     /// it is compiled into each caller's [`simd::dispatch`](crate::simd::dispatch).
     #[inline(always)]
     pub fn new(hp: &Hardpoints, side: Side, wheel_radius: f64) -> Result<Corner, GeometryError> {
-        // Every coordinate finite and within 1 km (beyond it products in the solver and the
-        // characteristics could overflow). The fast path is one test of the sum of all squared
-        // coordinates, false for NaN and infinity, and at most too strict (a sum ≤ 1 km² puts
-        // every coordinate within); the exact test, coordinate by coordinate, only when it
-        // fails.
-        // Summed as a tree (the test does not depend on the order): a row of 30 dependent
-        // additions was a long wait at the start of every evaluation.
-        let sq = |p: &Point| p.x * p.x + p.y * p.y + p.z * p.z;
-        let s = hp.0.map(|p| sq(&p));
-        let sum =
-            (((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7]))) + (s[8] + s[9]);
-        let all_within = sum <= MAX_LENGTH * MAX_LENGTH;
-        if !all_within {
-            let within = |x: f64| x.abs() <= MAX_LENGTH;
-            for (h, p) in hp.iter() {
-                if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
-                    return Err(GeometryError::NotFinite(h));
-                }
-            }
-            if let Some((h, _)) = hp
-                .iter()
-                .find(|(_, p)| !(within(p.x) && within(p.y) && within(p.z)))
-            {
-                return Err(GeometryError::TooFar(h));
-            }
+        let (mech, reference_cp, reference_axis, checks) =
+            prepare::<f64>(hp.0.map(|p| V3::new(p.x, p.y, p.z)), wheel_radius);
+        if let Some(e) = checks.first_failure(hp) {
+            return Err(e);
         }
-        // `>` and `≤` are false for NaN, `≤` for infinity.
-        if !(wheel_radius > 0.0 && wheel_radius <= MAX_LENGTH) {
-            return Err(GeometryError::WheelRadius(wheel_radius));
-        }
-        // All five apart: one branch-free test, the culprit searched only when it fails.
-        let apart =
-            |&(a, b, _): &(Hardpoint, Hardpoint, &str)| (hp[a] - hp[b]).norm_squared() >= EPS2;
-        if !PAIRS.iter().fold(true, |ok, p| ok & apart(p)) {
-            if let Some(&(a, b, what)) = PAIRS.iter().find(|p| !apart(p)) {
-                return Err(GeometryError::Coincident { a, b, what });
-            }
-        }
-        if hp[Wcn].y <= 0.0 {
-            return Err(GeometryError::Inboard {
-                point: Wcn,
-                lateral: hp[Wcn].y,
-            });
-        }
-        if hp[Wcn].y - hp[Spn].y <= 0.0 {
-            return Err(GeometryError::Side(
-                "SPN must be inboard of WCN (it marks the inboard direction of the spin axis)",
-            ));
-        }
-
-        // 1. Lower arm circle.
-        let (lower, _) = arm_circle_of(hp, Lca1, Lca2, Lca3)?;
-        let b = lower.e2.z;
-        if b.abs() < LENGTH_EPS {
-            return Err(GeometryError::Reference(
-                "the lower arm is at the top or bottom of its arc (LCA3 cannot move both up and down)",
-            ));
-        }
-        // Branch continuous with θ = 0 (see `solve_lca3`).
-        let lower_sign = -sign(b);
-
-        // 2. Upper arm circle and kingpin sphere.
-        let (upper, upper_r2) = arm_circle_of(hp, Uca1, Uca2, Uca3)?;
-        let kingpin = hp[Uca3] - hp[Lca3];
-        // (Lengths squared as the pair test above computes them, which the compiler reuses.)
-        let kingpin_len2 = (hp[Lca3] - hp[Uca3]).norm_squared();
-        let kingpin_inv_len = 1.0 / kingpin_len2.sqrt();
-        // The in-plane coordinate of LCA3 along e2 (times r_u): zero at a dead point.
-        let qy = (hp[Lca3] - upper.centre).dot(&upper.e2);
-        if qy * qy < EPS2 * upper_r2 {
-            return Err(GeometryError::Reference(
-                "the upper arm and the kingpin are at a dead point (UCA3's two solutions coincide)",
-            ));
-        }
-        let upper_sign = sign(-qy);
-
-        // 3. Upright frame and steering arm.
-        let kp = kingpin * kingpin_inv_len;
-        let rel = hp[Tr2] - hp[Lca3];
-        let steer_arm_offset = rel.dot(&kp);
-        let arm = rel - kp * steer_arm_offset;
-        let steer_arm_radius2 = arm.norm_squared();
-        if steer_arm_radius2 < EPS2 {
-            return Err(GeometryError::OnAxis {
-                point: Tr2,
-                a: Lca3,
-                b: Uca3,
-                what: "the upright is not a rigid triangle and cannot be steered",
-            });
-        }
-        let steer_arm_inv_radius = 1.0 / steer_arm_radius2.sqrt();
-        let m = arm * steer_arm_inv_radius;
-        let n = kp.cross(&m);
-        let tie_rod_len2 = (hp[Tr1] - hp[Tr2]).norm_squared();
-        // Branch of TR2: the sign of its component along kp × (TR1 − c)⊥.
-        let c = hp[Lca3] + kp * steer_arm_offset;
-        let v = hp[Tr1] - c;
-        let v_perp = v - kp * v.dot(&kp);
-        let v_perp2 = v_perp.norm_squared();
-        if v_perp2 < EPS2 {
-            return Err(GeometryError::Reference(
-                "TR1 lies on the kingpin axis, so the tie rod cannot steer the upright",
-            ));
-        }
-        // y_ref · |v⊥|: its sign is the branch, its size (over |v⊥|) the distance from the dead
-        // point.
-        let y_ref = (hp[Tr2] - c).dot(&kp.cross(&v_perp));
-        if y_ref * y_ref < EPS2 * v_perp2 {
-            return Err(GeometryError::Reference(
-                "the tie rod and the steering arm are in line (dead point of the steering)",
-            ));
-        }
-
-        let spin = hp[Wcn] - hp[Spn];
-        let spin_len = spin.norm();
-        let spin_inv_len = 1.0 / spin_len;
-        // As `contact_patch` computes it, so that the reference pose is reproducible.
-        let reference_axis = spin / spin_len;
-        let reference_cp = contact_patch_axis(&hp[Wcn], &reference_axis, wheel_radius);
-        // Not finite only when a_x² + a_y² is 0: a spin axis vertical to within 1e-154 (a
-        // fuzz finding: its reference contact patch was infinite).
-        if !(reference_cp.x.is_finite() && reference_cp.y.is_finite() && reference_cp.z.is_finite())
-        {
-            return Err(GeometryError::Reference(
-                "the spin axis is vertical: the wheel lies flat and has no contact patch",
-            ));
-        }
-        let v = |p: &Point| V3::new(p.x, p.y, p.z);
-        let circle = |k: &ArmCircle| Circle {
-            centre: v(&k.centre),
-            e1: v(&k.e1),
-            e2: v(&k.e2),
-        };
         Ok(Corner {
             reference: *hp,
-            reference_cp,
-            reference_axis,
+            reference_cp: reference_cp.get(0),
+            reference_axis: reference_axis.get(0),
             side,
-            mech: Mechanism {
-                lower: circle(&lower),
-                lower_inv_r2z: 1.0 / (lower.e1.z * lower.e1.z + b * b),
-                lower_sign,
-                upper: circle(&upper),
-                upper_inv_r2: 1.0 / upper_r2,
-                upper_sign,
-                kingpin_len2,
-                kingpin_inv_len,
-                steer_arm_offset,
-                steer_arm_radius2,
-                steer_arm_inv_radius,
-                tie_rod_len2,
-                tie_rod_sign: sign(y_ref),
-                wcn_local: v(&local_coords(&(hp[Wcn] - hp[Lca3]), &kp, &m, &n)),
-                spin_local: v(&(local_coords(&spin, &kp, &m, &n) * spin_inv_len)),
-                spin_len,
-                wheel_radius,
-                lca3_z: hp[Lca3].z,
-                tr1: v(&hp[Tr1]),
-            },
+            mech,
         })
     }
 
@@ -1507,54 +1452,6 @@ fn retravel(e: PoseError, travel: f64) -> PoseError {
         },
         other => other,
     }
-}
-
-/// A circle in space (one corner's [`Circle`], as [`Corner::new`] computes it).
-#[derive(Clone, Copy)]
-struct ArmCircle {
-    centre: Point,
-    e1: Point,
-    e2: Point,
-}
-/// `±1` with the sign of `x` (`x` is never zero or NaN where it is used: each caller has
-/// rejected those cases as dead points first). A bit operation, no branch.
-#[inline]
-fn sign(x: f64) -> f64 {
-    1.0f64.copysign(x)
-}
-
-/// The coordinates of `d` in the orthonormal basis `(e1, e2, e3)`.
-#[inline(always)]
-fn local_coords(d: &Point, e1: &Point, e2: &Point, e3: &Point) -> Point {
-    Point::new(d.dot(e1), d.dot(e2), d.dot(e3))
-}
-
-/// The circle that `outer` describes about the axis `inner1`–`inner2`; `e1` points to
-/// `outer`. Returns the circle and its radius squared: [`arm_circle`] of one corner, with
-/// the error that names the points.
-#[inline(always)]
-fn arm_circle_of(
-    hp: &Hardpoints,
-    inner1: Hardpoint,
-    inner2: Hardpoint,
-    outer: Hardpoint,
-) -> Result<(ArmCircle, f64), GeometryError> {
-    let d = hp[inner1] - hp[inner2];
-    let axis = d * (1.0 / d.norm());
-    let rel = hp[outer] - hp[inner1];
-    let centre = hp[inner1] + axis * rel.dot(&axis);
-    let e1 = hp[outer] - centre;
-    let r2 = e1.norm_squared();
-    if r2 < LENGTH_EPS * LENGTH_EPS {
-        return Err(GeometryError::OnAxis {
-            point: outer,
-            a: inner1,
-            b: inner2,
-            what: "the arm has no lever to move it",
-        });
-    }
-    let e2 = axis.cross(&e1);
-    Ok((ArmCircle { centre, e1, e2 }, r2))
 }
 
 #[cfg(test)]
