@@ -4,7 +4,7 @@ use crate::Characteristic;
 use hardpoint_kinematics::lanes::{F64x2, FourLanes, Lane, Lane4, V3, math};
 use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{
-    Axle, Corner, Hardpoint, Mode, Point, Pose, PoseError, PoseLanes, TravelAt, Vehicle,
+    Axle, Corner, Mode, Point, Pose, PoseError, PoseLanes, TravelAt, Vehicle,
 };
 
 mod batch;
@@ -231,6 +231,48 @@ struct Refs<T> {
     lca3_z: T,
 }
 
+/// What [`Context`] keeps of a corner's reference, in every lane of `T`: [`Context::new`]
+/// (one lane) and [`DesignBatch`] (a design per lane) both make it here.
+struct ReferenceLanes<T> {
+    /// LCA1, LCA2 − LCA1, UCA1, UCA2 − UCA1: each arm's first pivot and its pivot axis,
+    /// which every pose's arm plane contains.
+    pivots: [V3<T>; 4],
+    refs: Refs<T>,
+    /// `|d × a|` and `d · a` of `d` = LCA3, UCA3, TR2 − WCN and the spin axis `a`: the free
+    /// radii and wheel-centre-plane distances, constants of the rigid upright.
+    free: [T; 3],
+    depth: [T; 3],
+}
+
+impl<T: Lane> ReferenceLanes<T> {
+    /// Of the reference hardpoints `r` (corner frame, in the order of
+    /// [`Hardpoint::ALL`](hardpoint_kinematics::Hardpoint::ALL)) with the reference contact
+    /// patch `cp` and unit spin axis `axis`.
+    #[inline(always)]
+    fn new(r: &[V3<T>; 10], cp: &V3<T>, axis: &V3<T>) -> Self {
+        let (lca1, lca2, lca3, uca1, uca2, uca3, tr2, wcn) =
+            (r[0], r[1], r[2], r[3], r[4], r[5], r[7], r[8]);
+        #[inline(always)]
+        fn free_depth<T: Lane>(d: V3<T>, a: &V3<T>) -> (T, T) {
+            (d.cross(a).norm_squared().sqrt(), d.dot(a))
+        }
+        let (free_l, depth_l) = free_depth(lca3 - wcn, axis);
+        let (free_u, depth_u) = free_depth(uca3 - wcn, axis);
+        let (free_t, depth_t) = free_depth(tr2 - wcn, axis);
+        ReferenceLanes {
+            pivots: [lca1, lca2 - lca1, uca1, uca2 - uca1],
+            refs: Refs {
+                cp_x: cp.x,
+                cp_y: cp.y,
+                wcn_z: wcn.z,
+                lca3_z: lca3.z,
+            },
+            free: [free_l, free_u, free_t],
+            depth: [depth_l, depth_u, depth_t],
+        }
+    }
+}
+
 /// What the characteristics of one corner need besides its poses, computed once per corner.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Context {
@@ -375,31 +417,18 @@ impl Context {
     /// The context of `corner` on `axle` of `vehicle`.
     #[inline(always)]
     pub fn new(corner: &Corner, axle: Axle, vehicle: &Vehicle) -> Self {
-        let hp = corner.reference();
-        // Each arm's first pivot and its pivot axis, which every pose's arm plane contains.
-        let pivots = [
-            hp[Hardpoint::Lca1],
-            hp[Hardpoint::Lca2] - hp[Hardpoint::Lca1],
-            hp[Hardpoint::Uca1],
-            hp[Hardpoint::Uca2] - hp[Hardpoint::Uca1],
-        ];
         let r = corner.reference_pose();
-        // |d × a| and d · a of d = LCA3, UCA3 − WCN in two lanes and of TR2 − WCN in one
-        // (the operations of nalgebra's `cross`, `norm` and `dot`, in their order).
-        let (l, u, t) = (r.lca3 - r.wcn, r.uca3 - r.wcn, r.tr2 - r.wcn);
-        let d2 = V3::<F64x2>::from_lanes([[l.x, l.y, l.z], [u.x, u.y, u.z]]);
-        let d1 = V3::<f64>::new(t.x, t.y, t.z);
-        let (a2, a1) = (V3::<F64x2>::splat(&r.axis), V3::<f64>::splat(&r.axis));
-        let [free_l, free_u] = d2.cross(&a2).norm_squared().sqrt().to_array();
-        let [depth_l, depth_u] = d2.dot(&a2).to_array();
+        let points = corner.reference().0.map(|p| V3::splat(&p));
+        let lanes = ReferenceLanes::<f64>::new(&points, &V3::splat(&r.cp), &V3::splat(&r.axis));
+        let pivots = lanes.pivots.map(|p| p.get(0));
         Context {
             shared: Shared::new(axle, vehicle),
             pivots,
             reference_cp: r.cp,
-            reference_wcn_z: r.wcn.z,
-            reference_lca3_z: r.lca3.z,
-            free: [free_l, free_u, d1.cross(&a1).norm_squared().sqrt()],
-            depth: [depth_l, depth_u, d1.dot(&a1)],
+            reference_wcn_z: lanes.refs.wcn_z,
+            reference_lca3_z: lanes.refs.lca3_z,
+            free: lanes.free,
+            depth: lanes.depth,
             reference: PoseData {
                 pose: r,
                 planes: PlaneLanes::new(&pivots, &V3::splat(&r.lca3), &V3::splat(&r.uca3)),

@@ -1,6 +1,8 @@
 //! Several designs of one corner at once: [`DesignBatch`].
 
-use super::{Characteristics, Context, Groups, Opposite, PlaneLanes, Refs, Shared, WheelLanes};
+use super::{
+    Characteristics, Context, Groups, Opposite, PlaneLanes, ReferenceLanes, Shared, WheelLanes,
+};
 use hardpoint_kinematics::lanes::{FourLanes, Lane, Lane4, V3};
 use hardpoint_kinematics::simd;
 use hardpoint_kinematics::{
@@ -205,23 +207,14 @@ impl DesignBatch {
         }
         // What `Context::new` computes of each design, in the lanes.
         let r = corner.reference();
-        let (lca1, lca2, lca3, uca1, uca2, uca3, tr2, wcn) =
-            (r[0], r[1], r[2], r[3], r[4], r[5], r[7], r[8]);
-        let pivots = [lca1, lca2 - lca1, uca1, uca2 - uca1];
         let (cp, axis) = (*corner.reference_cp(), *corner.reference_axis());
-        #[inline(always)]
-        fn free_depth<Q: Lane>(d: V3<Q>, a: &V3<Q>) -> (Q, Q) {
-            (d.cross(a).norm_squared().sqrt(), d.dot(a))
-        }
-        let (free_l, depth_l) = free_depth(lca3 - wcn, &axis);
-        let (free_u, depth_u) = free_depth(uca3 - wcn, &axis);
-        let (free_t, depth_t) = free_depth(tr2 - wcn, &axis);
-        let refs = Refs {
-            cp_x: cp.x,
-            cp_y: cp.y,
-            wcn_z: wcn.z,
-            lca3_z: lca3.z,
-        };
+        let ReferenceLanes {
+            pivots,
+            refs,
+            free,
+            depth,
+        } = ReferenceLanes::new(r, &cp, &axis);
+        let (lca3, uca3, wcn) = (r[2], r[5], r[8]);
         #[inline(always)]
         fn wheel<Q: Lane>(pivots: &[V3<Q>; 4], p: &PoseLanes<Q>) -> WheelLanes<Q> {
             WheelLanes {
@@ -252,8 +245,8 @@ impl DesignBatch {
         // Lane by lane with constant indices (a loop read the lanes through memory).
         macro_rules! lane {
             ($k:literal) => {{
-                let free = [free_l.get($k), free_u.get($k), free_t.get($k)];
-                let depth = [depth_l.get($k), depth_u.get($k), depth_t.get($k)];
+                let free = free.map(|v| v.get($k));
+                let depth = depth.map(|v| v.get($k));
                 out[$k] = Ok([
                     s.finish(&rd, $k, &free, &depth),
                     s.finish(&rr, $k, &free, &depth),
