@@ -3,7 +3,7 @@
 //! `cargo bench -p hardpoint-benches -- --measurement-time 3` runs them all.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use hardpoint_characteristics::{Analyzer, DesignBatch, Params};
+use hardpoint_characteristics::{Analyser, DesignBatch, Params};
 use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{Corner, Hardpoint, Hardpoints, Mode, Suspension, TravelAt};
 use std::hint::black_box;
@@ -26,7 +26,7 @@ fn benches(c: &mut Criterion) {
         vehicle: susp.vehicle,
     };
     let corner = Corner::new(&hp, side, radius).unwrap();
-    let analyzer = Analyzer::from_corner(corner, params);
+    let analyser = Analyser::from_corner(corner, params);
 
     // One closed-form pose: 30 mm of LCA3 travel, 5 mm of rack.
     c.bench_function("pose/solve_lca3", |b| {
@@ -47,7 +47,7 @@ fn benches(c: &mut Criterion) {
             #[inline(always)]
             |_| {
                 let corner = Corner::new(black_box(&hp), side, radius).unwrap();
-                Analyzer::from_corner(corner, params)
+                Analyser::from_corner(corner, params)
                     .roll3(black_box(30.0), TravelAt::Lca3)
                     .unwrap()
             },
@@ -90,19 +90,19 @@ fn benches(c: &mut Criterion) {
     // A 61-position travel sweep in roll, −30..30 mm step 1, on a prepared corner (and in the
     // baseline instruction set).
     let travels: Vec<f64> = (-30..=30).map(f64::from).collect();
-    let sweep = || analyzer.sweep(black_box(&travels), 0.0, Mode::Roll, TravelAt::Lca3);
+    let sweep = || analyser.sweep(black_box(&travels), 0.0, Mode::Roll, TravelAt::Lca3);
     c.bench_function("sweep/61_roll", |b| b.iter(sweep));
     c.bench_function("sweep/61_roll_baseline", |b| {
         simd::with_isa(Isa::Baseline, || b.iter(sweep))
     });
 
     // A 41×41 grid, travel −30..30 mm × steer −20..20 mm (every characteristic at 1681
-    // positions), with Analyzer::grid and, for comparison, one Analyzer::position per point.
+    // positions), with Analyser::grid and, for comparison, one Analyser::position per point.
     let grid_travels: Vec<f64> = (0..41).map(|i| -30.0 + 1.5 * f64::from(i)).collect();
     let steers: Vec<f64> = (-20..=20).map(f64::from).collect();
     c.bench_function("grid/41x41_roll", |b| {
         b.iter(|| {
-            analyzer.grid(
+            analyser.grid(
                 black_box(&grid_travels),
                 black_box(&steers),
                 Mode::Roll,
@@ -115,7 +115,7 @@ fn benches(c: &mut Criterion) {
             let mut n = 0usize;
             for &s in &steers {
                 for &t in &grid_travels {
-                    n += analyzer
+                    n += analyser
                         .position(black_box(t), black_box(s), Mode::Roll, TravelAt::Lca3)
                         .is_ok() as usize;
                 }

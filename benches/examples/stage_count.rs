@@ -10,7 +10,7 @@
 //! three in a row, as `hardpoint bench` does), `criterion` (as the criterion bench
 //! `evaluation/prepare+roll3`), `batch` (`DesignBatch::roll3` of four designs).
 use hardpoint_characteristics::Context;
-use hardpoint_characteristics::{Analyzer, DesignBatch, Params};
+use hardpoint_characteristics::{Analyser, DesignBatch, Params};
 use hardpoint_kinematics::lanes::{F64x2, Lane};
 use hardpoint_kinematics::{Corner, Hardpoint, Hardpoints, Suspension, TravelAt, simd};
 use std::hint::black_box;
@@ -79,7 +79,7 @@ fn main() {
                 },
                 "criterion" => {
                     let c = Corner::new(black_box(&hp), side, r).unwrap();
-                    let out = Analyzer::from_corner(c, params)
+                    let out = Analyser::from_corner(c, params)
                         .roll3(black_box(30.0), TravelAt::Lca3)
                         .unwrap();
                     black_box(out)[1].caster

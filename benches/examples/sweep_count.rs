@@ -5,7 +5,7 @@
 //! cargo build --release -p hardpoint-benches --example sweep_count
 //! valgrind --tool=callgrind target/release/examples/sweep_count 2000   # and 0; difference / 2000
 //! ```
-use hardpoint_characteristics::Analyzer;
+use hardpoint_characteristics::Analyser;
 use hardpoint_kinematics::{Mode, Suspension, TravelAt};
 use std::hint::black_box;
 
@@ -19,7 +19,7 @@ fn main() {
         "/../examples/vulpes-r/suspension.toml"
     ))
     .expect("the example loads");
-    let a = Analyzer::new(&susp).expect("the example assembles");
+    let a = Analyser::new(&susp).expect("the example assembles");
     let travels: Vec<f64> = (-30..=30).map(f64::from).collect();
     let mut positions = 0;
     for _ in 0..n {

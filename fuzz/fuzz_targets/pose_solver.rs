@@ -1,5 +1,5 @@
 //! Arbitrary finite hardpoints, wheel radius, travel and steer: `Corner::new`, then `solve`
-//! at both travel references and the characteristics of `Analyzer`. Every `Ok` value must be
+//! at both travel references and the characteristics of `Analyser`. Every `Ok` value must be
 //! finite (an undefined characteristic is `None`); errors are fine; nothing may panic.
 //!
 //! Coordinates, the wheel radius and the vehicle's lengths are kept within the ranges a
@@ -9,7 +9,7 @@
 #![no_main]
 
 use arbitrary::Arbitrary;
-use hardpoint_characteristics::{Analyzer, Characteristic, Params, Roll3Position, Roll3Request};
+use hardpoint_characteristics::{Analyser, Characteristic, Params, Roll3Position, Roll3Request};
 use hardpoint_fuzz::{check_pose, check_position};
 use hardpoint_kinematics::suspension::{MAX_LENGTH, MIN_LENGTH};
 use hardpoint_kinematics::{
@@ -159,19 +159,19 @@ fuzz_target!(|input: Input| {
     };
     let axle = if input.front { Axle::Front } else { Axle::Rear };
     let mode = if input.bump { Mode::Bump } else { Mode::Roll };
-    let analyzer = Analyzer::from_corner(corner, Params { axle, vehicle });
+    let analyser = Analyser::from_corner(corner, Params { axle, vehicle });
     let (t, s) = (input.travel, input.steer);
     for at in [TravelAt::Lca3, TravelAt::WheelCentre] {
         if let Ok(p) = corner.solve(t, s, at) {
             check_pose(&format!("solve({t}, {s}, {at})"), &p);
         }
-        if let Ok(p) = analyzer.position(t, s, mode, at) {
+        if let Ok(p) = analyser.position(t, s, mode, at) {
             check_position(&format!("position({t}, {s}, {mode}, {at})"), &p);
         }
-        if let Ok(p) = analyzer.position(0.0, 0.0, mode, at) {
+        if let Ok(p) = analyser.position(0.0, 0.0, mode, at) {
             check_position(&format!("reference position ({mode}, {at})"), &p);
         }
-        let r3 = analyzer.roll3(t.abs(), at);
+        let r3 = analyser.roll3(t.abs(), at);
         if let Ok(r3) = &r3 {
             for (i, c) in r3.iter().enumerate() {
                 hardpoint_fuzz::check_characteristics(&format!("roll3({}, {at})[{i}]", t.abs()), c);
@@ -181,9 +181,9 @@ fuzz_target!(|input: Input| {
         // equal, so ±0 alike; errors by their Debug text, equal also for NaN), and
         // roll3_values of every slot (bit for bit).
         let travels = [-t.abs(), 0.0, t.abs()];
-        let sweep = analyzer.sweep(&travels, 0.0, Mode::Roll, at);
+        let sweep = analyser.sweep(&travels, 0.0, Mode::Roll, at);
         for (k, &tk) in travels.iter().enumerate() {
-            let single = analyzer.position(tk, 0.0, Mode::Roll, at);
+            let single = analyser.position(tk, 0.0, Mode::Roll, at);
             let same = match (&sweep[k], &single) {
                 (Ok(a), Ok(b)) => a == b,
                 (Err(a), Err(b)) => format!("{a:?}") == format!("{b:?}"),
@@ -197,8 +197,8 @@ fuzz_target!(|input: Input| {
             .collect();
         let request = Roll3Request::new(slots.iter().copied());
         let mut out = vec![0.0; slots.len()];
-        let ctx = analyzer.context();
-        let values = ctx.roll3_values(analyzer.corner(), t.abs(), at, &request, &mut out);
+        let ctx = analyser.context();
+        let values = ctx.roll3_values(analyser.corner(), t.abs(), at, &request, &mut out);
         if let Ok(r3) = &r3 {
             let want: Option<Vec<f64>> =
                 slots.iter().map(|&(p, c)| r3[p as usize].get(c)).collect();

@@ -4,7 +4,7 @@
 //! to the same suspension.
 #![no_main]
 
-use hardpoint_characteristics::Analyzer;
+use hardpoint_characteristics::Analyser;
 use hardpoint_fuzz::{check_characteristics, check_position};
 use hardpoint_kinematics::{Mode, Suspension};
 use libfuzzer_sys::fuzz_target;
@@ -21,18 +21,18 @@ fuzz_target!(|data: &[u8]| {
             return;
         }
     };
-    let analyzer = Analyzer::new(&susp).expect("a suspension that loaded has a corner");
+    let analyser = Analyser::new(&susp).expect("a suspension that loaded has a corner");
     let a = susp.analysis;
     for mode in [Mode::Roll, Mode::Bump] {
         for t in [-a.travel, 0.0, a.travel] {
             for steer in [0.0, 5.0] {
-                if let Ok(p) = analyzer.position(t, steer, mode, a.travel_at) {
+                if let Ok(p) = analyser.position(t, steer, mode, a.travel_at) {
                     check_position(&format!("{t} mm, steer {steer}, {mode}"), &p);
                 }
             }
         }
     }
-    if let Ok(r3) = analyzer.roll3(a.travel, a.travel_at) {
+    if let Ok(r3) = analyser.roll3(a.travel, a.travel_at) {
         for (i, c) in r3.iter().enumerate() {
             check_characteristics(&format!("roll3[{i}]"), c);
         }

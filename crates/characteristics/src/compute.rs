@@ -461,7 +461,7 @@ impl Context {
     /// is the other end of the stroke, so only two poses are solved, in the two lanes of one
     /// [`F64x2`] solve, and evaluated in them with the lanes swapped for the opposite wheel.
     ///
-    /// The values are bit for bit those of three `Analyzer::position` calls. Errors: a pose
+    /// The values are bit for bit those of three `Analyser::position` calls. Errors: a pose
     /// that does not assemble, down first, as its own error (`position(−travel)` would call
     /// the up pose its opposite wheel); else the first position (down, reference, up) with a
     /// characteristic that is not finite.

@@ -4,15 +4,15 @@
 //!
 //! ```
 //! use hardpoint_characteristics::curves::{Quantity, SweepSpec};
-//! use hardpoint_characteristics::{Analyzer, Characteristic};
+//! use hardpoint_characteristics::{Analyser, Characteristic};
 //! use hardpoint_kinematics::{Mode, Suspension, TravelAt};
 //!
 //! let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
-//! let analyzer = Analyzer::new(&susp)?;
+//! let analyser = Analyser::new(&susp)?;
 //! // Bump/droop ±30 mm in 1.5 mm steps at five rack positions, chassis roll.
 //! let travels: Vec<f64> = (-20..=20).map(|i| 1.5 * f64::from(i)).collect();
 //! let spec = SweepSpec::new(travels, vec![-10.0, -5.0, 0.0, 5.0, 10.0], Mode::Roll, TravelAt::Lca3);
-//! let grid = spec.solve(&analyzer);
+//! let grid = spec.solve(&analyser);
 //! assert_eq!(grid.curves.len(), 5); // one travel curve per steer value
 //! let straight = &grid.curves[2];
 //! let at_ref = straight.reference().unwrap();
@@ -62,7 +62,7 @@
 //! curved quantity) and its rounding error is of order 1e-11; in wheel-centre travel, whose
 //! solve is to 1e-9 mm, the error is at most ~1e-9 mm / 2h ≈ 3e-7 relative. Travel gradients
 //! are per mm of the requested travel (wheel centre or LCA3, as the sweep's [`TravelAt`]
-//! says), with the opposite wheel following the mode exactly as in [`Analyzer::position`];
+//! says), with the opposite wheel following the mode exactly as in [`Analyser::position`];
 //! steer gradients are per mm of rack.
 //!
 //! Where a pose at `x ± h` does not assemble (the end of the wheel's reach), the one-sided
@@ -88,7 +88,7 @@
 //! [`CurveEnd`] (the joint, travel and steer are in its [`PoseError`]) and the values beyond
 //! it are not solved into the curve. The other curves of a grid are unaffected.
 
-use crate::{Analyzer, Characteristic, Position};
+use crate::{Analyser, Characteristic, Position};
 use hardpoint_kinematics::{Mode, PoseError, Side, TravelAt};
 use std::fmt;
 
@@ -134,9 +134,9 @@ impl Variable {
     /// The value of this variable at a position.
     ///
     /// ```
-    /// # use hardpoint_characteristics::{Analyzer, curves::Variable};
+    /// # use hardpoint_characteristics::{Analyser, curves::Variable};
     /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
     /// let p = a.position(10.0, -5.0, Mode::Roll, TravelAt::Lca3)?;
     /// assert_eq!(Variable::Steer.of(&p), -5.0);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
@@ -321,9 +321,9 @@ impl std::str::FromStr for Quantity {
 ///
 /// ```
 /// use hardpoint_characteristics::curves::{Derived, Quantity, derive, Options};
-/// use hardpoint_characteristics::Analyzer;
+/// use hardpoint_characteristics::Analyser;
 /// use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-/// let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+/// let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
 /// let d: Derived = derive(&a, 20.0, 0.0, &Options::new(Mode::Roll, TravelAt::Lca3))?.1;
 /// assert!(d.roll_angle > 0.0); // modelled wheel in bump: it is the outer wheel
 /// assert_eq!(d.get(Quantity::CamberGain), d.camber_gain);
@@ -472,7 +472,7 @@ impl fmt::Display for Key {
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
-    /// Roll or bump (see [`Analyzer::position`]).
+    /// Roll or bump (see [`Analyser::position`]).
     pub mode: Mode,
     /// What travel measures.
     pub at: TravelAt,
@@ -500,9 +500,9 @@ impl Options {
 /// One pose of a curve: the position and its derived quantities.
 ///
 /// ```
-/// # use hardpoint_characteristics::{Analyzer, curves::{Curve, Options}};
+/// # use hardpoint_characteristics::{Analyser, curves::{Curve, Options}};
 /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-/// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+/// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
 /// let c = Curve::travel(&a, &[-30.0, 0.0, 30.0], 0.0, &Options::new(Mode::Roll, TravelAt::Lca3));
 /// let up = &c.samples[2];
 /// assert_eq!(up.position.travel, 30.0);
@@ -561,9 +561,9 @@ impl fmt::Display for CurveEnd {
 /// Characteristics and derived quantities along one variable at a fixed value of the other.
 ///
 /// ```
-/// # use hardpoint_characteristics::{Analyzer, curves::{Curve, Options, Variable}};
+/// # use hardpoint_characteristics::{Analyser, curves::{Curve, Options, Variable}};
 /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-/// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+/// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
 /// let c = Curve::travel(&a, &[-10.0, 0.0, 10.0], 5.0, &Options::new(Mode::Roll, TravelAt::Lca3));
 /// assert_eq!((c.along, c.fixed), (Variable::Travel, 5.0));
 /// assert_eq!(c.xs().collect::<Vec<_>>(), [-10.0, 0.0, 10.0]);
@@ -586,12 +586,12 @@ pub struct Curve {
 
 impl Curve {
     /// The curve over `travels` at the rack displacement `steer`, solved with
-    /// [`Analyzer::sweep`].
+    /// [`Analyser::sweep`].
     ///
     /// ```
-    /// # use hardpoint_characteristics::{Analyzer, curves::{Curve, Options}};
+    /// # use hardpoint_characteristics::{Analyser, curves::{Curve, Options}};
     /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
     /// let o = Options::new(Mode::Roll, TravelAt::Lca3);
     /// // The lower arm of VulpesR cannot lift its ball joint 400 mm: the curve ends.
     /// let c = Curve::travel(&a, &[-30.0, 0.0, 30.0, 400.0, 450.0], 0.0, &o);
@@ -601,34 +601,34 @@ impl Curve {
     /// assert!(c.ends[0].to_string().contains("LCA3 cannot be assembled at travel 400 mm"));
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
-    pub fn travel(analyzer: &Analyzer, travels: &[f64], steer: f64, opts: &Options) -> Curve {
-        let results = analyzer.sweep(travels, steer, opts.mode, opts.at);
-        Curve::from_results(analyzer, Variable::Travel, steer, travels, results, opts)
+    pub fn travel(analyser: &Analyser, travels: &[f64], steer: f64, opts: &Options) -> Curve {
+        let results = analyser.sweep(travels, steer, opts.mode, opts.at);
+        Curve::from_results(analyser, Variable::Travel, steer, travels, results, opts)
     }
 
     /// The curve over `steers` (rack displacements) at the fixed `travel`, solved with
-    /// [`Analyzer::position`].
+    /// [`Analyser::position`].
     ///
     /// ```
-    /// # use hardpoint_characteristics::{Analyzer, curves::{Curve, Options}};
+    /// # use hardpoint_characteristics::{Analyser, curves::{Curve, Options}};
     /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
     /// let o = Options::new(Mode::Roll, TravelAt::Lca3);
     /// let c = Curve::steer(&a, &[-10.0, 0.0, 10.0], 0.0, &o);
     /// let ratio = c.reference().unwrap().derived.steering_ratio.unwrap();
     /// assert!(ratio.abs() > 1.0); // mm of rack per degree of wheel angle
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
-    pub fn steer(analyzer: &Analyzer, steers: &[f64], travel: f64, opts: &Options) -> Curve {
+    pub fn steer(analyser: &Analyser, steers: &[f64], travel: f64, opts: &Options) -> Curve {
         let results = steers
             .iter()
-            .map(|&s| analyzer.position(travel, s, opts.mode, opts.at))
+            .map(|&s| analyser.position(travel, s, opts.mode, opts.at))
             .collect();
-        Curve::from_results(analyzer, Variable::Steer, travel, steers, results, opts)
+        Curve::from_results(analyser, Variable::Steer, travel, steers, results, opts)
     }
 
     fn from_results(
-        analyzer: &Analyzer,
+        analyser: &Analyser,
         along: Variable,
         fixed: f64,
         values: &[f64],
@@ -637,7 +637,7 @@ impl Curve {
     ) -> Curve {
         let mut ends = Vec::new();
         let (lo, hi) = contiguous(values, &results, along, &mut ends);
-        let basis = Basis::new(analyzer);
+        let basis = Basis::new(analyser);
         let positions: Vec<Position> = results
             .into_iter()
             .enumerate()
@@ -654,12 +654,12 @@ impl Curve {
             let xs: Vec<f64> = positions.iter().map(|p| p.travel).collect();
             if opts.travel_gradients {
                 let around: Vec<f64> = xs.iter().flat_map(|&t| [t - h, t + h]).collect();
-                let r = analyzer.sweep(&around, fixed, mode, at);
+                let r = analyser.sweep(&around, fixed, mode, at);
                 by_travel = r.chunks(2).map(|c| Some((c[0], c[1]))).collect();
             }
             if opts.steer_gradients {
-                let minus = analyzer.sweep(&xs, fixed - h, mode, at);
-                let plus = analyzer.sweep(&xs, fixed + h, mode, at);
+                let minus = analyser.sweep(&xs, fixed - h, mode, at);
+                let plus = analyser.sweep(&xs, fixed + h, mode, at);
                 by_steer = minus.into_iter().zip(plus).map(Some).collect();
             }
         }
@@ -667,7 +667,7 @@ impl Curve {
             .into_iter()
             .zip(by_travel.into_iter().zip(by_steer))
             .map(|(position, (t, s))| Sample {
-                derived: basis.derive_with(analyzer, &position, opts, t, s),
+                derived: basis.derive_with(analyser, &position, opts, t, s),
                 position,
             })
             .collect();
@@ -688,9 +688,9 @@ impl Curve {
     /// is undefined are left out.
     ///
     /// ```
-    /// # use hardpoint_characteristics::{Analyzer, Characteristic, curves::{Curve, Key, Options}};
+    /// # use hardpoint_characteristics::{Analyser, Characteristic, curves::{Curve, Key, Options}};
     /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
     /// let c = Curve::travel(&a, &[-30.0, 0.0, 30.0], 0.0, &Options::new(Mode::Roll, TravelAt::Lca3));
     /// let camber = c.series(Key::Characteristic(Characteristic::Camber));
     /// assert_eq!(camber[2].0, 30.0);
@@ -778,13 +778,13 @@ struct Basis {
 }
 
 impl Basis {
-    fn new(analyzer: &Analyzer) -> Self {
-        let r = analyzer.corner().reference_pose();
-        let toe0 = analyzer.characteristics(Mode::Bump, &r, &r).toe;
+    fn new(analyser: &Analyser) -> Self {
+        let r = analyser.corner().reference_pose();
+        let toe0 = analyser.characteristics(Mode::Bump, &r, &r).toe;
         Basis {
             toe0,
             cp0_y: r.cp.y,
-            steer_sign: match analyzer.corner().side() {
+            steer_sign: match analyser.corner().side() {
                 Side::Left => 1.0,
                 Side::Right => -1.0,
             },
@@ -810,15 +810,15 @@ impl Basis {
         (p.pose.cp.y - self.cp0_y) + (p.other.cp.y - self.cp0_y)
     }
 
-    fn derive(&self, analyzer: &Analyzer, p: &Position, opts: &Options) -> Derived {
-        self.derive_with(analyzer, p, opts, None, None)
+    fn derive(&self, analyser: &Analyser, p: &Position, opts: &Options) -> Derived {
+        self.derive_with(analyser, p, opts, None, None)
     }
 
     /// The derived quantities of `p`, with the positions at travel ± h and steer ± h where
     /// they are already solved.
     fn derive_with(
         &self,
-        analyzer: &Analyzer,
+        analyser: &Analyser,
         p: &Position,
         opts: &Options,
         by_travel: Option<Pm>,
@@ -835,7 +835,7 @@ impl Basis {
             let st = Stencil::new(
                 p,
                 h,
-                |t| analyzer.position(t, p.steer, opts.mode, opts.at),
+                |t| analyser.position(t, p.steer, opts.mode, opts.at),
                 p.travel,
                 by_travel,
             );
@@ -859,7 +859,7 @@ impl Basis {
             let st = Stencil::new(
                 p,
                 h,
-                |s| analyzer.position(p.travel, s, opts.mode, opts.at),
+                |s| analyser.position(p.travel, s, opts.mode, opts.at),
                 p.steer,
                 by_steer,
             );
@@ -926,9 +926,9 @@ impl<'a> Stencil<'a> {
 ///
 /// ```
 /// use hardpoint_characteristics::curves::{derive, Options};
-/// use hardpoint_characteristics::Analyzer;
+/// use hardpoint_characteristics::Analyser;
 /// use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-/// let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+/// let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
 /// let (p, d) = derive(&a, 0.0, 0.0, &Options::new(Mode::Roll, TravelAt::Lca3))?;
 /// assert_eq!(d.roll_angle, 0.0);
 /// let gain = d.camber_gain.unwrap();
@@ -940,13 +940,13 @@ impl<'a> Stencil<'a> {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn derive(
-    analyzer: &Analyzer,
+    analyser: &Analyser,
     travel: f64,
     steer: f64,
     opts: &Options,
 ) -> Result<(Position, Derived), PoseError> {
-    let p = analyzer.position(travel, steer, opts.mode, opts.at)?;
-    let d = Basis::new(analyzer).derive(analyzer, &p, opts);
+    let p = analyser.position(travel, steer, opts.mode, opts.at)?;
+    let d = Basis::new(analyser).derive(analyser, &p, opts);
     Ok((p, d))
 }
 
@@ -1011,24 +1011,24 @@ impl SweepSpec {
     ///
     /// # Panics
     /// If `i` is out of range.
-    pub fn curve(&self, analyzer: &Analyzer, i: usize) -> Curve {
+    pub fn curve(&self, analyser: &Analyser, i: usize) -> Curve {
         match self.along() {
             Variable::Travel => {
-                Curve::travel(analyzer, &self.travels, self.steers[i], &self.options)
+                Curve::travel(analyser, &self.travels, self.steers[i], &self.options)
             }
-            Variable::Steer => Curve::steer(analyzer, &self.steers, self.travels[i], &self.options),
+            Variable::Steer => Curve::steer(analyser, &self.steers, self.travels[i], &self.options),
         }
     }
 
     /// Solves every curve.
-    pub fn solve(&self, analyzer: &Analyzer) -> Grid {
-        self.solve_with_progress(analyzer, |_, _| {})
+    pub fn solve(&self, analyser: &Analyser) -> Grid {
+        self.solve_with_progress(analyser, |_, _| {})
     }
 
     /// Solves every curve, calling `progress(poses done, poses requested)` after each.
     pub fn solve_with_progress(
         &self,
-        analyzer: &Analyzer,
+        analyser: &Analyser,
         mut progress: impl FnMut(usize, usize),
     ) -> Grid {
         let per_curve = match self.along() {
@@ -1038,21 +1038,21 @@ impl SweepSpec {
         let total = self.pose_count();
         let curves = (0..self.curve_count())
             .map(|i| {
-                let c = self.curve(analyzer, i);
+                let c = self.curve(analyser, i);
                 progress((i + 1) * per_curve, total);
                 c
             })
             .collect();
-        Grid::from_curves(analyzer, self.clone(), curves)
+        Grid::from_curves(analyser, self.clone(), curves)
     }
 }
 
 /// The solved sweep: its curves (one per steer value for travel curves).
 ///
 /// ```
-/// # use hardpoint_characteristics::{Analyzer, curves::SweepSpec};
+/// # use hardpoint_characteristics::{Analyser, curves::SweepSpec};
 /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-/// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+/// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
 /// let grid = SweepSpec::new(vec![-15.0, 0.0, 15.0], vec![-5.0, 0.0, 5.0], Mode::Roll, TravelAt::Lca3)
 ///     .solve(&a);
 /// assert_eq!((grid.curves.len(), grid.solved()), (3, 9));
@@ -1120,9 +1120,9 @@ impl Grid {
     /// Puts solved curves together (see [`SweepSpec::curve`]).
     ///
     /// ```
-    /// # use hardpoint_characteristics::{Analyzer, curves::{Grid, SweepSpec}};
+    /// # use hardpoint_characteristics::{Analyser, curves::{Grid, SweepSpec}};
     /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
     /// let spec = SweepSpec::new(vec![-10.0, 0.0, 10.0], vec![-5.0, 5.0], Mode::Roll, TravelAt::Lca3);
     /// let curves = std::thread::scope(|s| {
     ///     let h: Vec<_> = (0..spec.curve_count())
@@ -1134,12 +1134,12 @@ impl Grid {
     /// assert_eq!(grid, spec.solve(&a));
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
-    pub fn from_curves(analyzer: &Analyzer, spec: SweepSpec, curves: Vec<Curve>) -> Grid {
+    pub fn from_curves(analyser: &Analyser, spec: SweepSpec, curves: Vec<Curve>) -> Grid {
         let o = Options {
             travel_gradients: false,
             ..spec.options
         };
-        let sign = derive(analyzer, 0.0, 0.0, &o)
+        let sign = derive(analyser, 0.0, 0.0, &o)
             .ok()
             .and_then(|(_, d)| d.toe_per_rack)
             .map_or(1.0, |r| if r < 0.0 { -1.0 } else { 1.0 });
@@ -1176,9 +1176,9 @@ impl Grid {
     /// The smallest and largest value of `key` over the grid, with their samples.
     ///
     /// ```
-    /// # use hardpoint_characteristics::{Analyzer, Characteristic, curves::{Key, SweepSpec}};
+    /// # use hardpoint_characteristics::{Analyser, Characteristic, curves::{Key, SweepSpec}};
     /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
     /// let grid = SweepSpec::new(vec![-30.0, 0.0, 30.0], vec![0.0], Mode::Roll, TravelAt::Lca3).solve(&a);
     /// let ((lo, at_lo), (hi, _)) = grid.extremes(Key::Characteristic(Characteristic::Camber)).unwrap();
     /// assert!(lo < hi);
@@ -1202,9 +1202,9 @@ impl Grid {
     /// `None` in bump mode or when no such pose was solved.
     ///
     /// ```
-    /// # use hardpoint_characteristics::{Analyzer, curves::SweepSpec};
+    /// # use hardpoint_characteristics::{Analyser, curves::SweepSpec};
     /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
     /// let spec = SweepSpec::new(vec![-30.0, 0.0, 30.0], vec![-20.0, 0.0, 20.0], Mode::Roll, TravelAt::Lca3);
     /// let grid = spec.solve(&a);
     /// // On VulpesR a negative rack displacement turns the left wheel toe-in.

@@ -4,12 +4,12 @@
 //! next, computed from solved poses of [`hardpoint_kinematics`].
 //!
 //! ```
-//! use hardpoint_characteristics::{Analyzer, Characteristic};
+//! use hardpoint_characteristics::{Analyser, Characteristic};
 //! use hardpoint_kinematics::{Mode, Suspension, TravelAt};
 //!
 //! let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
-//! let analyzer = Analyzer::new(&susp)?;
-//! let up = analyzer.position(30.0, 0.0, Mode::Roll, TravelAt::Lca3)?;
+//! let analyser = Analyser::new(&susp)?;
+//! let up = analyser.position(30.0, 0.0, Mode::Roll, TravelAt::Lca3)?;
 //! let camber = up.characteristics.camber;
 //! assert!((camber - -0.9786).abs() < 1e-4);
 //! assert_eq!(up.characteristics.get(Characteristic::Camber), Some(camber));
@@ -39,12 +39,12 @@
 
 #![warn(missing_docs)]
 
-mod analyzer;
+mod analyser;
 mod characteristic;
 mod compute;
 pub mod curves;
 
-pub use analyzer::{Analyzer, Params, Position};
+pub use analyser::{Analyser, Params, Position};
 pub use characteristic::{Characteristic, UnknownCharacteristic};
 pub use compute::{
     Characteristics, Context, DesignBatch, DesignError, DesignResult, PoseData, Roll3Position,

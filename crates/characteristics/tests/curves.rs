@@ -4,7 +4,7 @@
 use hardpoint_characteristics::curves::{
     Curve, Derived, Key, Options, Quantity, Sample, SweepSpec, Variable, derive,
 };
-use hardpoint_characteristics::{Analyzer, Characteristic, Position};
+use hardpoint_characteristics::{Analyser, Characteristic, Position};
 use hardpoint_kinematics::{Hardpoint, Joint, Mode, PoseError, Suspension, TravelAt};
 
 fn vulpes() -> Suspension {
@@ -56,7 +56,7 @@ fn same_position(got: &Position, want: &Position) {
 
 #[test]
 fn grid_values_equal_single_positions() {
-    let a = Analyzer::new(&vulpes()).unwrap();
+    let a = Analyser::new(&vulpes()).unwrap();
     for (mode, at) in [
         (Mode::Roll, TravelAt::Lca3),
         (Mode::Bump, TravelAt::WheelCentre),
@@ -79,7 +79,7 @@ fn grid_values_equal_single_positions() {
 
 #[test]
 fn a_steer_sweep_is_one_curve_along_the_rack() {
-    let a = Analyzer::new(&vulpes()).unwrap();
+    let a = Analyser::new(&vulpes()).unwrap();
     let spec = SweepSpec::new(
         vec![12.0],
         range(-20.0, 20.0, 2.0),
@@ -116,7 +116,7 @@ fn roll_angle(p: &Position) -> f64 {
     dz.atan2(dy).to_degrees()
 }
 
-fn check_gradients(a: &Analyzer, s: &Sample, mode: Mode, at: TravelAt) {
+fn check_gradients(a: &Analyser, s: &Sample, mode: Mode, at: TravelAt) {
     let (t, st) = (s.position.travel, s.position.steer);
     let d = 5e-4;
     let by_travel = |x: f64| a.position(x, st, mode, at).unwrap();
@@ -221,7 +221,7 @@ fn check_gradients(a: &Analyzer, s: &Sample, mode: Mode, at: TravelAt) {
 
 #[test]
 fn gradients_match_a_fine_finite_difference_of_single_positions() {
-    let a = Analyzer::new(&vulpes()).unwrap();
+    let a = Analyser::new(&vulpes()).unwrap();
     for (mode, at) in [
         (Mode::Roll, TravelAt::Lca3),
         (Mode::Roll, TravelAt::WheelCentre),
@@ -248,7 +248,7 @@ fn gradients_match_a_fine_finite_difference_of_single_positions() {
 
 #[test]
 fn gradients_are_known_for_vulpes_at_the_reference() {
-    let a = Analyzer::new(&vulpes()).unwrap();
+    let a = Analyser::new(&vulpes()).unwrap();
     let (_, d) = derive(&a, 0.0, 0.0, &Options::new(Mode::Roll, TravelAt::Lca3)).unwrap();
     // Camber −2.6529 / −1.6726 / −0.9786 deg at −30 / 0 / +30 mm: about 0.028 deg/mm.
     close("camber gain", d.camber_gain.unwrap(), 0.028508, 1e-4);
@@ -269,7 +269,7 @@ fn gradients_are_known_for_vulpes_at_the_reference() {
 
 #[test]
 fn gradients_at_the_end_of_the_reach_are_one_sided() {
-    let a = Analyzer::new(&vulpes()).unwrap();
+    let a = Analyser::new(&vulpes()).unwrap();
     let (_, hi) = a.corner().lca3_travel_range();
     let o = Options::new(Mode::Bump, TravelAt::Lca3);
     let h = o.step;
@@ -305,7 +305,7 @@ fn mod_hardpoints(s: &Suspension, f: impl Fn(&mut [[f64; 3]; 10])) -> Suspension
 
 #[test]
 fn curves_end_at_the_first_pose_that_does_not_assemble() {
-    let a = Analyzer::new(&vulpes()).unwrap();
+    let a = Analyser::new(&vulpes()).unwrap();
     let (_, hi) = a.corner().lca3_travel_range();
     let o = Options::new(Mode::Bump, TravelAt::Lca3);
     let travels: Vec<f64> = range(-60.0, 300.0, 20.0);
@@ -373,7 +373,7 @@ fn curves_end_at_the_first_pose_that_does_not_assemble() {
 
 #[test]
 fn vulpes_outer_wheel_keeps_negative_camber_on_the_roll_steer_grid() {
-    let a = Analyzer::new(&vulpes()).unwrap();
+    let a = Analyser::new(&vulpes()).unwrap();
     let grid = grid_41(Mode::Roll, TravelAt::Lca3).solve(&a);
     // A negative rack displacement turns the left rear wheel toe-in (into a right turn).
     assert_eq!(grid.into_turn_steer_sign, -1.0);
@@ -408,7 +408,7 @@ fn less_static_camber_and_more_roll_is_flagged() {
     let s = mod_hardpoints(&vulpes(), |hp| {
         hp[Hardpoint::Spn.index()][2] = hp[Hardpoint::Wcn.index()][2];
     });
-    let a = Analyzer::new(&s).unwrap();
+    let a = Analyser::new(&s).unwrap();
     let r = a.position(0.0, 0.0, Mode::Roll, TravelAt::Lca3).unwrap();
     assert!(r.characteristics.camber.abs() < 1e-9);
     // More roll: ±40 mm.
@@ -438,8 +438,8 @@ fn a_mirrored_corner_gives_the_same_curves_with_the_rack_reversed() {
         Suspension::from_toml_str(&s.to_toml_string(), "right.toml").unwrap()
     };
     let (al, ar) = (
-        Analyzer::new(&left).unwrap(),
-        Analyzer::new(&right).unwrap(),
+        Analyser::new(&left).unwrap(),
+        Analyser::new(&right).unwrap(),
     );
     let steers = range(-10.0, 10.0, 5.0);
     let mirrored: Vec<f64> = steers.iter().map(|s| -s).collect();
@@ -486,7 +486,7 @@ fn a_mirrored_corner_gives_the_same_curves_with_the_rack_reversed() {
 
 #[test]
 fn keys_address_characteristics_and_derived_quantities() {
-    let a = Analyzer::new(&vulpes()).unwrap();
+    let a = Analyser::new(&vulpes()).unwrap();
     let c = Curve::travel(
         &a,
         &[-30.0, 0.0, 30.0],

@@ -7,7 +7,7 @@
 //! each test. Each test states the outcome of every position it solves: a position whose
 //! characteristics are all finite, or the error that names the undefined one.
 
-use hardpoint_characteristics::{Analyzer, Params};
+use hardpoint_characteristics::{Analyser, Params};
 use hardpoint_kinematics::{Axle, Corner, Hardpoints, Mode, PoseError, Side, TravelAt, Vehicle};
 
 fn vehicle() -> Vehicle {
@@ -23,7 +23,7 @@ fn vehicle() -> Vehicle {
 
 /// The position at `travel` (rack centred): its error, or, when it solves, a panic naming
 /// every characteristic that is `Some` but not finite.
-fn finite_or_error(a: &Analyzer, travel: f64, mode: Mode, at: TravelAt) -> Result<(), PoseError> {
+fn finite_or_error(a: &Analyser, travel: f64, mode: Mode, at: TravelAt) -> Result<(), PoseError> {
     let p = a.position(travel, 0.0, mode, at)?;
     let bad: Vec<String> = p
         .characteristics
@@ -79,7 +79,7 @@ fn flat_wheel_has_finite_camber() {
         0.0004767922794117723,
     )
     .expect("assembles");
-    let a = Analyzer::from_corner(
+    let a = Analyser::from_corner(
         corner,
         Params {
             axle: Axle::Front,
@@ -152,7 +152,7 @@ fn horizontal_kingpin_has_finite_or_undefined_trail() {
         0.0006070049698738491,
     )
     .expect("assembles");
-    let a = Analyzer::from_corner(
+    let a = Analyser::from_corner(
         corner,
         Params {
             axle: Axle::Rear,

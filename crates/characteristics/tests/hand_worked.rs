@@ -1,5 +1,5 @@
 //! Corners whose characteristics are worked out on paper, built as suspension files, checked
-//! against the library (`Analyzer::position`) and against the independent reference
+//! against the library (`Analyser::position`) and against the independent reference
 //! (`support/reference.rs`).
 //!
 //! Points are written here in the corner frame (x forward, y outboard, z up) and put into
@@ -10,7 +10,7 @@ mod support {
     pub mod reference;
 }
 
-use hardpoint_characteristics::{Analyzer, Characteristics};
+use hardpoint_characteristics::{Analyser, Characteristics};
 use hardpoint_kinematics::{Mode, Pose, Suspension, TravelAt};
 use support::reference::{Car, Joints, RefCorner, V3, Values};
 
@@ -108,7 +108,7 @@ fn both(
             let text = toml(hp, radius, frame, left);
             let susp = Suspension::from_toml_str(&text, "hand-worked.toml")
                 .unwrap_or_else(|e| panic!("{e}\n{text}"));
-            let a = Analyzer::new(&susp).expect("assembles");
+            let a = Analyser::new(&susp).expect("assembles");
             let p = a
                 .position(travel, steer, mode, at)
                 .unwrap_or_else(|e| panic!("travel {travel} steer {steer} {mode} {at}: {e}"));

@@ -1,4 +1,4 @@
-//! Every characteristic of `Analyzer::position` against an independent scalar reference
+//! Every characteristic of `Analyser::position` against an independent scalar reference
 //! (`support/reference.rs`, written from the documented definitions and sharing no code with
 //! the library), on random perturbations of the VulpesR rear corner, written in a random
 //! file frame on a random side, on either axle with random vehicle parameters, at random
@@ -17,7 +17,7 @@ mod support {
     pub mod reference;
 }
 
-use hardpoint_characteristics::{Analyzer, Characteristics};
+use hardpoint_characteristics::{Analyser, Characteristics};
 use hardpoint_kinematics::{
     Analysis, Axle, Frame, Hardpoints, Mode, Pose, Suspension, TravelAt, Vehicle,
     Wheel as FileWheel,
@@ -330,7 +330,7 @@ fn compare_wheel(p: &Pose, w: &Wheel, what: &str) -> TestCaseResult {
 /// One position of a case: the library's poses are positions of the mechanism at the
 /// requested travel and rack (both wheels), and every characteristic agrees.
 fn check_position(
-    a: &Analyzer,
+    a: &Analyser,
     r: &RefCorner,
     travel: f64,
     steer: f64,
@@ -406,7 +406,7 @@ fn every_characteristic_matches_the_reference() {
     let result = runner.run(&case(), |c| {
         CORNERS.fetch_add(1, Ordering::Relaxed);
         let (susp, r) = build(&base, &c);
-        let Ok(a) = Analyzer::new(&susp) else {
+        let Ok(a) = Analyser::new(&susp) else {
             return Ok(());
         };
         let before = POSITIONS_CHECKED.load(Ordering::Relaxed);

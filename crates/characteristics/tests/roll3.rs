@@ -1,13 +1,13 @@
-//! `Analyzer::roll3` (the optimiser's fast path: both poses in one two-lane solve, each the
-//! other's opposite wheel) gives bit for bit what three `Analyzer::position` calls give —
+//! `Analyser::roll3` (the optimiser's fast path: both poses in one two-lane solve, each the
+//! other's opposite wheel) gives bit for bit what three `Analyser::position` calls give —
 //! values and errors — for random corners, travels and both travel measures; and
-//! `Analyzer::position` itself (both wheels in one two-lane solve) gives bit for bit what the
+//! `Analyser::position` itself (both wheels in one two-lane solve) gives bit for bit what the
 //! general path gives: two single solves and `Context::characteristics` of the two poses.
 //! `roll3` and `roll3_values` are checked in every instruction set (`simd::with_isa`): four
 //! lanes in one AVX2 register, or in two SSE2 pairs.
 
 use hardpoint_characteristics::{
-    Analyzer, Characteristic, Characteristics, Params, Roll3Position, Roll3Request,
+    Analyser, Characteristic, Characteristics, Params, Roll3Position, Roll3Request,
 };
 use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{
@@ -50,23 +50,23 @@ fn params(axle: Axle, drive_inboard: bool) -> Params {
 
 /// VulpesR with `offsets` (mm, 30 coordinates) added, on the front or rear axle, or `None`
 /// when that corner does not assemble.
-fn perturbed(offsets: &[f64], front: bool, inboard: bool) -> Option<Analyzer> {
+fn perturbed(offsets: &[f64], front: bool, inboard: bool) -> Option<Analyser> {
     let mut p = vulpes();
     for (k, d) in offsets.iter().enumerate() {
         p[k / 3][k % 3] += d;
     }
     let corner = Corner::new(&Hardpoints::from_arrays(p), Side::Left, 210.0).ok()?;
     let axle = if front { Axle::Front } else { Axle::Rear };
-    Some(Analyzer::from_corner(corner, params(axle, inboard)))
+    Some(Analyser::from_corner(corner, params(axle, inboard)))
 }
 
-fn check(a: &Analyzer, travel: f64, at: TravelAt) {
+fn check(a: &Analyser, travel: f64, at: TravelAt) {
     for isa in isas() {
         check_in(a, travel, at, isa);
     }
 }
 
-fn check_in(a: &Analyzer, travel: f64, at: TravelAt, isa: Isa) {
+fn check_in(a: &Analyser, travel: f64, at: TravelAt, isa: Isa) {
     let fast = simd::with_isa(isa, || a.roll3(travel, at));
     let slow: Result<Vec<_>, _> = [-travel, 0.0, travel]
         .iter()
@@ -110,7 +110,7 @@ fn check_in(a: &Analyzer, travel: f64, at: TravelAt, isa: Isa) {
 #[test]
 fn vulpes_roll3_equals_positions() {
     let hp = Hardpoints::from_arrays(vulpes());
-    let a = Analyzer::from_corner(
+    let a = Analyser::from_corner(
         Corner::new(&hp, Side::Left, 210.0).unwrap(),
         params(Axle::Rear, true),
     );
@@ -139,9 +139,9 @@ proptest! {
     }
 }
 
-/// `Analyzer::position` against the general path, written out: the pose and the opposite
+/// `Analyser::position` against the general path, written out: the pose and the opposite
 /// wheel solved one by one, the characteristics of the two prepared poses.
-fn check_position(a: &Analyzer, travel: f64, steer: f64, mode: Mode, at: TravelAt) {
+fn check_position(a: &Analyser, travel: f64, steer: f64, mode: Mode, at: TravelAt) {
     let (corner, ctx) = (a.corner(), a.context());
     let general = || -> Result<(Pose, Pose, Characteristics), PoseError> {
         let pose = corner.solve(travel, steer, at)?;
@@ -181,7 +181,7 @@ fn check_position(a: &Analyzer, travel: f64, steer: f64, mode: Mode, at: TravelA
 #[test]
 fn vulpes_positions_equal_the_general_path() {
     let hp = Hardpoints::from_arrays(vulpes());
-    let a = Analyzer::from_corner(
+    let a = Analyser::from_corner(
         Corner::new(&hp, Side::Left, 210.0).unwrap(),
         params(Axle::Rear, true),
     );
@@ -215,13 +215,13 @@ proptest! {
 
 /// Every key at every position: `roll3_values` gives bit for bit what `roll3` gives, for any
 /// subset of slots (so the groups it skips never change what it computes).
-fn check_values(a: &Analyzer, travel: f64, at: TravelAt, picks: &[(usize, usize)]) {
+fn check_values(a: &Analyser, travel: f64, at: TravelAt, picks: &[(usize, usize)]) {
     for isa in isas() {
         simd::with_isa(isa, || check_values_in(a, travel, at, picks));
     }
 }
 
-fn check_values_in(a: &Analyzer, travel: f64, at: TravelAt, picks: &[(usize, usize)]) {
+fn check_values_in(a: &Analyser, travel: f64, at: TravelAt, picks: &[(usize, usize)]) {
     let ctx = a.context();
     let slots: Vec<(Roll3Position, Characteristic)> = picks
         .iter()
@@ -260,7 +260,7 @@ fn check_values_in(a: &Analyzer, travel: f64, at: TravelAt, picks: &[(usize, usi
 #[test]
 fn vulpes_roll3_values_equal_roll3() {
     let hp = Hardpoints::from_arrays(vulpes());
-    let a = Analyzer::from_corner(
+    let a = Analyser::from_corner(
         Corner::new(&hp, Side::Left, 210.0).unwrap(),
         params(Axle::Rear, true),
     );
@@ -305,7 +305,7 @@ fn an_undefined_requested_value_is_an_error_naming_it() {
         p[i][2] = 275.2; // UCA1, UCA2, UCA3 at one height
     }
     let corner = Corner::new(&Hardpoints::from_arrays(p), Side::Left, 210.0).unwrap();
-    let a = Analyzer::from_corner(corner, params(Axle::Rear, true));
+    let a = Analyser::from_corner(corner, params(Axle::Rear, true));
     let [_, reference, _] = a.roll3(30.0, TravelAt::Lca3).unwrap();
     assert_eq!(reference.roll_centre_height, None);
     let request = Roll3Request::new([
@@ -346,7 +346,7 @@ fn values_beside_an_undefined_one_equal_roll3() {
         p[i][2] = 275.2;
     }
     let corner = Corner::new(&Hardpoints::from_arrays(p), Side::Left, 210.0).unwrap();
-    let a = Analyzer::from_corner(corner, params(Axle::Rear, true));
+    let a = Analyser::from_corner(corner, params(Axle::Rear, true));
     let all = a.roll3(30.0, TravelAt::Lca3).unwrap();
     assert_eq!(all[1].roll_centre_height, None);
     assert!(all[0].roll_centre_height.is_some() && all[2].roll_centre_height.is_some());

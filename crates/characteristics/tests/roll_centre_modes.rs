@@ -4,7 +4,7 @@
 //! displacement the two contact patches are at different heights, and a height measured from
 //! the body horizontal through one of them would differ.
 
-use hardpoint_characteristics::{Analyzer, Params};
+use hardpoint_characteristics::{Analyser, Params};
 use hardpoint_kinematics::{Axle, Corner, Hardpoints, Mode, Side, Suspension, TravelAt, Vehicle};
 use proptest::prelude::*;
 
@@ -17,7 +17,7 @@ fn example() -> Suspension {
 }
 
 /// VulpesR with `offsets` (mm, 30 coordinates) added, or `None` when it does not assemble.
-fn perturbed(offsets: &[f64]) -> Option<Analyzer> {
+fn perturbed(offsets: &[f64]) -> Option<Analyser> {
     let mut p = example().corner_hardpoints().expect("frame").to_arrays();
     for (k, d) in offsets.iter().enumerate() {
         p[k / 3][k % 3] += d;
@@ -34,11 +34,11 @@ fn perturbed(offsets: &[f64]) -> Option<Analyzer> {
             brake_inboard: false,
         },
     };
-    Some(Analyzer::from_corner(corner, params))
+    Some(Analyser::from_corner(corner, params))
 }
 
 /// The roll-centre heights of both modes at travel 0 and rack `steer`, when that assembles.
-fn both_modes(a: &Analyzer, steer: f64, at: TravelAt) -> Option<(Option<f64>, Option<f64>)> {
+fn both_modes(a: &Analyser, steer: f64, at: TravelAt) -> Option<(Option<f64>, Option<f64>)> {
     let roll = a.position(0.0, steer, Mode::Roll, at).ok()?;
     let bump = a
         .position(0.0, steer, Mode::Bump, at)
@@ -52,7 +52,7 @@ fn both_modes(a: &Analyzer, steer: f64, at: TravelAt) -> Option<(Option<f64>, Op
 /// The case that showed the bug: VulpesR at 8 mm of rack to the left.
 #[test]
 fn vulpes_roll_and_bump_roll_centres_agree_under_steer() {
-    let a = Analyzer::new(&example()).expect("the example assembles");
+    let a = Analyser::new(&example()).expect("the example assembles");
     for at in [TravelAt::Lca3, TravelAt::WheelCentre] {
         let (roll, bump) = both_modes(&a, -8.0, at).expect("VulpesR assembles at -8 mm");
         let (roll, bump) = (roll.unwrap(), bump.unwrap());

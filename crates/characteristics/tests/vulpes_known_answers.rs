@@ -2,7 +2,7 @@
 //! reproduced by an independent numerical solver (FS-BMK's single-precision code agrees to
 //! ~4e-4).
 
-use hardpoint_characteristics::{Analyzer, Characteristics};
+use hardpoint_characteristics::{Analyser, Characteristics};
 use hardpoint_kinematics::{Mode, Suspension, TravelAt};
 
 fn vulpes() -> Suspension {
@@ -14,7 +14,7 @@ fn vulpes() -> Suspension {
 }
 
 fn positions() -> [Characteristics; 3] {
-    let a = Analyzer::new(&vulpes()).unwrap();
+    let a = Analyser::new(&vulpes()).unwrap();
     [-30.0, 0.0, 30.0].map(|t| {
         a.position(t, 0.0, Mode::Roll, TravelAt::Lca3)
             .unwrap()

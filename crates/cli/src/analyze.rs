@@ -3,7 +3,7 @@
 use crate::args::{Values, parse_mode, parse_number, parse_travel_at, parse_value_list};
 use crate::error::CliError;
 use crate::output::{self, Format, csv_num, fixed, fixed_opt, num, opt, point};
-use hardpoint_characteristics::{Analyzer, Characteristic, Position};
+use hardpoint_characteristics::{Analyser, Characteristic, Position};
 use hardpoint_kinematics::{Mode, Suspension, TravelAt};
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
@@ -56,12 +56,12 @@ pub fn run(args: Args) -> Result<(), CliError> {
         mode: args.mode.unwrap_or(susp.analysis.mode),
         travel_at: args.travel_at.unwrap_or(susp.analysis.travel_at),
     };
-    let analyzer = Analyzer::new(&susp).map_err(|e| CliError::input(format!("{file}: {e}")))?;
+    let analyser = Analyser::new(&susp).map_err(|e| CliError::input(format!("{file}: {e}")))?;
     let positions = settings
         .travels
         .iter()
         .map(|&tr| {
-            analyzer
+            analyser
                 .position(tr, settings.steer, settings.mode, settings.travel_at)
                 .map_err(|e| CliError::input(format!("{file}: {e}")))
         })

@@ -32,6 +32,7 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Characteristics of a suspension at a few positions (default −T, 0, +T).
+    #[command(visible_alias = "analyse")]
     Analyze(analyze::Args),
     /// Time the core: N evaluations of the down/reference/up poses with every characteristic
     /// (a suspension file), or of a problem's objective and constraints (a problem file), in
@@ -39,6 +40,7 @@ enum Command {
     /// keeps SSE2), which the report names.
     Bench(bench::Args),
     /// Optimise hardpoints: multi-start local search on a problem file.
+    #[command(visible_alias = "optimise")]
     Optimize(optimize::Args),
     /// Run several backends on one problem with the same budget and seed.
     Compare(optimize::CompareArgs),

@@ -10,7 +10,7 @@ use hardpoint_characteristics::curves::{
     CamberPeak, CurveEnd, DEFAULT_STEP, Derived, Grid, Key, OuterWheelCamber, Quantity, SweepSpec,
     Variable,
 };
-use hardpoint_characteristics::{Analyzer, Characteristic};
+use hardpoint_characteristics::{Analyser, Characteristic};
 use hardpoint_kinematics::{Mode, PoseError, Suspension, TravelAt};
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
@@ -193,11 +193,11 @@ pub fn run(args: Args) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Loads the analyzer of a file and solves the sweep on it.
+/// Loads the analyser of a file and solves the sweep on it.
 fn sweep_file(file: &str, susp: Suspension, spec: &SweepSpec) -> Result<Swept, CliError> {
-    let analyzer = Analyzer::new(&susp).map_err(|e| CliError::input(format!("{file}: {e}")))?;
+    let analyser = Analyser::new(&susp).map_err(|e| CliError::input(format!("{file}: {e}")))?;
     let start = std::time::Instant::now();
-    let grid = solve(&analyzer, spec);
+    let grid = solve(&analyser, spec);
     Ok(Swept {
         file: file.to_string(),
         susp,
@@ -208,7 +208,7 @@ fn sweep_file(file: &str, susp: Suspension, spec: &SweepSpec) -> Result<Swept, C
 
 /// Solves the sweep: curves split over the machine's cores, with a progress bar for large
 /// grids (drawn only on a terminal).
-pub fn solve(analyzer: &Analyzer, spec: &SweepSpec) -> Grid {
+pub fn solve(analyser: &Analyser, spec: &SweepSpec) -> Grid {
     let n = spec.curve_count();
     let per_curve = spec.pose_count() / n.max(1);
     let bar = (spec.pose_count() >= PROGRESS_MIN_POSES).then(|| {
@@ -239,7 +239,7 @@ pub fn solve(analyzer: &Analyzer, spec: &SweepSpec) -> Grid {
                 s.spawn(move || {
                     (k * chunk..((k + 1) * chunk).min(n))
                         .map(|i| {
-                            let c = spec.curve(analyzer, i);
+                            let c = spec.curve(analyser, i);
                             if let Some(b) = &bar {
                                 b.inc(per_curve as u64);
                             }
@@ -257,7 +257,7 @@ pub fn solve(analyzer: &Analyzer, spec: &SweepSpec) -> Grid {
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    Grid::from_curves(analyzer, spec.clone(), curves)
+    Grid::from_curves(analyser, spec.clone(), curves)
 }
 
 /// A note on a curve end, naming the curve.

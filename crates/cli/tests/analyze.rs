@@ -160,3 +160,17 @@ fn out_file_is_written() {
     // Only the result is left in the folder: no temporary files.
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
 }
+
+/// The British spellings the library uses are accepted as the commands' aliases.
+#[test]
+fn analyse_and_optimise_are_aliases() {
+    let file = example();
+    let file = file.to_str().unwrap();
+    let us = hardpoint(&["analyze", file, "--format", "json"]);
+    let uk = hardpoint(&["analyse", file, "--format", "json"]);
+    assert!(uk.status.success(), "{}", stderr(&uk));
+    assert_eq!(stdout(&us), stdout(&uk));
+    let help = hardpoint(&["optimise", "--help"]);
+    assert!(help.status.success(), "{}", stderr(&help));
+    assert!(stdout(&help).contains("problem"), "{}", stdout(&help));
+}

@@ -2,7 +2,7 @@
 //! up table, curves over the travel or steer range and the roll+steer camber check.
 //!
 //! Nothing here solves geometry itself; every number is a call into
-//! [`hardpoint_characteristics::Analyzer`].
+//! [`hardpoint_characteristics::Analyser`].
 
 use crate::document::Model;
 use hardpoint_characteristics::curves::{
@@ -83,14 +83,14 @@ pub fn options(model: &Model, travel_gradients: bool, steer_gradients: bool) -> 
 /// Solves the current position (with every gradient).
 pub fn current(model: &Model, motion: Motion) -> Result<Current, PoseError> {
     let (position, derived) = curves::derive(
-        &model.analyzer,
+        &model.analyser,
         motion.travel,
         motion.steer,
         &options(model, true, true),
     )?;
     let mode = model.susp.analysis.mode;
     let other = model
-        .analyzer
+        .analyser
         .characteristics(mode, &position.other, &position.pose);
     Ok(Current {
         position,
@@ -106,7 +106,7 @@ pub type Column = Result<(Characteristics, Derived), PoseError>;
 pub fn table(model: &Model, travel: f64) -> [Column; 3] {
     let o = options(model, true, true);
     [-travel, 0.0, travel]
-        .map(|t| curves::derive(&model.analyzer, t, 0.0, &o).map(|(p, d)| (p.characteristics, d)))
+        .map(|t| curves::derive(&model.analyser, t, 0.0, &o).map(|(p, d)| (p.characteristics, d)))
 }
 
 /// Number of samples of a curve.
@@ -175,13 +175,13 @@ pub fn sweep(
     let o = options(model, gradients.0, gradients.1);
     match axis {
         XAxis::Travel => Curve::travel(
-            &model.analyzer,
+            &model.analyser,
             &samples(ranges.travel, CURVE_SAMPLES),
             motion.steer,
             &o,
         ),
         XAxis::Steer => Curve::steer(
-            &model.analyzer,
+            &model.analyser,
             &samples(ranges.steer, CURVE_SAMPLES),
             motion.travel,
             &o,
@@ -196,7 +196,7 @@ fn roll_at(model: &Model, travel: f64, steer: f64) -> Option<f64> {
         mode: Mode::Roll,
         ..options(model, false, false)
     };
-    curves::derive(&model.analyzer, travel, steer, &o)
+    curves::derive(&model.analyser, travel, steer, &o)
         .ok()
         .map(|(_, d)| d.roll_angle)
 }
@@ -286,7 +286,7 @@ pub fn camber_check(model: &Model, ranges: Ranges) -> CamberCheck {
     // d toe / d steer, which `Grid::from_curves` only computes when they are asked for.
     spec.options.travel_gradients = false;
     let requested = spec.pose_count();
-    let grid: Grid = spec.solve(&model.analyzer);
+    let grid: Grid = spec.solve(&model.analyser);
     CamberCheck::Done {
         outer: grid.outer_wheel_camber(),
         solved: grid.solved(),
@@ -345,7 +345,7 @@ mod tests {
     #[test]
     fn table_matches_library() {
         let m = model();
-        let [down, r, up] = m.analyzer.roll3(30.0, TravelAt::Lca3).unwrap();
+        let [down, r, up] = m.analyser.roll3(30.0, TravelAt::Lca3).unwrap();
         let t = table(&m, 30.0);
         assert_eq!(column_value(&t[0], CAMBER), Some(down.camber));
         assert_eq!(

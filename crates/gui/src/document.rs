@@ -5,7 +5,7 @@
 //! [`Suspension::from_toml_str`] accepts its [`Suspension::to_toml_string`], so the editor
 //! shows the same error, naming the same key, that the CLI prints for the file.
 
-use hardpoint_characteristics::Analyzer;
+use hardpoint_characteristics::Analyser;
 use hardpoint_kinematics::{AxisSigns, FileError, Side, Suspension};
 use std::path::{Path, PathBuf};
 
@@ -30,7 +30,7 @@ pub struct Model {
     /// The suspension (valid).
     pub susp: Suspension,
     /// Its analyser.
-    pub analyzer: Analyzer,
+    pub analyser: Analyser,
     /// The side of the vehicle the corner is on.
     pub side: Side,
     /// File frame ↔ corner frame.
@@ -40,12 +40,12 @@ pub struct Model {
 impl Model {
     /// Prepares a suspension that [`Suspension::from_toml_str`] accepted.
     pub fn new(susp: Suspension) -> Result<Model, String> {
-        let analyzer = Analyzer::new(&susp).map_err(|e| e.to_string())?;
+        let analyser = Analyser::new(&susp).map_err(|e| e.to_string())?;
         let side = susp.side().map_err(|e| e.to_string())?;
         let signs = susp.signs().map_err(|e| e.to_string())?;
         Ok(Model {
             susp,
-            analyzer,
+            analyser,
             side,
             signs,
         })

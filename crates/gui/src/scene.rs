@@ -328,7 +328,7 @@ impl CornerDraw<'_> {
 pub fn build(model: &Model, current: &Current, opts: &SceneOptions) -> Scene {
     let mut s = Scene::default();
     let to = ToDisplay::new(model.side);
-    let corner = model.analyzer.corner();
+    let corner = model.analyser.corner();
     let hp = corner.reference();
     let pose = &current.position.pose;
     let other = &current.position.other;

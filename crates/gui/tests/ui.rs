@@ -4,7 +4,7 @@ use eframe::egui::{self, Vec2, accesskit::Role};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use hardpoint_characteristics::curves::Key;
-use hardpoint_characteristics::{Analyzer, Characteristic};
+use hardpoint_characteristics::{Analyser, Characteristic};
 use hardpoint_gui::analysis::fmt_value;
 use hardpoint_gui::document::{Document, RecentFiles};
 use hardpoint_gui::files::{Dialog, PendingAction};
@@ -23,7 +23,7 @@ fn example() -> Harness<'static, HardpointApp> {
 
 fn library_kingpin(susp: &Suspension, travel: f64) -> f64 {
     let a = &susp.analysis;
-    Analyzer::new(susp)
+    Analyser::new(susp)
         .unwrap()
         .position(travel, 0.0, a.mode, a.travel_at)
         .unwrap()
@@ -93,7 +93,7 @@ fn moving_the_travel_slider_moves_the_3d_pose_and_the_table() {
     assert_eq!(app.motion.travel, 17.5);
     let susp = hardpoint_gui::document::example();
     let a = &susp.analysis;
-    let lib = Analyzer::new(&susp)
+    let lib = Analyser::new(&susp)
         .unwrap()
         .position(17.5, 0.0, a.mode, a.travel_at)
         .unwrap();

@@ -11,7 +11,7 @@
 //! the same results **bit for bit**; the tests check it on every hot path. BENCHMARKS.md has
 //! the instruction counts of both.
 //!
-//! `Context::roll3`, `Context::roll3_values` and the analyzer's symmetric sweeps dispatch
+//! `Context::roll3`, `Context::roll3_values` and the analyser's symmetric sweeps dispatch
 //! themselves; the optimiser's evaluation and `hardpoint bench` run whole in [`dispatch`]. To
 //! get the same in your own loop, wrap it whole (see [`dispatch`]). Setting the environment
 //! variable `HARDPOINT_SIMD=baseline` before the first dispatch keeps a process on SSE2 (for

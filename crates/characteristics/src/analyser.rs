@@ -53,25 +53,25 @@ impl Position {
 /// A corner ready for analysis: the solver plus the vehicle parameters.
 ///
 /// ```
-/// use hardpoint_characteristics::Analyzer;
+/// use hardpoint_characteristics::Analyser;
 /// use hardpoint_kinematics::{Suspension, TravelAt};
 /// let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
-/// let [down, reference, up] = Analyzer::new(&susp)?.roll3(30.0, TravelAt::Lca3)?;
+/// let [down, reference, up] = Analyser::new(&susp)?.roll3(30.0, TravelAt::Lca3)?;
 /// assert!((reference.caster - 5.8726).abs() < 1e-4);
 /// assert!(down.camber < reference.camber && reference.camber < up.camber);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Analyzer {
+pub struct Analyser {
     corner: Corner,
     params: Params,
     context: Context,
 }
 
-impl Analyzer {
+impl Analyser {
     /// Prepares the analysis of a suspension file's corner.
     pub fn new(susp: &Suspension) -> Result<Self, GeometryError> {
-        Ok(Analyzer::from_corner(
+        Ok(Analyser::from_corner(
             susp.corner()?,
             Params {
                 axle: susp.axle,
@@ -84,7 +84,7 @@ impl Analyzer {
     #[inline]
     pub fn from_corner(corner: Corner, params: Params) -> Self {
         let context = Context::new(&corner, params.axle, &params.vehicle);
-        Analyzer {
+        Analyser {
             corner,
             params,
             context,
@@ -181,9 +181,9 @@ impl Analyzer {
     /// curve ends at the first error.
     ///
     /// ```
-    /// # use hardpoint_characteristics::Analyzer;
+    /// # use hardpoint_characteristics::Analyser;
     /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
     /// let travels: Vec<f64> = (-30..=30).map(f64::from).collect();
     /// let sweep = a.sweep(&travels, 0.0, Mode::Roll, TravelAt::Lca3);
     /// let single = a.position(12.0, 0.0, Mode::Roll, TravelAt::Lca3)?;
@@ -268,7 +268,7 @@ impl Analyzer {
         out.resize_with(n, || placeholder(steer));
         /// The sweep with two pairs at a time in four lanes where both are solved there.
         struct Four<'a> {
-            a: &'a Analyzer,
+            a: &'a Analyser,
             travels: &'a [f64],
             steer: f64,
             rack: f64,
@@ -319,7 +319,7 @@ impl Analyzer {
         Some(out)
     }
 
-    /// The body of [`Analyzer::symmetric_roll_sweep`] into `out`: positions `i` and
+    /// The body of [`Analyser::symmetric_roll_sweep`] into `out`: positions `i` and
     /// `n − 1 − i` from one two-lane solve, or, where `quad(i, out)` solves and writes two
     /// pairs (`i`, `i + 1`) at once, from that; single positions where a pair does not solve.
     #[inline(always)]
@@ -359,16 +359,16 @@ impl Analyzer {
 
     /// Solves a grid of positions: every travel of `travels` at every steer of `steers`.
     /// Entry `[j][i]` is the position (or the error) at `travels[i]`, `steers[j]`, exactly as
-    /// [`Analyzer::position`] gives it.
+    /// [`Analyser::position`] gives it.
     ///
     /// Every distinct pose is solved once: the opposite wheel of `(t, s)` is the pose at
     /// `(−t, −s)` in roll and `(t, −s)` in bump (the one rack moves it the other way in its
     /// own, mirrored, frame), which a grid symmetric in travel and steer already has.
     ///
     /// ```
-    /// # use hardpoint_characteristics::Analyzer;
+    /// # use hardpoint_characteristics::Analyser;
     /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
-    /// # let a = Analyzer::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// # let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
     /// let travels: Vec<f64> = (-30..=30).step_by(3).map(f64::from).collect();
     /// let steers: Vec<f64> = (-20..=20).step_by(2).map(f64::from).collect();
     /// let grid = a.grid(&travels, &steers, Mode::Roll, TravelAt::Lca3);
@@ -425,7 +425,7 @@ impl Analyzer {
             .collect()
     }
 
-    /// [`Analyzer::grid`] with travel at LCA3: each position and its mirror image (the
+    /// [`Analyser::grid`] with travel at LCA3: each position and its mirror image (the
     /// position whose opposite wheel it is: `(−t, −s)` in roll, `(t, −s)` in bump), where the
     /// grid has it, from one two-lane solve and evaluation
     /// ([`Context::mirror_pair_lca3`]); the others (and any that fail) one by one.
@@ -513,7 +513,7 @@ impl Analyzer {
 
     /// The positions at `points` (travel, steer) from their solved poses `solved`; the
     /// opposite wheel of point `i` is `solved[reuse(i)]` where that is given and assembles,
-    /// else it is solved here, as [`Analyzer::position`] does. Characteristics are computed
+    /// else it is solved here, as [`Analyser::position`] does. Characteristics are computed
     /// two positions at a time ([`Context::characteristics_pair`]).
     fn positions(
         &self,
@@ -689,13 +689,13 @@ impl ValueIndex {
 mod tests {
     use super::*;
 
-    fn vulpes() -> Analyzer {
+    fn vulpes() -> Analyser {
         let s = Suspension::load(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../../examples/vulpes-r/suspension.toml"
         ))
         .unwrap();
-        Analyzer::new(&s).unwrap()
+        Analyser::new(&s).unwrap()
     }
 
     /// Sweeps and grids give exactly what single positions give, reused poses or not.
