@@ -4,8 +4,8 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use hardpoint_characteristics::{Analyser, DesignBatch, Params};
-use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{Corner, Hardpoint, Hardpoints, Mode, Suspension, TravelAt};
+use hardpoint_simd::{self as simd, Isa};
 use std::hint::black_box;
 
 fn vulpes() -> Suspension {

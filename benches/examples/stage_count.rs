@@ -11,8 +11,9 @@
 //! `evaluation/prepare+roll3`), `batch` (`DesignBatch::roll3` of four designs).
 use hardpoint_characteristics::Context;
 use hardpoint_characteristics::{Analyser, DesignBatch, Params};
-use hardpoint_kinematics::lanes::{F64x2, Lane};
-use hardpoint_kinematics::{Corner, Hardpoint, Hardpoints, Suspension, TravelAt, simd};
+use hardpoint_kinematics::{Corner, Hardpoint, Hardpoints, Suspension, TravelAt};
+use hardpoint_simd as simd;
+use hardpoint_simd::lanes::{F64x2, Lane};
 use std::hint::black_box;
 
 fn main() {

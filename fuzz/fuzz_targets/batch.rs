@@ -20,7 +20,7 @@ use hardpoint_characteristics::{
     Characteristic, Characteristics, Context, DesignBatch, DesignError, DesignResult,
     Roll3Position, Roll3Request,
 };
-use hardpoint_kinematics::simd::{self, Isa};
+use hardpoint_simd::{self as simd, Isa};
 use hardpoint_kinematics::{Corner, Hardpoints, PoseError, Suspension};
 use hardpoint_optim::{LocalProblem, Problem, ProblemSpec, SuspensionProblem};
 use libfuzzer_sys::fuzz_target;

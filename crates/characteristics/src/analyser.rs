@@ -1,11 +1,11 @@
 //! Solving positions of the axle and computing their characteristics.
 
 use crate::compute::{Characteristics, Context, PoseData};
-use hardpoint_kinematics::lanes::{FourLanes, Lane4};
-use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{
     Axle, Corner, GeometryError, Mode, Pose, PoseError, Suspension, TravelAt, Vehicle,
 };
+use hardpoint_simd::lanes::{FourLanes, Lane4};
+use hardpoint_simd::{self as simd, Isa};
 
 /// The constant parameters of an analysis.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,11 +1,11 @@
 //! The formulas.
 
 use crate::Characteristic;
-use hardpoint_kinematics::lanes::{F64x2, FourLanes, Lane, Lane4, V3, math};
-use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{
     Axle, Corner, Mode, Point, Pose, PoseError, PoseLanes, TravelAt, Vehicle,
 };
+use hardpoint_simd::lanes::{F64x2, FourLanes, Lane, Lane4, V3, math};
+use hardpoint_simd::{self as simd, Isa};
 
 mod batch;
 

@@ -34,6 +34,23 @@
 //! through both contact patches (thesis §2.2.4; Milliken), so at travel 0 both modes give the
 //! same roll centre with any rack displacement.
 //!
+//! ## Which entry point
+//! Every path gives bit for bit what [`Analyser::position`] gives for the same position; they
+//! differ in what they solve at once and what they return.
+//!
+//! | call | positions | returns |
+//! |---|---|---|
+//! | [`Analyser::position`] | one travel and rack position, either mode | [`Position`]: both poses and every characteristic |
+//! | [`Analyser::sweep`], [`Analyser::grid`] | travels at one rack position; travel × rack | a [`Position`] or error per point |
+//! | [`Analyser::roll3`], [`Context::roll3`] | **roll3**: the optimiser's three positions, down (−T), reference and up (+T) in roll, rack centred | `[Characteristics; 3]` |
+//! | [`Context::roll3_values`] | the same three, only the (position, characteristic) slots of a [`Roll3Request`] | the values, into a slice |
+//! | [`Context::characteristics`], [`Context::characteristics_pair`] | poses you solved yourself, prepared with [`Context::prepare`] | [`Characteristics`] |
+//! | [`DesignBatch::roll3`], [`DesignBatch::roll3_all`], [`DesignBatch::roll3_one`] | roll3 of many designs of one corner (four at a time), or of one | a [`DesignResult`] per design |
+//!
+//! An optimiser's inner loop builds the corner and its [`Context`] per design and calls
+//! [`Context::roll3_values`]; finite differences and studies of many designs call
+//! [`DesignBatch::roll3`].
+//!
 //! Signs follow SAE J670 / Milliken. Where the FS-BMK thesis prints another sign, the
 //! characteristic's documentation says so. See [`Characteristics`] for each definition.
 

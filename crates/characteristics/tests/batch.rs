@@ -5,8 +5,8 @@
 //! one-by-one fallback).
 
 use hardpoint_characteristics::{Context, DesignBatch, DesignError, DesignResult};
-use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{Axle, Corner, Hardpoint, Hardpoints, Side, TravelAt, Vehicle};
+use hardpoint_simd::{self as simd, Isa};
 use proptest::prelude::*;
 
 fn vulpes() -> Hardpoints {

@@ -9,10 +9,10 @@
 use hardpoint_characteristics::{
     Analyser, Characteristic, Characteristics, Params, Roll3Position, Roll3Request,
 };
-use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{
     Axle, Corner, Hardpoints, Mode, Pose, PoseError, Side, TravelAt, Vehicle,
 };
+use hardpoint_simd::{self as simd, Isa};
 
 /// Every instruction set `simd::dispatch` can choose on this processor.
 fn isas() -> impl Iterator<Item = Isa> {

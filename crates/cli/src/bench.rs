@@ -2,8 +2,9 @@
 
 use crate::error::CliError;
 use hardpoint_characteristics::{Context, DesignBatch};
-use hardpoint_kinematics::{Corner, Hardpoint, Hardpoints, Suspension, simd};
+use hardpoint_kinematics::{Corner, Hardpoint, Hardpoints, Suspension};
 use hardpoint_optim::{LocalProblem, Problem, SuspensionProblem};
+use hardpoint_simd as simd;
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::time::Instant;

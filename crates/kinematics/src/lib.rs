@@ -35,13 +35,15 @@
 pub mod frame;
 pub mod hardpoints;
 mod io;
-pub mod lanes;
-pub mod simd;
 pub mod solver;
 pub mod suspension;
 
 pub use frame::{AxisSigns, Frame, Side};
 pub use hardpoints::{Hardpoint, Hardpoints, Point, UnknownHardpoint};
 pub use io::write_atomic;
-pub use solver::{Corner, CornerLanes, GeometryError, Joint, Pose, PoseError, PoseLanes, TravelAt};
+pub use solver::{Corner, GeometryError, Joint, Pose, PoseError, TravelAt};
+// Several corners or poses in the lanes of one register: internal to the hardpoint crates
+// (`hardpoint-characteristics`' `DesignBatch` and fast paths are the public way to them).
+#[doc(hidden)]
+pub use solver::{CornerLanes, PoseLanes};
 pub use suspension::{Analysis, Axle, FileError, Mode, Suspension, Vehicle, Wheel};

@@ -20,7 +20,7 @@
 //! never flips branch. Where the circles no longer meet the pose is an error naming the joint.
 
 use crate::hardpoints::{Hardpoint, Hardpoints, Point};
-use crate::lanes::{F64x2, Lane, V3};
+use hardpoint_simd::lanes::{F64x2, Lane, V3};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -896,7 +896,7 @@ impl Corner {
     /// assembles robustly (not at a dead point) in the reference position.
     ///
     /// `#[inline(always)]`, as the other entry points of the optimiser's evaluation, so that
-    /// it is compiled into each caller's [`simd::dispatch`](crate::simd::dispatch).
+    /// it is compiled into each caller's `hardpoint_simd::dispatch`.
     #[inline(always)]
     pub fn new(hp: &Hardpoints, side: Side, wheel_radius: f64) -> Result<Corner, GeometryError> {
         let (mech, reference_cp, reference_axis, checks) =
@@ -1087,12 +1087,13 @@ impl Corner {
     ///
     /// ```
     /// # use hardpoint_kinematics::Suspension;
-    /// use hardpoint_kinematics::lanes::{F64x2, Lane};
+    /// use hardpoint_simd::lanes::{F64x2, Lane};
     /// # let corner = Suspension::load("../../examples/vulpes-r/suspension.toml")?.corner()?;
     /// let lanes = corner.solve_lca3_lanes(F64x2::new([-30.0, 30.0]), F64x2::splat(0.0)).unwrap();
     /// assert_eq!(lanes.get(1, 30.0, 0.0), corner.solve_lca3(30.0, 0.0)?);
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
+    #[doc(hidden)]
     #[inline(always)]
     pub fn solve_lca3_lanes<T: Lane>(&self, t: T, rack: T) -> Result<PoseLanes<T>, Joint> {
         self.mech.splat::<T>().solve(t, rack)
@@ -1323,7 +1324,7 @@ impl Corner {
 /// the fast test here does not decide, accepts them).
 ///
 /// ```
-/// use hardpoint_kinematics::lanes::{F64x2, Lane};
+/// use hardpoint_simd::lanes::{F64x2, Lane};
 /// use hardpoint_kinematics::{Corner, CornerLanes, Hardpoint, Suspension};
 /// let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
 /// let (a, side, radius) = (susp.corner_hardpoints()?, susp.side()?, susp.wheel.radius);

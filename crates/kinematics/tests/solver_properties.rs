@@ -1068,7 +1068,7 @@ fn vulpes_known_answers() {
 #[test]
 fn corner_lanes_equal_single_corners() {
     use hardpoint_kinematics::CornerLanes;
-    use hardpoint_kinematics::lanes::F64x2;
+    use hardpoint_simd::lanes::F64x2;
     let susp = vulpes();
     let base = susp.corner_hardpoints().unwrap();
     let r = susp.wheel.radius;

@@ -5,9 +5,9 @@ use crate::problem::{Problem, Term};
 use hardpoint_characteristics::{
     Characteristics, Context, DesignBatch, DesignResult, PoseData, Roll3Position, Roll3Request,
 };
-use hardpoint_kinematics::lanes::{FourLanes, Lane4, math};
-use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_kinematics::{Corner, GeometryError, Hardpoints, Mode, Side, Suspension};
+use hardpoint_simd::lanes::{FourLanes, Lane4, math};
+use hardpoint_simd::{self as simd, Isa};
 
 /// Objective value returned for a design that cannot be evaluated (does not assemble at a
 /// required position, or a characteristic is undefined): worse than any real design (≤ 1).

@@ -6,11 +6,11 @@
 //! Case counts are modest so that the suite stays quick in debug builds.
 
 use hardpoint_characteristics::Characteristic;
-use hardpoint_kinematics::simd::{self, Isa};
 use hardpoint_optim::{
     Budget, INFEASIBLE_CONSTRAINT, INFEASIBLE_OBJECTIVE, LocalProblem, MultiStart, PositionSpec,
     Problem, Registry, SuspensionProblem, Term, bell, multistart,
 };
+use hardpoint_simd::{self as simd, Isa};
 use proptest::prelude::*;
 use std::sync::atomic::AtomicBool;
 use std::sync::{Mutex, OnceLock};

@@ -3,12 +3,12 @@
 use super::{
     Characteristics, Context, Groups, Opposite, PlaneLanes, ReferenceLanes, Shared, WheelLanes,
 };
-use hardpoint_kinematics::lanes::{FourLanes, Lane, Lane4, V3};
-use hardpoint_kinematics::simd;
 use hardpoint_kinematics::{
     Axle, Corner, CornerLanes, GeometryError, Hardpoints, Mode, PoseError, PoseLanes, Side,
     TravelAt, Vehicle,
 };
+use hardpoint_simd as simd;
+use hardpoint_simd::lanes::{FourLanes, Lane, Lane4, V3};
 
 /// Why a design of a [`DesignBatch`] has no characteristics.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
@@ -136,10 +136,13 @@ impl DesignBatch {
         out
     }
 
-    /// Four designs in four lanes ([`Isa::four_lanes`](hardpoint_kinematics::simd::Isa::four_lanes));
+    /// Four designs in four lanes ([`Isa::four_lanes`](hardpoint_simd::Isa::four_lanes));
     /// `false` (nothing written) where the travel is not one the lanes solve like single poses
     /// (travel 0, where the reference is the input itself, or not finite, or at the wheel
     /// centre), or some design does not prepare, assemble or evaluate cleanly.
+    /// Internal to the hardpoint crates (the optimiser's batched evaluation and the tests of
+    /// this path); [`DesignBatch::roll3`] is the public way to it.
+    #[doc(hidden)]
     #[inline(always)]
     pub fn roll3_four(
         &self,

@@ -19,7 +19,7 @@
 //! at three positions); the polynomial is a dozen packed multiply-adds for two lanes.
 //!
 //! ```
-//! use hardpoint_kinematics::lanes::{math, F64x2, Lane};
+//! use hardpoint_simd::lanes::{math, F64x2, Lane};
 //! let x = F64x2::new([0.1, 2.0]);
 //! let a = math::atan(x);
 //! assert!((a.get(0) - 0.1f64.atan()).abs() <= 2.0 * f64::EPSILON * 0.1);
@@ -112,7 +112,7 @@ fn within<T: Lane>(x: T, fast: T, lo: f64, hi: f64, slow: impl Fn(f64) -> f64) -
 /// `atan(x)` in every lane (radians).
 ///
 /// ```
-/// use hardpoint_kinematics::lanes::math;
+/// use hardpoint_simd::lanes::math;
 /// assert_eq!(math::atan(1.0), std::f64::consts::FRAC_PI_4);
 /// assert!(math::atan(-0.0f64).is_sign_negative());
 /// ```
@@ -129,7 +129,7 @@ pub fn atan<T: Lane>(x: T) -> T {
 /// stays NaN.
 ///
 /// ```
-/// use hardpoint_kinematics::lanes::math;
+/// use hardpoint_simd::lanes::math;
 /// assert_eq!(math::asin(1.0 + 1e-16), std::f64::consts::FRAC_PI_2);
 /// assert!(math::asin(f64::NAN).is_nan());
 /// ```
@@ -159,7 +159,7 @@ fn both<T: Lane>(a: T, b: T, one: impl Fn(T) -> T, two: impl Fn(F64x2) -> F64x2)
 /// `(atan(a), atan(b))` ([`atan`]): for one lane, both in the two lanes of one call.
 ///
 /// ```
-/// use hardpoint_kinematics::lanes::math;
+/// use hardpoint_simd::lanes::math;
 /// assert_eq!(math::atan_both(0.1, 2.0), (math::atan(0.1), math::atan(2.0)));
 /// ```
 #[inline(always)]
@@ -181,7 +181,7 @@ pub fn atan_both<T: Lane>(a: T, b: T) -> (T, T) {
 /// `(asin(a), asin(b))` ([`asin`]): for one lane, both in the two lanes of one call.
 ///
 /// ```
-/// use hardpoint_kinematics::lanes::math;
+/// use hardpoint_simd::lanes::math;
 /// assert_eq!(math::asin_both(0.1, -0.9), (math::asin(0.1), math::asin(-0.9)));
 /// ```
 #[inline(always)]
@@ -207,7 +207,7 @@ pub fn asin_both<T: Lane>(a: T, b: T) -> (T, T) {
 /// exponent. Elsewhere (results beyond the normal numbers, infinities, NaN) `libm::exp`.
 ///
 /// ```
-/// use hardpoint_kinematics::lanes::math;
+/// use hardpoint_simd::lanes::math;
 /// let e = std::f64::consts::E;
 /// assert!((math::exp(1.0) - e).abs() <= e * f64::EPSILON); // within an ulp
 /// assert_eq!(math::exp(-1000.0), 0.0);

@@ -12,7 +12,7 @@
 //! Each operation is the IEEE operation of each lane, as on [`f64`] and [`F64x2`] (no FMA,
 //! no reassociation): a lane gives bit for bit what the same routine gives on one lane.
 //!
-//! [`Isa::four_lanes`]: crate::simd::Isa::four_lanes
+//! [`Isa::four_lanes`]: crate::Isa::four_lanes
 //! [`FourLanes`]: super::FourLanes
 //! [`FourLanes::run`]: super::FourLanes::run
 
@@ -190,7 +190,7 @@ impl Lane for F64x4 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::simd::{self, Isa};
+    use crate::{self as simd, Isa};
 
     /// Every lane operation, and `math`'s functions, bit for bit those of `f64`, lane by lane.
     #[test]

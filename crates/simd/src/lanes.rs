@@ -7,13 +7,16 @@
 //! bit for bit what the same routine gives on a plain `f64`.
 //!
 //! ```
-//! use hardpoint_kinematics::lanes::{F64x2, Lane, V3};
+//! use hardpoint_simd::lanes::{F64x2, Lane, V3};
 //! let a = V3::<F64x2>::from_lanes([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]);
 //! let b = V3::<f64>::new(1.0, 2.0, 3.0);
 //! assert_eq!(a.dot(&a).get(0), b.dot(&b));
 //! ```
 
-use crate::hardpoints::Point;
+use nalgebra::Vector3;
+
+/// A point or vector (mm), as the hardpoint crates hold them.
+type Point = Vector3<f64>;
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
 pub mod math;
@@ -148,14 +151,14 @@ pub trait Lane4: Lane {
 }
 
 /// A computation in four `f64` lanes, run by
-/// [`Isa::four_lanes`](crate::simd::Isa::four_lanes): with a type that holds them in one
+/// [`Isa::four_lanes`](crate::Isa::four_lanes): with a type that holds them in one
 /// 256-bit AVX register where the processor has AVX2, else with two SSE2 pairs. Both types
 /// are private to this crate: they exist only as `Q` here, so that nothing can make the AVX
 /// one's values where the processor cannot run them (see the crate's `lanes::quad` module).
 ///
 /// ```
-/// use hardpoint_kinematics::lanes::{math, FourLanes, Lane, Lane4};
-/// use hardpoint_kinematics::simd;
+/// use hardpoint_simd::lanes::{math, FourLanes, Lane, Lane4};
+/// use hardpoint_simd as simd;
 /// struct Exp([f64; 4]);
 /// impl FourLanes for Exp {
 ///     type Output = [f64; 4];

@@ -3,7 +3,7 @@
 //! so that every four-lane computation has one implementation, and gives the same bits on
 //! every processor (each operation is the IEEE operation of each lane, as on [`F64x4`]).
 //!
-//! [`Isa::four_lanes`]: crate::simd::Isa::four_lanes
+//! [`Isa::four_lanes`]: crate::Isa::four_lanes
 //! [`FourLanes`]: super::FourLanes
 //! [`F64x4`]: super::quad
 

@@ -1,28 +1,4 @@
-//! The instruction set of the hot paths, chosen when the program runs.
-//!
-//! The default build is portable x86-64 (SSE2). Where the processor has AVX2 and FMA (every
-//! x86-64 since 2013–2015), [`dispatch`] runs a computation compiled for them instead: the
-//! same arithmetic in three-operand VEX instructions, which saves the register copies that
-//! two-operand SSE2 needs, and the four-lane computations ([`Isa::four_lanes`]: the
-//! characteristics' three positions and sweeps, batches of four designs, the optimiser's
-//! bells, constraints and coordinates) in one 256-bit register instead of two SSE2 pairs. No
-//! FMA is ever formed (Rust does not contract `a * b + c`, and the code never asks for it)
-//! and every operation stays the IEEE operation of each lane, so every instruction set gives
-//! the same results **bit for bit**; the tests check it on every hot path. BENCHMARKS.md has
-//! the instruction counts of both.
-//!
-//! `Context::roll3`, `Context::roll3_values` and the analyser's symmetric sweeps dispatch
-//! themselves; the optimiser's evaluation and `hardpoint bench` run whole in [`dispatch`]. To
-//! get the same in your own loop, wrap it whole (see [`dispatch`]). Setting the environment
-//! variable `HARDPOINT_SIMD=baseline` before the first dispatch keeps a process on SSE2 (for
-//! comparisons); [`with_isa`] does so for one computation.
-//!
-//! ```
-//! use hardpoint_kinematics::simd::{self, Isa};
-//! let sum = |v: &[f64]| simd::dispatch(|_| v.iter().sum::<f64>());
-//! let v = [0.1, 0.2, 0.3];
-//! assert_eq!(sum(&v), simd::with_isa(Isa::Baseline, || sum(&v)));
-//! ```
+//! The run-time choice of the instruction set: [`dispatch`], [`Isa`].
 
 use crate::lanes::FourLanes;
 use std::cell::Cell;
@@ -41,7 +17,7 @@ impl Isa {
     /// A short name: `"baseline"` or `"avx2+fma"`.
     ///
     /// ```
-    /// assert_eq!(hardpoint_kinematics::simd::Isa::Avx2Fma.name(), "avx2+fma");
+    /// assert_eq!(hardpoint_simd::Isa::Avx2Fma.name(), "avx2+fma");
     /// ```
     pub fn name(self) -> &'static str {
         match self {
@@ -53,7 +29,7 @@ impl Isa {
     /// Whether this processor can run it.
     ///
     /// ```
-    /// assert!(hardpoint_kinematics::simd::Isa::Baseline.is_available());
+    /// assert!(hardpoint_simd::Isa::Baseline.is_available());
     /// ```
     pub fn is_available(self) -> bool {
         match self {
@@ -69,8 +45,8 @@ impl Isa {
     /// four-lane operations are single instructions.
     ///
     /// ```
-    /// use hardpoint_kinematics::lanes::{FourLanes, Lane4};
-    /// use hardpoint_kinematics::simd::Isa;
+    /// use hardpoint_simd::lanes::{FourLanes, Lane4};
+    /// use hardpoint_simd::Isa;
     /// struct Sum;
     /// impl FourLanes for Sum {
     ///     type Output = f64;
@@ -148,7 +124,7 @@ fn avx2_fma_available() -> bool {
 /// process first asked).
 ///
 /// ```
-/// use hardpoint_kinematics::simd::{self, Isa};
+/// use hardpoint_simd::{self as simd, Isa};
 /// assert!(simd::isa().is_available());
 /// assert_eq!(simd::with_isa(Isa::Baseline, simd::isa), Isa::Baseline);
 /// ```
@@ -190,7 +166,7 @@ fn choose() -> u8 {
 /// benchmarks that compare the instruction sets.
 ///
 /// ```
-/// use hardpoint_kinematics::simd::{self, Isa};
+/// use hardpoint_simd::{self as simd, Isa};
 /// let x = simd::with_isa(Isa::Baseline, || simd::dispatch(|isa| (isa, 0.1_f64 + 0.2)));
 /// assert_eq!(x, (Isa::Baseline, 0.1 + 0.2));
 /// ```
@@ -222,16 +198,11 @@ pub fn with_isa<R>(isa: Isa, f: impl FnOnce() -> R) -> R {
 /// one more test).
 ///
 /// ```
-/// use hardpoint_kinematics::{simd, Suspension, TravelAt};
-/// let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
-/// let corner = susp.corner()?;
-/// let bumps = simd::dispatch(|_| {
-///     (-3..=3)
-///         .map(|t| corner.solve(10.0 * f64::from(t), 0.0, TravelAt::Lca3))
-///         .collect::<Result<Vec<_>, _>>()
-/// })?;
-/// assert_eq!(bumps[3].lca3, corner.solve(0.0, 0.0, TravelAt::Lca3)?.lca3);
-/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// use hardpoint_simd as simd;
+/// let x: Vec<f64> = (0..64).map(|i| 0.01 * f64::from(i)).collect();
+/// // The whole loop compiled for the instruction set chosen: the same sum in every one.
+/// let sum = |isa| simd::with_isa(isa, || simd::dispatch(|_| x.iter().map(|v| v * v).sum::<f64>()));
+/// assert_eq!(sum(simd::Isa::Baseline), sum(simd::isa()));
 /// ```
 #[inline(always)]
 pub fn dispatch<R>(f: impl FnOnce(Isa) -> R) -> R {
