@@ -60,6 +60,7 @@ mod analyser;
 mod characteristic;
 mod compute;
 pub mod curves;
+pub mod display;
 
 pub use analyser::{Analyser, Params, Position};
 pub use characteristic::{Characteristic, UnknownCharacteristic};
