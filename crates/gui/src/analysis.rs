@@ -8,7 +8,7 @@ use crate::document::Model;
 use hardpoint_characteristics::curves::{
     self, Curve, CurveEnd, Derived, Grid, Key, Options, OuterWheelCamber, Quantity, SweepSpec,
 };
-use hardpoint_characteristics::{Characteristics, Position};
+use hardpoint_characteristics::{Characteristics, Position, display};
 use hardpoint_kinematics::{Mode, PoseError, TravelAt};
 
 /// The position the user has dialled in.
@@ -308,16 +308,7 @@ pub fn fmt_value(key: Key, v: Option<f64>) -> String {
                 "deg/deg" | "mm/mm" => 3,
                 _ => 2,
             };
-            let s = format!("{v:.d$}");
-            // "-0.000" reads as a sign that is not there.
-            if s.trim_start_matches('-')
-                .chars()
-                .all(|ch| ch == '0' || ch == '.')
-            {
-                s.trim_start_matches('-').to_string()
-            } else {
-                s
-            }
+            display::fixed(v, d)
         }
     }
 }

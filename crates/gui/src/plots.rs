@@ -9,6 +9,7 @@ use eframe::egui::{self, Color32, RichText, Ui};
 use egui_plot::{GridInput, GridMark, Legend, Line, LineStyle, Plot, Points, VLine};
 use hardpoint_characteristics::Characteristic;
 use hardpoint_characteristics::curves::{Key, Quantity};
+use hardpoint_characteristics::display::tick_label;
 use hardpoint_kinematics::Mode;
 
 const CURRENT: Color32 = Color32::from_rgb(78, 155, 245);
@@ -282,33 +283,6 @@ fn grid_spacer(length: f32, gap: f64) -> impl Fn(GridInput) -> Vec<GridMark> {
     })
 }
 
-/// Decimal places that write every multiple of `step` exactly (at most 12): 20 → 0,
-/// 0.5 → 1, 0.02 → 2, 0.25 → 2.
-fn step_decimals(step: f64) -> usize {
-    let step = step.abs();
-    if !step.is_normal() {
-        return 0;
-    }
-    (0..12)
-        .find(|&d| {
-            let scaled = step * 10f64.powi(d as i32);
-            (scaled - scaled.round()).abs() <= 1e-6 * scaled
-        })
-        .unwrap_or(12)
-}
-
-/// The label of a tick at `value` on a grid of `step`: the decimals the step needs, and `0`
-/// (never `-0`) for a value that rounds to zero.
-fn tick_label(value: f64, step: f64) -> String {
-    let d = step_decimals(step);
-    let text = format!("{value:.d$}");
-    if text.bytes().all(|b| matches!(b, b'-' | b'0' | b'.')) {
-        "0".into()
-    } else {
-        text
-    }
-}
-
 /// Grid steps `[fine, medium, labelled]` for an axis spanning `span` over `length` points: the
 /// labelled step is the smallest of 1, 2, 5 × 10ⁿ that puts its ticks at least `gap` points
 /// apart (egui_plot labels x ticks 60 points or more apart, y ticks 20).
@@ -325,7 +299,8 @@ fn nice_steps(span: f64, length: f32, gap: f64) -> [f64; 3] {
 
 #[cfg(test)]
 mod tests {
-    use super::{GridInput, X_GAP, Y_GAP, grid_spacer, nice_steps, step_decimals, tick_label};
+    use super::{GridInput, X_GAP, Y_GAP, grid_spacer, nice_steps, tick_label};
+    use hardpoint_characteristics::display::step_decimals;
 
     /// The labels egui_plot draws on an axis showing `bounds` over `length` points: the marks
     /// of the plot's grid whose step is more than `min_spacing` points (egui_plot's
