@@ -17,16 +17,6 @@ pub enum Format {
     Csv,
 }
 
-/// A number as JSON; non-finite becomes `null` (never printed as NaN).
-pub fn num(x: f64) -> Value {
-    if x.is_finite() {
-        // -0.0 prints as 0.
-        json!(x + 0.0)
-    } else {
-        Value::Null
-    }
-}
-
 /// An optional number as JSON.
 pub fn opt(x: Option<f64>) -> Value {
     x.map_or(Value::Null, num)
@@ -37,27 +27,12 @@ pub fn point(p: &Point) -> Value {
     json!([num(p.x), num(p.y), num(p.z)])
 }
 
-/// A number with `decimals` places for tables and CSV; `-0.000` shows as `0.000`.
-pub fn fixed(x: f64, decimals: usize) -> String {
-    let s = format!("{x:.decimals$}");
-    if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
-        s[1..].to_string()
-    } else {
-        s
-    }
-}
+pub use hardpoint_characteristics::display::{fixed, shortest as csv_num};
+pub use hardpoint_optim::report::num;
 
 /// An optional number for tables (`—` when undefined).
 pub fn fixed_opt(x: Option<f64>, decimals: usize, missing: &str) -> String {
     x.map_or_else(|| missing.to_string(), |v| fixed(v, decimals))
-}
-
-/// Shortest round-trip text of a number for CSV (empty when undefined).
-pub fn csv_num(x: Option<f64>) -> String {
-    match x {
-        Some(v) if v.is_finite() => format!("{}", v + 0.0),
-        _ => String::new(),
-    }
 }
 
 /// Writes `text` to `path` atomically, or to stdout when `path` is `None`.

@@ -8,6 +8,7 @@
 use crate::error::CliError;
 use crate::output;
 use hardpoint_characteristics::curves::{Grid, Key, Variable};
+use hardpoint_characteristics::display;
 use hardpoint_kinematics::{Axle, TravelAt};
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
@@ -209,31 +210,6 @@ fn tick_step(lo: f64, hi: f64) -> f64 {
     }
 }
 
-/// Decimal places that write every multiple of `step` exactly (at most 12): 20 → 0,
-/// 0.5 → 1, 0.02 → 2, 0.25 → 2.
-fn tick_decimals(step: f64) -> usize {
-    let step = step.abs();
-    if !step.is_normal() {
-        return 0;
-    }
-    (0..12)
-        .find(|&d| {
-            let scaled = step * 10f64.powi(d as i32);
-            (scaled - scaled.round()).abs() <= 1e-6 * scaled
-        })
-        .unwrap_or(12)
-}
-
-/// A tick label with `d` decimals; `0` (never `-0` or `0.00`) for a value that rounds to zero.
-fn tick(v: f64, d: usize) -> String {
-    let text = output::fixed(v, d);
-    if text.bytes().all(|b| matches!(b, b'0' | b'.')) {
-        "0".into()
-    } else {
-        text
-    }
-}
-
 /// The index of the curve whose fixed value is nearest 0.
 fn central(grid: &Grid) -> usize {
     (0..grid.curves.len())
@@ -399,8 +375,7 @@ fn draw_chart<DB: DrawingBackend>(
         // No corner is free: make room above the data.
         y1 = y0 + (y1 - y0) / (1.0 - box_h);
     }
-    let yd = tick_decimals(tick_step(y0, y1));
-    let xd = tick_decimals(tick_step(x0, x1));
+    let (y_step, x_step) = (tick_step(y0, y1), tick_step(x0, x1));
 
     let mut chart = ChartBuilder::on(area)
         .caption(&title, (FONT, 22, FontStyle::Bold))
@@ -417,8 +392,8 @@ fn draw_chart<DB: DrawingBackend>(
         .x_labels(LABELS)
         .y_labels(LABELS)
         .axis_desc_style((FONT, 18))
-        .x_label_formatter(&|v| tick(*v, xd))
-        .y_label_formatter(&|v| tick(*v, yd))
+        .x_label_formatter(&|v| display::tick_label(*v, x_step))
+        .y_label_formatter(&|v| display::tick_label(*v, y_step))
         .max_light_lines(1)
         .bold_line_style(RGBColor(205, 205, 205))
         .light_line_style(RGBColor(240, 240, 240))
@@ -511,7 +486,7 @@ fn draw_chart<DB: DrawingBackend>(
 }
 
 fn fixed_mm(v: f64) -> String {
-    let s = output::fixed(v, 2);
+    let s = display::fixed(v, 2);
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s.is_empty() || s == "-" {
         "0".into()
@@ -558,11 +533,11 @@ mod tests {
 
     /// The tick labels of an axis from `lo` to `hi`, as the chart writes them.
     fn labels(lo: f64, hi: f64) -> Vec<String> {
-        let d = tick_decimals(tick_step(lo, hi));
+        let step = tick_step(lo, hi);
         RangedCoordf64::from(lo..hi)
             .key_points(LABELS)
             .into_iter()
-            .map(|v| tick(v, d))
+            .map(|v| display::tick_label(v, step))
             .collect()
     }
 
@@ -608,19 +583,6 @@ mod tests {
         );
         // A travel axis of a few hundredths of a millimetre.
         assert_eq!(labels(-0.02, 0.02).len(), 9);
-        for (step, d) in [
-            (20.0, 0),
-            (1.0, 0),
-            (0.5, 1),
-            (0.2, 1),
-            (0.02, 2),
-            (0.25, 2),
-            (5e-4, 4),
-        ] {
-            assert_eq!(tick_decimals(step), d, "step {step}");
-        }
-        assert_eq!(tick(-0.0001, 2), "0");
-        assert_eq!(tick(-0.0, 0), "0");
     }
 
     #[test]

@@ -4,23 +4,17 @@
 
 use crate::multistart::Outcome;
 use crate::objective::SuspensionProblem;
+use hardpoint_characteristics::display::shortest;
 use hardpoint_kinematics::Hardpoint;
 use serde_json::{Map, Value, json};
 
-/// A number as JSON; a non-finite one is `null` (never printed as NaN).
-fn num(x: f64) -> Value {
+/// A number as JSON, `-0` as `0`; a non-finite one is `null` (never printed as NaN): how
+/// every JSON file of the hardpoint tools writes a number.
+pub fn num(x: f64) -> Value {
     if x.is_finite() {
         json!(x + 0.0)
     } else {
         Value::Null
-    }
-}
-
-/// Shortest round-trip text of a number (empty when undefined or not finite).
-fn csv_num(x: Option<f64>) -> String {
-    match x {
-        Some(v) if v.is_finite() => format!("{}", v + 0.0),
-        _ => String::new(),
     }
 }
 
@@ -71,19 +65,19 @@ pub fn csv(sp: &SuspensionProblem, out: &Outcome, backend: &str) -> String {
         let e = sp.evaluate_design(&r.result.x);
         let mut row = vec![
             r.start.to_string(),
-            csv_num(Some(r.result.f)),
+            shortest(Some(r.result.f)),
             r.feasible.to_string(),
-            csv_num(Some(r.max_violation)),
-            csv_num(Some(r.found_at_s)),
-            csv_num(Some(r.seconds)),
+            shortest(Some(r.max_violation)),
+            shortest(Some(r.found_at_s)),
+            shortest(Some(r.seconds)),
             r.result.evaluations.to_string(),
             backend.to_string(),
             r.result.status.name().to_string(),
         ];
         for (_, p) in sp.hardpoints(&r.result.x).iter() {
-            row.extend([p.x, p.y, p.z].map(|v| csv_num(Some(v))));
+            row.extend([p.x, p.y, p.z].map(|v| shortest(Some(v))));
         }
-        row.extend(e.values.iter().map(|v| csv_num(*v)));
+        row.extend(e.values.iter().map(|v| shortest(*v)));
         let _ = w.write_record(&row);
     }
     let bytes = w.into_inner().unwrap_or_default();
