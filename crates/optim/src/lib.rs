@@ -31,8 +31,8 @@ mod restore;
 
 pub use backends::{Cobyla, NelderMead, SlsqpRs};
 pub use multistart::{
-    MultiStart, Outcome, Progress, Run, StopReason, VIOLATION_RESOLUTION, multistart, sort_runs,
-    start_point,
+    MultiStart, Outcome, Progress, Run, SettingError, StopReason, VIOLATION_RESOLUTION, multistart,
+    sort_runs, start_point,
 };
 pub use objective::{
     Evaluation, EvaluationError, FEASIBILITY_TOL, INFEASIBLE_CONSTRAINT, INFEASIBLE_OBJECTIVE,

@@ -51,6 +51,92 @@ impl Default for MultiStart {
     }
 }
 
+/// A multi-start setting out of its range: the setting by its command-line name and the rule
+/// it breaks. Shown as `time must be a positive number of seconds, got 0`; the command line
+/// puts `--` in front of it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SettingError {
+    /// The setting: `time`, `starts`, `target` or `max-evals`.
+    pub setting: &'static str,
+    /// What it must be, with the value given.
+    pub rule: String,
+}
+
+impl std::fmt::Display for SettingError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} {}", self.setting, self.rule)
+    }
+}
+
+impl std::error::Error for SettingError {}
+
+fn time_error(seconds: f64) -> SettingError {
+    SettingError {
+        setting: "time",
+        rule: format!("must be a positive number of seconds, got {seconds}"),
+    }
+}
+
+impl MultiStart {
+    /// The time limit of `seconds`: a number of seconds that is finite, more than zero (at
+    /// nanosecond resolution) and fits a [`Duration`]. The rule of the command line's
+    /// `--time` and the GUI's time field.
+    ///
+    /// ```
+    /// use hardpoint_optim::MultiStart;
+    /// use std::time::Duration;
+    /// assert_eq!(MultiStart::time_limit_secs(2.5), Ok(Duration::from_millis(2500)));
+    /// for bad in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e-12, 1e30] {
+    ///     let e = MultiStart::time_limit_secs(bad).unwrap_err();
+    ///     assert!(e.to_string().starts_with("time must be a positive number of seconds"), "{e}");
+    /// }
+    /// ```
+    pub fn time_limit_secs(seconds: f64) -> Result<Duration, SettingError> {
+        match Duration::try_from_secs_f64(seconds) {
+            Ok(d) if !d.is_zero() => Ok(d),
+            _ => Err(time_error(seconds)),
+        }
+    }
+
+    /// Checks the settings: a time limit, when given, more than zero; at least one start and
+    /// one evaluation per run when they are given; a finite target. Any number of threads is
+    /// accepted (0: one per core). The command line and the GUI refuse to run with settings
+    /// this refuses, and show its message.
+    ///
+    /// ```
+    /// use hardpoint_optim::MultiStart;
+    /// assert!(MultiStart::default().check().is_ok());
+    /// let none = MultiStart { max_starts: Some(0), ..Default::default() };
+    /// assert_eq!(none.check().unwrap_err().to_string(), "starts must be at least 1");
+    /// ```
+    pub fn check(&self) -> Result<(), SettingError> {
+        if self.time_limit.is_some_and(|d| d.is_zero()) {
+            return Err(time_error(0.0));
+        }
+        if self.max_starts == Some(0) {
+            return Err(SettingError {
+                setting: "starts",
+                rule: "must be at least 1".into(),
+            });
+        }
+        if self.max_evals == Some(0) {
+            return Err(SettingError {
+                setting: "max-evals",
+                rule: "must be at least 1".into(),
+            });
+        }
+        if let Some(t) = self.target
+            && !t.is_finite()
+        {
+            return Err(SettingError {
+                setting: "target",
+                rule: format!("must be a finite number, got {t}"),
+            });
+        }
+        Ok(())
+    }
+}
+
 /// One finished local run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Run {
@@ -234,7 +320,8 @@ pub fn multistart(
         (None, Some(_)) => usize::MAX,
         (None, None) => 100,
     };
-    let deadline = cfg.time_limit.map(|d| started + d);
+    // A limit too far away for an `Instant` is no limit.
+    let deadline = cfg.time_limit.and_then(|d| started.checked_add(d));
     let max_evals = cfg
         .max_evals
         .unwrap_or_else(|| optimiser.default_max_evals(problem.dim()));
@@ -346,5 +433,90 @@ pub fn multistart(
         stop_reason,
         evaluations: sh.progress.evaluations,
         threads,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Cobyla;
+
+    /// min x²  on [−1, 1].
+    struct Square;
+    impl LocalProblem for Square {
+        fn dim(&self) -> usize {
+            1
+        }
+        fn n_constraints(&self) -> usize {
+            0
+        }
+        fn lower(&self) -> &[f64] {
+            &[-1.0]
+        }
+        fn upper(&self) -> &[f64] {
+            &[1.0]
+        }
+        fn evaluate(&self, x: &[f64], _g: &mut [f64]) -> f64 {
+            x[0] * x[0]
+        }
+    }
+
+    #[test]
+    fn settings_out_of_range_are_refused_with_their_rule() {
+        let bad = |cfg: MultiStart| cfg.check().unwrap_err().to_string();
+        assert_eq!(
+            bad(MultiStart {
+                time_limit: Some(Duration::ZERO),
+                ..Default::default()
+            }),
+            "time must be a positive number of seconds, got 0"
+        );
+        assert_eq!(
+            bad(MultiStart {
+                max_evals: Some(0),
+                ..Default::default()
+            }),
+            "max-evals must be at least 1"
+        );
+        assert_eq!(
+            bad(MultiStart {
+                target: Some(f64::NAN),
+                ..Default::default()
+            }),
+            "target must be a finite number, got NaN"
+        );
+        let fine = MultiStart {
+            threads: 1000,
+            max_starts: Some(1),
+            time_limit: None,
+            target: Some(-1.0),
+            max_evals: Some(1),
+            ..Default::default()
+        };
+        assert_eq!(fine.check(), Ok(()));
+        assert_eq!(
+            MultiStart::time_limit_secs(-3.0).unwrap_err().to_string(),
+            "time must be a positive number of seconds, got -3"
+        );
+    }
+
+    /// A time limit past what an `Instant` can hold runs as no limit.
+    #[test]
+    fn the_longest_time_limit_is_no_limit() {
+        let cfg = MultiStart {
+            max_starts: Some(2),
+            time_limit: Some(Duration::MAX),
+            threads: 1,
+            ..Default::default()
+        };
+        assert_eq!(cfg.check(), Ok(()));
+        let out = multistart(
+            &Square,
+            &Cobyla::default(),
+            &cfg,
+            &AtomicBool::new(false),
+            &|_, _| {},
+        );
+        assert_eq!((out.runs.len(), out.stop_reason), (2, StopReason::Starts));
     }
 }
