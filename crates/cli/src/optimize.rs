@@ -3,8 +3,8 @@
 use crate::error::CliError;
 use crate::output::{self, fixed, num};
 use hardpoint_optim::{
-    MultiStart, Outcome, Problem, Progress, Registry, Run, StopReason, SuspensionProblem,
-    multistart, report,
+    MultiStart, Outcome, Problem, Progress, Registry, Run, SettingError, StopReason,
+    SuspensionProblem, multistart, report,
 };
 use serde_json::{Value, json};
 use std::fmt::Write as _;
@@ -69,30 +69,16 @@ pub struct RunArgs {
 }
 
 impl RunArgs {
+    /// The settings, checked by [`MultiStart::check`]: its message, with `--` before the
+    /// setting's name, for values out of range.
     fn config(&self, target: Option<f64>) -> Result<MultiStart, CliError> {
+        let refused = |e: SettingError| CliError::input(format!("--{e}"));
         let time_limit = match (self.time, self.starts) {
-            (Some(t), _) => {
-                if !(t.is_finite() && t > 0.0) {
-                    return Err(CliError::input(format!(
-                        "--time must be a positive number of seconds, got {t}"
-                    )));
-                }
-                Some(Duration::from_secs_f64(t))
-            }
+            (Some(t), _) => Some(MultiStart::time_limit_secs(t).map_err(refused)?),
             (None, Some(_)) => None,
             (None, None) => Some(Duration::from_secs(10)),
         };
-        if self.starts == Some(0) {
-            return Err(CliError::input("--starts must be at least 1"));
-        }
-        if let Some(t) = target
-            && !t.is_finite()
-        {
-            return Err(CliError::input(format!(
-                "--target must be a finite number, got {t}"
-            )));
-        }
-        Ok(MultiStart {
+        let cfg = MultiStart {
             seed: self.seed,
             threads: self.threads,
             max_starts: self.starts,
@@ -100,7 +86,9 @@ impl RunArgs {
             target,
             max_evals: self.max_evals,
             restore: !self.no_restore,
-        })
+        };
+        cfg.check().map_err(refused)?;
+        Ok(cfg)
     }
 }
 

@@ -20,6 +20,69 @@ fn text(b: &[u8]) -> String {
     String::from_utf8(b.to_vec()).unwrap()
 }
 
+/// Settings out of range are refused, before any work, with the library's message for them
+/// (`MultiStart::check`, the GUI's rule too) after `--`.
+#[test]
+fn bad_settings_exit_2_with_the_library_rule() {
+    use hardpoint_optim::MultiStart;
+    let wide = example("wide.toml");
+    let w = wide.to_str().unwrap();
+    let checked = |cfg: MultiStart| cfg.check().unwrap_err().to_string();
+    for (args, rule) in [
+        (
+            &["--time=-1"][..],
+            MultiStart::time_limit_secs(-1.0).unwrap_err().to_string(),
+        ),
+        (
+            &["--time", "NaN"],
+            MultiStart::time_limit_secs(f64::NAN)
+                .unwrap_err()
+                .to_string(),
+        ),
+        (
+            &["--starts", "0"],
+            checked(MultiStart {
+                max_starts: Some(0),
+                ..Default::default()
+            }),
+        ),
+        (
+            &["--starts", "1", "--max-evals", "0"],
+            checked(MultiStart {
+                max_evals: Some(0),
+                ..Default::default()
+            }),
+        ),
+        (
+            &["--starts", "1", "--target", "inf"],
+            checked(MultiStart {
+                target: Some(f64::INFINITY),
+                ..Default::default()
+            }),
+        ),
+    ] {
+        for command in ["optimize", "compare"] {
+            if command == "compare" && args.contains(&"--target") {
+                continue;
+            }
+            let o = hardpoint(&[&[command, w][..], args].concat());
+            let err = text(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{command} {args:?}: {err}");
+            assert!(
+                err.contains(&format!("--{rule}")),
+                "{command} {args:?}: {err}"
+            );
+        }
+    }
+    // The messages the command line has always given.
+    let o = hardpoint(&["optimize", w, "--time", "0"]);
+    assert!(
+        text(&o.stderr).contains("--time must be a positive number of seconds, got 0"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
 fn optimize_json(threads: &str, dir: &Path) -> serde_json::Value {
     let out = dir.join(format!("r{threads}.json"));
     let wide = example("wide.toml");
@@ -176,8 +239,6 @@ fn bad_requests_exit_2_with_a_message() {
         assert_eq!(o.status.code(), Some(2));
         assert!(text(&o.stderr).contains("nlopt"), "{}", text(&o.stderr));
     }
-    let o = hardpoint(&["optimize", w, "--time", "-1"]);
-    assert_eq!(o.status.code(), Some(2));
     let o = hardpoint(&["optimize", "nope.toml"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("nope.toml"));
