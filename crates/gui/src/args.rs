@@ -4,15 +4,12 @@
 
 use crate::View;
 use clap::Parser;
+use hardpoint_optim::MultiStart;
 use std::ops::RangeInclusive;
 use std::path::PathBuf;
 
 /// The window or picture sizes `--size` accepts, in pixels, for each of width and height.
 pub const SIZE_PIXELS: RangeInclusive<u32> = 200..=8192;
-
-/// The optimisation times `--optimise` accepts, in seconds: the range of the Optimise view's
-/// time field, so that the view does not clamp what was asked for.
-pub const OPTIMISE_SECONDS: RangeInclusive<f64> = 0.1..=3600.0;
 
 /// hardpoint-gui — edit, see, move and optimise a double-wishbone suspension corner.
 #[derive(Parser, Debug, Clone, PartialEq)]
@@ -41,7 +38,8 @@ pub struct Args {
     #[arg(long, value_name = "WxH", default_value = "1600x1000", value_parser = parse_size)]
     pub size: Size,
 
-    /// Open the Optimise view and run the bundled wide problem for SECONDS (0.1 to 3600).
+    /// Open the Optimise view and run the bundled wide problem for SECONDS (more than 0, as
+    /// `hardpoint optimize --time`).
     #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
     pub optimise: Option<f64>,
 }
@@ -94,19 +92,13 @@ pub fn parse_size(s: &str) -> Result<Size, String> {
     })
 }
 
-/// Parses `--optimise SECONDS`: a finite number in [`OPTIMISE_SECONDS`].
+/// Parses `--optimise SECONDS`: a time limit by the rule of the Optimise view and of
+/// `hardpoint optimize --time` ([`MultiStart::time_limit_secs`]), with its message.
 pub fn parse_seconds(s: &str) -> Result<f64, String> {
     let t: f64 = s
         .trim()
         .parse()
         .map_err(|_| "not a number of seconds".to_string())?;
-    if t.is_finite() && OPTIMISE_SECONDS.contains(&t) {
-        Ok(t)
-    } else {
-        Err(format!(
-            "the optimisation time must be {} to {} seconds",
-            OPTIMISE_SECONDS.start(),
-            OPTIMISE_SECONDS.end()
-        ))
-    }
+    MultiStart::time_limit_secs(t).map_err(|e| e.to_string())?;
+    Ok(t)
 }

@@ -15,8 +15,8 @@ use hardpoint_characteristics::Characteristic;
 use hardpoint_characteristics::curves::{Curve, Key};
 use hardpoint_kinematics::{Hardpoint, Suspension};
 use hardpoint_optim::{
-    Evaluation, MultiStart, Outcome, Problem, ProblemSpec, Registry, SuspensionProblem, Term,
-    Variable, bell, multistart, report,
+    Evaluation, MultiStart, Outcome, Problem, ProblemSpec, Registry, SettingError,
+    SuspensionProblem, Term, Variable, bell, multistart, report,
 };
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -80,7 +80,7 @@ pub struct OptimiseState {
     pub load_error: Option<String>,
     /// Backend name.
     pub backend: String,
-    /// Time limit (s).
+    /// Time limit (s), unless `max_starts` is set.
     pub time_s: f64,
     /// Worker threads of the multi-start (0 = all cores).
     pub threads: usize,
@@ -163,6 +163,27 @@ impl OptimiseState {
     /// Whether an optimisation is running.
     pub fn is_running(&self) -> bool {
         self.worker.is_busy()
+    }
+
+    /// The multi-start settings of the run bar, by the rule of the command line
+    /// ([`MultiStart::time_limit_secs`], [`MultiStart::check`]): a fixed number of starts runs
+    /// without a time limit.
+    pub fn settings(&self) -> Result<MultiStart, SettingError> {
+        let time_limit = match self.max_starts {
+            Some(_) => None,
+            None => Some(MultiStart::time_limit_secs(self.time_s)?),
+        };
+        let cfg = MultiStart {
+            seed: self.seed,
+            threads: self.threads,
+            max_starts: self.max_starts,
+            time_limit,
+            target: None,
+            max_evals: self.max_evals,
+            restore: self.restore,
+        };
+        cfg.check()?;
+        Ok(cfg)
     }
 
     /// Row order of the results table (indices into the runs).
@@ -269,7 +290,8 @@ impl HardpointApp {
         o.selected_term = 0;
     }
 
-    /// Starts the optimisation of the current problem in the background.
+    /// Starts the optimisation of the current problem in the background; with a problem
+    /// that has issues or settings out of range, says why it cannot instead.
     pub fn start_optimisation(&mut self, ctx: &egui::Context) {
         let Some(problem) = self.optim.problem.clone() else {
             return;
@@ -279,6 +301,13 @@ impl HardpointApp {
             self.message(Level::Error, format!("cannot optimise: {e}"));
             return;
         }
+        let cfg = match self.optim.settings() {
+            Ok(cfg) => cfg,
+            Err(e) => {
+                self.message(Level::Error, format!("cannot optimise: {e}"));
+                return;
+            }
+        };
         let o = &mut self.optim;
         o.runs_started += 1;
         o.ticks.clear();
@@ -287,19 +316,6 @@ impl HardpointApp {
         let stop = o.stop.clone();
         let (tx, rx) = channel();
         o.progress = Some(rx);
-        let cfg = MultiStart {
-            seed: o.seed,
-            threads: o.threads,
-            max_starts: o.max_starts,
-            time_limit: if o.max_starts.is_some() {
-                None
-            } else {
-                Some(Duration::from_secs_f64(o.time_s.max(0.1)))
-            },
-            target: None,
-            max_evals: o.max_evals,
-            restore: o.restore,
-        };
         let backend = o.backend.clone();
         let repaint = ctx.clone();
         o.worker.request(o.runs_started, ctx, move |_cancel| {
@@ -572,6 +588,8 @@ impl HardpointApp {
 
     fn run_bar(&mut self, ui: &mut Ui, ctx: &egui::Context) {
         let running = self.optim.is_running();
+        // The fields before this frame's edits: Run is off while they are out of range.
+        let settings = self.optim.settings();
         ui.horizontal_wrapped(|ui| {
             let o = &mut self.optim;
             ui.label("Backend");
@@ -592,25 +610,21 @@ impl HardpointApp {
             {
                 o.max_starts = if fixed { Some(8) } else { None };
             }
+            // No ranges on these fields: a value out of range is shown with the rule it
+            // breaks (below), as the command line would refuse it.
             if let Some(n) = &mut o.max_starts {
-                ui.add(egui::DragValue::new(n).range(1..=100_000))
-                    .accessible_name("starts");
+                ui.add(egui::DragValue::new(n)).accessible_name("starts");
             } else {
                 ui.label("Time");
-                ui.add(
-                    egui::DragValue::new(&mut o.time_s)
-                        .range(0.1..=3600.0)
-                        .speed(0.2)
-                        .suffix(" s"),
-                )
-                .accessible_name("time");
+                ui.add(egui::DragValue::new(&mut o.time_s).speed(0.2).suffix(" s"))
+                    .accessible_name("time");
             }
             ui.checkbox(&mut o.restore, "restore").on_hover_text(
                 "runs that end infeasible get one more run that minimises their largest \
                  limit violation (off: the backend's own end points)",
             );
             ui.label("Threads");
-            ui.add(egui::DragValue::new(&mut o.threads).range(0..=256))
+            ui.add(egui::DragValue::new(&mut o.threads))
                 .accessible_name("threads")
                 .on_hover_text("0 = all cores");
             ui.label("Seed");
@@ -622,7 +636,13 @@ impl HardpointApp {
                     self.stop_optimisation();
                 }
                 ui.spinner();
-            } else if ui.button(RichText::new("▶ Run").strong()).clicked() {
+            } else if ui
+                .add_enabled(
+                    settings.is_ok(),
+                    egui::Button::new(RichText::new("▶ Run").strong()),
+                )
+                .clicked()
+            {
                 self.start_optimisation(ctx);
             }
             if let Some(t) = self.optim.ticks.last() {
@@ -638,6 +658,9 @@ impl HardpointApp {
                 ui.label("starting…");
             }
         });
+        if let Err(e) = self.optim.settings() {
+            ui.colored_label(Color32::from_rgb(255, 110, 100), format!("✖ {e}"));
+        }
         if let Some(f) = self.optim.worker.failure() {
             ui.colored_label(Color32::from_rgb(255, 110, 100), f);
         }

@@ -73,6 +73,24 @@ fn views_and_sizes_in_the_accepted_spellings() {
         assert_eq!((size.width, size.height), (800, 600), "{s}");
     }
     assert_eq!(parse(&["--optimise=0.5"]).unwrap().optimise, Some(0.5));
+    // Any time `hardpoint optimize --time` takes.
+    for t in [0.01, 7200.0, 1e9] {
+        let arg = format!("--optimise={t}");
+        assert_eq!(parse(&[&arg]).unwrap().optimise, Some(t));
+    }
+}
+
+/// `--optimise` takes a time by the rule of `hardpoint optimize --time` and the Optimise view,
+/// and refuses one with the library's message.
+#[test]
+fn the_optimise_time_has_the_library_rule() {
+    for t in [0.0, -3.0, f64::NAN] {
+        let rule = hardpoint_optim::MultiStart::time_limit_secs(t)
+            .unwrap_err()
+            .to_string();
+        let e = parse(&[&format!("--optimise={t}")]).unwrap_err();
+        assert!(e.to_string().contains(&rule), "{t}: {e}");
+    }
 }
 
 #[test]
@@ -88,12 +106,26 @@ fn bad_values_are_refused_with_a_message_naming_the_argument() {
             "`wide` is not a whole number of pixels",
         ),
         (&["--view=nowhere"], "expected analysis, curves or optimise"),
-        (&["--optimise=0"], "must be 0.1 to 3600 seconds"),
-        (&["--optimise=-3"], "must be 0.1 to 3600 seconds"),
-        (&["--optimise=0.01"], "must be 0.1 to 3600 seconds"),
-        (&["--optimise=1e9"], "must be 0.1 to 3600 seconds"),
-        (&["--optimise=inf"], "must be 0.1 to 3600 seconds"),
-        (&["--optimise", "NaN"], "must be 0.1 to 3600 seconds"),
+        (
+            &["--optimise=0"],
+            "time must be a positive number of seconds, got 0",
+        ),
+        (
+            &["--optimise=-3"],
+            "time must be a positive number of seconds, got -3",
+        ),
+        (
+            &["--optimise=inf"],
+            "time must be a positive number of seconds, got inf",
+        ),
+        (
+            &["--optimise", "NaN"],
+            "time must be a positive number of seconds, got NaN",
+        ),
+        (
+            &["--optimise=1e-12"],
+            "time must be a positive number of seconds, got 0.000000000001",
+        ),
         (&["--optimise=soon"], "not a number of seconds"),
     ] {
         let e = parse(args).unwrap_err();
@@ -162,7 +194,10 @@ fn the_binary_exits_0_for_help_and_2_for_usage_errors_in_either_form() {
             "width and height must be 200 to 8192 pixels",
         ),
         (&["--view=nowhere"], "expected analysis, curves or optimise"),
-        (&["--optimise=0"], "must be 0.1 to 3600 seconds"),
+        (
+            &["--optimise=0"],
+            "time must be a positive number of seconds, got 0",
+        ),
         (&["--frobnicate"], "--frobnicate"),
     ] {
         let o = gui(args);

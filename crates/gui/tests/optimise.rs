@@ -2,9 +2,9 @@
 
 use eframe::egui::Vec2;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use hardpoint_gui::{HardpointApp, View};
-use hardpoint_optim::SuspensionProblem;
+use hardpoint_optim::{MultiStart, SuspensionProblem};
 use std::time::{Duration, Instant};
 
 fn harness() -> Harness<'static, HardpointApp> {
@@ -152,6 +152,57 @@ fn an_infeasible_problem_says_which_limits_the_closest_design_misses() {
     assert!(f.outcome.runs.iter().all(|r| !r.feasible));
     h.get_by_label_contains("no run is feasible");
     h.get_by_label_contains("no design meets camber up [50, 60]; closest: ");
+}
+
+fn run_is_off(h: &Harness<'static, HardpointApp>) -> bool {
+    h.get_by_label("▶ Run").accesskit_node().is_disabled()
+}
+
+/// Settings out of range are not clamped: the view shows the library's rule (the message of
+/// `hardpoint optimize`, after its `--`) and Run is off until they are in range.
+#[test]
+fn settings_out_of_range_show_the_library_rule_and_block_run() {
+    let mut h = harness();
+    h.run();
+    let rule = MultiStart::time_limit_secs(0.0).unwrap_err().to_string();
+    h.state_mut().optim.time_s = 0.0;
+    h.run();
+    assert_eq!(h.state().optim.time_s, 0.0, "the time is not clamped");
+    h.get_by_label(&format!("✖ {rule}"));
+    assert!(run_is_off(&h));
+    h.get_by_label("▶ Run").click();
+    h.run();
+    assert!(!h.state().optim.is_running() && h.state().optim.finished.is_none());
+    // Asked directly (as `--optimise` does on start-up), it says why it cannot run.
+    let ctx = h.ctx.clone();
+    h.state_mut().start_optimisation(&ctx);
+    assert!(!h.state().optim.is_running());
+    let said = h.state().last_message().map(|m| m.text.clone());
+    assert_eq!(
+        said.as_deref(),
+        Some(format!("cannot optimise: {rule}").as_str())
+    );
+
+    // A fixed number of starts runs without a time limit; none is out of range.
+    {
+        let o = &mut h.state_mut().optim;
+        o.max_starts = Some(0);
+    }
+    h.run();
+    let rule = MultiStart {
+        max_starts: Some(0),
+        ..Default::default()
+    }
+    .check()
+    .unwrap_err()
+    .to_string();
+    assert_eq!(rule, "starts must be at least 1");
+    h.get_by_label(&format!("✖ {rule}"));
+    assert!(run_is_off(&h));
+    h.state_mut().optim.max_starts = Some(1);
+    h.run();
+    assert!(h.query_by_label(&format!("✖ {rule}")).is_none());
+    assert!(!run_is_off(&h));
 }
 
 #[test]
