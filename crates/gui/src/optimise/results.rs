@@ -1,0 +1,150 @@
+//! The results panel: the best objective over time, the runs as a sortable table with each
+//! term's value, what the least violating design misses when no run is feasible, Apply and
+//! Export; the selected run's preview below.
+
+use super::SortBy;
+use super::chart::best_over_time;
+use super::fmt_opt;
+use crate::app::HardpointApp;
+use eframe::egui::{self, Color32, RichText, Ui};
+use hardpoint_optim::SuspensionProblem;
+
+/// "no design meets camber up [−1.0, −0.9]; closest: −1.12" for each limit the least
+/// violating design misses.
+pub fn infeasible_messages(sp: &SuspensionProblem, x: &[f64]) -> Vec<String> {
+    sp.missed_limits(x)
+        .into_iter()
+        .map(|(t, v, _)| {
+            format!(
+                "no design meets {} [{}, {}]; closest: {v:.3}",
+                t.label(),
+                t.min.map_or("−∞".into(), |m| format!("{m}")),
+                t.max.map_or("∞".into(), |m| format!("{m}")),
+            )
+        })
+        .collect()
+}
+
+impl HardpointApp {
+    pub(super) fn results_panel(&mut self, ui: &mut Ui) {
+        best_over_time(ui, &self.optim.ticks);
+        let Some(f) = &self.optim.finished else {
+            ui.label(RichText::new("Run the optimiser to see results here.").weak());
+            return;
+        };
+        if let Some(e) = &f.error {
+            ui.colored_label(Color32::from_rgb(255, 110, 100), format!("✖ {e}"));
+            return;
+        }
+        let Ok(sp) = SuspensionProblem::new(&f.problem) else {
+            return;
+        };
+        let runs = &f.outcome.runs;
+        if runs.is_empty() {
+            ui.label("no run finished");
+            return;
+        }
+        if !runs.iter().any(|r| r.feasible) {
+            ui.colored_label(
+                Color32::from_rgb(255, 200, 90),
+                "⚠ no run is feasible; the least violating design misses:",
+            );
+            let msgs = infeasible_messages(&sp, &runs[0].result.x);
+            if msgs.is_empty()
+                && let Some(e) = &f.evaluations[0].failure
+            {
+                ui.label(format!("  it cannot be evaluated: {e}"));
+            }
+            for m in msgs {
+                ui.colored_label(Color32::from_rgb(255, 200, 90), format!("  {m}"));
+            }
+        }
+        let order = self.optim.order();
+        let mut click = None;
+        let mut sort = None;
+        let terms = f.problem.terms.clone();
+        egui::ScrollArea::both()
+            .id_salt("results-scroll")
+            .max_height(260.0)
+            .show(ui, |ui| {
+                egui::Grid::new("results-grid")
+                    .striped(true)
+                    .num_columns(5 + terms.len())
+                    .show(ui, |ui| {
+                        ui.label(RichText::new("start").strong());
+                        for (s, name) in [
+                            (SortBy::Objective, "objective"),
+                            (SortBy::Feasible, "feasible"),
+                            (SortBy::Violation, "violation"),
+                        ] {
+                            let arrow = if self.optim.sort == s {
+                                if self.optim.descending {
+                                    " ⏷"
+                                } else {
+                                    " ⏶"
+                                }
+                            } else {
+                                ""
+                            };
+                            if ui.button(format!("{name}{arrow}")).clicked() {
+                                sort = Some(s);
+                            }
+                        }
+                        for t in &terms {
+                            ui.label(RichText::new(t.label()).strong().small());
+                        }
+                        ui.end_row();
+                        for &i in &order {
+                            let r = &runs[i];
+                            let sel = self.optim.preview.as_ref().is_some_and(|(j, _)| *j == i);
+                            if ui
+                                .selectable_label(sel, format!("#{}", r.start))
+                                .on_hover_text("show this design")
+                                .clicked()
+                            {
+                                click = Some(i);
+                            }
+                            ui.label(RichText::new(format!("{:.5}", r.result.f)).monospace());
+                            ui.label(if r.feasible { "✔" } else { "✖" });
+                            ui.label(RichText::new(format!("{:.3e}", r.max_violation)).monospace());
+                            for v in &f.evaluations[i].values {
+                                ui.label(RichText::new(fmt_opt(*v)).monospace().small());
+                            }
+                            ui.end_row();
+                        }
+                    });
+            });
+        if let Some(s) = sort {
+            if self.optim.sort == s {
+                self.optim.descending = !self.optim.descending;
+            } else {
+                self.optim.sort = s;
+                self.optim.descending = false;
+            }
+        }
+        ui.horizontal(|ui| {
+            if ui
+                .add_enabled(self.optim.preview.is_some(), egui::Button::new("Apply"))
+                .on_hover_text(
+                    "write the selected design into the editor (the current design becomes the baseline)",
+                )
+                .clicked()
+            {
+                self.apply_selected();
+            }
+            ui.separator();
+            ui.label("Export");
+            ui.add(egui::TextEdit::singleline(&mut self.optim.export_path).desired_width(180.0))
+                .accessible_name("export path");
+            for (what, label) in [("csv", "CSV"), ("json", "JSON"), ("toml", "best TOML")] {
+                if ui.button(label).clicked() {
+                    self.export(what);
+                }
+            }
+        });
+        if let Some(i) = click {
+            self.select_run(i);
+        }
+        self.preview(ui);
+    }
+}

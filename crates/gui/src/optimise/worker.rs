@@ -1,0 +1,137 @@
+//! The optimisation on the view's background [`Worker`](crate::jobs::Worker): started with
+//! the run bar's settings, stopped by Stop, its progress and result collected once a frame.
+
+use super::{Finished, Tick};
+use crate::app::{HardpointApp, Level};
+use eframe::egui;
+use hardpoint_optim::{Outcome, Registry, SuspensionProblem, multistart};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::channel;
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+impl HardpointApp {
+    /// Starts the optimisation of the current problem in the background; with a problem
+    /// that has issues or settings out of range, says why it cannot instead.
+    pub fn start_optimisation(&mut self, ctx: &egui::Context) {
+        let Some(problem) = self.optim.problem.clone() else {
+            return;
+        };
+        let errors = problem.issues();
+        if let Some(e) = errors.first() {
+            self.message(Level::Error, format!("cannot optimise: {e}"));
+            return;
+        }
+        let cfg = match self.optim.settings() {
+            Ok(cfg) => cfg,
+            Err(e) => {
+                self.message(Level::Error, format!("cannot optimise: {e}"));
+                return;
+            }
+        };
+        let o = &mut self.optim;
+        o.runs_started += 1;
+        o.ticks.clear();
+        o.preview = None;
+        o.stop = Arc::new(AtomicBool::new(false));
+        let stop = o.stop.clone();
+        let (tx, rx) = channel();
+        o.progress = Some(rx);
+        let backend = o.backend.clone();
+        let repaint = ctx.clone();
+        o.worker.request(o.runs_started, ctx, move |_cancel| {
+            let fail = |e: String| Finished {
+                problem: problem.clone(),
+                backend: backend.clone(),
+                outcome: Outcome {
+                    runs: vec![],
+                    elapsed_s: 0.0,
+                    stop_reason: hardpoint_optim::StopReason::User,
+                    evaluations: 0,
+                    threads: 0,
+                },
+                evaluations: vec![],
+                error: Some(e),
+            };
+            let sp = match SuspensionProblem::new(&problem) {
+                Ok(sp) => sp,
+                Err(e) => return fail(e.to_string()),
+            };
+            let opt = match Registry::builtin().create(&backend) {
+                Ok(o) => o,
+                Err(e) => return fail(e.to_string()),
+            };
+            let tx = Mutex::new(tx);
+            let outcome = multistart(&sp, opt.as_ref(), &cfg, &stop, &|p, _run| {
+                if let Ok(tx) = tx.lock() {
+                    let _ = tx.send(Tick {
+                        elapsed_s: p.elapsed_s,
+                        runs: p.runs,
+                        feasible: p.feasible,
+                        best_feasible: p.best_feasible,
+                        least_violation: p.least_violation,
+                    });
+                }
+                repaint.request_repaint();
+            });
+            let evaluations = outcome
+                .runs
+                .iter()
+                .map(|r| sp.evaluate_design(&r.result.x))
+                .collect();
+            Finished {
+                problem: problem.clone(),
+                backend: backend.clone(),
+                outcome,
+                evaluations,
+                error: None,
+            }
+        });
+    }
+
+    /// Asks the running optimisation to stop (it keeps the runs finished so far).
+    pub fn stop_optimisation(&mut self) {
+        self.optim.stop.store(true, Ordering::Relaxed);
+    }
+
+    /// Collects progress and results of the background optimisation. Call once a frame.
+    pub(crate) fn poll_optimisation(&mut self, ctx: &egui::Context) {
+        if let Some(rx) = &self.optim.progress {
+            self.optim.ticks.extend(rx.try_iter());
+        }
+        let was = self.optim.worker.is_busy();
+        self.optim.worker.poll(ctx);
+        if was
+            && !self.optim.worker.is_busy()
+            && let Some((_, f)) = self.optim.worker.result()
+        {
+            let f = f.clone();
+            if let Some(e) = &f.error {
+                self.message(Level::Error, format!("optimisation failed: {e}"));
+            } else {
+                let feasible = f.outcome.runs.iter().filter(|r| r.feasible).count();
+                self.message(
+                    Level::Info,
+                    format!(
+                        "optimisation done: {} runs, {feasible} feasible, {:.1} s",
+                        f.outcome.runs.len(),
+                        f.outcome.elapsed_s
+                    ),
+                );
+            }
+            self.optim.finished = Some(f);
+            self.optim.progress = None;
+            if self
+                .optim
+                .finished
+                .as_ref()
+                .is_some_and(|f| !f.outcome.runs.is_empty())
+            {
+                self.select_run(0);
+            }
+        }
+        if self.optim.worker.is_busy() {
+            ctx.request_repaint_after(Duration::from_millis(100));
+        }
+    }
+}
