@@ -30,6 +30,7 @@ use crate::jobs::Worker;
 use crate::scene::Scene;
 use crate::view3d::Camera;
 use hardpoint_characteristics::curves::Curve;
+use hardpoint_characteristics::display;
 use hardpoint_kinematics::Suspension;
 use hardpoint_optim::{
     Evaluation, MultiStart, Outcome, Problem, ProblemSpec, Registry, SettingError,
@@ -244,8 +245,11 @@ pub fn problem_with_suspension(
     Ok(spec.resolve(name, path, susp.clone()))
 }
 
+/// A value of the run bar or the results table: four decimals by [`display::fixed`], `—`
+/// when undefined or not finite.
 fn fmt_opt(v: Option<f64>) -> String {
-    v.map_or("—".into(), |v| format!("{v:.4}"))
+    v.filter(|v| v.is_finite())
+        .map_or("—".into(), |v| display::fixed(v, 4))
 }
 
 impl HardpointApp {
@@ -330,5 +334,18 @@ impl HardpointApp {
             Level::Info,
             format!("applied design #{i} to the editor; the previous design is the baseline"),
         );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fmt_opt;
+
+    #[test]
+    fn values_never_show_nan_or_a_signed_zero() {
+        assert_eq!(fmt_opt(Some(-0.00001)), "0.0000");
+        assert_eq!(fmt_opt(Some(-0.12345)), "-0.1235");
+        assert_eq!(fmt_opt(Some(f64::NAN)), "—");
+        assert_eq!(fmt_opt(None), "—");
     }
 }

@@ -7,6 +7,7 @@ use super::chart::best_over_time;
 use super::fmt_opt;
 use crate::app::HardpointApp;
 use eframe::egui::{self, Color32, RichText, Ui};
+use hardpoint_characteristics::display;
 use hardpoint_optim::SuspensionProblem;
 
 /// "no design meets camber up [−1.0, −0.9]; closest: −1.12" for each limit the least
@@ -16,10 +17,11 @@ pub fn infeasible_messages(sp: &SuspensionProblem, x: &[f64]) -> Vec<String> {
         .into_iter()
         .map(|(t, v, _)| {
             format!(
-                "no design meets {} [{}, {}]; closest: {v:.3}",
+                "no design meets {} [{}, {}]; closest: {}",
                 t.label(),
                 t.min.map_or("−∞".into(), |m| format!("{m}")),
                 t.max.map_or("∞".into(), |m| format!("{m}")),
+                display::fixed(v, 3),
             )
         })
         .collect()

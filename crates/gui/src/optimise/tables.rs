@@ -6,6 +6,7 @@ use super::chart::bell_plot;
 use crate::app::HardpointApp;
 use eframe::egui::{self, Color32, RichText, Ui};
 use hardpoint_characteristics::curves::Key;
+use hardpoint_characteristics::display;
 use hardpoint_kinematics::Hardpoint;
 use hardpoint_optim::Variable;
 
@@ -110,7 +111,7 @@ impl HardpointApp {
                         let name = format!("{}.{}", hp.name(), ["x", "y", "z"][axis]);
                         ui.label(&name);
                         let s = start[hp][axis];
-                        ui.label(RichText::new(format!("{s:.2}")).monospace());
+                        ui.label(RichText::new(display::fixed(s, 2)).monospace());
                         let k = p
                             .variables
                             .iter()
