@@ -92,14 +92,13 @@ impl RunArgs {
     }
 }
 
-fn load(path: &Path) -> Result<(Problem, SuspensionProblem), CliError> {
+fn load(path: &Path) -> Result<SuspensionProblem, CliError> {
     let problem = Problem::load(path)?;
     for w in &problem.warnings {
         eprintln!("hardpoint: warning: {}: {w}", path.display());
     }
-    let sp = SuspensionProblem::new(&problem)
-        .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
-    Ok((problem, sp))
+    SuspensionProblem::new(&problem)
+        .map_err(|e| CliError::input(format!("{}: {e}", path.display())))
 }
 
 /// Ctrl-C sets the flag once; a second Ctrl-C exits at once.
@@ -139,7 +138,7 @@ fn describe_progress(p: &Progress) -> String {
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
-    let (problem, sp) = load(&args.problem)?;
+    let sp = load(&args.problem)?;
     let registry = Registry::builtin();
     let backend = registry.create(&args.backend).map_err(CliError::input)?;
     let cfg = args.run.config(args.target)?;
@@ -164,14 +163,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         output::write_file(p, s.as_bytes())?;
     }
     if let (Some(p), Some(best)) = (&args.best, outcome.best()) {
-        let mut s = sp.suspension(&best.result.x);
-        s.name = Some(format!(
-            "{} — {} optimum (objective {:.6}{})",
-            problem.suspension.name.as_deref().unwrap_or("suspension"),
-            problem.name,
-            best.result.f,
-            if best.feasible { "" } else { ", infeasible" }
-        ));
+        let s = report::design_suspension(&sp, best);
         output::write_file(p, s.to_toml_string().as_bytes())?;
     }
     output::emit(
@@ -357,7 +349,7 @@ struct Row {
 }
 
 pub fn compare(args: CompareArgs) -> Result<(), CliError> {
-    let (_problem, sp) = load(&args.problem)?;
+    let sp = load(&args.problem)?;
     let registry = Registry::builtin();
     // Check every name before spending time on any.
     let names = if args.backends.is_empty() {

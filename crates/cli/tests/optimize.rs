@@ -189,6 +189,15 @@ fn best_design_is_a_suspension_file_that_analyze_reads_and_matches() {
             && header.contains(&"camber_down")
     );
     assert_eq!(lines.count(), 4);
+    // Named after the suspension, the problem and the objective.
+    let name = hardpoint_kinematics::Suspension::load(&best)
+        .unwrap()
+        .name
+        .unwrap();
+    assert!(
+        name.starts_with("VulpesR") && name.contains("wide optimum (objective 0."),
+        "{name}"
+    );
     // The best design analyses, and its camber at +30 mm is the value the optimiser reported.
     let o = hardpoint(&["analyze", best.to_str().unwrap(), "--format", "json"]);
     assert!(o.status.success(), "{}", text(&o.stderr));

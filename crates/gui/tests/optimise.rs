@@ -124,6 +124,16 @@ fn exports_write_csv_json_and_the_best_toml() {
     let f = h.state().optim.finished.clone().unwrap();
     let sp = SuspensionProblem::new(&f.problem).unwrap();
     assert_eq!(best.hardpoints, sp.hardpoints(&f.outcome.runs[0].result.x));
+    // Named as `hardpoint optimize --best` names it.
+    let want = hardpoint_optim::report::design_suspension(&sp, &f.outcome.runs[0]).name;
+    assert_eq!(best.name, want);
+    assert!(
+        best.name
+            .as_deref()
+            .is_some_and(|n| n.contains("optimum (objective")),
+        "{:?}",
+        best.name
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 

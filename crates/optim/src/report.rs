@@ -2,10 +2,10 @@
 //! writes with `--out` and `--json`, shared by every front end so a file means the same
 //! wherever it came from.
 
-use crate::multistart::Outcome;
+use crate::multistart::{Outcome, Run};
 use crate::objective::SuspensionProblem;
 use hardpoint_characteristics::display::shortest;
-use hardpoint_kinematics::Hardpoint;
+use hardpoint_kinematics::{Hardpoint, Suspension};
 use serde_json::{Map, Value, json};
 
 /// A number as JSON, `-0` as `0`; a non-finite one is `null` (never printed as NaN): how
@@ -141,4 +141,20 @@ pub fn json(
         "starts": out.runs.len(),
         "results": results,
     })
+}
+
+/// The suspension of a run's design, named after the problem's suspension, the problem and the
+/// run's objective (`VulpesR rear — wide optimum (objective 0.000164)`, `…, infeasible)` for a
+/// run that misses a limit): what `hardpoint optimize --best` and the GUI's export write.
+pub fn design_suspension(sp: &SuspensionProblem, run: &Run) -> Suspension {
+    let problem = sp.problem();
+    let mut s = sp.suspension(&run.result.x);
+    s.name = Some(format!(
+        "{} — {} optimum (objective {:.6}{})",
+        problem.suspension.name.as_deref().unwrap_or("suspension"),
+        problem.name,
+        run.result.f,
+        if run.feasible { "" } else { ", infeasible" }
+    ));
+    s
 }

@@ -37,15 +37,11 @@ impl HardpointApp {
                 let Some(best) = f.outcome.best() else {
                     return;
                 };
-                let mut s = sp.suspension(&best.result.x);
-                s.name = Some(format!(
-                    "{} (optimised, {})",
-                    s.name.clone().unwrap_or_default(),
-                    f.problem.name
-                ));
                 (
                     PathBuf::from(format!("{}-best.toml", base.display())),
-                    s.to_toml_string().into_bytes(),
+                    report::design_suspension(&sp, best)
+                        .to_toml_string()
+                        .into_bytes(),
                 )
             }
         };
