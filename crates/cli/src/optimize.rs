@@ -226,10 +226,10 @@ fn summary(
             };
             let _ = writeln!(
                 s,
-                "  {}: {:.4} ({lim}; misses {bound} by {:.4})",
+                "  {}: {} ({lim}; misses {bound} by {})",
                 t.label(),
-                v,
-                (v - bound).abs()
+                fixed(v, 4),
+                fixed((v - bound).abs(), 4)
             );
         }
     }
