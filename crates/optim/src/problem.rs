@@ -110,8 +110,13 @@ pub struct Variable {
 impl Variable {
     /// A label such as `LCA3.y`.
     pub fn label(&self) -> String {
-        format!("{}.{}", self.hardpoint, ["x", "y", "z"][self.axis])
+        coordinate_label(self.hardpoint, self.axis)
     }
+}
+
+/// The label of coordinate `axis` (0 = x, 1 = y, 2 = z) of `hardpoint`, such as `LCA3.y`.
+fn coordinate_label(hardpoint: Hardpoint, axis: usize) -> String {
+    format!("{hardpoint}.{}", ["x", "y", "z"][axis])
 }
 
 /// A validated optimisation problem.

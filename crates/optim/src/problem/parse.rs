@@ -3,7 +3,7 @@
 //! supplied by the caller to [`ProblemSpec::resolve`]).
 
 use super::rules::{self, TermField};
-use super::{PositionSpec, ProblemSpec, Term, Variable};
+use super::{PositionSpec, ProblemSpec, Term, Variable, coordinate_label};
 use hardpoint_characteristics::Characteristic;
 use hardpoint_kinematics::{FileError, Hardpoint, Mode, TravelAt};
 use serde::Deserialize;
@@ -101,13 +101,7 @@ impl ProblemSpec {
             let b = b.get_ref();
             for (axis, range) in [&b.x, &b.y, &b.z].into_iter().enumerate() {
                 let Some(range) = range else { continue };
-                let v = Variable {
-                    hardpoint: hp,
-                    axis,
-                    lower: f64::NAN,
-                    upper: f64::NAN,
-                };
-                let label = format!("bounds.{}", v.label());
+                let label = format!("bounds.{}", coordinate_label(hp, axis));
                 let &[lower, upper] = range.get_ref().as_slice() else {
                     return Err(err(
                         Some(range.span()),
@@ -119,7 +113,12 @@ impl ProblemSpec {
                     ));
                 };
                 spans.put(label.clone(), label, range.span());
-                variables.push(Variable { lower, upper, ..v });
+                variables.push(Variable {
+                    hardpoint: hp,
+                    axis,
+                    lower,
+                    upper,
+                });
             }
         }
         variables.sort_by_key(|v| (v.hardpoint, v.axis));
