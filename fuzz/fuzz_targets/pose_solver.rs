@@ -77,6 +77,7 @@ fn file_accepts(hp: &Hardpoints, radius: f64) -> bool {
             radius,
             width: None,
             rim_radius: None,
+            vertical_rate: None,
         },
         ..vulpes
     };
@@ -156,6 +157,8 @@ fuzz_target!(|input: Input| {
         drive_inboard: input.drive_inboard,
         brake_bias: unit(bb),
         brake_inboard: input.brake_inboard,
+        sprung_mass: None,
+        unsprung_mass: None,
     };
     let axle = if input.front { Axle::Front } else { Axle::Rear };
     let mode = if input.bump { Mode::Bump } else { Mode::Roll };

@@ -1,6 +1,7 @@
 //! Solving positions of the axle and computing their characteristics.
 
 use crate::compute::{Characteristics, Context, PoseData};
+use crate::ride::{RideModel, RidePose};
 use hardpoint_kinematics::{
     Axle, Corner, GeometryError, Mode, Pose, PoseError, Suspension, TravelAt, Vehicle,
 };
@@ -66,18 +67,26 @@ pub struct Analyser {
     corner: Corner,
     params: Params,
     context: Context,
+    ride: Option<RideModel>,
 }
 
 impl Analyser {
     /// Prepares the analysis of a suspension file's corner.
+    /// With an `[actuation]` or `[anti_roll_bar]` in the file, the analyser also gives the
+    /// ride characteristics ([`Analyser::ride`]).
     pub fn new(susp: &Suspension) -> Result<Self, GeometryError> {
-        Ok(Analyser::from_corner(
-            susp.corner()?,
-            Params {
-                axle: susp.axle,
-                vehicle: susp.vehicle,
-            },
-        ))
+        let corner = susp.corner()?;
+        let ride = RideModel::new(susp, &corner)?;
+        Ok(Analyser {
+            ride,
+            ..Analyser::from_corner(
+                corner,
+                Params {
+                    axle: susp.axle,
+                    vehicle: susp.vehicle,
+                },
+            )
+        })
     }
 
     /// Prepares the analysis of a corner that is already built.
@@ -88,7 +97,38 @@ impl Analyser {
             corner,
             params,
             context,
+            ride: None,
         }
+    }
+
+    /// The ride model (actuation and bar), if the suspension has one.
+    pub fn ride_model(&self) -> Option<&RideModel> {
+        self.ride.as_ref()
+    }
+
+    /// The linkage and ride characteristics of a position this analyser solved; `None` without
+    /// a ride model, an error where a part of the linkage cannot be placed.
+    ///
+    /// ```
+    /// # use hardpoint_characteristics::Analyser;
+    /// # use hardpoint_kinematics::{Mode, Suspension, TravelAt};
+    /// let a = Analyser::new(&Suspension::load("../../examples/vulpes-r/suspension.toml")?)?;
+    /// let p = a.position(0.0, 0.0, Mode::Roll, TravelAt::WheelCentre)?;
+    /// let ride = a.ride(&p).expect("the example has an actuation")?.ride;
+    /// assert!(ride.motion_ratio.unwrap() > 0.0);
+    /// assert_eq!(ride.arb_twist, Some(0.0));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn ride(&self, position: &Position) -> Option<Result<RidePose, PoseError>> {
+        self.ride.as_ref().map(|r| {
+            r.ride(
+                &self.corner,
+                &position.pose,
+                &position.other,
+                position.travel,
+                position.steer,
+            )
+        })
     }
 
     /// The pose solver.

@@ -61,6 +61,7 @@ mod characteristic;
 mod compute;
 pub mod curves;
 pub mod display;
+pub mod ride;
 
 pub use analyser::{Analyser, Params, Position};
 pub use characteristic::{Characteristic, UnknownCharacteristic};
@@ -69,3 +70,4 @@ pub use compute::{
     Roll3Request, compute,
 };
 pub use curves::{Curve, Derived, Grid, Quantity, SweepSpec};
+pub use ride::{Ride, RideCharacteristic, RideModel, RidePose};

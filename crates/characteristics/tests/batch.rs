@@ -26,6 +26,8 @@ fn vehicle(inboard: bool) -> Vehicle {
         drive_inboard: inboard,
         brake_bias: 0.4,
         brake_inboard: !inboard,
+        sprung_mass: None,
+        unsprung_mass: None,
     }
 }
 

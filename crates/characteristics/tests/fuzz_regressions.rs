@@ -18,6 +18,8 @@ fn vehicle() -> Vehicle {
         drive_inboard: true,
         brake_bias: 0.4,
         brake_inboard: false,
+        sprung_mass: None,
+        unsprung_mass: None,
     }
 }
 

@@ -138,6 +138,8 @@ fn build(base: &[V3; 10], c: &Case) -> (Suspension, RefCorner) {
         drive_inboard: c.drive_inboard,
         brake_bias: c.brake_bias,
         brake_inboard: c.brake_inboard,
+        sprung_mass: None,
+        unsprung_mass: None,
     };
     let susp = Suspension {
         name: None,
@@ -147,10 +149,13 @@ fn build(base: &[V3; 10], c: &Case) -> (Suspension, RefCorner) {
             radius: c.radius,
             width: None,
             rim_radius: None,
+            vertical_rate: None,
         },
         vehicle,
         hardpoints: Hardpoints(hp.map(|p| to_file(&p, c.frame, c.left))),
         analysis: Analysis::default(),
+        actuation: None,
+        anti_roll_bar: None,
     };
     let reference = RefCorner {
         hp,

@@ -44,6 +44,8 @@ fn params(axle: Axle, drive_inboard: bool) -> Params {
             drive_inboard,
             brake_bias: 0.4,
             brake_inboard: !drive_inboard,
+            sprung_mass: None,
+            unsprung_mass: None,
         },
     }
 }

@@ -32,6 +32,8 @@ fn perturbed(offsets: &[f64]) -> Option<Analyser> {
             drive_inboard: true,
             brake_bias: 0.4,
             brake_inboard: false,
+            sprung_mass: None,
+            unsprung_mass: None,
         },
     };
     Some(Analyser::from_corner(corner, params))

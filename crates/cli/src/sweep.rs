@@ -1,7 +1,7 @@
 //! `hardpoint sweep`: curves over travel, steer or the roll+steer grid, their gradients, and
 //! plots.
 
-use crate::analyze::{csv_header, csv_row, decimals, position_json};
+use crate::analyze::{Row, csv_header, csv_row, decimals, position_json};
 use crate::args::{Values, parse_mode, parse_travel_at, parse_value_list};
 use crate::error::CliError;
 use crate::output::{self, Format, csv_num, fixed, fixed_opt, num, opt};
@@ -10,7 +10,7 @@ use hardpoint_characteristics::curves::{
     CamberPeak, CurveEnd, DEFAULT_STEP, Derived, Grid, Key, OuterWheelCamber, Quantity, SweepSpec,
     Variable,
 };
-use hardpoint_characteristics::{Analyser, Characteristic};
+use hardpoint_characteristics::{Analyser, Characteristic, Position, RidePose};
 use hardpoint_kinematics::{Mode, PoseError, Suspension, TravelAt};
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
@@ -82,11 +82,19 @@ pub struct Swept {
     pub susp: Suspension,
     /// The solved sweep.
     pub grid: Grid,
+    /// Its analyser (for the ride characteristics of each pose).
+    pub analyser: Analyser,
     /// Wall time of the solve (s).
     pub seconds: f64,
 }
 
 impl Swept {
+    /// The linkage and ride characteristics of a pose of the sweep; `None` without a ride
+    /// model or where the linkage cannot be placed ([`ride_notes`] says where).
+    pub fn ride(&self, p: &Position) -> Option<RidePose> {
+        self.analyser.ride(p).and_then(Result::ok)
+    }
+
     /// The name for legends and tables: the file's name, else its file name.
     pub fn name(&self) -> String {
         self.susp.name.clone().unwrap_or_else(|| {
@@ -156,6 +164,12 @@ pub fn run(args: Args) -> Result<(), CliError> {
         }
     }
 
+    for s in std::iter::once(&main).chain(&compared) {
+        for n in ride_notes(s) {
+            eprintln!("hardpoint: note: {}: {n}", s.file);
+        }
+    }
+
     let text = match args.format {
         Format::Csv => csv(&main)?,
         Format::Json => {
@@ -193,6 +207,36 @@ pub fn run(args: Args) -> Result<(), CliError> {
     Ok(())
 }
 
+/// Where a sweep's linkage cannot be placed (its ride values are left empty there) and
+/// where a ride value is outside its working range: the first pose of each curve.
+fn ride_notes(s: &Swept) -> Vec<String> {
+    let mut out = vec![];
+    for c in &s.grid.curves {
+        let mut failed = false;
+        let mut warned = false;
+        for smp in &c.samples {
+            match s.analyser.ride(&smp.position) {
+                Some(Err(e)) if !failed => {
+                    failed = true;
+                    out.push(format!("ride values left empty from here: {e}"));
+                }
+                Some(Ok(r)) if !warned => {
+                    if let Some(w) = r.ride.warnings().first() {
+                        warned = true;
+                        out.push(format!(
+                            "at travel {} mm, steer {} mm: {w}",
+                            fixed(smp.position.travel, 2),
+                            fixed(smp.position.steer, 2)
+                        ));
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    out
+}
+
 /// Loads the analyser of a file and solves the sweep on it.
 fn sweep_file(file: &str, susp: Suspension, spec: &SweepSpec) -> Result<Swept, CliError> {
     let analyser = Analyser::new(&susp).map_err(|e| CliError::input(format!("{file}: {e}")))?;
@@ -202,6 +246,7 @@ fn sweep_file(file: &str, susp: Suspension, spec: &SweepSpec) -> Result<Swept, C
         file: file.to_string(),
         susp,
         grid,
+        analyser,
         seconds: start.elapsed().as_secs_f64(),
     })
 }
@@ -279,11 +324,17 @@ fn joint_of(e: &PoseError) -> (Option<String>, bool) {
 fn csv(s: &Swept) -> Result<String, CliError> {
     let mut w = csv::Writer::from_writer(Vec::new());
     let internal = |e: csv::Error| CliError::Internal(e.to_string());
-    let mut header = csv_header();
+    let ride = s.analyser.ride_model().is_some();
+    let mut header = csv_header(ride);
     header.extend(Quantity::ALL.iter().map(|q| q.key().to_string()));
     w.write_record(header).map_err(internal)?;
     for sample in s.grid.samples() {
-        let mut row = csv_row(&s.susp, &sample.position);
+        let r = s.ride(&sample.position);
+        let row = Row {
+            position: &sample.position,
+            ride: r.as_ref(),
+        };
+        let mut row = csv_row(&s.susp, ride, &row);
         row.extend(sample.derived.iter().map(|(_, v)| csv_num(v)));
         w.write_record(row).map_err(internal)?;
     }
@@ -346,7 +397,12 @@ fn grid_json(s: &Swept) -> Value {
                 .samples
                 .iter()
                 .map(|smp| {
-                    let mut p = position_json(&s.susp, &smp.position);
+                    let r = s.ride(&smp.position);
+                    let row = Row {
+                        position: &smp.position,
+                        ride: r.as_ref(),
+                    };
+                    let mut p = position_json(&s.susp, &row);
                     if let Value::Object(m) = &mut p {
                         m.insert("derived".into(), derived_json(&smp.derived));
                     }

@@ -32,15 +32,22 @@
 //! * Geometry is solved in the corner frame of [`frame`]: x forward, y outboard, z up.
 #![warn(missing_docs)]
 
+pub mod actuation;
 pub mod frame;
 pub mod hardpoints;
 mod io;
+pub mod motion;
 pub mod solver;
 pub mod suspension;
 
+pub use actuation::{
+    Actuation, Actuator, AntiRollBar, LayoutError, LinkOn, LinkPoint, Linkage, LinkageError,
+    LinkagePose,
+};
 pub use frame::{AxisSigns, Frame, Side};
 pub use hardpoints::{Hardpoint, Hardpoints, Point, UnknownHardpoint};
 pub use io::write_atomic;
+pub use motion::{Body, BodyMotion, DeadPoint};
 pub use solver::{Corner, GeometryError, Joint, Pose, PoseError, TravelAt};
 // Several corners or poses in the lanes of one register: internal to the hardpoint crates
 // (`hardpoint-characteristics`' `DesignBatch` and fast paths are the public way to them).

@@ -156,6 +156,18 @@ pub enum PoseError {
         /// Requested steer (mm).
         steer: f64,
     },
+    /// A part of the actuation or the anti-roll bar cannot be placed in the pose.
+    #[error("{point} cannot be placed at travel {travel} mm, steer {steer} mm: {failure}")]
+    Linkage {
+        /// The link end that cannot be placed.
+        point: crate::actuation::LinkPoint,
+        /// Why.
+        failure: crate::actuation::LinkFailure,
+        /// Requested travel (mm).
+        travel: f64,
+        /// Requested steer (mm).
+        steer: f64,
+    },
     /// The wheel-centre travel solve did not converge.
     #[error(
         "no pose has wheel-centre travel {travel} mm at steer {steer} mm: the wheel centre cannot move that far"
@@ -198,6 +210,17 @@ impl PoseError {
                 ..
             } => PoseError::Undefined {
                 characteristic,
+                travel,
+                steer,
+            },
+            PoseError::Linkage {
+                point,
+                failure,
+                travel,
+                ..
+            } => PoseError::Linkage {
+                point,
+                failure,
                 travel,
                 steer,
             },
@@ -265,6 +288,15 @@ pub enum GeometryError {
     /// The wheel radius is not positive.
     #[error("wheel radius must be positive and at most 1e6 mm, got {0} mm")]
     WheelRadius(f64),
+    /// The actuation or the anti-roll bar cannot work.
+    #[error("{}.{}: {}", .0.point.table(), .0.point, .0.what)]
+    Layout(crate::actuation::LayoutError),
+}
+
+impl From<crate::actuation::LayoutError> for GeometryError {
+    fn from(e: crate::actuation::LayoutError) -> Self {
+        GeometryError::Layout(e)
+    }
 }
 
 /// A solved position of the corner, in the corner frame (x forward, y outboard, z up; mm).

@@ -28,6 +28,7 @@
 //! mode = "roll"          # "roll" (default) | "bump"
 //! ```
 
+use crate::actuation::{Actuation, AntiRollBar, LayoutError, Linkage};
 use crate::frame::{AxisSigns, Frame, Side};
 use crate::hardpoints::{Hardpoint, Hardpoints, Point};
 use crate::solver::{Corner, GeometryError, TravelAt};
@@ -36,6 +37,8 @@ use std::fmt::{self, Write as _};
 use std::ops::Range;
 use std::path::Path;
 use toml::Spanned;
+
+mod raw_actuation;
 
 /// Largest length or coordinate magnitude (mm) a suspension file may give: 1 km, far beyond
 /// any vehicle, and small enough that no product in the solver or the characteristics can
@@ -111,6 +114,8 @@ pub struct Wheel {
     pub width: Option<f64>,
     /// Inner radius of the rim (mm): the room for the joints.
     pub rim_radius: Option<f64>,
+    /// Vertical rate of the tyre (N/mm), for the ride rate.
+    pub vertical_rate: Option<f64>,
 }
 
 /// Vehicle parameters used by the anti-features.
@@ -128,6 +133,10 @@ pub struct Vehicle {
     pub brake_bias: f64,
     /// Brakes mounted on the chassis rather than on the upright.
     pub brake_inboard: bool,
+    /// Sprung mass carried by this corner (kg), for the ride frequency.
+    pub sprung_mass: Option<f64>,
+    /// Unsprung mass of this corner (kg), for the wheel-hop frequency.
+    pub unsprung_mass: Option<f64>,
 }
 
 /// Default analysis settings for commands.
@@ -178,6 +187,10 @@ pub struct Suspension {
     pub hardpoints: Hardpoints,
     /// Default analysis settings.
     pub analysis: Analysis,
+    /// The spring-damper and what drives it (points in `frame`), if modelled.
+    pub actuation: Option<Actuation>,
+    /// The anti-roll bar (points in `frame`), if modelled.
+    pub anti_roll_bar: Option<AntiRollBar>,
 }
 
 /// A problem with a suspension (or other input) file: where it is and what is wrong.
@@ -293,6 +306,8 @@ struct RawFile {
     vehicle: RawVehicle,
     hardpoints: RawHardpoints,
     analysis: Option<RawAnalysis>,
+    actuation: Option<raw_actuation::RawActuation>,
+    anti_roll_bar: Option<raw_actuation::RawBar>,
 }
 
 #[derive(Deserialize)]
@@ -301,6 +316,7 @@ struct RawWheel {
     radius: Spanned<f64>,
     width: Option<Spanned<f64>>,
     rim_radius: Option<Spanned<f64>>,
+    vertical_rate: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -312,6 +328,8 @@ struct RawVehicle {
     drive_inboard: bool,
     brake_bias: Spanned<f64>,
     brake_inboard: bool,
+    sprung_mass: Option<Spanned<f64>>,
+    unsprung_mass: Option<Spanned<f64>>,
 }
 
 #[derive(Deserialize)]
@@ -387,6 +405,47 @@ fn check_number(
     Ok(x)
 }
 
+/// Checks a point read from a file: three finite coordinates within ±[`MAX_LENGTH`].
+fn parse_point(
+    file: &str,
+    text: &str,
+    key: &str,
+    sp: &Spanned<Vec<f64>>,
+) -> Result<Point, FileError> {
+    let p = sp.get_ref();
+    let bad = |message: String| {
+        Err(FileError::at(
+            file,
+            text,
+            Some(sp.span()),
+            Some(key.into()),
+            message,
+        ))
+    };
+    if p.len() != 3 {
+        return bad(format!(
+            "expected 3 coordinates [x, y, z] (mm), found {}",
+            p.len()
+        ));
+    }
+    let axis = |i: usize| ["x", "y", "z"][i];
+    if let Some(i) = p.iter().position(|c| !c.is_finite()) {
+        return bad(format!(
+            "coordinate {} is {}, expected a finite number (mm)",
+            axis(i),
+            p[i]
+        ));
+    }
+    if let Some(i) = p.iter().position(|c| c.abs() > MAX_LENGTH) {
+        return bad(format!(
+            "coordinate {} is {} mm, beyond the ±1e6 mm (1 km) a suspension may span",
+            axis(i),
+            p[i]
+        ));
+    }
+    Ok(Point::new(p[0], p[1], p[2]))
+}
+
 impl Suspension {
     /// Parses and validates a suspension file's text; `file` names it in errors.
     ///
@@ -423,6 +482,17 @@ impl Suspension {
                 .as_ref()
                 .map(|w| length("wheel.rim_radius", w))
                 .transpose()?,
+            vertical_rate: None,
+        };
+        let rate = |key: &str, v: &Spanned<f64>| num(key, v, positive, "> 0");
+        let wheel = Wheel {
+            vertical_rate: raw
+                .wheel
+                .vertical_rate
+                .as_ref()
+                .map(|w| rate("wheel.vertical_rate", w))
+                .transpose()?,
+            ..wheel
         };
         if let (Some(rim), Some(spanned)) = (wheel.rim_radius, raw.wheel.rim_radius.as_ref())
             && rim >= wheel.radius
@@ -446,6 +516,16 @@ impl Suspension {
             drive_inboard: v.drive_inboard,
             brake_bias: num("vehicle.brake_bias", &v.brake_bias, unit, "between 0 and 1")?,
             brake_inboard: v.brake_inboard,
+            sprung_mass: v
+                .sprung_mass
+                .as_ref()
+                .map(|m| rate("vehicle.sprung_mass", m))
+                .transpose()?,
+            unsprung_mass: v
+                .unsprung_mass
+                .as_ref()
+                .map(|m| rate("vehicle.unsprung_mass", m))
+                .transpose()?,
         };
         let mut analysis = Analysis::default();
         if let Some(a) = &raw.analysis {
@@ -461,39 +541,18 @@ impl Suspension {
         }
         let mut hardpoints = Hardpoints::default();
         for (h, sp) in Hardpoint::ALL.into_iter().zip(raw.hardpoints.all()) {
-            let p = sp.get_ref();
-            let bad = |message: String| {
-                Err(FileError::at(
-                    file,
-                    text,
-                    Some(sp.span()),
-                    Some(format!("hardpoints.{h}")),
-                    message,
-                ))
-            };
-            if p.len() != 3 {
-                return bad(format!(
-                    "expected 3 coordinates [x, y, z] (mm), found {}",
-                    p.len()
-                ));
-            }
-            let axis = |i: usize| ["x", "y", "z"][i];
-            if let Some(i) = p.iter().position(|c| !c.is_finite()) {
-                return bad(format!(
-                    "coordinate {} is {}, expected a finite number (mm)",
-                    axis(i),
-                    p[i]
-                ));
-            }
-            if let Some(i) = p.iter().position(|c| c.abs() > MAX_LENGTH) {
-                return bad(format!(
-                    "coordinate {} is {} mm, beyond the ±1e6 mm (1 km) a suspension may span",
-                    axis(i),
-                    p[i]
-                ));
-            }
-            hardpoints[h] = Point::new(p[0], p[1], p[2]);
+            hardpoints[h] = parse_point(file, text, &format!("hardpoints.{h}"), sp)?;
         }
+        let actuation = raw
+            .actuation
+            .as_ref()
+            .map(|a| a.parse(file, text))
+            .transpose()?;
+        let anti_roll_bar = raw
+            .anti_roll_bar
+            .as_ref()
+            .map(|b| b.parse(file, text))
+            .transpose()?;
         let s = Suspension {
             name: raw.name,
             frame: raw.frame,
@@ -502,6 +561,8 @@ impl Suspension {
             vehicle,
             hardpoints,
             analysis,
+            actuation,
+            anti_roll_bar,
         };
         let corner = s.corner().map_err(|e| {
             let hp = geometry_hardpoint(&e);
@@ -520,6 +581,17 @@ impl Suspension {
                 Some(raw.hardpoints.all()[h.index()].span()),
                 Some(format!("hardpoints.{h}")),
                 msg,
+            ));
+        }
+        if let Err(e) = s.linkage(&corner) {
+            let span =
+                raw_actuation::span(raw.actuation.as_ref(), raw.anti_roll_bar.as_ref(), e.point);
+            return Err(FileError::at(
+                file,
+                text,
+                span,
+                Some(format!("{}.{}", e.point.table(), e.point)),
+                e.what,
             ));
         }
         Ok(s)
@@ -563,6 +635,20 @@ impl Suspension {
         Corner::new(&self.corner_hardpoints()?, self.side()?, self.wheel.radius)
     }
 
+    /// Prepares the actuation and the anti-roll bar of `corner` (this suspension's
+    /// [`Suspension::corner`]) in the corner frame; `None` when the file has neither.
+    pub fn linkage(&self, corner: &Corner) -> Result<Option<Linkage>, LayoutError> {
+        if self.actuation.is_none() && self.anti_roll_bar.is_none() {
+            return Ok(None);
+        }
+        // A suspension whose corner was built has a side.
+        let s = self.signs().unwrap_or(AxisSigns([1.0; 3]));
+        let f = |p: &Point| s.apply(p);
+        let actuation = self.actuation.map(|a| a.map(f));
+        let bar = self.anti_roll_bar.map(|b| b.map(f));
+        Linkage::new(corner, actuation.as_ref(), bar.as_ref()).map(Some)
+    }
+
     /// Maps a corner-frame point back to the file frame.
     ///
     /// # Panics
@@ -599,6 +685,9 @@ impl Suspension {
         if let Some(r) = self.wheel.rim_radius {
             let _ = writeln!(s, "rim_radius = {}", fnum(r));
         }
+        if let Some(r) = self.wheel.vertical_rate {
+            let _ = writeln!(s, "vertical_rate = {}", fnum(r));
+        }
         let v = &self.vehicle;
         let _ = writeln!(
             s,
@@ -610,6 +699,12 @@ impl Suspension {
             fnum(v.brake_bias),
             v.brake_inboard
         );
+        if let Some(m) = v.sprung_mass {
+            let _ = writeln!(s, "sprung_mass = {}", fnum(m));
+        }
+        if let Some(m) = v.unsprung_mass {
+            let _ = writeln!(s, "unsprung_mass = {}", fnum(m));
+        }
         let _ = writeln!(s, "\n[hardpoints]");
         for (h, p) in self.hardpoints.iter() {
             let _ = writeln!(
@@ -630,6 +725,7 @@ impl Suspension {
             a.travel_at,
             a.mode
         );
+        raw_actuation::write(&mut s, self.actuation.as_ref(), self.anti_roll_bar.as_ref());
         s
     }
 }
@@ -713,6 +809,8 @@ fn geometry_hardpoint(e: &GeometryError) -> Option<Hardpoint> {
         GeometryError::OnAxis { point, .. } => Some(*point),
         GeometryError::Side(_) => Some(Hardpoint::Wcn),
         GeometryError::Inboard { point, .. } => Some(*point),
-        GeometryError::Reference(_) | GeometryError::WheelRadius(_) => None,
+        GeometryError::Reference(_) | GeometryError::WheelRadius(_) | GeometryError::Layout(_) => {
+            None
+        }
     }
 }

@@ -21,6 +21,7 @@ fn steer_of(e: PoseError) -> f64 {
         | PoseError::OppositeWheel { steer, .. }
         | PoseError::Degenerate { steer, .. }
         | PoseError::Undefined { steer, .. }
+        | PoseError::Linkage { steer, .. }
         | PoseError::WheelCentreTravel { steer, .. } => steer,
     }
 }

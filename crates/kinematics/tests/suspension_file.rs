@@ -71,7 +71,7 @@ fn missing_tables_keys_and_coordinates() {
     rejects(
         &edit("LCA3", "LCA3 = [-2135.0, -600.0]"),
         &[
-            "car.toml:23:",
+            "car.toml:26:",
             "hardpoints.LCA3",
             "expected 3 coordinates",
             "found 2",
@@ -79,7 +79,7 @@ fn missing_tables_keys_and_coordinates() {
     );
     rejects(
         &edit("LCA3", "LCA3 = [-2135.0, -600.0, -140.0, 1.0]"),
-        &["car.toml:23:", "hardpoints.LCA3", "found 4"],
+        &["car.toml:26:", "hardpoints.LCA3", "found 4"],
     );
 }
 
@@ -87,7 +87,7 @@ fn missing_tables_keys_and_coordinates() {
 fn non_numeric_and_non_finite_numbers() {
     rejects(
         &edit("LCA3", "LCA3 = [-2135.0, \"a\", -140.0]"),
-        &["car.toml:23:", "hardpoints.LCA3", "string"],
+        &["car.toml:26:", "hardpoints.LCA3", "string"],
     );
     rejects(
         &edit("LCA3", "LCA3 = [-2135.0, nan, -140.0]"),
@@ -95,7 +95,7 @@ fn non_numeric_and_non_finite_numbers() {
     );
     rejects(
         &edit("TR2", "TR2 = [inf, -582.0, -220.0]"),
-        &["hardpoints.TR2", "coordinate x", "car.toml:28:"],
+        &["hardpoints.TR2", "coordinate x", "car.toml:31:"],
     );
     rejects(
         &edit("wheelbase", "wheelbase = \"long\""),

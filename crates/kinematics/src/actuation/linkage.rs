@@ -1,0 +1,417 @@
+//! The actuation and the anti-roll bar prepared in the corner frame, and solved in a pose.
+// `!(x >= tol)` is true for NaN as well as for small x: every such test rejects both.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use super::crank::Crank;
+use super::{Actuation, Actuator, AntiRollBar, LayoutError, LinkFailure, LinkOn, LinkPoint};
+use crate::hardpoints::{Hardpoint, Point};
+use crate::motion::{Body, BodyMotion, DeadPoint, Placement};
+use crate::solver::{Corner, LENGTH_EPS, Pose, PoseError};
+
+/// The spring-damper side of a [`Linkage`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Spring {
+    Rocker {
+        rod_on: Body,
+        pr1: Point,
+        pr2: Point,
+        rocker: Crank,
+        dm1: Point,
+        dm2: Point,
+    },
+    Direct {
+        damper_on: Body,
+        dm1: Point,
+        dm2: Point,
+    },
+}
+
+/// The anti-roll bar's side of a [`Linkage`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Bar {
+    link_on: LinkOn,
+    ar1: Point,
+    ar2: Point,
+    lever: Crank,
+}
+
+/// The actuation and anti-roll bar of one corner, prepared in the corner frame (x forward,
+/// y outboard, z up) against the corner's reference pose.
+///
+/// ```
+/// use hardpoint_kinematics::Suspension;
+/// let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
+/// let corner = susp.corner()?;
+/// let linkage = susp.linkage(&corner)?.expect("the example has an actuation");
+/// let up = corner.solve(20.0, 0.0, Default::default())?;
+/// let moved = linkage.solve(&corner, &up)?;
+/// let spring = moved.spring.expect("a spring-damper");
+/// // The damper shortens in bump: a positive motion ratio.
+/// assert!(spring.damper_rate < 0.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Linkage {
+    spring: Option<Spring>,
+    bar: Option<Bar>,
+}
+
+/// The push- or pullrod and the rocker in a pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RodPose {
+    /// Rod outer end.
+    pub pr1: Point,
+    /// Rod inner end (on the rocker).
+    pub pr2: Point,
+    /// Rotation of the rocker from the reference (rad), right-handed about RKP → RKA in the
+    /// corner frame (so a corner and its mirror image report the same angle).
+    pub rocker_angle: f64,
+    /// d(rocker_angle)/d(wheel-centre travel) (rad/mm).
+    pub rocker_rate: f64,
+    /// Angle between the rod and the direction in which PR1 moves (rad, 0 to π/2): 0 when the
+    /// rod takes the motion fully.
+    pub rod_angle: f64,
+    /// The rocker's transmission angle at PR2 (rad, 0 to π/2): the angle of the rod from the
+    /// plane square to PR2's path (π/2 best, 0 at the toggle point).
+    pub transmission_angle: f64,
+}
+
+/// The spring-damper in a pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpringPose {
+    /// Spring-damper end on the rocker or the body.
+    pub dm1: Point,
+    /// Eye-to-eye length |DM1 − DM2| (mm).
+    pub damper_length: f64,
+    /// d(damper_length)/d(wheel-centre travel): negative when the damper shortens in bump.
+    pub damper_rate: f64,
+    /// The rod and rocker, in the rocker layout.
+    pub rod: Option<RodPose>,
+}
+
+/// The anti-roll bar's drop link and lever in a pose.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BarPose {
+    /// Drop-link end on its body.
+    pub ar1: Point,
+    /// Drop-link end on the lever.
+    pub ar2: Point,
+    /// Rotation of this side's lever from the reference (rad), right-handed about the bar's
+    /// axis ARP → ARA (outboard when the axis is lateral) in the corner frame.
+    pub lever_angle: f64,
+    /// d(lever_angle)/d(wheel-centre travel) (rad/mm).
+    pub lever_rate: f64,
+}
+
+/// Every part of a [`Linkage`] in one pose of the corner.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinkagePose {
+    /// The spring-damper, if the corner has an actuation.
+    pub spring: Option<SpringPose>,
+    /// The anti-roll bar's side, if the corner has one.
+    pub bar: Option<BarPose>,
+}
+
+/// Why [`Linkage::solve`] has no answer for a pose.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum LinkageError {
+    /// The corner is at a dead point: its motion (and so every rate) is not defined.
+    #[error(transparent)]
+    DeadPoint(#[from] DeadPoint),
+    /// A crank cannot close or is at its toggle point.
+    #[error("{point}: {failure}")]
+    Link {
+        /// The link end that cannot be placed.
+        point: LinkPoint,
+        /// Why.
+        failure: LinkFailure,
+    },
+}
+
+fn link(point: LinkPoint) -> impl Fn(LinkFailure) -> LinkageError {
+    move |failure| LinkageError::Link { point, failure }
+}
+
+/// An error if `p` lies on the pivot axis of `body` (it would not move with the wheel).
+fn check_moves(
+    corner: &Corner,
+    body: Body,
+    p: &Point,
+    point: LinkPoint,
+) -> Result<(), LayoutError> {
+    use Hardpoint::*;
+    let r = corner.reference();
+    let (a, b, what) = match body {
+        Body::Lca => (
+            r[Lca1],
+            r[Lca2],
+            "lies on the lower arm's pivot axis LCA1–LCA2: it cannot move",
+        ),
+        Body::Uca => (
+            r[Uca1],
+            r[Uca2],
+            "lies on the upper arm's pivot axis UCA1–UCA2: it cannot move",
+        ),
+        Body::Upright => return Ok(()),
+    };
+    let u = (a - b).normalize();
+    let rel = p - a;
+    if !((rel - u * rel.dot(&u)).norm() >= LENGTH_EPS) {
+        return Err(LayoutError { point, what });
+    }
+    Ok(())
+}
+
+fn arm_body(on: LinkOn) -> Option<Body> {
+    match on {
+        LinkOn::Rocker => None,
+        LinkOn::Lca => Some(Body::Lca),
+        LinkOn::Uca => Some(Body::Uca),
+    }
+}
+
+impl Linkage {
+    /// Prepares the actuation and the bar of `corner`, given **in the corner frame**
+    /// ([`crate::Suspension::linkage`] maps a file's), checking that every part can move.
+    pub fn new(
+        corner: &Corner,
+        actuation: Option<&Actuation>,
+        bar: Option<&AntiRollBar>,
+    ) -> Result<Linkage, LayoutError> {
+        use LinkPoint::*;
+        let spring = match actuation.map(|a| a.layout) {
+            None => None,
+            Some(Actuator::Rocker {
+                rod_on,
+                pr1,
+                pr2,
+                rkp,
+                rka,
+                dm1,
+                dm2,
+            }) => {
+                check_moves(corner, rod_on, &pr1, Pr1)?;
+                let rocker = Crank::new(rkp, rka, pr2, pr1, [Rkp, Rka, Pr2])?;
+                check_damper(&dm1, &dm2)?;
+                let off_axis = dm1 - rkp;
+                if !(off_axis.cross(&rocker.axis).norm() >= LENGTH_EPS) {
+                    return Err(LayoutError {
+                        point: Dm1,
+                        what: "lies on the rocker's axis: the rocker cannot move the damper",
+                    });
+                }
+                Some(Spring::Rocker {
+                    rod_on,
+                    pr1,
+                    pr2,
+                    rocker,
+                    dm1,
+                    dm2,
+                })
+            }
+            Some(Actuator::Direct {
+                damper_on,
+                dm1,
+                dm2,
+            }) => {
+                check_moves(corner, damper_on, &dm1, Dm1)?;
+                check_damper(&dm1, &dm2)?;
+                Some(Spring::Direct {
+                    damper_on,
+                    dm1,
+                    dm2,
+                })
+            }
+        };
+        let bar = match bar {
+            None => None,
+            Some(b) => {
+                match (b.link_on, &spring) {
+                    (LinkOn::Rocker, Some(Spring::Rocker { rocker, .. })) => {
+                        let rel = b.ar1 - rocker.pivot;
+                        if !(rel.cross(&rocker.axis).norm() >= LENGTH_EPS) {
+                            return Err(LayoutError {
+                                point: Ar1,
+                                what: "lies on the rocker's axis: the rocker cannot move the drop link",
+                            });
+                        }
+                    }
+                    (LinkOn::Rocker, _) => {
+                        return Err(LayoutError {
+                            point: Ar1,
+                            what: "link_on = \"rocker\" needs an [actuation] with a rocker (rod_on, PR1, PR2, RKP, RKA)",
+                        });
+                    }
+                    (on, _) => {
+                        let body = arm_body(on).expect("an arm");
+                        check_moves(corner, body, &b.ar1, Ar1)?;
+                    }
+                }
+                // A lateral axis (corner-frame y, outboard) unless ARA is given.
+                let ara = b.ara.unwrap_or(b.arp + Point::new(0.0, 100.0, 0.0));
+                let lever = Crank::new(b.arp, ara, b.ar2, b.ar1, [Arp, Ara, Ar2])?;
+                Some(Bar {
+                    link_on: b.link_on,
+                    ar1: b.ar1,
+                    ar2: b.ar2,
+                    lever,
+                })
+            }
+        };
+        Ok(Linkage { spring, bar })
+    }
+
+    /// Places every part in `pose` of `corner` (the corner the linkage was prepared with) and
+    /// gives its rates per millimetre of wheel-centre travel at fixed rack.
+    pub fn solve(&self, corner: &Corner, pose: &Pose) -> Result<LinkagePose, LinkageError> {
+        let motion = BodyMotion::new(corner, pose)?;
+        // The rocker's displacement and angular velocity, when there is one.
+        let mut rocker: Option<(Placement, Point, Point)> = None;
+        let spring = match &self.spring {
+            None => None,
+            Some(Spring::Rocker {
+                rod_on,
+                pr1,
+                pr2,
+                rocker: crank,
+                dm1,
+                dm2,
+            }) => {
+                let p1 = motion.place(*rod_on, pr1);
+                let v1 = motion.velocity(*rod_on, &p1);
+                let (cos, sin) = crank.angle(&p1).map_err(link(LinkPoint::Pr2))?;
+                let place = crank.placement(cos, sin);
+                let p2 = place.apply(pr2);
+                let rate = crank.rate(&p2, &p1, &v1).map_err(link(LinkPoint::Pr2))?;
+                let omega = crank.axis * rate;
+                rocker = Some((place, omega, crank.pivot));
+                let d1 = place.apply(dm1);
+                let v_d1 = omega.cross(&(d1 - crank.pivot));
+                let rod_dir = p2 - p1;
+                let rod_angle = rod_dir.cross(&v1).norm().atan2(rod_dir.dot(&v1).abs());
+                Some(spring_pose(
+                    d1,
+                    dm2,
+                    &v_d1,
+                    Some(RodPose {
+                        pr1: p1,
+                        pr2: p2,
+                        rocker_angle: sin.atan2(cos),
+                        rocker_rate: rate,
+                        rod_angle,
+                        transmission_angle: crank.transmission_angle(&p2, &p1),
+                    }),
+                ))
+            }
+            Some(Spring::Direct {
+                damper_on,
+                dm1,
+                dm2,
+            }) => {
+                let d1 = motion.place(*damper_on, dm1);
+                let v = motion.velocity(*damper_on, &d1);
+                Some(spring_pose(d1, dm2, &v, None))
+            }
+        };
+        let bar = match &self.bar {
+            None => None,
+            Some(b) => {
+                let (a1, v1) = match (arm_body(b.link_on), &rocker) {
+                    (Some(body), _) => {
+                        let a1 = motion.place(body, &b.ar1);
+                        (a1, motion.velocity(body, &a1))
+                    }
+                    (None, Some((place, omega, pivot))) => {
+                        let a1 = place.apply(&b.ar1);
+                        (a1, omega.cross(&(a1 - pivot)))
+                    }
+                    // Not reached: `Linkage::new` accepts link_on = rocker only with a rocker.
+                    (None, None) => {
+                        return Err(LinkageError::Link {
+                            point: LinkPoint::Ar1,
+                            failure: LinkFailure::Unreachable,
+                        });
+                    }
+                };
+                let (cos, sin) = b.lever.angle(&a1).map_err(link(LinkPoint::Ar2))?;
+                let a2 = b.lever.placement(cos, sin).apply(&b.ar2);
+                let rate = b.lever.rate(&a2, &a1, &v1).map_err(link(LinkPoint::Ar2))?;
+                Some(BarPose {
+                    ar1: a1,
+                    ar2: a2,
+                    lever_angle: sin.atan2(cos),
+                    lever_rate: rate,
+                })
+            }
+        };
+        Ok(LinkagePose { spring, bar })
+    }
+
+    /// Whether the linkage has a spring-damper.
+    pub fn has_spring(&self) -> bool {
+        self.spring.is_some()
+    }
+
+    /// Whether the linkage has a rocker.
+    pub fn has_rocker(&self) -> bool {
+        matches!(self.spring, Some(Spring::Rocker { .. }))
+    }
+
+    /// Whether the linkage has an anti-roll bar.
+    pub fn has_bar(&self) -> bool {
+        self.bar.is_some()
+    }
+
+    /// The rocker's axis (a point on it and its unit direction), in the rocker layout.
+    pub fn rocker_axis(&self) -> Option<(Point, Point)> {
+        match &self.spring {
+            Some(Spring::Rocker { rocker, .. }) => Some((rocker.pivot, rocker.axis)),
+            _ => None,
+        }
+    }
+
+    /// The bar's axis (a point on it and its unit direction).
+    pub fn bar_axis(&self) -> Option<(Point, Point)> {
+        self.bar.as_ref().map(|b| (b.lever.pivot, b.lever.axis))
+    }
+}
+
+fn check_damper(dm1: &Point, dm2: &Point) -> Result<(), LayoutError> {
+    if !((dm1 - dm2).norm() >= LENGTH_EPS) {
+        return Err(LayoutError {
+            point: LinkPoint::Dm1,
+            what: "coincides with DM2: the spring-damper has zero length",
+        });
+    }
+    Ok(())
+}
+
+fn spring_pose(dm1: Point, dm2: &Point, v_dm1: &Point, rod: Option<RodPose>) -> SpringPose {
+    let d = dm1 - dm2;
+    let length = d.norm();
+    SpringPose {
+        dm1,
+        damper_length: length,
+        damper_rate: d.dot(v_dm1) / length,
+        rod,
+    }
+}
+
+impl LinkageError {
+    /// The same error as a [`PoseError`] of the position at `travel` and `steer`.
+    pub fn at(self, travel: f64, steer: f64) -> PoseError {
+        match self {
+            LinkageError::DeadPoint(d) => PoseError::Degenerate {
+                what: d.what(),
+                travel,
+                steer,
+            },
+            LinkageError::Link { point, failure } => PoseError::Linkage {
+                point,
+                failure,
+                travel,
+                steer,
+            },
+        }
+    }
+}
