@@ -1,9 +1,10 @@
-//! Opening and saving: an in-app file dialog (a path field and the folder's listing — it works
-//! the same on every platform and headless, where a native dialog cannot), recent files, and
-//! the prompt that keeps unsaved changes from being lost on open, new and quit.
+//! The dialogs of opening and saving: an in-app file dialog (a path field and the folder's
+//! listing — it works the same on every platform and headless, where a native dialog cannot)
+//! and the prompt that keeps unsaved changes from being lost on open, new and quit.
+//!
+//! The dialogs only draw and report what the user chose; the app carries it out.
 
-use crate::app::{Baseline, HardpointApp, Level};
-use crate::document::{Document, Model};
+use crate::document::Document;
 use eframe::egui::{self, Color32, RichText};
 use std::path::{Path, PathBuf};
 
@@ -23,7 +24,8 @@ pub enum PendingAction {
 }
 
 impl PendingAction {
-    fn discards_document(&self) -> bool {
+    /// Whether doing it drops the open document (so unsaved changes need the prompt).
+    pub(crate) fn discards_document(&self) -> bool {
         !matches!(
             self,
             PendingAction::OpenDialog | PendingAction::OpenBaselineDialog
@@ -69,7 +71,22 @@ pub enum Dialog {
     },
 }
 
-fn start_dir(doc: &Document) -> String {
+impl Dialog {
+    /// The file dialog for `purpose`, its path field showing `path`; after saving it does
+    /// `then`.
+    pub(crate) fn file(purpose: Purpose, path: String, then: Option<PendingAction>) -> Dialog {
+        Dialog::File {
+            purpose,
+            path,
+            error: None,
+            then,
+            confirm_overwrite: false,
+        }
+    }
+}
+
+/// The folder a file dialog starts in: the document's, else the working directory.
+pub(crate) fn start_dir(doc: &Document) -> String {
     let dir = doc
         .path
         .as_ref()
@@ -84,375 +101,186 @@ fn start_dir(doc: &Document) -> String {
     s
 }
 
-impl HardpointApp {
-    /// Asks for `action`, prompting first if it would drop unsaved changes.
-    pub fn request(&mut self, action: PendingAction) {
-        if action.discards_document() && self.doc.is_dirty() {
-            self.dialog = Some(Dialog::Unsaved {
-                action,
-                error: None,
-            });
+/// What the user chose in the unsaved-changes prompt this frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum UnsavedChoice {
+    /// Nothing yet: the prompt stays.
+    Undecided,
+    /// Save, then go on.
+    Save,
+    /// Go on without saving.
+    Discard,
+    /// Neither: close the prompt.
+    Cancel,
+}
+
+/// Draws the prompt "save the changes to `title` before `action`?" with the reason the last
+/// save failed.
+pub(crate) fn unsaved_dialog(
+    ctx: &egui::Context,
+    title: &str,
+    action: &PendingAction,
+    error: Option<&str>,
+) -> UnsavedChoice {
+    let mut choice = UnsavedChoice::Undecided;
+    let modal = egui::Modal::new(egui::Id::unique("unsaved-dialog")).show(ctx, |ui| {
+        ui.set_width(420.0);
+        ui.heading("Unsaved changes");
+        ui.label(format!(
+            "{title} has changes that are not saved. Save them before {}?",
+            match action {
+                PendingAction::Quit => "quitting",
+                PendingAction::Example => "starting from the example",
+                _ => "opening another file",
+            }
+        ));
+        if let Some(e) = error {
+            ui.label(RichText::new(format!("✖ {e}")).color(Color32::from_rgb(255, 110, 100)));
+        }
+        ui.add_space(8.0);
+        ui.horizontal(|ui| {
+            if ui.button(RichText::new("Save").strong()).clicked() {
+                choice = UnsavedChoice::Save;
+            }
+            if ui.button("Discard changes").clicked() {
+                choice = UnsavedChoice::Discard;
+            }
+            if ui.button("Cancel").clicked() {
+                choice = UnsavedChoice::Cancel;
+            }
+        });
+    });
+    if modal.should_close() && choice == UnsavedChoice::Undecided {
+        choice = UnsavedChoice::Cancel;
+    }
+    choice
+}
+
+/// What the user did in the file dialog this frame.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum FileChoice {
+    /// Nothing yet: the dialog stays.
+    Undecided,
+    /// Closed without a file.
+    Cancel,
+    /// Open, load or save this file.
+    Go(PathBuf),
+}
+
+/// Draws the file dialog for `purpose` with its path field, the reason the last attempt
+/// failed and whether an existing file is about to be replaced, all edited in place.
+pub(crate) fn file_dialog(
+    ctx: &egui::Context,
+    purpose: Purpose,
+    path: &mut String,
+    error: &mut Option<String>,
+    confirm_overwrite: &mut bool,
+) -> FileChoice {
+    let (title, verb) = match purpose {
+        Purpose::Open => ("Open a suspension file", "Open"),
+        Purpose::Baseline => ("Load a baseline suspension file", "Load"),
+        Purpose::SaveAs => ("Save the suspension as", "Save"),
+        Purpose::Problem => ("Open an optimisation problem", "Open"),
+    };
+    let mut go = false;
+    let mut cancel = false;
+    let modal = egui::Modal::new(egui::Id::unique("file-dialog")).show(ctx, |ui| {
+        ui.set_width(620.0);
+        ui.heading(title);
+        ui.horizontal(|ui| {
+            ui.label("Path");
+            let r = ui
+                .add(egui::TextEdit::singleline(path).desired_width(520.0))
+                .accessible_name("path");
+            if r.changed() {
+                *error = None;
+                *confirm_overwrite = false;
+            }
+            if r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
+                go = true;
+            }
+        });
+        // The folder of the path, with its subfolders and TOML files.
+        let p = PathBuf::from(&*path);
+        let dir = if path.ends_with(std::path::MAIN_SEPARATOR) || p.is_dir() {
+            p.clone()
         } else {
-            self.perform(action);
-        }
-    }
-
-    /// Does `action` now, without asking.
-    pub fn perform(&mut self, action: PendingAction) {
-        match action {
-            PendingAction::OpenDialog | PendingAction::OpenBaselineDialog => {
-                self.dialog = Some(Dialog::File {
-                    purpose: if action == PendingAction::OpenDialog {
-                        Purpose::Open
-                    } else {
-                        Purpose::Baseline
-                    },
-                    path: start_dir(&self.doc),
-                    error: None,
-                    then: None,
-                    confirm_overwrite: false,
-                });
-            }
-            PendingAction::OpenPath(p) => {
-                if let Err(e) = self.open_path(&p) {
-                    self.message(Level::Error, e);
-                }
-            }
-            PendingAction::Example => {
-                self.set_document(Document::example());
-                self.message(Level::Info, "started from the bundled VulpesR example");
-            }
-            PendingAction::Quit => {
-                self.allow_close = true;
-                self.dialog = None;
-                self.quit_requested = true;
-            }
-        }
-    }
-
-    /// Opens a suspension file; the error names the file, line and key.
-    pub fn open_path(&mut self, path: &Path) -> Result<(), String> {
-        match Document::open(path) {
-            Ok(doc) => {
-                self.set_document(doc);
-                if let Err(e) = self.recent.add(path) {
-                    self.message(Level::Warning, e);
-                }
-                self.message(Level::Info, format!("opened {}", path.display()));
-                Ok(())
-            }
-            Err(e) => {
-                if !path.exists() {
-                    let _ = self.recent.remove(path);
-                }
-                Err(e.to_string())
-            }
-        }
-    }
-
-    /// Loads a suspension file as the baseline.
-    pub fn load_baseline(&mut self, path: &Path) -> Result<(), String> {
-        let doc = Document::open(path).map_err(|e| e.to_string())?;
-        let name = format!(
-            "baseline: {}",
-            doc.draft
-                .name
-                .clone()
-                .unwrap_or_else(|| path.display().to_string())
-        );
-        self.set_baseline_model(name, doc.model);
-        self.message(
-            Level::Info,
-            format!("loaded the baseline {}", path.display()),
-        );
-        Ok(())
-    }
-
-    fn set_baseline_model(&mut self, name: String, model: Model) {
-        self.baseline_counter += 1;
-        self.baseline = Some(Baseline {
-            name,
-            model,
-            id: self.baseline_counter,
-        });
-    }
-
-    /// Saves to the document's file (or asks for one), then does `then`.
-    pub fn save(&mut self, then: Option<PendingAction>) -> bool {
-        let Some(path) = self.doc.path.clone() else {
-            self.save_as_dialog(then);
-            return false;
+            p.parent().map(Path::to_path_buf).unwrap_or_default()
         };
-        match self.doc.save_as(&path) {
-            Ok(()) => {
-                self.message(Level::Info, format!("saved {}", path.display()));
-                if let Err(e) = self.recent.add(&path) {
-                    self.message(Level::Warning, e);
-                }
-                if let Some(a) = then {
-                    self.perform(a);
-                }
-                true
-            }
-            Err(e) => {
-                self.message(Level::Error, e.clone());
-                if let Some(a) = then {
-                    self.dialog = Some(Dialog::Unsaved {
-                        action: a,
-                        error: Some(e),
-                    });
-                }
-                false
-            }
-        }
-    }
-
-    /// Shows the save-as dialog.
-    pub fn save_as_dialog(&mut self, then: Option<PendingAction>) {
-        let path = match &self.doc.path {
-            Some(p) => p.display().to_string(),
-            None => format!("{}suspension.toml", start_dir(&self.doc)),
-        };
-        self.dialog = Some(Dialog::File {
-            purpose: Purpose::SaveAs,
-            path,
-            error: None,
-            then,
-            confirm_overwrite: false,
-        });
-    }
-
-    pub(crate) fn dialogs(&mut self, ctx: &egui::Context) {
-        let Some(dialog) = self.dialog.take() else {
-            return;
-        };
-        let next = match dialog {
-            Dialog::Unsaved { action, error } => self.unsaved_dialog(ctx, action, error),
-            Dialog::File {
-                purpose,
-                path,
-                error,
-                then,
-                confirm_overwrite,
-            } => self.file_dialog(ctx, purpose, path, error, then, confirm_overwrite),
-        };
-        // An action performed above may have opened another dialog.
-        if self.dialog.is_none() {
-            self.dialog = next;
-        }
-    }
-
-    fn unsaved_dialog(
-        &mut self,
-        ctx: &egui::Context,
-        action: PendingAction,
-        error: Option<String>,
-    ) -> Option<Dialog> {
-        let mut choice = None;
-        let title = self.doc.title();
-        let modal = egui::Modal::new(egui::Id::unique("unsaved-dialog")).show(ctx, |ui| {
-            ui.set_width(420.0);
-            ui.heading("Unsaved changes");
-            ui.label(format!(
-                "{title} has changes that are not saved. Save them before {}?",
-                match action {
-                    PendingAction::Quit => "quitting",
-                    PendingAction::Example => "starting from the example",
-                    _ => "opening another file",
-                }
-            ));
-            if let Some(e) = &error {
-                ui.label(RichText::new(format!("✖ {e}")).color(Color32::from_rgb(255, 110, 100)));
-            }
-            ui.add_space(8.0);
-            ui.horizontal(|ui| {
-                if ui.button(RichText::new("Save").strong()).clicked() {
-                    choice = Some(0);
-                }
-                if ui.button("Discard changes").clicked() {
-                    choice = Some(1);
-                }
-                if ui.button("Cancel").clicked() {
-                    choice = Some(2);
-                }
-            });
-        });
-        if modal.should_close() && choice.is_none() {
-            choice = Some(2);
-        }
-        match choice {
-            Some(0) => {
-                self.save(Some(action));
-                None
-            }
-            Some(1) => {
-                self.perform(action);
-                None
-            }
-            Some(_) => None,
-            None => Some(Dialog::Unsaved { action, error }),
-        }
-    }
-
-    fn file_dialog(
-        &mut self,
-        ctx: &egui::Context,
-        purpose: Purpose,
-        mut path: String,
-        mut error: Option<String>,
-        then: Option<PendingAction>,
-        mut confirm_overwrite: bool,
-    ) -> Option<Dialog> {
-        let (title, verb) = match purpose {
-            Purpose::Open => ("Open a suspension file", "Open"),
-            Purpose::Baseline => ("Load a baseline suspension file", "Load"),
-            Purpose::SaveAs => ("Save the suspension as", "Save"),
-            Purpose::Problem => ("Open an optimisation problem", "Open"),
-        };
-        let mut go = false;
-        let mut cancel = false;
-        let modal = egui::Modal::new(egui::Id::unique("file-dialog")).show(ctx, |ui| {
-            ui.set_width(620.0);
-            ui.heading(title);
-            ui.horizontal(|ui| {
-                ui.label("Path");
-                let r = ui
-                    .add(egui::TextEdit::singleline(&mut path).desired_width(520.0))
-                    .accessible_name("path");
-                if r.changed() {
-                    error = None;
-                    confirm_overwrite = false;
-                }
-                if r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter)) {
-                    go = true;
-                }
-            });
-            // The folder of the path, with its subfolders and TOML files.
-            let p = PathBuf::from(&path);
-            let dir = if path.ends_with(std::path::MAIN_SEPARATOR) || p.is_dir() {
-                p.clone()
-            } else {
-                p.parent().map(Path::to_path_buf).unwrap_or_default()
-            };
-            egui::ScrollArea::vertical()
-                .id_salt("file-list")
-                .max_height(300.0)
-                .show(ui, |ui| match list_dir(&dir) {
-                    Ok(entries) => {
-                        if let Some(up) = dir.parent()
-                            && ui.selectable_label(false, "📁 ..").clicked()
-                        {
-                            path = dir_string(up);
-                        }
-                        for (entry, is_dir) in entries {
-                            let name = entry
-                                .file_name()
-                                .map(|n| n.to_string_lossy().into_owned())
-                                .unwrap_or_default();
-                            let label = if is_dir {
-                                format!("📁 {name}")
-                            } else {
-                                format!("📄 {name}")
-                            };
-                            let selected = !is_dir && p == entry;
-                            let r = ui.selectable_label(selected, label);
-                            if r.clicked() {
-                                path = if is_dir {
-                                    dir_string(&entry)
-                                } else {
-                                    entry.display().to_string()
-                                };
-                                error = None;
-                            }
-                            if r.double_clicked() && !is_dir {
-                                go = true;
-                            }
-                        }
+        egui::ScrollArea::vertical()
+            .id_salt("file-list")
+            .max_height(300.0)
+            .show(ui, |ui| match list_dir(&dir) {
+                Ok(entries) => {
+                    if let Some(up) = dir.parent()
+                        && ui.selectable_label(false, "📁 ..").clicked()
+                    {
+                        *path = dir_string(up);
                     }
-                    Err(e) => {
-                        ui.label(
-                            RichText::new(format!("cannot list {}: {e}", dir.display()))
-                                .color(Color32::from_gray(160)),
-                        );
-                    }
-                });
-            if let Some(e) = &error {
-                ui.label(RichText::new(format!("✖ {e}")).color(Color32::from_rgb(255, 110, 100)));
-            }
-            if confirm_overwrite {
-                ui.label(
-                    RichText::new(format!("{path} exists. Press Replace to overwrite it."))
-                        .color(Color32::from_rgb(255, 200, 90)),
-                );
-            }
-            ui.add_space(6.0);
-            ui.horizontal(|ui| {
-                let verb = if confirm_overwrite { "Replace" } else { verb };
-                if ui.button(RichText::new(verb).strong()).clicked() {
-                    go = true;
-                }
-                if ui.button("Cancel").clicked() {
-                    cancel = true;
-                }
-            });
-        });
-        if cancel || (modal.should_close() && !go) {
-            return None;
-        }
-        if go {
-            let target = PathBuf::from(path.trim());
-            if path.trim().is_empty() || target.is_dir() {
-                error = Some("choose a file".into());
-            } else {
-                match purpose {
-                    Purpose::Open => match self.open_path(&target) {
-                        Ok(()) => return None,
-                        Err(e) => error = Some(e),
-                    },
-                    Purpose::Baseline => match self.load_baseline(&target) {
-                        Ok(()) => return None,
-                        Err(e) => error = Some(e),
-                    },
-                    Purpose::Problem => match self.load_problem_file(&target) {
-                        Ok(()) => return None,
-                        Err(e) => error = Some(e),
-                    },
-                    Purpose::SaveAs => {
-                        if target.exists()
-                            && !confirm_overwrite
-                            && self.doc.path.as_deref() != Some(&target)
-                        {
-                            confirm_overwrite = true;
+                    for (entry, is_dir) in entries {
+                        let name = entry
+                            .file_name()
+                            .map(|n| n.to_string_lossy().into_owned())
+                            .unwrap_or_default();
+                        let label = if is_dir {
+                            format!("📁 {name}")
                         } else {
-                            match self.doc.save_as(&target) {
-                                Ok(()) => {
-                                    self.message(
-                                        Level::Info,
-                                        format!("saved {}", target.display()),
-                                    );
-                                    if let Err(e) = self.recent.add(&target) {
-                                        self.message(Level::Warning, e);
-                                    }
-                                    if let Some(a) = then {
-                                        self.perform(a);
-                                    }
-                                    return None;
-                                }
-                                Err(e) => error = Some(e),
-                            }
+                            format!("📄 {name}")
+                        };
+                        let selected = !is_dir && p == entry;
+                        let r = ui.selectable_label(selected, label);
+                        if r.clicked() {
+                            *path = if is_dir {
+                                dir_string(&entry)
+                            } else {
+                                entry.display().to_string()
+                            };
+                            *error = None;
+                        }
+                        if r.double_clicked() && !is_dir {
+                            go = true;
                         }
                     }
                 }
-            }
+                Err(e) => {
+                    ui.label(
+                        RichText::new(format!("cannot list {}: {e}", dir.display()))
+                            .color(Color32::from_gray(160)),
+                    );
+                }
+            });
+        if let Some(e) = &*error {
+            ui.label(RichText::new(format!("✖ {e}")).color(Color32::from_rgb(255, 110, 100)));
         }
-        Some(Dialog::File {
-            purpose,
-            path,
-            error,
-            then,
-            confirm_overwrite,
-        })
+        if *confirm_overwrite {
+            ui.label(
+                RichText::new(format!("{path} exists. Press Replace to overwrite it."))
+                    .color(Color32::from_rgb(255, 200, 90)),
+            );
+        }
+        ui.add_space(6.0);
+        ui.horizontal(|ui| {
+            let verb = if *confirm_overwrite { "Replace" } else { verb };
+            if ui.button(RichText::new(verb).strong()).clicked() {
+                go = true;
+            }
+            if ui.button("Cancel").clicked() {
+                cancel = true;
+            }
+        });
+    });
+    if cancel || (modal.should_close() && !go) {
+        return FileChoice::Cancel;
     }
+    if !go {
+        return FileChoice::Undecided;
+    }
+    let target = PathBuf::from(path.trim());
+    if path.trim().is_empty() || target.is_dir() {
+        *error = Some("choose a file".into());
+        return FileChoice::Undecided;
+    }
+    FileChoice::Go(target)
 }
 
 fn dir_string(p: &Path) -> String {

@@ -8,9 +8,15 @@
 //! * [`document`] — the edited suspension, the library's validation, saving, recent files.
 //! * [`analysis`] — current position, table, curves and the camber check (library calls).
 //! * [`scene`] and [`view3d`] — the 3D picture (nalgebra projection, egui painter).
-//! * [`jobs`] — background work off the UI thread (the camber grid, the optimiser).
+//! * [`app`] — the application: its parts, drawn and orchestrated each frame;
+//!   [`screenshot`] renders it headless. The parts:
+//!   * [`workspace`] — the open document, the pinned baseline, the recent files;
+//!   * [`view_state`] — the view, the current position, the camera and the user's choices;
+//!   * [`computed`] — the current pose, the cached table and sweeps, the 3D scene;
+//!   * [`jobs`] — background work off the UI thread (the camber grid, the optimiser);
+//!   * [`chrome`] — status messages, dialogs, closing, the title, [`frame_stats`].
 //! * [`optimise`] — the Optimise view: problem tables, background multi-start, results.
-//! * [`app`] — the application and its layout; [`screenshot`] renders it headless.
+//! * [`files`] — the open and save dialogs and the unsaved-changes prompt.
 //! * [`args`] — the command line of `hardpoint-gui`.
 //!
 //! The UI is drawn by [`HardpointApp::show`] into any [`eframe::egui::Ui`], so the same
@@ -20,14 +26,21 @@
 pub mod analysis;
 pub mod app;
 pub mod args;
+pub mod chrome;
+pub mod computed;
 pub mod document;
 mod editor;
 pub mod files;
+pub mod frame_stats;
 pub mod jobs;
 pub mod optimise;
+mod panels;
 mod plots;
 pub mod scene;
 pub mod screenshot;
 pub mod view3d;
+pub mod view_state;
+pub mod workspace;
 
-pub use app::{HardpointApp, View};
+pub use app::HardpointApp;
+pub use view_state::View;

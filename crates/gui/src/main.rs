@@ -4,8 +4,8 @@
 
 use clap::Parser;
 use eframe::egui;
-use hardpoint_gui::app::Level;
 use hardpoint_gui::args::Args;
+use hardpoint_gui::chrome::Level;
 use hardpoint_gui::document::{Document, RecentFiles};
 use hardpoint_gui::{HardpointApp, View};
 use std::process::ExitCode;
@@ -42,20 +42,21 @@ fn main() -> ExitCode {
         },
     };
     let mut app = HardpointApp::new(doc, recent);
-    app.view = args.view;
+    app.view_state_mut().set_view(args.view);
     if let Some(t) = args.optimise {
-        app.optim.time_s = t;
-        app.optim.run_on_start = true;
-        app.view = View::Optimise;
+        let o = app.jobs_mut().optimise_mut();
+        o.time_s = t;
+        o.run_on_start = true;
+        app.view_state_mut().set_view(View::Optimise);
     }
     if let (Some(f), None) = (&args.file, &startup_error)
         && !headless
-        && let Err(e) = app.recent.add(f)
+        && let Err(e) = app.workspace_mut().remember(f)
     {
-        app.message(Level::Warning, e);
+        app.chrome_mut().message(Level::Warning, e);
     }
     if let Some(e) = startup_error {
-        app.message(
+        app.chrome_mut().message(
             Level::Error,
             format!("{e} — showing the bundled example instead"),
         );

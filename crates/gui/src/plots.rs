@@ -1,10 +1,14 @@
 //! The curves view: chosen characteristics against travel or steer, the current pose marked,
 //! a pinned baseline overlaid, and the roll+steer check of the outer wheel's camber.
 
-use crate::analysis::{self, CamberCheck, XAxis};
-use crate::app::HardpointApp;
-use crate::files::PendingAction;
+use crate::analysis::{self, CamberCheck, Ranges, XAxis};
+use crate::chrome::Chrome;
+use crate::computed::Computed;
+use crate::document::Document;
+use crate::files::{self, Dialog, Purpose};
 use crate::scene::colors;
+use crate::view_state::ViewState;
+use crate::workspace::Workspace;
 use eframe::egui::{self, Color32, RichText, Ui};
 use egui_plot::{GridInput, GridMark, Legend, Line, LineStyle, Plot, Points, VLine};
 use hardpoint_characteristics::Characteristic;
@@ -15,260 +19,258 @@ use hardpoint_kinematics::Mode;
 const CURRENT: Color32 = Color32::from_rgb(78, 155, 245);
 const BASELINE: Color32 = Color32::from_rgb(190, 190, 190);
 
-impl HardpointApp {
-    pub(crate) fn curves(&mut self, ui: &mut Ui) {
-        self.request_camber_check(ui.ctx());
-        egui::Panel::right("curve-choice")
-            .resizable(false)
-            .default_size(230.0)
-            .show(ui, |ui| self.curve_choice(ui));
-        egui::CentralPanel::default().show(ui, |ui| {
-            self.camber_banner(ui);
-            self.plots(ui);
-        });
-    }
+/// Draws the curves view of `workspace`'s document (and its baseline) with the choices of
+/// `view` and the outer-wheel camber check `camber` (once it has been computed).
+pub(crate) fn show(
+    ui: &mut Ui,
+    workspace: &mut Workspace,
+    view: &mut ViewState,
+    computed: &mut Computed,
+    camber: Option<&CamberCheck>,
+    chrome: &mut Chrome,
+) {
+    egui::Panel::right("curve-choice")
+        .resizable(false)
+        .default_size(230.0)
+        .show(ui, |ui| curve_choice(ui, workspace, view, chrome));
+    egui::CentralPanel::default().show(ui, |ui| {
+        let doc = workspace.doc();
+        camber_banner(ui, doc, view.ranges(doc), camber);
+        plots(ui, workspace, view, computed);
+    });
+}
 
-    pub(crate) fn request_camber_check(&mut self, ctx: &egui::Context) {
-        if self.doc.model.susp.analysis.mode != Mode::Roll {
-            return;
-        }
-        let r = self.ranges();
-        let key = (self.doc.revision, r.travel.to_bits(), r.steer.to_bits());
-        let model = self.doc.model.clone();
-        self.camber
-            .request(key, ctx, move |_| analysis::camber_check(&model, r));
-    }
-
-    fn camber_banner(&mut self, ui: &mut Ui) {
-        let r = self.ranges();
-        let (text, color) = if self.doc.model.susp.analysis.mode != Mode::Roll {
-            (
-                "Outer-wheel camber check: switch the analysis mode to roll to run it.".to_string(),
+/// The banner of the outer-wheel camber check over the roll+steer grid of `r`.
+fn camber_banner(ui: &mut Ui, doc: &Document, r: Ranges, camber: Option<&CamberCheck>) {
+    let (text, color) = if doc.model.susp.analysis.mode != Mode::Roll {
+        (
+            "Outer-wheel camber check: switch the analysis mode to roll to run it.".to_string(),
+            Color32::from_gray(170),
+        )
+    } else {
+        match camber {
+            None => (
+                "Checking the outer wheel's camber over the roll+steer grid…".to_string(),
                 Color32::from_gray(170),
-            )
-        } else {
-            match self.camber_check() {
-                None => (
-                    "Checking the outer wheel's camber over the roll+steer grid…".to_string(),
-                    Color32::from_gray(170),
-                ),
-                Some(CamberCheck::Done {
-                    outer: Some(o),
-                    solved,
-                    requested,
-                    ..
-                }) => {
-                    let grid = format!(
-                        "travel 0…{:.0} mm × steer ±{:.0} mm, {} outer-wheel poses of {solved}/{requested} solved",
-                        r.travel, r.steer, o.poses
-                    );
-                    if o.is_positive() {
-                        (
-                            format!(
-                                "⚠ The outer wheel's camber turns positive: {:+.3}° at travel {:.1} mm, steer {:+.1} mm ({grid}).",
-                                o.max.camber, o.max.travel, o.max.steer
-                            ),
-                            Color32::from_rgb(255, 200, 90),
-                        )
-                    } else {
-                        (
-                            format!(
-                                "✔ The outer wheel keeps negative camber: at most {:+.3}° at travel {:.1} mm, steer {:+.1} mm ({grid}).",
-                                o.max.camber, o.max.travel, o.max.steer
-                            ),
-                            Color32::from_rgb(140, 220, 140),
-                        )
-                    }
-                }
-                Some(CamberCheck::Done {
-                    outer: None,
-                    first_end,
-                    ..
-                }) => (
-                    format!(
-                        "No outer-wheel pose of the roll+steer grid assembles{}",
-                        first_end.map(|e| format!(": {e}")).unwrap_or_default()
-                    ),
-                    Color32::from_rgb(255, 110, 100),
-                ),
-                Some(CamberCheck::NotRoll) => (String::new(), Color32::GRAY),
-            }
-        };
-        ui.label(RichText::new(text).color(color));
-        ui.add_space(4.0);
-    }
-
-    fn curve_choice(&mut self, ui: &mut Ui) {
-        ui.heading("Curves");
-        ui.horizontal(|ui| {
-            ui.label("against");
-            ui.selectable_value(&mut self.x_axis, XAxis::Travel, "travel");
-            ui.selectable_value(&mut self.x_axis, XAxis::Steer, "steer");
-        });
-        ui.separator();
-        ui.label(RichText::new("Baseline").strong());
-        match &self.baseline {
-            Some(b) => {
-                ui.label(RichText::new(&b.name).color(BASELINE));
-            }
-            None => {
-                ui.label(
-                    RichText::new("none: pin one to compare (e.g. last year's car)")
-                        .small()
-                        .color(Color32::from_gray(160)),
+            ),
+            Some(CamberCheck::Done {
+                outer: Some(o),
+                solved,
+                requested,
+                ..
+            }) => {
+                let grid = format!(
+                    "travel 0…{:.0} mm × steer ±{:.0} mm, {} outer-wheel poses of {solved}/{requested} solved",
+                    r.travel, r.steer, o.poses
                 );
-            }
-        }
-        ui.horizontal_wrapped(|ui| {
-            if ui
-                .button("📌 Pin current")
-                .on_hover_text("keep the current design as the baseline")
-                .clicked()
-            {
-                self.pin_baseline();
-            }
-            if ui
-                .button("Load…")
-                .on_hover_text("a suspension file as the baseline")
-                .clicked()
-            {
-                self.perform(PendingAction::OpenBaselineDialog);
-            }
-            if self.baseline.is_some() && ui.button("Clear").clicked() {
-                self.baseline = None;
-            }
-        });
-        ui.separator();
-        ui.label(RichText::new("Characteristics").strong());
-        let axle = self.doc.model.susp.axle;
-        egui::ScrollArea::vertical()
-            .id_salt("curve-choice-scroll")
-            .show(ui, |ui| {
-                let keys = Characteristic::ALL
-                    .map(Key::Characteristic)
-                    .into_iter()
-                    .chain(Quantity::ALL.map(Key::Derived));
-                for k in keys {
-                    if k == Key::Derived(Quantity::RollAngle) {
-                        ui.separator();
-                        ui.label(RichText::new("Derived (gradients)").strong());
-                    }
-                    let mut on = self.plotted.contains(&k);
-                    if ui
-                        .checkbox(&mut on, format!("{} ({})", k.label(axle), k.unit()))
-                        .changed()
-                    {
-                        if on {
-                            self.plotted.push(k);
-                        } else {
-                            self.plotted.retain(|p| *p != k);
-                        }
-                    }
+                if o.is_positive() {
+                    (
+                        format!(
+                            "⚠ The outer wheel's camber turns positive: {:+.3}° at travel {:.1} mm, steer {:+.1} mm ({grid}).",
+                            o.max.camber, o.max.travel, o.max.steer
+                        ),
+                        Color32::from_rgb(255, 200, 90),
+                    )
+                } else {
+                    (
+                        format!(
+                            "✔ The outer wheel keeps negative camber: at most {:+.3}° at travel {:.1} mm, steer {:+.1} mm ({grid}).",
+                            o.max.camber, o.max.travel, o.max.steer
+                        ),
+                        Color32::from_rgb(140, 220, 140),
+                    )
                 }
-            });
-    }
-
-    fn plots(&mut self, ui: &mut Ui) {
-        if self.plotted.is_empty() {
-            ui.label("Choose characteristics on the right.");
-            return;
+            }
+            Some(CamberCheck::Done {
+                outer: None,
+                first_end,
+                ..
+            }) => (
+                format!(
+                    "No outer-wheel pose of the roll+steer grid assembles{}",
+                    first_end.map(|e| format!(": {e}")).unwrap_or_default()
+                ),
+                Color32::from_rgb(255, 110, 100),
+            ),
+            Some(CamberCheck::NotRoll) => (String::new(), Color32::GRAY),
         }
-        let axis = self.x_axis;
-        let x_now = match axis {
-            XAxis::Travel => self.motion.travel,
-            XAxis::Steer => self.motion.steer,
-        };
-        let now = match self.current() {
-            Some(Ok(c)) => Some(Ok((c.position.characteristics, c.derived))),
-            _ => None,
-        };
-        let plotted = self.plotted.clone();
-        let axle = self.doc.model.susp.axle;
-        let current_name = self.doc.title();
-        let sweep = self.sweep().clone();
-        let baseline = self.baseline_sweep().cloned();
-        let baseline_name = self.baseline.as_ref().map(|b| b.name.clone());
-        for e in &sweep.ends {
+    };
+    ui.label(RichText::new(text).color(color));
+    ui.add_space(4.0);
+}
+
+/// The x-axis, the baseline and the characteristics to plot.
+fn curve_choice(ui: &mut Ui, workspace: &mut Workspace, view: &mut ViewState, chrome: &mut Chrome) {
+    ui.heading("Curves");
+    ui.horizontal(|ui| {
+        ui.label("against");
+        ui.selectable_value(&mut view.x_axis, XAxis::Travel, "travel");
+        ui.selectable_value(&mut view.x_axis, XAxis::Steer, "steer");
+    });
+    ui.separator();
+    ui.label(RichText::new("Baseline").strong());
+    match workspace.baseline() {
+        Some(b) => {
+            ui.label(RichText::new(&b.name).color(BASELINE));
+        }
+        None => {
             ui.label(
-                RichText::new(format!("The curve is shorter than the range: {e}"))
-                    .color(Color32::from_rgb(255, 200, 90)),
+                RichText::new("none: pin one to compare (e.g. last year's car)")
+                    .small()
+                    .color(Color32::from_gray(160)),
             );
         }
-        let n = plotted.len();
-        let cols = if n > 3 { 2 } else { 1 };
-        let rows = n.div_ceil(cols);
-        let spacing = ui.spacing().item_spacing;
-        let h = ((ui.available_height() - spacing.y * rows as f32) / rows as f32).max(150.0);
-        let w = ((ui.available_width() - spacing.x * (cols as f32 - 1.0)) / cols as f32).max(200.0);
-        let plot_one = |ui: &mut Ui, k: Key| {
-            let title = format!("{} ({})", k.label(axle), k.unit());
-            let mut plot = Plot::new(("curve", k.key()));
-            if baseline.is_some() {
-                plot = plot.legend(Legend::default().position(egui_plot::Corner::LeftTop));
+    }
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("📌 Pin current")
+            .on_hover_text("keep the current design as the baseline")
+            .clicked()
+        {
+            workspace.pin_current(chrome);
+        }
+        if ui
+            .button("Load…")
+            .on_hover_text("a suspension file as the baseline")
+            .clicked()
+        {
+            let dir = files::start_dir(workspace.doc());
+            chrome.open_dialog(Dialog::file(Purpose::Baseline, dir, None));
+        }
+        if workspace.baseline().is_some() && ui.button("Clear").clicked() {
+            workspace.clear_baseline();
+        }
+    });
+    ui.separator();
+    ui.label(RichText::new("Characteristics").strong());
+    let axle = workspace.doc().model.susp.axle;
+    egui::ScrollArea::vertical()
+        .id_salt("curve-choice-scroll")
+        .show(ui, |ui| {
+            let keys = Characteristic::ALL
+                .map(Key::Characteristic)
+                .into_iter()
+                .chain(Quantity::ALL.map(Key::Derived));
+            for k in keys {
+                if k == Key::Derived(Quantity::RollAngle) {
+                    ui.separator();
+                    ui.label(RichText::new("Derived (gradients)").strong());
+                }
+                let mut on = view.plotted.contains(&k);
+                if ui
+                    .checkbox(&mut on, format!("{} ({})", k.label(axle), k.unit()))
+                    .changed()
+                {
+                    if on {
+                        view.plotted.push(k);
+                    } else {
+                        view.plotted.retain(|p| *p != k);
+                    }
+                }
             }
-            plot.width(w)
-                .height(h)
-                // Labels every 1-2-5 step that leaves room for them: the default powers of
-                // ten labelled only 0 on a ±30 mm travel axis, and camber only at whole degrees.
-                .x_grid_spacer(grid_spacer(w, X_GAP))
-                .y_grid_spacer(grid_spacer(h, Y_GAP))
-                // Each label with the decimals of its own step: egui_plot's default rounds
-                // the decimals of log10(step), so the 0.5 steps of a ±1 mm axis read
-                // "1, 0, 0, -0, -1".
-                .x_axis_formatter(|mark, _| tick_label(mark.value, mark.step_size))
-                .y_axis_formatter(|mark, _| tick_label(mark.value, mark.step_size))
-                .x_axis_label(axis.label())
-                .y_axis_label(title)
-                .allow_scroll(false)
-                .show(ui, |p| {
-                    for (i, run) in analysis::runs(&sweep, k).into_iter().enumerate() {
-                        p.line(
-                            Line::new(current_name.clone(), run)
-                                .color(CURRENT)
-                                .width(2.0)
-                                .id(("cur", k.key(), i)),
-                        );
-                    }
-                    if let (Some(b), Some(name)) = (&baseline, &baseline_name) {
-                        for (i, run) in analysis::runs(b, k).into_iter().enumerate() {
-                            p.line(
-                                Line::new(name.clone(), run)
-                                    .color(BASELINE)
-                                    .style(LineStyle::dashed_loose())
-                                    .width(1.5)
-                                    .id(("base", k.key(), i)),
-                            );
-                        }
-                    }
-                    p.vline(
-                        VLine::new("current pose", x_now)
-                            .color(colors::SELECTED.gamma_multiply(0.6)),
+        });
+}
+
+/// One plot per chosen characteristic, the baseline's curve under the current design's.
+fn plots(ui: &mut Ui, workspace: &Workspace, view: &ViewState, computed: &mut Computed) {
+    let doc = workspace.doc();
+    if view.plotted.is_empty() {
+        ui.label("Choose characteristics on the right.");
+        return;
+    }
+    let axis = view.x_axis;
+    let x_now = match axis {
+        XAxis::Travel => view.motion.travel,
+        XAxis::Steer => view.motion.steer,
+    };
+    let now = computed.current_column();
+    let plotted = view.plotted.clone();
+    let axle = doc.model.susp.axle;
+    let current_name = doc.title();
+    let sweep = computed.sweep(doc, view).clone();
+    let baseline = computed
+        .baseline_sweep(workspace.baseline(), doc, view)
+        .cloned();
+    let baseline_name = workspace.baseline().map(|b| b.name.clone());
+    for e in &sweep.ends {
+        ui.label(
+            RichText::new(format!("The curve is shorter than the range: {e}"))
+                .color(Color32::from_rgb(255, 200, 90)),
+        );
+    }
+    let n = plotted.len();
+    let cols = if n > 3 { 2 } else { 1 };
+    let rows = n.div_ceil(cols);
+    let spacing = ui.spacing().item_spacing;
+    let h = ((ui.available_height() - spacing.y * rows as f32) / rows as f32).max(150.0);
+    let w = ((ui.available_width() - spacing.x * (cols as f32 - 1.0)) / cols as f32).max(200.0);
+    let plot_one = |ui: &mut Ui, k: Key| {
+        let title = format!("{} ({})", k.label(axle), k.unit());
+        let mut plot = Plot::new(("curve", k.key()));
+        if baseline.is_some() {
+            plot = plot.legend(Legend::default().position(egui_plot::Corner::LeftTop));
+        }
+        plot.width(w)
+            .height(h)
+            // Labels every 1-2-5 step that leaves room for them: the default powers of
+            // ten labelled only 0 on a ±30 mm travel axis, and camber only at whole degrees.
+            .x_grid_spacer(grid_spacer(w, X_GAP))
+            .y_grid_spacer(grid_spacer(h, Y_GAP))
+            // Each label with the decimals of its own step: egui_plot's default rounds
+            // the decimals of log10(step), so the 0.5 steps of a ±1 mm axis read
+            // "1, 0, 0, -0, -1".
+            .x_axis_formatter(|mark, _| tick_label(mark.value, mark.step_size))
+            .y_axis_formatter(|mark, _| tick_label(mark.value, mark.step_size))
+            .x_axis_label(axis.label())
+            .y_axis_label(title)
+            .allow_scroll(false)
+            .show(ui, |p| {
+                for (i, run) in analysis::runs(&sweep, k).into_iter().enumerate() {
+                    p.line(
+                        Line::new(current_name.clone(), run)
+                            .color(CURRENT)
+                            .width(2.0)
+                            .id(("cur", k.key(), i)),
                     );
-                    if let Some(y) = now
-                        .as_ref()
-                        .and_then(|c| analysis::column_value(c, k))
-                        .filter(|y| y.is_finite())
-                    {
-                        p.points(
-                            Points::new("current pose", vec![[x_now, y]])
-                                .color(colors::SELECTED)
-                                .radius(5.0),
+                }
+                if let (Some(b), Some(name)) = (&baseline, &baseline_name) {
+                    for (i, run) in analysis::runs(b, k).into_iter().enumerate() {
+                        p.line(
+                            Line::new(name.clone(), run)
+                                .color(BASELINE)
+                                .style(LineStyle::dashed_loose())
+                                .width(1.5)
+                                .id(("base", k.key(), i)),
                         );
                     }
-                });
-        };
-        egui::ScrollArea::vertical()
-            .id_salt("plots-scroll")
-            .show(ui, |ui| {
-                for row in plotted.chunks(cols) {
-                    ui.horizontal(|ui| {
-                        for &k in row {
-                            plot_one(ui, k);
-                        }
-                    });
+                }
+                p.vline(
+                    VLine::new("current pose", x_now).color(colors::SELECTED.gamma_multiply(0.6)),
+                );
+                if let Some(y) = now
+                    .as_ref()
+                    .and_then(|c| analysis::column_value(c, k))
+                    .filter(|y| y.is_finite())
+                {
+                    p.points(
+                        Points::new("current pose", vec![[x_now, y]])
+                            .color(colors::SELECTED)
+                            .radius(5.0),
+                    );
                 }
             });
-    }
+    };
+    egui::ScrollArea::vertical()
+        .id_salt("plots-scroll")
+        .show(ui, |ui| {
+            for row in plotted.chunks(cols) {
+                ui.horizontal(|ui| {
+                    for &k in row {
+                        plot_one(ui, k);
+                    }
+                });
+            }
+        });
 }
 
 /// The least distance in points between labelled ticks of the x and y axes; a little more than

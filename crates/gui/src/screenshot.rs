@@ -54,11 +54,7 @@ pub fn settle(harness: &mut Harness<'_, HardpointApp>, frames: usize) {
     }
     // Wait (bounded) for background work such as the camber grid, then draw it.
     let t = std::time::Instant::now();
-    while (harness.state().camber.is_busy()
-        || harness.state().optim.is_running()
-        || harness.state().optim.run_on_start)
-        && t.elapsed() < std::time::Duration::from_secs(600)
-    {
+    while harness.state().jobs().is_busy() && t.elapsed() < std::time::Duration::from_secs(600) {
         std::thread::sleep(std::time::Duration::from_millis(10));
         harness.step();
     }
@@ -73,7 +69,7 @@ pub fn write(app: HardpointApp, size: Vec2, out: &Path) -> Result<(), String> {
     settle(&mut h, 8);
     // The frame-time counter in the picture should show steady frames, not the first ones
     // that lay out every font.
-    h.state_mut().stats.reset();
+    h.state_mut().chrome_mut().stats_mut().reset();
     for _ in 0..20 {
         h.step();
     }

@@ -7,7 +7,7 @@
 
 use eframe::egui::Vec2;
 use egui_kittest::Harness;
-use hardpoint_gui::analysis::XAxis;
+use hardpoint_gui::analysis::{Motion, XAxis};
 use hardpoint_gui::{HardpointApp, View};
 use std::time::Instant;
 
@@ -20,9 +20,9 @@ struct Stats {
 
 fn measure(view: View, x_axis: XAxis, frames: usize) -> Stats {
     let mut app = HardpointApp::example();
-    app.view = view;
-    app.x_axis = x_axis;
-    app.scene_options.instant_centres = true;
+    app.view_state_mut().set_view(view);
+    app.view_state_mut().set_x_axis(x_axis);
+    app.view_state_mut().scene_options_mut().instant_centres = true;
     let mut h = Harness::builder()
         .with_size(Vec2::new(1600.0, 1000.0))
         .build_ui_state(|ui, app: &mut HardpointApp| app.show(ui), app);
@@ -32,10 +32,14 @@ fn measure(view: View, x_axis: XAxis, frames: usize) -> Stats {
     for i in 0..frames {
         // The slider sweeps back and forth through the whole range.
         let phase = (i as f64 / frames as f64 * std::f64::consts::TAU * 2.0).sin();
-        h.state_mut().motion.travel = phase * travel;
+        let motion = Motion {
+            travel: phase * travel,
+            ..h.state().view_state().motion()
+        };
+        h.state_mut().view_state_mut().set_motion(motion);
         let t = Instant::now();
         h.step();
-        let ui_ms = h.state().stats.last_ms;
+        let ui_ms = h.state().chrome().stats().last_ms;
         let shapes = h.output().shapes.clone();
         let _ = h.ctx.tessellate(shapes, 1.0);
         let frame_ms = t.elapsed().as_secs_f64() * 1e3;

@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 fn harness() -> Harness<'static, HardpointApp> {
     let mut app = HardpointApp::example();
-    app.view = View::Optimise;
+    app.view_state_mut().set_view(View::Optimise);
     Harness::builder()
         .with_size(Vec2::new(1800.0, 1100.0))
         .build_ui_state(|ui, app: &mut HardpointApp| app.show(ui), app)
@@ -20,7 +20,8 @@ fn run_to_end(h: &mut Harness<'static, HardpointApp>) {
     h.get_by_label("▶ Run").click();
     h.step();
     let t = Instant::now();
-    while (h.state().optim.is_running() || h.state().optim.finished.is_none())
+    while (h.state().jobs().optimise().is_running()
+        || h.state().jobs().optimise().finished.is_none())
         && t.elapsed() < Duration::from_secs(120)
     {
         std::thread::sleep(Duration::from_millis(20));
@@ -35,12 +36,13 @@ fn optimise_view_loads_the_bundled_wide_problem_with_its_tables() {
     h.run();
     let p = h
         .state()
-        .optim
+        .jobs()
+        .optimise()
         .problem
         .clone()
         .expect("the wide problem loads");
     assert_eq!(p.name, "wide");
-    assert_eq!(p.suspension, h.state().doc.model.susp);
+    assert_eq!(p.suspension, h.state().workspace().doc().model.susp);
     assert!(!p.variables.is_empty() && !p.terms.is_empty());
     // Bounds and terms are tables with their editable fields.
     h.get_by_label("LCA3.y free");
@@ -56,7 +58,7 @@ fn a_short_optimisation_fills_the_results_and_selecting_a_row_loads_it() {
     let mut h = harness();
     h.run();
     {
-        let o = &mut h.state_mut().optim;
+        let o = &mut h.state_mut().jobs_mut().optimise_mut();
         o.max_starts = Some(4);
         o.max_evals = Some(300);
         o.threads = 2;
@@ -64,34 +66,61 @@ fn a_short_optimisation_fills_the_results_and_selecting_a_row_loads_it() {
     // The run bar's layout changed (a starts field instead of the time): draw it first.
     h.run();
     run_to_end(&mut h);
-    let f = h.state().optim.finished.clone().expect("finished");
+    let f = h
+        .state()
+        .jobs()
+        .optimise()
+        .finished
+        .clone()
+        .expect("finished");
     assert!(f.error.is_none(), "{:?}", f.error);
     assert_eq!(f.outcome.runs.len(), 4);
-    assert!(!h.state().optim.ticks.is_empty(), "progress streamed");
+    assert!(
+        !h.state().jobs().optimise().ticks.is_empty(),
+        "progress streamed"
+    );
     // One row per run, labelled by its start index.
     for r in &f.outcome.runs {
         h.get_by_label(&format!("#{}", r.start));
     }
     // The best run is previewed first; clicking another row shows that one.
-    assert_eq!(h.state().optim.preview.as_ref().map(|p| p.0), Some(0));
+    assert_eq!(
+        h.state().jobs().optimise().preview.as_ref().map(|p| p.0),
+        Some(0)
+    );
     let other = &f.outcome.runs[1];
     h.get_by_label(&format!("#{}", other.start)).click();
     h.run();
     let sp = SuspensionProblem::new(&f.problem).unwrap();
-    let (i, model) = h.state().optim.preview.clone().expect("a preview");
+    let (i, model) = h
+        .state()
+        .jobs()
+        .optimise()
+        .preview
+        .clone()
+        .expect("a preview");
     assert_eq!(i, 1);
     assert_eq!(model.susp.hardpoints, sp.hardpoints(&other.result.x));
-    assert_ne!(model.susp.hardpoints, h.state().doc.model.susp.hardpoints);
+    assert_ne!(
+        model.susp.hardpoints,
+        h.state().workspace().doc().model.susp.hardpoints
+    );
 
     // Apply: the editor gets the design, the document is modified, the old design is the
     // baseline.
-    let before = h.state().doc.model.susp.hardpoints;
+    let before = h.state().workspace().doc().model.susp.hardpoints;
     h.get_by_label("Apply").click();
     h.run();
     let app = h.state();
-    assert_eq!(app.doc.draft.hardpoints, sp.hardpoints(&other.result.x));
-    assert!(app.doc.is_dirty());
-    assert_eq!(app.baseline.as_ref().unwrap().model.susp.hardpoints, before);
+    assert_eq!(
+        app.workspace().doc().draft.hardpoints,
+        sp.hardpoints(&other.result.x)
+    );
+    assert!(app.workspace().doc().is_dirty());
+    assert_eq!(
+        app.workspace().baseline().unwrap().model.susp.hardpoints,
+        before
+    );
 }
 
 #[test]
@@ -100,7 +129,7 @@ fn exports_write_csv_json_and_the_best_toml() {
     h.run();
     let dir = std::env::temp_dir().join(format!("hardpoint-gui-export-{}", std::process::id()));
     {
-        let o = &mut h.state_mut().optim;
+        let o = &mut h.state_mut().jobs_mut().optimise_mut();
         o.max_starts = Some(2);
         o.max_evals = Some(200);
         o.threads = 1;
@@ -121,7 +150,7 @@ fn exports_write_csv_json_and_the_best_toml() {
     assert_eq!(json["results"].as_array().unwrap().len(), 2);
     assert_eq!(json["starts"], 2);
     let best = hardpoint_kinematics::Suspension::load(dir.join("result-best.toml")).unwrap();
-    let f = h.state().optim.finished.clone().unwrap();
+    let f = h.state().jobs().optimise().finished.clone().unwrap();
     let sp = SuspensionProblem::new(&f.problem).unwrap();
     assert_eq!(best.hardpoints, sp.hardpoints(&f.outcome.runs[0].result.x));
     // Named as `hardpoint optimize --best` names it.
@@ -142,7 +171,7 @@ fn an_infeasible_problem_says_which_limits_the_closest_design_misses() {
     let mut h = harness();
     h.run();
     {
-        let o = &mut h.state_mut().optim;
+        let o = &mut h.state_mut().jobs_mut().optimise_mut();
         let p = o.problem.as_mut().unwrap();
         // Camber up of +50..+60°: no design gets there.
         let k = p
@@ -158,7 +187,7 @@ fn an_infeasible_problem_says_which_limits_the_closest_design_misses() {
     }
     h.run();
     run_to_end(&mut h);
-    let f = h.state().optim.finished.clone().unwrap();
+    let f = h.state().jobs().optimise().finished.clone().unwrap();
     assert!(f.outcome.runs.iter().all(|r| !r.feasible));
     h.get_by_label_contains("no run is feasible");
     h.get_by_label_contains("no design meets camber up [50, 60]; closest: ");
@@ -175,19 +204,25 @@ fn settings_out_of_range_show_the_library_rule_and_block_run() {
     let mut h = harness();
     h.run();
     let rule = MultiStart::time_limit_secs(0.0).unwrap_err().to_string();
-    h.state_mut().optim.time_s = 0.0;
+    h.state_mut().jobs_mut().optimise_mut().time_s = 0.0;
     h.run();
-    assert_eq!(h.state().optim.time_s, 0.0, "the time is not clamped");
+    assert_eq!(
+        h.state().jobs().optimise().time_s,
+        0.0,
+        "the time is not clamped"
+    );
     h.get_by_label(&format!("✖ {rule}"));
     assert!(run_is_off(&h));
     h.get_by_label("▶ Run").click();
     h.run();
-    assert!(!h.state().optim.is_running() && h.state().optim.finished.is_none());
+    assert!(
+        !h.state().jobs().optimise().is_running() && h.state().jobs().optimise().finished.is_none()
+    );
     // Asked directly (as `--optimise` does on start-up), it says why it cannot run.
     let ctx = h.ctx.clone();
     h.state_mut().start_optimisation(&ctx);
-    assert!(!h.state().optim.is_running());
-    let said = h.state().last_message().map(|m| m.text.clone());
+    assert!(!h.state().jobs().optimise().is_running());
+    let said = h.state().chrome().last_message().map(|m| m.text.clone());
     assert_eq!(
         said.as_deref(),
         Some(format!("cannot optimise: {rule}").as_str())
@@ -195,7 +230,7 @@ fn settings_out_of_range_show_the_library_rule_and_block_run() {
 
     // A fixed number of starts runs without a time limit; none is out of range.
     {
-        let o = &mut h.state_mut().optim;
+        let o = &mut h.state_mut().jobs_mut().optimise_mut();
         o.max_starts = Some(0);
     }
     h.run();
@@ -209,7 +244,7 @@ fn settings_out_of_range_show_the_library_rule_and_block_run() {
     assert_eq!(rule, "starts must be at least 1");
     h.get_by_label(&format!("✖ {rule}"));
     assert!(run_is_off(&h));
-    h.state_mut().optim.max_starts = Some(1);
+    h.state_mut().jobs_mut().optimise_mut().max_starts = Some(1);
     h.run();
     assert!(h.query_by_label(&format!("✖ {rule}")).is_none());
     assert!(!run_is_off(&h));
@@ -220,7 +255,7 @@ fn stop_ends_a_long_run_early_and_keeps_its_finished_runs() {
     let mut h = harness();
     h.run();
     {
-        let o = &mut h.state_mut().optim;
+        let o = &mut h.state_mut().jobs_mut().optimise_mut();
         o.time_s = 600.0;
         o.threads = 1;
         o.max_evals = Some(100);
@@ -230,22 +265,23 @@ fn stop_ends_a_long_run_early_and_keeps_its_finished_runs() {
     h.step();
     // Wait for a few finished starts, then stop.
     let t = Instant::now();
-    while h.state().optim.ticks.len() < 2 && t.elapsed() < Duration::from_secs(60) {
+    while h.state().jobs().optimise().ticks.len() < 2 && t.elapsed() < Duration::from_secs(60) {
         std::thread::sleep(Duration::from_millis(20));
         h.step();
     }
-    assert!(h.state().optim.is_running());
+    assert!(h.state().jobs().optimise().is_running());
     h.get_by_label("■ Stop").click();
     h.step();
     let t = Instant::now();
-    while h.state().optim.is_running() && t.elapsed() < Duration::from_secs(30) {
+    while h.state().jobs().optimise().is_running() && t.elapsed() < Duration::from_secs(30) {
         std::thread::sleep(Duration::from_millis(20));
         h.step();
     }
     assert!(t.elapsed() < Duration::from_secs(30), "Stop ends the run");
     let f = h
         .state()
-        .optim
+        .jobs()
+        .optimise()
         .finished
         .clone()
         .expect("the finished runs are kept");
@@ -270,8 +306,8 @@ fn open_problem_loads_a_problem_file_through_the_file_dialog() {
     h.get_by_label("Open").click();
     h.run();
     let app = h.state();
-    assert!(app.dialog().is_none());
-    let p = app.optim.problem.as_ref().unwrap();
+    assert!(app.chrome().dialog().is_none());
+    let p = app.jobs().optimise().problem.as_ref().unwrap();
     assert_eq!(p.name, "narrow");
     assert_eq!(p, &hardpoint_optim::Problem::load(&file).unwrap());
 }
@@ -290,7 +326,7 @@ fn the_restore_checkbox_switches_the_least_violation_restoration() {
     let mut h = harness();
     h.run();
     {
-        let o = &mut h.state_mut().optim;
+        let o = &mut h.state_mut().jobs_mut().optimise_mut();
         assert!(o.restore, "on by default");
         o.problem = Some(narrow);
         o.backend = "cobyla".into();
@@ -301,7 +337,13 @@ fn the_restore_checkbox_switches_the_least_violation_restoration() {
     h.run();
     let run = |h: &mut Harness<'static, HardpointApp>| {
         run_to_end(h);
-        let f = h.state_mut().optim.finished.take().expect("finished");
+        let f = h
+            .state_mut()
+            .jobs_mut()
+            .optimise_mut()
+            .finished
+            .take()
+            .expect("finished");
         assert!(f.error.is_none(), "{:?}", f.error);
         let mut r: Vec<(usize, usize)> = f
             .outcome
@@ -315,7 +357,10 @@ fn the_restore_checkbox_switches_the_least_violation_restoration() {
     let restored = run(&mut h);
     h.get_by_label("restore").click();
     h.run();
-    assert!(!h.state().optim.restore, "the click switched it off");
+    assert!(
+        !h.state().jobs().optimise().restore,
+        "the click switched it off"
+    );
     let plain = run(&mut h);
     assert_eq!(restored.len(), 2);
     for (r, p) in restored.iter().zip(&plain) {

@@ -25,8 +25,8 @@ fn snapshot(view: View) {
         }
     };
     let mut app = HardpointApp::example();
-    app.view = view;
-    app.show_frame_time = false;
+    app.view_state_mut().set_view(view);
+    app.chrome_mut().set_show_frame_time(false);
     let mut h = screenshot::harness(app, Vec2::new(1280.0, 800.0), rs);
     screenshot::settle(&mut h, 8);
     // Measured against these references: Mesa's llvmpipe (OpenGL through EGL, as on CI)

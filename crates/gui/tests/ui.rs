@@ -51,9 +51,13 @@ fn editing_a_hardpoint_updates_the_table_with_the_library_value() {
     h.run();
 
     let app = h.state();
-    assert_eq!(app.doc.draft.hardpoints[Hardpoint::Uca3].z, z);
-    assert!(app.doc.error.is_none(), "{:?}", app.doc.error);
-    assert!(app.doc.is_dirty());
+    assert_eq!(app.workspace().doc().draft.hardpoints[Hardpoint::Uca3].z, z);
+    assert!(
+        app.workspace().doc().error.is_none(),
+        "{:?}",
+        app.workspace().doc().error
+    );
+    assert!(app.workspace().doc().is_dirty());
     let mut want_susp = hardpoint_gui::document::example();
     want_susp.hardpoints[Hardpoint::Uca3].z = z;
     let want = library_kingpin(&want_susp, 0.0);
@@ -62,6 +66,7 @@ fn editing_a_hardpoint_updates_the_table_with_the_library_value() {
         "the edit changes the kingpin inclination"
     );
     let shown = app
+        .computed()
         .current()
         .unwrap()
         .as_ref()
@@ -90,7 +95,7 @@ fn moving_the_travel_slider_moves_the_3d_pose_and_the_table() {
         .set_value_accesskit(17.5);
     h.run();
     let app = h.state();
-    assert_eq!(app.motion.travel, 17.5);
+    assert_eq!(app.view_state().motion().travel, 17.5);
     let susp = hardpoint_gui::document::example();
     let a = &susp.analysis;
     let lib = Analyser::new(&susp)
@@ -103,6 +108,7 @@ fn moving_the_travel_slider_moves_the_3d_pose_and_the_table() {
         (Hardpoint::Wcn, lib.pose.wcn),
     ] {
         let m = app
+            .computed()
             .scene()
             .markers
             .iter()
@@ -112,6 +118,7 @@ fn moving_the_travel_slider_moves_the_3d_pose_and_the_table() {
     }
     // The opposite corner is drawn at the opposite travel (roll mode).
     let other = app
+        .computed()
         .scene()
         .markers
         .iter()
@@ -132,7 +139,12 @@ fn an_invalid_entry_shows_the_library_error_and_the_app_keeps_running() {
     h.run();
     {
         let app = h.state();
-        let e = app.doc.error.as_ref().expect("negative radius is an error");
+        let e = app
+            .workspace()
+            .doc()
+            .error
+            .as_ref()
+            .expect("negative radius is an error");
         assert_eq!(e.key.as_deref(), Some("wheel.radius"));
     }
     // In the banner (with the key) and next to the field.
@@ -142,10 +154,18 @@ fn an_invalid_entry_shows_the_library_error_and_the_app_keeps_running() {
     // A geometry error: SPN outboard of WCN. The library names WCN; its row shows it.
     h.get_by_label("wheel radius").set_value_accesskit(210.0);
     h.run();
-    assert!(h.state().doc.error.is_none());
+    assert!(h.state().workspace().doc().error.is_none());
     h.get_by_label("SPN y").set_value_accesskit(-650.0);
     h.run();
-    let msg = h.state().doc.error.as_ref().unwrap().message.clone();
+    let msg = h
+        .state()
+        .workspace()
+        .doc()
+        .error
+        .as_ref()
+        .unwrap()
+        .message
+        .clone();
     assert!(msg.contains("SPN must be inboard of WCN"), "{msg}");
     assert_eq!(h.query_all_by_label_contains(&msg).count(), 2);
     assert_eq!(h.query_all_by_label(&format!("✖ {msg}")).count(), 1);
@@ -153,12 +173,12 @@ fn an_invalid_entry_shows_the_library_error_and_the_app_keeps_running() {
     h.get_by_role_and_label(Role::Slider, "travel")
         .set_value_accesskit(10.0);
     h.run();
-    assert!(matches!(h.state().current(), Some(Ok(_))));
+    assert!(matches!(h.state().computed().current(), Some(Ok(_))));
     // Fixing the entry clears the error.
     h.get_by_label("SPN y").set_value_accesskit(-595.5);
     h.run();
-    assert!(h.state().doc.error.is_none());
-    assert!(!h.state().doc.is_dirty());
+    assert!(h.state().workspace().doc().error.is_none());
+    assert!(!h.state().workspace().doc().is_dirty());
 }
 
 #[test]
@@ -167,14 +187,17 @@ fn unsaved_changes_are_not_lost_silently() {
     h.run();
     h.get_by_label("LCA3 x").set_value_accesskit(-2130.0);
     h.run();
-    assert!(h.state().doc.is_dirty());
+    assert!(h.state().workspace().doc().is_dirty());
     h.state_mut().request(PendingAction::Example);
     h.run();
     h.get_by_label("Unsaved changes");
     h.get_by_label("Cancel").click();
     h.run();
-    assert!(h.state().dialog().is_none());
-    assert_eq!(h.state().doc.draft.hardpoints[Hardpoint::Lca3].x, -2130.0);
+    assert!(h.state().chrome().dialog().is_none());
+    assert_eq!(
+        h.state().workspace().doc().draft.hardpoints[Hardpoint::Lca3].x,
+        -2130.0
+    );
 
     // Closing the window asks too.
     h.input_mut()
@@ -185,16 +208,16 @@ fn unsaved_changes_are_not_lost_silently() {
         .push(egui::ViewportEvent::Close);
     h.run();
     assert!(matches!(
-        h.state().dialog(),
+        h.state().chrome().dialog(),
         Some(Dialog::Unsaved {
             action: PendingAction::Quit,
             ..
         })
     ));
-    assert!(!h.state().is_closing());
+    assert!(!h.state().chrome().is_closing());
     h.get_by_label("Discard changes").click();
     h.run();
-    assert!(h.state().is_closing());
+    assert!(h.state().chrome().is_closing());
 }
 
 #[test]
@@ -210,7 +233,7 @@ fn save_as_and_open_through_the_dialogs() {
             files: vec![],
         },
     );
-    app.view = View::Analysis;
+    app.view_state_mut().set_view(View::Analysis);
     let mut h = harness(app);
     h.run();
     h.get_by_label("wheelbase").set_value_accesskit(1600.0);
@@ -223,11 +246,15 @@ fn save_as_and_open_through_the_dialogs() {
     h.run();
     h.get_by_label("Save").click();
     h.run();
-    assert!(h.state().dialog().is_none(), "{:?}", h.state().dialog());
-    assert!(!h.state().doc.is_dirty());
+    assert!(
+        h.state().chrome().dialog().is_none(),
+        "{:?}",
+        h.state().chrome().dialog()
+    );
+    assert!(!h.state().workspace().doc().is_dirty());
     let back = Suspension::load(&file).unwrap();
     assert_eq!(back.vehicle.wheelbase, 1600.0);
-    assert_eq!(h.state().recent.files.len(), 1);
+    assert_eq!(h.state().workspace().recent().files.len(), 1);
 
     // Opening a broken file shows the library's message with line and key, and keeps the
     // document.
@@ -245,17 +272,20 @@ fn save_as_and_open_through_the_dialogs() {
     h.get_by_label("Open").click();
     h.run();
     h.get_by_label_contains("wheel.radius: must be > 0 mm");
-    assert_eq!(h.state().doc.path.as_deref(), Some(file.as_path()));
+    assert_eq!(
+        h.state().workspace().doc().path.as_deref(),
+        Some(file.as_path())
+    );
     h.get_by_label("Cancel").click();
     h.run();
-    assert!(h.state().dialog().is_none());
+    assert!(h.state().chrome().dialog().is_none());
     std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
 fn curves_view_plots_and_checks_the_outer_wheel() {
     let mut app = HardpointApp::example();
-    app.view = View::Curves;
+    app.view_state_mut().set_view(View::Curves);
     let mut h = harness(app);
     h.run();
     // The camber grid runs in the background; wait for it (bounded).
@@ -275,8 +305,8 @@ fn curves_view_plots_and_checks_the_outer_wheel() {
     // Pin a baseline, edit, and the baseline column appears in the analysis view.
     h.get_by_label("📌 Pin current").click();
     h.run();
-    assert!(h.state().baseline.is_some());
-    h.state_mut().view = View::Analysis;
+    assert!(h.state().workspace().baseline().is_some());
+    h.state_mut().view_state_mut().set_view(View::Analysis);
     h.run();
     h.get_by_label("baseline");
 }
@@ -286,19 +316,21 @@ fn hovering_a_point_names_it_and_clicking_selects_it() {
     let mut h = example();
     h.run();
     let app = h.state();
-    let rect = app.view_rect().expect("the 3D view was drawn");
+    let rect = app.computed().view_rect().expect("the 3D view was drawn");
     let lca3 = app
+        .computed()
         .scene()
         .markers
         .iter()
         .find(|m| m.hardpoint == Some(Hardpoint::Lca3))
         .unwrap()
         .clone();
-    let (at, _) = app.camera.project(&lca3.pos, &rect);
+    let (at, _) = app.view_state().camera().project(&lca3.pos, &rect);
     h.hover_at(at);
     h.run();
     let hovered = h
         .state()
+        .computed()
         .hovered()
         .expect("a point under the pointer")
         .clone();
@@ -321,9 +353,9 @@ fn hovering_a_point_names_it_and_clicking_selects_it() {
         modifiers: egui::Modifiers::NONE,
     });
     h.run();
-    assert_eq!(h.state().selected, Some(Hardpoint::Lca3));
+    assert_eq!(h.state().view_state().selected(), Some(Hardpoint::Lca3));
     // The table row is selected too: clicking it again clears the selection.
     h.get_by_label("LCA3").click();
     h.run();
-    assert_eq!(h.state().selected, None);
+    assert_eq!(h.state().view_state().selected(), None);
 }

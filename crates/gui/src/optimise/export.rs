@@ -1,21 +1,22 @@
 //! Export of the result: every run as CSV and JSON (the formats of `hardpoint optimize
 //! --out` and `--json`) and the best design as a suspension TOML.
 
-use crate::app::{HardpointApp, Level};
+use super::OptimiseState;
+use crate::chrome::{Chrome, Level};
 use hardpoint_optim::{SuspensionProblem, report};
 use std::path::PathBuf;
 
-impl HardpointApp {
+impl OptimiseState {
     /// Writes `what` (`csv`, `json`, or else the best design's TOML) next to the export
     /// path, and says where or why not.
-    pub(super) fn export(&mut self, what: &str) {
-        let Some(f) = &self.optim.finished else {
+    pub(super) fn export(&self, what: &str, chrome: &mut Chrome) {
+        let Some(f) = &self.finished else {
             return;
         };
         let Ok(sp) = SuspensionProblem::new(&f.problem) else {
             return;
         };
-        let base = PathBuf::from(self.optim.export_path.trim());
+        let base = PathBuf::from(self.export_path.trim());
         let (path, bytes) = match what {
             "csv" => (
                 base.with_extension("csv"),
@@ -28,7 +29,7 @@ impl HardpointApp {
                     &sp,
                     &f.outcome,
                     &f.backend,
-                    self.optim.seed,
+                    self.seed,
                 ))
                 .unwrap_or_default()
                 .into_bytes(),
@@ -51,8 +52,8 @@ impl HardpointApp {
             let _ = std::fs::create_dir_all(d);
         }
         match hardpoint_kinematics::write_atomic(&path, &bytes) {
-            Ok(()) => self.message(Level::Info, format!("wrote {}", path.display())),
-            Err(e) => self.message(
+            Ok(()) => chrome.message(Level::Info, format!("wrote {}", path.display())),
+            Err(e) => chrome.message(
                 Level::Error,
                 format!("cannot write {}: {e}", path.display()),
             ),

@@ -24,11 +24,12 @@ mod worker;
 pub use chart::best_steps;
 pub use results::infeasible_messages;
 
-use crate::app::{HardpointApp, Level};
-use crate::document::Model;
+use crate::chrome::{Chrome, Level};
+use crate::document::{Document, Model};
 use crate::jobs::Worker;
 use crate::scene::Scene;
 use crate::view3d::Camera;
+use crate::workspace::Workspace;
 use hardpoint_characteristics::curves::Curve;
 use hardpoint_characteristics::display;
 use hardpoint_kinematics::Suspension;
@@ -126,7 +127,7 @@ pub struct OptimiseState {
     pub export_path: String,
     /// Start the optimiser as soon as a problem is loaded (`--optimise`).
     pub run_on_start: bool,
-    pub(crate) worker: Worker<u64, Finished>,
+    worker: Worker<u64, Finished>,
     runs_started: u64,
     stop: Arc<AtomicBool>,
     progress: Option<Receiver<Tick>>,
@@ -252,30 +253,39 @@ fn fmt_opt(v: Option<f64>) -> String {
         .map_or("—".into(), |v| display::fixed(v, 4))
 }
 
-impl HardpointApp {
-    /// Loads a bundled problem (`wide` or `narrow`) with the current document as its suspension.
-    pub fn load_bundled_problem(&mut self, which: &str) {
+impl OptimiseState {
+    /// Loads a bundled problem (`wide` or `narrow`) with `doc`'s suspension as its own.
+    pub(crate) fn load_bundled_problem(
+        &mut self,
+        which: &str,
+        doc: &Document,
+        chrome: &mut Chrome,
+    ) {
         let text = if which == "narrow" {
             NARROW_TOML
         } else {
             WIDE_TOML
         };
         let file = format!("{which}.toml (bundled)");
-        match problem_with_suspension(text, &file, which, &self.doc.model.susp) {
-            Ok(p) => self.set_problem(p, file),
-            Err(e) => self.optim.load_error = Some(e),
+        match problem_with_suspension(text, &file, which, &doc.model.susp) {
+            Ok(p) => self.set_problem(p, file, chrome),
+            Err(e) => self.load_error = Some(e),
         }
     }
 
     /// Loads a problem file (with the suspension it names).
-    pub fn load_problem_file(&mut self, path: &Path) -> Result<(), String> {
+    pub(crate) fn load_problem_file(
+        &mut self,
+        path: &Path,
+        chrome: &mut Chrome,
+    ) -> Result<(), String> {
         let p = Problem::load(path).map_err(|e| e.to_string())?;
-        self.set_problem(p, path.display().to_string());
+        self.set_problem(p, path.display().to_string(), chrome);
         Ok(())
     }
 
-    fn set_problem(&mut self, p: Problem, source: String) {
-        self.message(
+    fn set_problem(&mut self, p: Problem, source: String, chrome: &mut Chrome) {
+        chrome.message(
             Level::Info,
             format!(
                 "problem {}: {} free coordinates, {} terms",
@@ -285,18 +295,17 @@ impl HardpointApp {
             ),
         );
         for w in &p.warnings {
-            self.message(Level::Warning, w.clone());
+            chrome.message(Level::Warning, w.clone());
         }
-        let o = &mut self.optim;
-        o.problem = Some(p);
-        o.source = source;
-        o.load_error = None;
-        o.selected_term = 0;
+        self.problem = Some(p);
+        self.source = source;
+        self.load_error = None;
+        self.selected_term = 0;
     }
 
     /// Selects run `i` of the result (index into the runs) and previews its design.
-    pub fn select_run(&mut self, i: usize) {
-        let Some(f) = &self.optim.finished else {
+    pub(crate) fn select_run(&mut self, i: usize, chrome: &mut Chrome) {
+        let Some(f) = &self.finished else {
             return;
         };
         let Some(run) = f.outcome.runs.get(i) else {
@@ -308,29 +317,30 @@ impl HardpointApp {
         let susp = sp.suspension(&run.result.x);
         match Model::new(susp) {
             Ok(m) => {
-                self.optim.preview = Some((i, m));
-                self.optim.camera.needs_fit = true;
+                self.preview = Some((i, m));
+                self.camera.needs_fit = true;
             }
-            Err(e) => self.message(Level::Error, format!("the design does not assemble: {e}")),
+            Err(e) => chrome.message(Level::Error, format!("the design does not assemble: {e}")),
         }
     }
 
-    /// Writes the selected design's hardpoints into the editor (the document becomes
-    /// modified) and pins the design it replaces as the baseline.
-    pub fn apply_selected(&mut self) {
-        let Some((i, m)) = &self.optim.preview else {
+    /// Writes the selected design's hardpoints into the workspace's editor (the document
+    /// becomes modified) and pins the design it replaces as the baseline.
+    pub(crate) fn apply_selected(&self, workspace: &mut Workspace, chrome: &mut Chrome) {
+        let Some((i, m)) = &self.preview else {
             return;
         };
         let (i, susp) = (*i, m.susp.clone());
-        self.pin_baseline();
-        if susp.frame == self.doc.draft.frame {
-            self.doc.draft.hardpoints = susp.hardpoints;
+        workspace.pin_current(chrome);
+        let doc = workspace.doc_mut();
+        if susp.frame == doc.draft.frame {
+            doc.draft.hardpoints = susp.hardpoints;
         } else {
             // Coordinates of another frame: take the problem's whole suspension.
-            self.doc.draft = susp;
+            doc.draft = susp;
         }
-        self.doc.draft_changed();
-        self.message(
+        doc.draft_changed();
+        chrome.message(
             Level::Info,
             format!("applied design #{i} to the editor; the previous design is the baseline"),
         );

@@ -1,9 +1,9 @@
 //! The preview of the selected run's design: its characteristics next to the current
 //! design's, camber and toe against travel over the current design's curves, and a 3D view.
 
+use super::OptimiseState;
 use crate::analysis::{self, Motion};
-use crate::app::HardpointApp;
-use crate::document::Model;
+use crate::document::{Document, Model};
 use crate::scene::{self, SceneOptions};
 use crate::view3d::{self, Preset};
 use eframe::egui::{Color32, RichText, Ui};
@@ -11,20 +11,20 @@ use egui_plot::{Line, Plot, PlotPoints};
 use hardpoint_characteristics::Characteristic;
 use hardpoint_characteristics::curves::{Curve, Key};
 
-impl HardpointApp {
-    pub(super) fn preview(&mut self, ui: &mut Ui) {
-        let Some((i, model)) = &self.optim.preview else {
+impl OptimiseState {
+    /// Draws the selected design next to `doc`'s.
+    pub(super) fn preview_panel(&mut self, ui: &mut Ui, doc: &Document) {
+        let Some((i, model)) = &self.preview else {
             return;
         };
         let start_no = self
-            .optim
             .finished
             .as_ref()
             .and_then(|f| f.outcome.runs.get(*i))
             .map_or(*i, |r| r.start);
         let travel = model.susp.analysis.travel;
         let design = analysis::table(model, travel);
-        let start = analysis::table(&self.doc.model, travel);
+        let start = analysis::table(&doc.model, travel);
         ui.label(
             RichText::new(format!(
                 "Design of start #{start_no} against the current design (grey)"
@@ -73,8 +73,8 @@ impl HardpointApp {
                     });
             });
         // Camber and toe against travel: the design and the editor's design.
-        let key = (*i, self.doc.revision, self.optim.runs_started);
-        if self.optim.curves.as_ref().is_none_or(|(k, _)| *k != key) {
+        let key = (*i, doc.revision, self.runs_started);
+        if self.curves.as_ref().is_none_or(|(k, _)| *k != key) {
             let ranges = analysis::Ranges {
                 travel: model.susp.analysis.travel,
                 steer: 20.0,
@@ -88,9 +88,9 @@ impl HardpointApp {
                     (false, false),
                 )
             };
-            self.optim.curves = Some((key, [sweep(model), sweep(&self.doc.model)]));
+            self.curves = Some((key, [sweep(model), sweep(&doc.model)]));
         }
-        if let Some((_, [design, now])) = &self.optim.curves {
+        if let Some((_, [design, now])) = &self.curves {
             let axle = model.susp.axle;
             ui.columns(2, |cols| {
                 for (ui, c) in cols
@@ -128,14 +128,14 @@ impl HardpointApp {
                 labels: false,
                 ..SceneOptions::default()
             };
-            self.optim.scene = scene::build(model, &cur, &opts);
+            self.scene = scene::build(model, &cur, &opts);
         }
-        if self.optim.camera.needs_fit {
-            self.optim.camera.preset(Preset::Iso, model.side);
-            self.optim.camera.needs_fit = true;
+        if self.camera.needs_fit {
+            self.camera.preset(Preset::Iso, model.side);
+            self.camera.needs_fit = true;
         }
         let frame = (model.susp.frame, model.signs, model.side);
-        let o = &mut self.optim;
+        let o = &mut *self;
         view3d::show(ui, &mut o.camera, &o.scene, None, frame, None, false);
     }
 }

@@ -2,10 +2,12 @@
 //! term's value, what the least violating design misses when no run is feasible, Apply and
 //! Export; the selected run's preview below.
 
+use super::OptimiseState;
 use super::SortBy;
 use super::chart::best_over_time;
 use super::fmt_opt;
-use crate::app::HardpointApp;
+use crate::chrome::Chrome;
+use crate::workspace::Workspace;
 use eframe::egui::{self, Color32, RichText, Ui};
 use hardpoint_characteristics::display;
 use hardpoint_optim::SuspensionProblem;
@@ -27,10 +29,16 @@ pub fn infeasible_messages(sp: &SuspensionProblem, x: &[f64]) -> Vec<String> {
         .collect()
 }
 
-impl HardpointApp {
-    pub(super) fn results_panel(&mut self, ui: &mut Ui) {
-        best_over_time(ui, &self.optim.ticks);
-        let Some(f) = &self.optim.finished else {
+impl OptimiseState {
+    /// Draws the results; Apply writes the selected design into `workspace`'s document.
+    pub(super) fn results_panel(
+        &mut self,
+        ui: &mut Ui,
+        workspace: &mut Workspace,
+        chrome: &mut Chrome,
+    ) {
+        best_over_time(ui, &self.ticks);
+        let Some(f) = &self.finished else {
             ui.label(RichText::new("Run the optimiser to see results here.").weak());
             return;
         };
@@ -61,7 +69,7 @@ impl HardpointApp {
                 ui.colored_label(Color32::from_rgb(255, 200, 90), format!("  {m}"));
             }
         }
-        let order = self.optim.order();
+        let order = self.order();
         let mut click = None;
         let mut sort = None;
         let terms = f.problem.terms.clone();
@@ -79,12 +87,8 @@ impl HardpointApp {
                             (SortBy::Feasible, "feasible"),
                             (SortBy::Violation, "violation"),
                         ] {
-                            let arrow = if self.optim.sort == s {
-                                if self.optim.descending {
-                                    " ⏷"
-                                } else {
-                                    " ⏶"
-                                }
+                            let arrow = if self.sort == s {
+                                if self.descending { " ⏷" } else { " ⏶" }
                             } else {
                                 ""
                             };
@@ -98,7 +102,7 @@ impl HardpointApp {
                         ui.end_row();
                         for &i in &order {
                             let r = &runs[i];
-                            let sel = self.optim.preview.as_ref().is_some_and(|(j, _)| *j == i);
+                            let sel = self.preview.as_ref().is_some_and(|(j, _)| *j == i);
                             if ui
                                 .selectable_label(sel, format!("#{}", r.start))
                                 .on_hover_text("show this design")
@@ -117,36 +121,36 @@ impl HardpointApp {
                     });
             });
         if let Some(s) = sort {
-            if self.optim.sort == s {
-                self.optim.descending = !self.optim.descending;
+            if self.sort == s {
+                self.descending = !self.descending;
             } else {
-                self.optim.sort = s;
-                self.optim.descending = false;
+                self.sort = s;
+                self.descending = false;
             }
         }
         ui.horizontal(|ui| {
             if ui
-                .add_enabled(self.optim.preview.is_some(), egui::Button::new("Apply"))
+                .add_enabled(self.preview.is_some(), egui::Button::new("Apply"))
                 .on_hover_text(
                     "write the selected design into the editor (the current design becomes the baseline)",
                 )
                 .clicked()
             {
-                self.apply_selected();
+                self.apply_selected(workspace, chrome);
             }
             ui.separator();
             ui.label("Export");
-            ui.add(egui::TextEdit::singleline(&mut self.optim.export_path).desired_width(180.0))
+            ui.add(egui::TextEdit::singleline(&mut self.export_path).desired_width(180.0))
                 .accessible_name("export path");
             for (what, label) in [("csv", "CSV"), ("json", "JSON"), ("toml", "best TOML")] {
                 if ui.button(label).clicked() {
-                    self.export(what);
+                    self.export(what, chrome);
                 }
             }
         });
         if let Some(i) = click {
-            self.select_run(i);
+            self.select_run(i, chrome);
         }
-        self.preview(ui);
+        self.preview_panel(ui, workspace.doc());
     }
 }

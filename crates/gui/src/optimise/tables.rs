@@ -2,17 +2,18 @@
 //! library computes, width, flatness) with the selected term's bell, and the bounds of every
 //! coordinate with its free/fixed toggle.
 
+use super::OptimiseState;
 use super::chart::bell_plot;
-use crate::app::HardpointApp;
 use eframe::egui::{self, Color32, RichText, Ui};
 use hardpoint_characteristics::curves::Key;
 use hardpoint_characteristics::display;
 use hardpoint_kinematics::Hardpoint;
 use hardpoint_optim::Variable;
 
-impl HardpointApp {
+impl OptimiseState {
+    /// Draws the problem's terms and bounds as editable tables.
     pub(super) fn problem_tables(&mut self, ui: &mut Ui) {
-        let Some(p) = &mut self.optim.problem else {
+        let Some(p) = &mut self.problem else {
             return;
         };
         let errors = p.issues();
@@ -49,7 +50,7 @@ impl HardpointApp {
                         t.position
                     );
                     if ui
-                        .selectable_label(self.optim.selected_term == k, &label)
+                        .selectable_label(self.selected_term == k, &label)
                         .on_hover_text(t.label())
                         .clicked()
                     {
@@ -87,9 +88,9 @@ impl HardpointApp {
                 }
             });
         if let Some(k) = select {
-            self.optim.selected_term = k;
+            self.selected_term = k;
         }
-        if let Some(t) = p.terms.get(self.optim.selected_term) {
+        if let Some(t) = p.terms.get(self.selected_term) {
             ui.add_space(6.0);
             bell_plot(ui, t);
         }

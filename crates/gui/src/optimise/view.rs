@@ -2,55 +2,52 @@
 //! seed, Run / Stop and live progress), the results on the right and the problem's tables in
 //! the middle.
 
-use super::fmt_opt;
-use crate::app::HardpointApp;
+use super::{OptimiseState, fmt_opt};
+use crate::chrome::Chrome;
+use crate::files::{Dialog, Purpose};
+use crate::workspace::Workspace;
 use eframe::egui::{self, Color32, RichText, Ui};
 use hardpoint_optim::Registry;
 
-impl HardpointApp {
-    pub(crate) fn optimise(&mut self, ui: &mut Ui) {
-        if self.optim.problem.is_none() && self.optim.load_error.is_none() {
-            self.load_bundled_problem("wide");
+impl OptimiseState {
+    /// Draws the Optimise page: its problem starts from `workspace`'s document, Apply writes
+    /// into it.
+    pub(crate) fn show(&mut self, ui: &mut Ui, workspace: &mut Workspace, chrome: &mut Chrome) {
+        if self.problem.is_none() && self.load_error.is_none() {
+            self.load_bundled_problem("wide", workspace.doc(), chrome);
         }
         ui.horizontal(|ui| {
             ui.heading("Optimise");
             ui.separator();
             if ui.button("Open problem…").clicked() {
-                self.dialog = Some(crate::files::Dialog::File {
-                    purpose: crate::files::Purpose::Problem,
-                    path: self.optim.source.clone(),
-                    error: None,
-                    then: None,
-                    confirm_overwrite: false,
-                });
+                chrome.open_dialog(Dialog::file(Purpose::Problem, self.source.clone(), None));
             }
             if ui
                 .button("VulpesR wide")
                 .on_hover_text("the bundled wide problem, with the current suspension")
                 .clicked()
             {
-                self.load_bundled_problem("wide");
+                self.load_bundled_problem("wide", workspace.doc(), chrome);
             }
             if ui
                 .button("VulpesR narrow")
                 .on_hover_text("the bundled narrow problem, with the current suspension")
                 .clicked()
             {
-                self.load_bundled_problem("narrow");
+                self.load_bundled_problem("narrow", workspace.doc(), chrome);
             }
-            ui.label(RichText::new(&self.optim.source).small().weak());
+            ui.label(RichText::new(&self.source).small().weak());
         });
-        if let Some(e) = &self.optim.load_error {
+        if let Some(e) = &self.load_error {
             ui.colored_label(Color32::from_rgb(255, 110, 100), format!("✖ {e}"));
         }
-        if self.optim.problem.is_none() {
+        if self.problem.is_none() {
             return;
         }
         let stale = self
-            .optim
             .problem
             .as_ref()
-            .is_some_and(|p| p.suspension != self.doc.model.susp);
+            .is_some_and(|p| p.suspension != workspace.doc().model.susp);
         if stale {
             ui.horizontal(|ui| {
                 ui.colored_label(
@@ -58,22 +55,22 @@ impl HardpointApp {
                     "⚠ the problem starts from a suspension that differs from the editor's",
                 );
                 if ui.button("Use the editor's suspension").clicked()
-                    && let Some(p) = &mut self.optim.problem
+                    && let Some(p) = &mut self.problem
                 {
-                    p.suspension = self.doc.model.susp.clone();
+                    p.suspension = workspace.doc().model.susp.clone();
                 }
             });
         }
         let ctx = ui.ctx().clone();
-        if self.optim.run_on_start {
-            self.optim.run_on_start = false;
-            self.start_optimisation(&ctx);
+        if self.run_on_start {
+            self.run_on_start = false;
+            self.start(&ctx, chrome);
         }
-        self.run_bar(ui, &ctx);
+        self.run_bar(ui, &ctx, chrome);
         egui::Panel::right("optimise-right")
             .resizable(true)
             .default_size(480.0)
-            .show(ui, |ui| self.results_panel(ui));
+            .show(ui, |ui| self.results_panel(ui, workspace, chrome));
         egui::CentralPanel::default().show(ui, |ui| {
             // Both ways: the terms table (nine columns) is wider than the panel on a laptop
             // screen, and its limits, weights and bell shapes must stay reachable.
@@ -83,12 +80,12 @@ impl HardpointApp {
         });
     }
 
-    fn run_bar(&mut self, ui: &mut Ui, ctx: &egui::Context) {
-        let running = self.optim.is_running();
+    fn run_bar(&mut self, ui: &mut Ui, ctx: &egui::Context, chrome: &mut Chrome) {
+        let running = self.is_running();
         // The fields before this frame's edits: Run is off while they are out of range.
-        let settings = self.optim.settings();
+        let settings = self.settings();
         ui.horizontal_wrapped(|ui| {
-            let o = &mut self.optim;
+            let o = &mut *self;
             ui.label("Backend");
             egui::ComboBox::from_id_salt("backend")
                 .selected_text(o.backend.clone())
@@ -130,7 +127,7 @@ impl HardpointApp {
             ui.separator();
             if running {
                 if ui.button(RichText::new("■ Stop").strong()).clicked() {
-                    self.stop_optimisation();
+                    self.stop();
                 }
                 ui.spinner();
             } else if ui
@@ -140,9 +137,9 @@ impl HardpointApp {
                 )
                 .clicked()
             {
-                self.start_optimisation(ctx);
+                self.start(ctx, chrome);
             }
-            if let Some(t) = self.optim.ticks.last() {
+            if let Some(t) = self.ticks.last() {
                 ui.label(format!(
                     "{} runs · {} feasible · best {} · least violation {:.3} · {:.1} s",
                     t.runs,
@@ -155,10 +152,10 @@ impl HardpointApp {
                 ui.label("starting…");
             }
         });
-        if let Err(e) = self.optim.settings() {
+        if let Err(e) = self.settings() {
             ui.colored_label(Color32::from_rgb(255, 110, 100), format!("✖ {e}"));
         }
-        if let Some(f) = self.optim.worker.failure() {
+        if let Some(f) = self.worker.failure() {
             ui.colored_label(Color32::from_rgb(255, 110, 100), f);
         }
     }

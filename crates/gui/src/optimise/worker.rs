@@ -1,8 +1,8 @@
 //! The optimisation on the view's background [`Worker`](crate::jobs::Worker): started with
 //! the run bar's settings, stopped by Stop, its progress and result collected once a frame.
 
-use super::{Finished, Tick};
-use crate::app::{HardpointApp, Level};
+use super::{Finished, OptimiseState, Tick};
+use crate::chrome::{Chrome, Level};
 use eframe::egui;
 use hardpoint_optim::{Outcome, Registry, SuspensionProblem, multistart};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -10,26 +10,26 @@ use std::sync::mpsc::channel;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-impl HardpointApp {
+impl OptimiseState {
     /// Starts the optimisation of the current problem in the background; with a problem
     /// that has issues or settings out of range, says why it cannot instead.
-    pub fn start_optimisation(&mut self, ctx: &egui::Context) {
-        let Some(problem) = self.optim.problem.clone() else {
+    pub(crate) fn start(&mut self, ctx: &egui::Context, chrome: &mut Chrome) {
+        let Some(problem) = self.problem.clone() else {
             return;
         };
         let errors = problem.issues();
         if let Some(e) = errors.first() {
-            self.message(Level::Error, format!("cannot optimise: {e}"));
+            chrome.message(Level::Error, format!("cannot optimise: {e}"));
             return;
         }
-        let cfg = match self.optim.settings() {
+        let cfg = match self.settings() {
             Ok(cfg) => cfg,
             Err(e) => {
-                self.message(Level::Error, format!("cannot optimise: {e}"));
+                chrome.message(Level::Error, format!("cannot optimise: {e}"));
                 return;
             }
         };
-        let o = &mut self.optim;
+        let o = &mut *self;
         o.runs_started += 1;
         o.ticks.clear();
         o.preview = None;
@@ -90,27 +90,27 @@ impl HardpointApp {
     }
 
     /// Asks the running optimisation to stop (it keeps the runs finished so far).
-    pub fn stop_optimisation(&mut self) {
-        self.optim.stop.store(true, Ordering::Relaxed);
+    pub fn stop(&mut self) {
+        self.stop.store(true, Ordering::Relaxed);
     }
 
     /// Collects progress and results of the background optimisation. Call once a frame.
-    pub(crate) fn poll_optimisation(&mut self, ctx: &egui::Context) {
-        if let Some(rx) = &self.optim.progress {
-            self.optim.ticks.extend(rx.try_iter());
+    pub(crate) fn poll(&mut self, ctx: &egui::Context, chrome: &mut Chrome) {
+        if let Some(rx) = &self.progress {
+            self.ticks.extend(rx.try_iter());
         }
-        let was = self.optim.worker.is_busy();
-        self.optim.worker.poll(ctx);
+        let was = self.worker.is_busy();
+        self.worker.poll(ctx);
         if was
-            && !self.optim.worker.is_busy()
-            && let Some((_, f)) = self.optim.worker.result()
+            && !self.worker.is_busy()
+            && let Some((_, f)) = self.worker.result()
         {
             let f = f.clone();
             if let Some(e) = &f.error {
-                self.message(Level::Error, format!("optimisation failed: {e}"));
+                chrome.message(Level::Error, format!("optimisation failed: {e}"));
             } else {
                 let feasible = f.outcome.runs.iter().filter(|r| r.feasible).count();
-                self.message(
+                chrome.message(
                     Level::Info,
                     format!(
                         "optimisation done: {} runs, {feasible} feasible, {:.1} s",
@@ -119,18 +119,17 @@ impl HardpointApp {
                     ),
                 );
             }
-            self.optim.finished = Some(f);
-            self.optim.progress = None;
+            self.finished = Some(f);
+            self.progress = None;
             if self
-                .optim
                 .finished
                 .as_ref()
                 .is_some_and(|f| !f.outcome.runs.is_empty())
             {
-                self.select_run(0);
+                self.select_run(0, chrome);
             }
         }
-        if self.optim.worker.is_busy() {
+        if self.worker.is_busy() {
             ctx.request_repaint_after(Duration::from_millis(100));
         }
     }

@@ -1,9 +1,8 @@
-//! Work off the UI thread: a worker runs one job at a time on its own thread and keeps the
-//! latest request pending, so dragging a value never queues a backlog and the UI never waits.
+//! A worker runs one job at a time on its own thread and keeps the latest request pending,
+//! so dragging a value never queues a backlog and the UI never waits.
 //!
-//! Used for the roll+steer camber grid and the optimiser (which stops through its own flag so
-//! that the runs finished before Stop are kept): a job
-//! gets a [`Cancel`] flag it should poll, and the UI is woken with
+//! A job gets a [`Cancel`] flag it should poll (the optimiser stops through its own flag
+//! instead, so that the runs finished before Stop are kept), and the UI is woken with
 //! [`egui::Context::request_repaint`] when a result arrives.
 
 use eframe::egui;

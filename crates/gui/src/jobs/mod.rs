@@ -1,0 +1,77 @@
+//! Work off the UI thread: the generic [`Worker`] and the app's two jobs, the roll+steer
+//! camber check of the curves view and the optimisation of the Optimise view.
+
+mod worker;
+
+pub use worker::{Cancel, Worker};
+
+use crate::analysis::{self, CamberCheck, Ranges};
+use crate::chrome::Chrome;
+use crate::document::Document;
+use crate::optimise::OptimiseState;
+use eframe::egui;
+use hardpoint_kinematics::Mode;
+
+/// Key of the camber grid: model revision and the two ranges.
+type CamberKey = (u64, u64, u64);
+
+fn camber_key(doc: &Document, ranges: Ranges) -> CamberKey {
+    (
+        doc.revision,
+        ranges.travel.to_bits(),
+        ranges.steer.to_bits(),
+    )
+}
+
+/// The background jobs: the camber check and the optimisation (with the Optimise view's
+/// problem, settings and results).
+#[derive(Default)]
+pub struct Jobs {
+    camber: Worker<CamberKey, CamberCheck>,
+    optimise: OptimiseState,
+}
+
+impl Jobs {
+    /// Collects finished work and progress. Call once a frame.
+    pub(crate) fn poll(&mut self, ctx: &egui::Context, chrome: &mut Chrome) {
+        self.camber.poll(ctx);
+        self.optimise.poll(ctx, chrome);
+    }
+
+    /// Whether background work is running or about to start: a camber check, an
+    /// optimisation, or the optimisation asked for on start-up.
+    pub fn is_busy(&self) -> bool {
+        self.camber.is_busy() || self.optimise.is_running() || self.optimise.run_on_start
+    }
+
+    /// Asks for the roll+steer camber check of `doc` over `ranges` (roll mode only).
+    pub(crate) fn request_camber_check(
+        &mut self,
+        ctx: &egui::Context,
+        doc: &Document,
+        ranges: Ranges,
+    ) {
+        if doc.model.susp.analysis.mode != Mode::Roll {
+            return;
+        }
+        let model = doc.model.clone();
+        self.camber.request(camber_key(doc, ranges), ctx, move |_| {
+            analysis::camber_check(&model, ranges)
+        });
+    }
+
+    /// The camber check of `doc` over `ranges`, once it has been computed.
+    pub fn camber_check(&self, doc: &Document, ranges: Ranges) -> Option<&CamberCheck> {
+        self.camber.result_for(&camber_key(doc, ranges))
+    }
+
+    /// The optimisation and its view's state.
+    pub fn optimise(&self) -> &OptimiseState {
+        &self.optimise
+    }
+
+    /// The optimisation and its view's state, to change its problem or settings.
+    pub fn optimise_mut(&mut self) -> &mut OptimiseState {
+        &mut self.optimise
+    }
+}

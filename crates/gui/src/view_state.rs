@@ -1,0 +1,205 @@
+//! How the user looks at the design: the central view, the current position and its
+//! animation, the 3D camera and what it draws, the selected hardpoint and the choices of the
+//! characteristics table and the curves.
+
+use crate::analysis::{Motion, Ranges, XAxis};
+use crate::document::Document;
+use crate::scene::SceneOptions;
+use crate::view3d::{Camera, Preset};
+use eframe::egui;
+use hardpoint_characteristics::Characteristic;
+use hardpoint_characteristics::curves::Key;
+use hardpoint_kinematics::{Hardpoint, Side};
+
+/// The three views of the central area.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum View {
+    /// 3D view, motion and the characteristics table.
+    #[default]
+    Analysis,
+    /// Characteristic curves against travel or steer.
+    Curves,
+    /// The optimiser (phase 2).
+    Optimise,
+}
+
+impl View {
+    /// All views, in tab order.
+    pub const ALL: [View; 3] = [View::Analysis, View::Curves, View::Optimise];
+
+    /// Tab label.
+    pub fn label(self) -> &'static str {
+        match self {
+            View::Analysis => "Analysis",
+            View::Curves => "Curves",
+            View::Optimise => "Optimise",
+        }
+    }
+
+    /// The name used on the command line (`analysis`, `curves`, `optimise`).
+    pub fn key(self) -> &'static str {
+        match self {
+            View::Analysis => "analysis",
+            View::Curves => "curves",
+            View::Optimise => "optimise",
+        }
+    }
+
+    /// Parses a command-line name (also `optimize`).
+    pub fn from_key(s: &str) -> Option<View> {
+        match s.to_ascii_lowercase().as_str() {
+            "analysis" => Some(View::Analysis),
+            "curves" => Some(View::Curves),
+            "optimise" | "optimize" => Some(View::Optimise),
+            _ => None,
+        }
+    }
+}
+
+/// Animation of the motion.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Play {
+    /// Time (s) the animation started.
+    pub start: f64,
+    /// Which coordinate moves.
+    pub axis: XAxis,
+}
+
+/// The user's choices of what to look at and how; the panels bind their widgets to it.
+#[derive(Clone, Debug)]
+pub struct ViewState {
+    /// The central view.
+    pub(crate) view: View,
+    /// Travel and steer of the current position.
+    pub(crate) motion: Motion,
+    /// ± steer range (mm of rack) of the slider and the curves.
+    pub(crate) steer_range: f64,
+    /// Animation, while playing.
+    pub(crate) play: Option<Play>,
+    /// What the play button animates.
+    pub(crate) play_axis: XAxis,
+    /// 3D camera.
+    pub(crate) camera: Camera,
+    /// What the 3D view draws.
+    pub(crate) scene_options: SceneOptions,
+    /// The selected hardpoint (highlighted in the table and the view).
+    pub(crate) selected: Option<Hardpoint>,
+    /// X-axis of the curves.
+    pub(crate) x_axis: XAxis,
+    /// Characteristics and derived quantities plotted in the curves view.
+    pub(crate) plotted: Vec<Key>,
+    /// Show all 26 characteristics in the table (else the thesis's 17).
+    pub(crate) all_characteristics: bool,
+}
+
+impl ViewState {
+    /// The analysis view at the reference position, the camera looking at a corner on `side`.
+    pub fn new(side: Side) -> Self {
+        let mut camera = Camera::default();
+        camera.preset(Preset::Iso, side);
+        ViewState {
+            view: View::Analysis,
+            motion: Motion::default(),
+            steer_range: 20.0,
+            play: None,
+            play_axis: XAxis::Travel,
+            camera,
+            scene_options: SceneOptions::default(),
+            selected: None,
+            x_axis: XAxis::Travel,
+            plotted: vec![
+                Key::Characteristic(Characteristic::Camber),
+                Key::Characteristic(Characteristic::Toe),
+                Key::Characteristic(Characteristic::RollCentreHeight),
+                Key::Characteristic(Characteristic::HalfTrackChange),
+            ],
+            all_characteristics: false,
+        }
+    }
+
+    /// The central view.
+    pub fn view(&self) -> View {
+        self.view
+    }
+
+    /// Shows `view` in the central area.
+    pub fn set_view(&mut self, view: View) {
+        self.view = view;
+    }
+
+    /// Travel and steer of the current position.
+    pub fn motion(&self) -> Motion {
+        self.motion
+    }
+
+    /// Moves the suspension to `motion`.
+    pub fn set_motion(&mut self, motion: Motion) {
+        self.motion = motion;
+    }
+
+    /// The ranges of the sliders and the curves: the document's travel and the steer range.
+    pub fn ranges(&self, doc: &Document) -> Ranges {
+        Ranges {
+            travel: doc.model.susp.analysis.travel,
+            steer: self.steer_range,
+        }
+    }
+
+    /// The 3D camera.
+    pub fn camera(&self) -> &Camera {
+        &self.camera
+    }
+
+    /// What the 3D view draws.
+    pub fn scene_options_mut(&mut self) -> &mut SceneOptions {
+        &mut self.scene_options
+    }
+
+    /// The selected hardpoint.
+    pub fn selected(&self) -> Option<Hardpoint> {
+        self.selected
+    }
+
+    /// Selects `h`, or clears the selection if `h` was selected.
+    pub(crate) fn toggle_selected(&mut self, h: Hardpoint) {
+        self.selected = if self.selected == Some(h) {
+            None
+        } else {
+            Some(h)
+        };
+    }
+
+    /// The x-axis of the curves.
+    pub fn x_axis(&self) -> XAxis {
+        self.x_axis
+    }
+
+    /// Plots the curves against `axis`.
+    pub fn set_x_axis(&mut self, axis: XAxis) {
+        self.x_axis = axis;
+    }
+
+    /// Moves the playing animation on to the time of `ctx`, within `ranges`.
+    pub(crate) fn animate(&mut self, ctx: &egui::Context, ranges: Ranges) {
+        let Some(play) = self.play else { return };
+        let t = ctx.input(|i| i.time) - play.start;
+        let phase = (t / 4.0 * std::f64::consts::TAU).sin();
+        match play.axis {
+            XAxis::Travel => self.motion.travel = phase * ranges.travel,
+            XAxis::Steer => self.motion.steer = phase * ranges.steer,
+        }
+        ctx.request_repaint();
+    }
+
+    /// Starts again at the reference position for a newly opened document with its corner
+    /// on `side` (`side_changed` if the previous one was on the other side).
+    pub(crate) fn document_replaced(&mut self, side: Side, side_changed: bool) {
+        self.motion = Motion::default();
+        self.play = None;
+        self.selected = None;
+        if side_changed {
+            self.camera.preset(Preset::Iso, side);
+        }
+        self.camera.needs_fit = true;
+    }
+}
