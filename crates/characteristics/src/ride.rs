@@ -10,7 +10,7 @@
 //! adds as the motion ratio changes (Milliken, *Race Car Vehicle Dynamics*, ch. 16: wheel rate
 //! = spring rate × motion ratio²).
 
-use hardpoint_kinematics::{Corner, Linkage, LinkagePose, Pose, PoseError, Suspension};
+use hardpoint_kinematics::{Corner, Linkage, LinkagePose, Pose, PoseError, Suspension, TravelAt};
 use std::f64::consts::PI;
 use std::fmt;
 use std::str::FromStr;
@@ -83,6 +83,28 @@ impl RideModel {
             ride: self.characteristics(&this, opposite.as_ref()),
             linkage: this,
         })
+    }
+
+    /// The ride characteristics of the optimiser's three positions in roll (down at −travel,
+    /// reference, up at +travel, rack centred; see [`crate::Context::roll3`]): each wheel's
+    /// opposite is the other end of the stroke, so three linkage solves serve all three.
+    pub fn roll3(
+        &self,
+        corner: &Corner,
+        travel: f64,
+        at: TravelAt,
+    ) -> Result<[Ride; 3], PoseError> {
+        let [down, up] = corner.solve_rack_pair([-travel, travel], [0.0, 0.0], at);
+        let (down, up) = (down?, up?);
+        let solve = |p: &Pose, t: f64| self.linkage.solve(corner, p).map_err(|e| e.at(t, 0.0));
+        let d = solve(&down, -travel)?;
+        let r = solve(&corner.reference_pose(), 0.0)?;
+        let u = solve(&up, travel)?;
+        Ok([
+            self.characteristics(&d, Some(&u)),
+            self.characteristics(&r, Some(&r)),
+            self.characteristics(&u, Some(&d)),
+        ])
     }
 
     /// The ride characteristics of a solved linkage and, for the bar, of the opposite side's.

@@ -1,7 +1,7 @@
 //! `hardpoint bench`: time the core from the command line.
 
 use crate::error::CliError;
-use hardpoint_characteristics::{Context, DesignBatch};
+use hardpoint_characteristics::{Context, DesignBatch, RideModel};
 use hardpoint_kinematics::{Corner, Hardpoint, Hardpoints, Suspension};
 use hardpoint_optim::{LocalProblem, Problem, SuspensionProblem};
 use hardpoint_simd as simd;
@@ -24,6 +24,11 @@ pub struct Args {
     /// differences do, and print the time per design.
     #[arg(long)]
     pub batch: bool,
+    /// For a suspension file with an `[actuation]` or `[anti_roll_bar]`: add to each
+    /// evaluation the linkage (prepared from the corner) and every ride characteristic at the
+    /// same three positions, to compare with the evaluation without them.
+    #[arg(long)]
+    pub ride: bool,
 }
 
 /// Whether the file is a problem file: a top-level `suspension = …` key.
@@ -71,8 +76,27 @@ pub fn run(args: Args) -> Result<(), CliError> {
                 let all = ctx.roll3(corner, travel, at);
                 // Every characteristic is used (an optimiser reads any of them): without this the
                 // compiler, which sees the whole evaluation inlined, would drop the unused ones.
-                match black_box(&all) {
-                    Ok([d, r, u]) => Ok(d.camber + r.caster + u.toe),
+                let sum = match black_box(&all) {
+                    Ok([d, r, u]) => d.camber + r.caster + u.toe,
+                    Err(e) => return Err(CliError::input(format!("{file}: {e}"))),
+                };
+                if !args.ride {
+                    return Ok(sum);
+                }
+                let model = match RideModel::new(&susp, corner) {
+                    Ok(Some(m)) => m,
+                    Ok(None) => {
+                        return Err(CliError::input(format!(
+                            "{file}: --ride needs an [actuation] or [anti_roll_bar] in the file"
+                        )));
+                    }
+                    Err(e) => return Err(CliError::input(format!("{file}: {e}"))),
+                };
+                match black_box(model.roll3(corner, travel, at)) {
+                    Ok([d, r, u]) => Ok(sum
+                        + d.motion_ratio.unwrap_or(0.0)
+                        + r.wheel_rate.unwrap_or(0.0)
+                        + u.arb_wheel_rate.unwrap_or(0.0)),
                     Err(e) => Err(CliError::input(format!("{file}: {e}"))),
                 }
             },
@@ -83,10 +107,15 @@ pub fn run(args: Args) -> Result<(), CliError> {
     crate::output::emit(
         None,
         &format!(
-            "{}: {} evaluations (prepare corner + 3 roll poses at ±{travel} mm ({}) + every characteristic) in {:.3} s: {ns:.1} ns per evaluation ({})\n",
+            "{}: {} evaluations (prepare corner + 3 roll poses at ±{travel} mm ({}) + every characteristic{}) in {:.3} s: {ns:.1} ns per evaluation ({})\n",
             file,
             args.evals,
             at,
+            if args.ride {
+                " + linkage + every ride characteristic"
+            } else {
+                ""
+            },
             elapsed.as_secs_f64(),
             simd::isa().name()
         ),

@@ -53,35 +53,32 @@ impl fmt::Display for Body {
     }
 }
 
-/// A rigid displacement from the reference pose: `p ↦ to + R (p − from)`.
+/// A rotation about a fixed axis: the displacement of an arm, the rocker or a bar lever
+/// from the reference pose.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Placement {
-    /// The rotation `R`.
-    pub rotation: Matrix3<f64>,
-    /// A point of the body at the reference.
-    pub from: Point,
-    /// Where that point is now.
-    pub to: Point,
+pub struct Rotation {
+    /// A point on the axis.
+    pub pivot: Point,
+    /// The unit axis (the rotation is right-handed about it).
+    pub axis: Point,
+    /// Cosine of the angle.
+    pub cos: f64,
+    /// Sine of the angle.
+    pub sin: f64,
 }
 
-impl Placement {
-    /// The position now of the body point that was at `p` in the reference pose.
+impl Rotation {
+    /// Where the point at `p` goes: Rodrigues' formula about the axis through `pivot`.
     #[inline]
     pub fn apply(&self, p: &Point) -> Point {
-        self.to + self.rotation * (p - self.from)
+        let v = p - self.pivot;
+        let u = &self.axis;
+        self.pivot + v * self.cos + u.cross(&v) * self.sin + u * (u.dot(&v) * (1.0 - self.cos))
     }
 
-    /// The rotation by the angle with cosine `cos` and sine `sin` about the unit axis `axis`
-    /// through `pivot` (right-handed): Rodrigues' formula.
-    pub fn about_axis(pivot: &Point, axis: &Point, cos: f64, sin: f64) -> Placement {
-        let k = axis.cross_matrix();
-        let rotation =
-            Matrix3::identity() * cos + k * sin + (axis * axis.transpose()) * (1.0 - cos);
-        Placement {
-            rotation,
-            from: *pivot,
-            to: *pivot,
-        }
+    /// The angle (rad, −π to π).
+    pub fn angle(&self) -> f64 {
+        self.sin.atan2(self.cos)
     }
 }
 
@@ -154,23 +151,26 @@ impl fmt::Display for DeadPoint {
 
 impl std::error::Error for DeadPoint {}
 
-/// Where the bodies of a solved pose are and how they move (see the [module docs](self)).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BodyMotion {
-    lca: (Placement, Twist),
-    uca: (Placement, Twist),
-    upright: (Placement, Twist),
+/// How the bodies of a solved pose have moved and how they move (see the [module docs](self)).
+///
+/// The velocity fields are computed when it is made; a body's displacement only when a point
+/// is placed on it.
+#[derive(Clone, Copy, Debug)]
+pub struct BodyMotion<'a> {
+    corner: &'a Corner,
+    pose: &'a Pose,
+    lca: Twist,
+    uca: Twist,
+    upright: Twist,
 }
 
-impl BodyMotion {
+impl<'a> BodyMotion<'a> {
     /// The motion of every body of `corner` in `pose`.
-    pub fn new(corner: &Corner, pose: &Pose) -> Result<BodyMotion, DeadPoint> {
+    pub fn new(corner: &'a Corner, pose: &'a Pose) -> Result<BodyMotion<'a>, DeadPoint> {
         use Hardpoint::*;
         let r = corner.reference();
-        let (lca_place, lca_axis) = arm_placement(&r[Lca1], &r[Lca2], &r[Lca3], &pose.lca3);
-        let (uca_place, uca_axis) = arm_placement(&r[Uca1], &r[Uca2], &r[Uca3], &pose.uca3);
-
         // Per unit LCA3 travel. Lower arm: ω = α u with (ω × (LCA3 − LCA1))_z = 1.
+        let lca_axis = (r[Lca1] - r[Lca2]).normalize();
         let arm_l = pose.lca3 - r[Lca1];
         let lift = lca_axis.cross(&arm_l).z;
         if !(lift.abs() > 1e-12 * arm_l.norm()) {
@@ -183,6 +183,7 @@ impl BodyMotion {
         };
         let v_lca3 = lca.velocity_of(&pose.lca3);
         // Upper arm: k·(v(UCA3) − v(LCA3)) = 0 with v(UCA3) = β u × (UCA3 − UCA1).
+        let uca_axis = (r[Uca1] - r[Uca2]).normalize();
         let k = pose.uca3 - pose.lca3;
         let path_u = uca_axis.cross(&(pose.uca3 - r[Uca1]));
         let den = k.dot(&path_u);
@@ -217,29 +218,39 @@ impl BodyMotion {
             return Err(DeadPoint::WheelCentre);
         }
         let s = 1.0 / v_wcn;
-        let upright_place = upright_placement(corner, pose);
         Ok(BodyMotion {
-            lca: (lca_place, lca.scaled(s)),
-            uca: (uca_place, uca.scaled(s)),
-            upright: (upright_place, upright.scaled(s)),
+            corner,
+            pose,
+            lca: lca.scaled(s),
+            uca: uca.scaled(s),
+            upright: upright.scaled(s),
         })
     }
 
     /// Where the point of `body` that was at `p` in the reference pose is now.
-    #[inline]
     pub fn place(&self, body: Body, p: &Point) -> Point {
-        self.of(body).0.apply(p)
+        use Hardpoint::*;
+        let (r, pose) = (self.corner.reference(), self.pose);
+        match body {
+            Body::Lca => arm_rotation(&r[Lca1], &r[Lca2], &r[Lca3], &pose.lca3).apply(p),
+            Body::Uca => arm_rotation(&r[Uca1], &r[Uca2], &r[Uca3], &pose.uca3).apply(p),
+            Body::Upright => {
+                let before = upright_frame(&r[Lca3], &r[Uca3], &r[Tr2]);
+                let now = upright_frame(&pose.lca3, &pose.uca3, &pose.tr2);
+                pose.lca3 + now * (before.transpose() * (p - r[Lca3]))
+            }
+        }
     }
 
     /// The velocity per millimetre of wheel-centre travel of the point of `body` that is now
     /// at `p`.
     #[inline]
     pub fn velocity(&self, body: Body, p: &Point) -> Point {
-        self.of(body).1.velocity_of(p)
+        self.twist(body).velocity_of(p)
     }
 
-    /// The displacement and velocity field of `body`.
-    pub fn of(&self, body: Body) -> &(Placement, Twist) {
+    /// The velocity field of `body`.
+    pub fn twist(&self, body: Body) -> &Twist {
         match body {
             Body::Lca => &self.lca,
             Body::Uca => &self.uca,
@@ -249,8 +260,8 @@ impl BodyMotion {
 }
 
 /// The rotation of an arm about its pivot axis `p1`–`p2` that carries its ball joint from
-/// `reference` to `now`, and the axis (unit, from `p2` towards `p1`).
-fn arm_placement(p1: &Point, p2: &Point, reference: &Point, now: &Point) -> (Placement, Point) {
+/// `reference` to `now`.
+fn arm_rotation(p1: &Point, p2: &Point, reference: &Point, now: &Point) -> Rotation {
     let u = (p1 - p2).normalize();
     let perp = |q: &Point| {
         let r = q - p1;
@@ -258,9 +269,12 @@ fn arm_placement(p1: &Point, p2: &Point, reference: &Point, now: &Point) -> (Pla
     };
     let (r0, r1) = (perp(reference), perp(now));
     let n = r0.norm() * r1.norm();
-    let cos = r0.dot(&r1) / n;
-    let sin = u.dot(&r0.cross(&r1)) / n;
-    (Placement::about_axis(p1, &u, cos, sin), u)
+    Rotation {
+        pivot: *p1,
+        axis: u,
+        cos: r0.dot(&r1) / n,
+        sin: u.dot(&r0.cross(&r1)) / n,
+    }
 }
 
 /// The orthonormal frame of the upright at a pose: along the kingpin LCA3 → UCA3, towards
@@ -270,16 +284,4 @@ fn upright_frame(lca3: &Point, uca3: &Point, tr2: &Point) -> Matrix3<f64> {
     let r = tr2 - lca3;
     let e2 = (r - e1 * r.dot(&e1)).normalize();
     Matrix3::from_columns(&[e1, e2, e1.cross(&e2)])
-}
-
-fn upright_placement(corner: &Corner, pose: &Pose) -> Placement {
-    use Hardpoint::*;
-    let r = corner.reference();
-    let before = upright_frame(&r[Lca3], &r[Uca3], &r[Tr2]);
-    let now = upright_frame(&pose.lca3, &pose.uca3, &pose.tr2);
-    Placement {
-        rotation: now * before.transpose(),
-        from: r[Lca3],
-        to: pose.lca3,
-    }
 }

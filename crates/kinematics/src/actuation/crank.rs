@@ -4,7 +4,7 @@
 
 use super::{LayoutError, LinkFailure, LinkPoint};
 use crate::hardpoints::Point;
-use crate::motion::Placement;
+use crate::motion::Rotation;
 use crate::solver::LENGTH_EPS;
 
 /// Smallest sine of the transmission angle (link to the crank's tangent at the link end)
@@ -87,7 +87,7 @@ impl Crank {
 
     /// Cosine and sine of the crank's rotation from the reference (right-handed about `axis`)
     /// when the link's other end is at `driver`.
-    pub fn angle(&self, driver: &Point) -> Result<(f64, f64), LinkFailure> {
+    fn angle(&self, driver: &Point) -> Result<(f64, f64), LinkFailure> {
         let w = driver - self.centre;
         let (a, b) = (self.e1.dot(&w), self.e2.dot(&w));
         let s = 0.5 * (self.e1.norm_squared() + w.norm_squared() - self.link_len2);
@@ -100,9 +100,20 @@ impl Crank {
         Ok(((s * a - root * b) / a2, (s * b + root * a) / a2))
     }
 
-    /// The crank's displacement for a rotation with cosine `cos` and sine `sin`.
-    pub fn placement(&self, cos: f64, sin: f64) -> Placement {
-        Placement::about_axis(&self.pivot, &self.axis, cos, sin)
+    /// The crank's rotation from the reference when the link's other end is at `driver`
+    /// (the identity when `driver` is where it was at the reference, `at_reference`).
+    pub fn rotation(&self, driver: &Point, at_reference: bool) -> Result<Rotation, LinkFailure> {
+        let (cos, sin) = if at_reference {
+            (1.0, 0.0)
+        } else {
+            self.angle(driver)?
+        };
+        Ok(Rotation {
+            pivot: self.pivot,
+            axis: self.axis,
+            cos,
+            sin,
+        })
     }
 
     /// The crank's angular rate (rad per unit of the driver's motion) when its link end is at

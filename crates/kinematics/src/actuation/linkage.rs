@@ -5,7 +5,7 @@
 use super::crank::Crank;
 use super::{Actuation, Actuator, AntiRollBar, LayoutError, LinkFailure, LinkOn, LinkPoint};
 use crate::hardpoints::{Hardpoint, Point};
-use crate::motion::{Body, BodyMotion, DeadPoint, Placement};
+use crate::motion::{Body, BodyMotion, DeadPoint, Rotation};
 use crate::solver::{Corner, LENGTH_EPS, Pose, PoseError};
 
 /// The spring-damper side of a [`Linkage`].
@@ -265,8 +265,17 @@ impl Linkage {
     /// gives its rates per millimetre of wheel-centre travel at fixed rack.
     pub fn solve(&self, corner: &Corner, pose: &Pose) -> Result<LinkagePose, LinkageError> {
         let motion = BodyMotion::new(corner, pose)?;
-        // The rocker's displacement and angular velocity, when there is one.
-        let mut rocker: Option<(Placement, Point, Point)> = None;
+        // At the reference every part is where the file puts it, exactly.
+        let at_reference = pose == &corner.reference_pose();
+        let place = |body: Body, p: &Point| {
+            if at_reference {
+                *p
+            } else {
+                motion.place(body, p)
+            }
+        };
+        // The rocker's rotation and angular velocity, when there is one.
+        let mut rocker: Option<(Rotation, Point)> = None;
         let spring = match &self.spring {
             None => None,
             Some(Spring::Rocker {
@@ -277,15 +286,16 @@ impl Linkage {
                 dm1,
                 dm2,
             }) => {
-                let p1 = motion.place(*rod_on, pr1);
+                let p1 = place(*rod_on, pr1);
                 let v1 = motion.velocity(*rod_on, &p1);
-                let (cos, sin) = crank.angle(&p1).map_err(link(LinkPoint::Pr2))?;
-                let place = crank.placement(cos, sin);
-                let p2 = place.apply(pr2);
+                let turn = crank
+                    .rotation(&p1, at_reference)
+                    .map_err(link(LinkPoint::Pr2))?;
+                let p2 = turn.apply(pr2);
                 let rate = crank.rate(&p2, &p1, &v1).map_err(link(LinkPoint::Pr2))?;
                 let omega = crank.axis * rate;
-                rocker = Some((place, omega, crank.pivot));
-                let d1 = place.apply(dm1);
+                rocker = Some((turn, omega));
+                let d1 = turn.apply(dm1);
                 let v_d1 = omega.cross(&(d1 - crank.pivot));
                 let rod_dir = p2 - p1;
                 let rod_angle = rod_dir.cross(&v1).norm().atan2(rod_dir.dot(&v1).abs());
@@ -296,7 +306,7 @@ impl Linkage {
                     Some(RodPose {
                         pr1: p1,
                         pr2: p2,
-                        rocker_angle: sin.atan2(cos),
+                        rocker_angle: if at_reference { 0.0 } else { turn.angle() },
                         rocker_rate: rate,
                         rod_angle,
                         transmission_angle: crank.transmission_angle(&p2, &p1),
@@ -308,7 +318,7 @@ impl Linkage {
                 dm1,
                 dm2,
             }) => {
-                let d1 = motion.place(*damper_on, dm1);
+                let d1 = place(*damper_on, dm1);
                 let v = motion.velocity(*damper_on, &d1);
                 Some(spring_pose(d1, dm2, &v, None))
             }
@@ -318,12 +328,12 @@ impl Linkage {
             Some(b) => {
                 let (a1, v1) = match (arm_body(b.link_on), &rocker) {
                     (Some(body), _) => {
-                        let a1 = motion.place(body, &b.ar1);
+                        let a1 = place(body, &b.ar1);
                         (a1, motion.velocity(body, &a1))
                     }
-                    (None, Some((place, omega, pivot))) => {
-                        let a1 = place.apply(&b.ar1);
-                        (a1, omega.cross(&(a1 - pivot)))
+                    (None, Some((turn, omega))) => {
+                        let a1 = turn.apply(&b.ar1);
+                        (a1, omega.cross(&(a1 - turn.pivot)))
                     }
                     // Not reached: `Linkage::new` accepts link_on = rocker only with a rocker.
                     (None, None) => {
@@ -333,13 +343,16 @@ impl Linkage {
                         });
                     }
                 };
-                let (cos, sin) = b.lever.angle(&a1).map_err(link(LinkPoint::Ar2))?;
-                let a2 = b.lever.placement(cos, sin).apply(&b.ar2);
+                let turn = b
+                    .lever
+                    .rotation(&a1, at_reference)
+                    .map_err(link(LinkPoint::Ar2))?;
+                let a2 = turn.apply(&b.ar2);
                 let rate = b.lever.rate(&a2, &a1, &v1).map_err(link(LinkPoint::Ar2))?;
                 Some(BarPose {
                     ar1: a1,
                     ar2: a2,
-                    lever_angle: sin.atan2(cos),
+                    lever_angle: if at_reference { 0.0 } else { turn.angle() },
                     lever_rate: rate,
                 })
             }
