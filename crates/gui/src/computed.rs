@@ -119,7 +119,7 @@ impl Computed {
     }
 
     /// The sweep of `doc`'s design along the curves' x-axis of `view` (cached).
-    pub fn sweep(&mut self, doc: &Document, view: &ViewState) -> &Curve {
+    pub(crate) fn sweep(&mut self, doc: &Document, view: &ViewState) -> &Curve {
         let g = analysis::gradients_needed(&view.plotted);
         let ranges = view.ranges(doc);
         let key = sweep_key(doc.revision, view.x_axis, view.motion, ranges, 0, g);
@@ -131,7 +131,7 @@ impl Computed {
     }
 
     /// The sweep of `baseline` along the same axis and over the same ranges (cached).
-    pub fn baseline_sweep(
+    pub(crate) fn baseline_sweep(
         &mut self,
         baseline: Option<&Baseline>,
         doc: &Document,

@@ -3,6 +3,7 @@
 use eframe::egui::Vec2;
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT, Queryable};
+use hardpoint_gui::optimise::OptimiseState;
 use hardpoint_gui::{HardpointApp, View};
 use hardpoint_optim::{MultiStart, SuspensionProblem};
 use std::time::{Duration, Instant};
@@ -15,13 +16,22 @@ fn harness() -> Harness<'static, HardpointApp> {
         .build_ui_state(|ui, app: &mut HardpointApp| app.show(ui), app)
 }
 
+/// The Optimise view's problem, settings and results.
+fn optimise<'a>(h: &'a Harness<'static, HardpointApp>) -> &'a OptimiseState {
+    h.state().jobs().optimise()
+}
+
+/// The Optimise view's state, to change its problem or settings.
+fn optimise_mut<'a>(h: &'a mut Harness<'static, HardpointApp>) -> &'a mut OptimiseState {
+    h.state_mut().jobs_mut().optimise_mut()
+}
+
 /// Clicks Run and steps the app until the optimisation has finished (at most two minutes).
 fn run_to_end(h: &mut Harness<'static, HardpointApp>) {
     h.get_by_label("▶ Run").click();
     h.step();
     let t = Instant::now();
-    while (h.state().jobs().optimise().is_running()
-        || h.state().jobs().optimise().finished.is_none())
+    while (optimise(h).is_running() || optimise(h).finished.is_none())
         && t.elapsed() < Duration::from_secs(120)
     {
         std::thread::sleep(Duration::from_millis(20));
@@ -34,10 +44,7 @@ fn run_to_end(h: &mut Harness<'static, HardpointApp>) {
 fn optimise_view_loads_the_bundled_wide_problem_with_its_tables() {
     let mut h = harness();
     h.run();
-    let p = h
-        .state()
-        .jobs()
-        .optimise()
+    let p = optimise(&h)
         .problem
         .clone()
         .expect("the wide problem loads");
@@ -58,7 +65,7 @@ fn a_short_optimisation_fills_the_results_and_selecting_a_row_loads_it() {
     let mut h = harness();
     h.run();
     {
-        let o = &mut h.state_mut().jobs_mut().optimise_mut();
+        let o = optimise_mut(&mut h);
         o.max_starts = Some(4);
         o.max_evals = Some(300);
         o.threads = 2;
@@ -66,39 +73,21 @@ fn a_short_optimisation_fills_the_results_and_selecting_a_row_loads_it() {
     // The run bar's layout changed (a starts field instead of the time): draw it first.
     h.run();
     run_to_end(&mut h);
-    let f = h
-        .state()
-        .jobs()
-        .optimise()
-        .finished
-        .clone()
-        .expect("finished");
+    let f = optimise(&h).finished.clone().expect("finished");
     assert!(f.error.is_none(), "{:?}", f.error);
     assert_eq!(f.outcome.runs.len(), 4);
-    assert!(
-        !h.state().jobs().optimise().ticks.is_empty(),
-        "progress streamed"
-    );
+    assert!(!optimise(&h).ticks.is_empty(), "progress streamed");
     // One row per run, labelled by its start index.
     for r in &f.outcome.runs {
         h.get_by_label(&format!("#{}", r.start));
     }
     // The best run is previewed first; clicking another row shows that one.
-    assert_eq!(
-        h.state().jobs().optimise().preview.as_ref().map(|p| p.0),
-        Some(0)
-    );
+    assert_eq!(optimise(&h).preview.as_ref().map(|p| p.0), Some(0));
     let other = &f.outcome.runs[1];
     h.get_by_label(&format!("#{}", other.start)).click();
     h.run();
     let sp = SuspensionProblem::new(&f.problem).unwrap();
-    let (i, model) = h
-        .state()
-        .jobs()
-        .optimise()
-        .preview
-        .clone()
-        .expect("a preview");
+    let (i, model) = optimise(&h).preview.clone().expect("a preview");
     assert_eq!(i, 1);
     assert_eq!(model.susp.hardpoints, sp.hardpoints(&other.result.x));
     assert_ne!(
@@ -129,7 +118,7 @@ fn exports_write_csv_json_and_the_best_toml() {
     h.run();
     let dir = std::env::temp_dir().join(format!("hardpoint-gui-export-{}", std::process::id()));
     {
-        let o = &mut h.state_mut().jobs_mut().optimise_mut();
+        let o = optimise_mut(&mut h);
         o.max_starts = Some(2);
         o.max_evals = Some(200);
         o.threads = 1;
@@ -150,7 +139,7 @@ fn exports_write_csv_json_and_the_best_toml() {
     assert_eq!(json["results"].as_array().unwrap().len(), 2);
     assert_eq!(json["starts"], 2);
     let best = hardpoint_kinematics::Suspension::load(dir.join("result-best.toml")).unwrap();
-    let f = h.state().jobs().optimise().finished.clone().unwrap();
+    let f = optimise(&h).finished.clone().unwrap();
     let sp = SuspensionProblem::new(&f.problem).unwrap();
     assert_eq!(best.hardpoints, sp.hardpoints(&f.outcome.runs[0].result.x));
     // Named as `hardpoint optimize --best` names it.
@@ -171,7 +160,7 @@ fn an_infeasible_problem_says_which_limits_the_closest_design_misses() {
     let mut h = harness();
     h.run();
     {
-        let o = &mut h.state_mut().jobs_mut().optimise_mut();
+        let o = optimise_mut(&mut h);
         let p = o.problem.as_mut().unwrap();
         // Camber up of +50..+60°: no design gets there.
         let k = p
@@ -187,7 +176,7 @@ fn an_infeasible_problem_says_which_limits_the_closest_design_misses() {
     }
     h.run();
     run_to_end(&mut h);
-    let f = h.state().jobs().optimise().finished.clone().unwrap();
+    let f = optimise(&h).finished.clone().unwrap();
     assert!(f.outcome.runs.iter().all(|r| !r.feasible));
     h.get_by_label_contains("no run is feasible");
     h.get_by_label_contains("no design meets camber up [50, 60]; closest: ");
@@ -204,24 +193,18 @@ fn settings_out_of_range_show_the_library_rule_and_block_run() {
     let mut h = harness();
     h.run();
     let rule = MultiStart::time_limit_secs(0.0).unwrap_err().to_string();
-    h.state_mut().jobs_mut().optimise_mut().time_s = 0.0;
+    optimise_mut(&mut h).time_s = 0.0;
     h.run();
-    assert_eq!(
-        h.state().jobs().optimise().time_s,
-        0.0,
-        "the time is not clamped"
-    );
+    assert_eq!(optimise(&h).time_s, 0.0, "the time is not clamped");
     h.get_by_label(&format!("✖ {rule}"));
     assert!(run_is_off(&h));
     h.get_by_label("▶ Run").click();
     h.run();
-    assert!(
-        !h.state().jobs().optimise().is_running() && h.state().jobs().optimise().finished.is_none()
-    );
+    assert!(!optimise(&h).is_running() && optimise(&h).finished.is_none());
     // Asked directly (as `--optimise` does on start-up), it says why it cannot run.
     let ctx = h.ctx.clone();
     h.state_mut().start_optimisation(&ctx);
-    assert!(!h.state().jobs().optimise().is_running());
+    assert!(!optimise(&h).is_running());
     let said = h.state().chrome().last_message().map(|m| m.text.clone());
     assert_eq!(
         said.as_deref(),
@@ -230,7 +213,7 @@ fn settings_out_of_range_show_the_library_rule_and_block_run() {
 
     // A fixed number of starts runs without a time limit; none is out of range.
     {
-        let o = &mut h.state_mut().jobs_mut().optimise_mut();
+        let o = optimise_mut(&mut h);
         o.max_starts = Some(0);
     }
     h.run();
@@ -244,7 +227,7 @@ fn settings_out_of_range_show_the_library_rule_and_block_run() {
     assert_eq!(rule, "starts must be at least 1");
     h.get_by_label(&format!("✖ {rule}"));
     assert!(run_is_off(&h));
-    h.state_mut().jobs_mut().optimise_mut().max_starts = Some(1);
+    optimise_mut(&mut h).max_starts = Some(1);
     h.run();
     assert!(h.query_by_label(&format!("✖ {rule}")).is_none());
     assert!(!run_is_off(&h));
@@ -255,7 +238,7 @@ fn stop_ends_a_long_run_early_and_keeps_its_finished_runs() {
     let mut h = harness();
     h.run();
     {
-        let o = &mut h.state_mut().jobs_mut().optimise_mut();
+        let o = optimise_mut(&mut h);
         o.time_s = 600.0;
         o.threads = 1;
         o.max_evals = Some(100);
@@ -265,23 +248,20 @@ fn stop_ends_a_long_run_early_and_keeps_its_finished_runs() {
     h.step();
     // Wait for a few finished starts, then stop.
     let t = Instant::now();
-    while h.state().jobs().optimise().ticks.len() < 2 && t.elapsed() < Duration::from_secs(60) {
+    while optimise(&h).ticks.len() < 2 && t.elapsed() < Duration::from_secs(60) {
         std::thread::sleep(Duration::from_millis(20));
         h.step();
     }
-    assert!(h.state().jobs().optimise().is_running());
+    assert!(optimise(&h).is_running());
     h.get_by_label("■ Stop").click();
     h.step();
     let t = Instant::now();
-    while h.state().jobs().optimise().is_running() && t.elapsed() < Duration::from_secs(30) {
+    while optimise(&h).is_running() && t.elapsed() < Duration::from_secs(30) {
         std::thread::sleep(Duration::from_millis(20));
         h.step();
     }
     assert!(t.elapsed() < Duration::from_secs(30), "Stop ends the run");
-    let f = h
-        .state()
-        .jobs()
-        .optimise()
+    let f = optimise(&h)
         .finished
         .clone()
         .expect("the finished runs are kept");
@@ -326,7 +306,7 @@ fn the_restore_checkbox_switches_the_least_violation_restoration() {
     let mut h = harness();
     h.run();
     {
-        let o = &mut h.state_mut().jobs_mut().optimise_mut();
+        let o = optimise_mut(&mut h);
         assert!(o.restore, "on by default");
         o.problem = Some(narrow);
         o.backend = "cobyla".into();
@@ -337,13 +317,7 @@ fn the_restore_checkbox_switches_the_least_violation_restoration() {
     h.run();
     let run = |h: &mut Harness<'static, HardpointApp>| {
         run_to_end(h);
-        let f = h
-            .state_mut()
-            .jobs_mut()
-            .optimise_mut()
-            .finished
-            .take()
-            .expect("finished");
+        let f = optimise_mut(h).finished.take().expect("finished");
         assert!(f.error.is_none(), "{:?}", f.error);
         let mut r: Vec<(usize, usize)> = f
             .outcome
@@ -357,10 +331,7 @@ fn the_restore_checkbox_switches_the_least_violation_restoration() {
     let restored = run(&mut h);
     h.get_by_label("restore").click();
     h.run();
-    assert!(
-        !h.state().jobs().optimise().restore,
-        "the click switched it off"
-    );
+    assert!(!optimise(&h).restore, "the click switched it off");
     let plain = run(&mut h);
     assert_eq!(restored.len(), 2);
     for (r, p) in restored.iter().zip(&plain) {
