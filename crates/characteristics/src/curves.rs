@@ -88,6 +88,7 @@
 //! [`CurveEnd`] (the joint, travel and steer are in its [`PoseError`]) and the values beyond
 //! it are not solved into the curve. The other curves of a grid are unaffected.
 
+use crate::ride::{Ride, RideCharacteristic};
 use crate::{Analyser, Characteristic, Position};
 use hardpoint_kinematics::{Mode, PoseError, Side, TravelAt};
 use std::fmt;
@@ -403,6 +404,8 @@ pub enum Key {
     Characteristic(Characteristic),
     /// One of the derived quantities.
     Derived(Quantity),
+    /// One of the ride characteristics.
+    Ride(RideCharacteristic),
 }
 
 impl Key {
@@ -411,6 +414,7 @@ impl Key {
         match self {
             Key::Characteristic(c) => c.key(),
             Key::Derived(q) => q.key(),
+            Key::Ride(c) => c.key(),
         }
     }
 
@@ -419,6 +423,7 @@ impl Key {
         match self {
             Key::Characteristic(c) => c.unit(),
             Key::Derived(q) => q.unit(),
+            Key::Ride(c) => c.unit(),
         }
     }
 
@@ -427,6 +432,7 @@ impl Key {
         match self {
             Key::Characteristic(c) => c.label(axle),
             Key::Derived(q) => q.label(),
+            Key::Ride(c) => c.label(),
         }
     }
 
@@ -435,6 +441,7 @@ impl Key {
         match self {
             Key::Characteristic(c) => s.position.characteristics.get(c),
             Key::Derived(q) => s.derived.get(q),
+            Key::Ride(c) => s.ride.and_then(|r| r.get(c)),
         }
     }
 }
@@ -445,11 +452,15 @@ impl std::str::FromStr for Key {
         if let Ok(c) = s.parse::<Characteristic>() {
             return Ok(Key::Characteristic(c));
         }
+        if let Ok(c) = s.parse::<RideCharacteristic>() {
+            return Ok(Key::Ride(c));
+        }
         s.parse::<Quantity>().map(Key::Derived).map_err(|_| {
             format!(
-                "unknown characteristic or derived quantity `{s}`; known: {}, {}",
+                "unknown characteristic or derived quantity `{s}`; known: {}, {}, {}",
                 Characteristic::ALL.map(|c| c.key()).join(", "),
-                Quantity::ALL.map(|q| q.key()).join(", ")
+                Quantity::ALL.map(|q| q.key()).join(", "),
+                RideCharacteristic::ALL.map(|c| c.key()).join(", ")
             )
         })
     }
@@ -515,6 +526,9 @@ pub struct Sample {
     pub position: Position,
     /// Roll and steer angle, track change and the gradients.
     pub derived: Derived,
+    /// The ride characteristics, with a ride model (`None` also where the linkage cannot be
+    /// placed: [`crate::Analyser::ride`] says why).
+    pub ride: Option<Ride>,
 }
 
 /// Where a curve stops: the first pose on one side of the curve that cannot be assembled.
@@ -668,6 +682,10 @@ impl Curve {
             .zip(by_travel.into_iter().zip(by_steer))
             .map(|(position, (t, s))| Sample {
                 derived: basis.derive_with(analyser, &position, opts, t, s),
+                ride: analyser
+                    .ride(&position)
+                    .and_then(Result::ok)
+                    .map(|r| r.ride),
                 position,
             })
             .collect();

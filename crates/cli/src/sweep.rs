@@ -1,7 +1,7 @@
 //! `hardpoint sweep`: curves over travel, steer or the roll+steer grid, their gradients, and
 //! plots.
 
-use crate::analyze::{Row, csv_header, csv_row, decimals, position_json};
+use crate::analyze::{Row, csv_header, csv_row, decimals, position_json, ride_decimals};
 use crate::args::{Values, parse_mode, parse_travel_at, parse_value_list};
 use crate::error::CliError;
 use crate::output::{self, Format, csv_num, fixed, fixed_opt, num, opt};
@@ -10,7 +10,7 @@ use hardpoint_characteristics::curves::{
     CamberPeak, CurveEnd, DEFAULT_STEP, Derived, Grid, Key, OuterWheelCamber, Quantity, SweepSpec,
     Variable,
 };
-use hardpoint_characteristics::{Analyser, Characteristic, Position, RidePose};
+use hardpoint_characteristics::{Analyser, Characteristic, Position, RideCharacteristic, RidePose};
 use hardpoint_kinematics::{Mode, PoseError, Suspension, TravelAt};
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
@@ -466,6 +466,7 @@ fn key_decimals(k: Key) -> usize {
     match k {
         Key::Characteristic(c) => decimals(c),
         Key::Derived(q) => derived_decimals(q),
+        Key::Ride(r) => ride_decimals(r),
     }
 }
 
@@ -540,6 +541,11 @@ fn table(main: &Swept, compared: &[Swept]) -> String {
         .iter()
         .map(|c| c.label(axle).chars().count())
         .chain(Quantity::ALL.iter().map(|q| q.label().chars().count()))
+        .chain(
+            RideCharacteristic::ALL
+                .iter()
+                .map(|c| c.label().chars().count()),
+        )
         .max()
         .unwrap_or(10);
     let col_w = 14;
@@ -625,10 +631,18 @@ fn table(main: &Swept, compared: &[Swept]) -> String {
         "{:<label_w$}  {:<7}{:>12} {:<20}{:>12} at (travel, steer)",
         "", "", "min", "at (travel, steer)", "max"
     );
+    // The ride characteristics of a suspension with an actuation or bar.
+    let ride = main.analyser.ride_model().is_some();
     let keys = Characteristic::ALL
         .into_iter()
         .map(Key::Characteristic)
-        .chain(Quantity::ALL.into_iter().map(Key::Derived));
+        .chain(Quantity::ALL.into_iter().map(Key::Derived))
+        .chain(
+            RideCharacteristic::ALL
+                .into_iter()
+                .map(Key::Ride)
+                .filter(|_| ride),
+        );
     for k in keys {
         let _ = write!(out, "{:<label_w$}  {:<7}", k.label(axle), k.unit());
         match g.extremes(k) {

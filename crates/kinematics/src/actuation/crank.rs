@@ -134,8 +134,9 @@ impl Crank {
     /// (the plane of the axis and the crank radius), π/2 when the link pulls along the path
     /// and 0 at the toggle point.
     pub fn transmission_angle(&self, tip: &Point, driver: &Point) -> f64 {
-        let link = (tip - driver).normalize();
-        let path = self.axis.cross(&(tip - self.centre)).normalize();
-        link.dot(&path).abs().min(1.0).asin()
+        // atan2(|l·p|, |l × p|) rather than asin(|l·p|): as accurate at π/2 as anywhere.
+        let link = tip - driver;
+        let path = self.axis.cross(&(tip - self.centre));
+        link.dot(&path).abs().atan2(link.cross(&path).norm())
     }
 }

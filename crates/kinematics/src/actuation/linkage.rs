@@ -81,6 +81,8 @@ pub struct RodPose {
 pub struct SpringPose {
     /// Spring-damper end on the rocker or the body.
     pub dm1: Point,
+    /// Spring-damper end on the chassis (fixed).
+    pub dm2: Point,
     /// Eye-to-eye length |DM1 − DM2| (mm).
     pub damper_length: f64,
     /// d(damper_length)/d(wheel-centre travel): negative when the damper shortens in bump.
@@ -383,6 +385,13 @@ impl Linkage {
         }
     }
 
+    /// Whether the bar's drop link hangs from the rocker.
+    pub fn bar_on_rocker(&self) -> bool {
+        self.bar
+            .as_ref()
+            .is_some_and(|b| b.link_on == LinkOn::Rocker)
+    }
+
     /// The bar's axis (a point on it and its unit direction).
     pub fn bar_axis(&self) -> Option<(Point, Point)> {
         self.bar.as_ref().map(|b| (b.lever.pivot, b.lever.axis))
@@ -404,6 +413,7 @@ fn spring_pose(dm1: Point, dm2: &Point, v_dm1: &Point, rod: Option<RodPose>) -> 
     let length = d.norm();
     SpringPose {
         dm1,
+        dm2: *dm2,
         damper_length: length,
         damper_rate: d.dot(v_dm1) / length,
         rod,
