@@ -8,7 +8,7 @@ use crate::document::Model;
 use hardpoint_characteristics::curves::{
     self, Curve, CurveEnd, Derived, Grid, Key, Options, OuterWheelCamber, Quantity, SweepSpec,
 };
-use hardpoint_characteristics::{Characteristics, Position, display};
+use hardpoint_characteristics::{Characteristics, Position, Ride, RidePose, display};
 use hardpoint_kinematics::{Mode, PoseError, TravelAt};
 
 /// The position the user has dialled in.
@@ -68,6 +68,9 @@ pub struct Current {
     pub other: Characteristics,
     /// Roll and steer angle, track change and the gradients at this position.
     pub derived: Derived,
+    /// The linkage and ride characteristics, with an actuation or bar (an error where the
+    /// linkage cannot be placed).
+    pub ride: Option<Result<RidePose, PoseError>>,
 }
 
 /// The library's curve options for the model, with the gradients asked for.
@@ -92,21 +95,50 @@ pub fn current(model: &Model, motion: Motion) -> Result<Current, PoseError> {
     let other = model
         .analyser
         .characteristics(mode, &position.other, &position.pose);
+    let ride = model.analyser.ride(&position);
     Ok(Current {
         position,
         other,
         derived,
+        ride,
     })
 }
 
-/// One column of the table: characteristics and derived quantities of a position.
-pub type Column = Result<(Characteristics, Derived), PoseError>;
+/// What one column of the table shows of a position.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ColumnValues {
+    /// The characteristics.
+    pub characteristics: Characteristics,
+    /// The derived quantities.
+    pub derived: Derived,
+    /// The ride characteristics, with an actuation or bar that can be placed there.
+    pub ride: Option<Ride>,
+}
+
+impl Current {
+    /// The position as a table column.
+    pub fn column(&self) -> Column {
+        Ok(ColumnValues {
+            characteristics: self.position.characteristics,
+            derived: self.derived,
+            ride: self.ride.and_then(Result::ok).map(|r| r.ride),
+        })
+    }
+}
+
+/// One column of the table, or why its position does not assemble.
+pub type Column = Result<ColumnValues, PoseError>;
 
 /// The down / reference / up columns at ±`travel`, rack centred — the CLI's table.
 pub fn table(model: &Model, travel: f64) -> [Column; 3] {
     let o = options(model, true, true);
-    [-travel, 0.0, travel]
-        .map(|t| curves::derive(&model.analyser, t, 0.0, &o).map(|(p, d)| (p.characteristics, d)))
+    [-travel, 0.0, travel].map(|t| {
+        curves::derive(&model.analyser, t, 0.0, &o).map(|(p, derived)| ColumnValues {
+            characteristics: p.characteristics,
+            derived,
+            ride: model.analyser.ride(&p).and_then(Result::ok).map(|r| r.ride),
+        })
+    })
 }
 
 /// Number of samples of a curve.
@@ -114,10 +146,11 @@ pub const CURVE_SAMPLES: usize = 61;
 
 /// The value of a characteristic or derived quantity in a table column.
 pub fn column_value(col: &Column, key: Key) -> Option<f64> {
-    let (c, d) = col.as_ref().ok()?;
+    let v = col.as_ref().ok()?;
     match key {
-        Key::Characteristic(ch) => c.get(ch),
-        Key::Derived(q) => d.get(q),
+        Key::Characteristic(ch) => v.characteristics.get(ch),
+        Key::Derived(q) => v.derived.get(q),
+        Key::Ride(r) => v.ride.and_then(|ride| ride.get(r)),
     }
 }
 
@@ -325,7 +358,7 @@ pub fn travel_at_label(at: TravelAt) -> &'static str {
 mod tests {
     use super::*;
     use crate::document::Document;
-    use hardpoint_characteristics::Characteristic;
+    use hardpoint_characteristics::{Characteristic, RideCharacteristic};
 
     fn model() -> Model {
         Document::example().model
@@ -343,8 +376,18 @@ mod tests {
             column_value(&t[1], Key::Characteristic(Characteristic::Caster)),
             Some(r.caster)
         );
-        assert_eq!(t[2].as_ref().unwrap().0.toe, up.toe);
+        assert_eq!(t[2].as_ref().unwrap().characteristics.toe, up.toe);
         assert!(column_value(&t[1], Key::Derived(Quantity::CamberGain)).is_some());
+        // The example's actuation: the ride columns are the analyser's.
+        let ride = |t: f64| {
+            let p = m
+                .analyser
+                .position(t, 0.0, m.susp.analysis.mode, m.susp.analysis.travel_at);
+            m.analyser.ride(&p.unwrap()).unwrap().unwrap().ride
+        };
+        let mr = Key::Ride(RideCharacteristic::MotionRatio);
+        assert_eq!(column_value(&t[2], mr), ride(30.0).motion_ratio);
+        assert!(column_value(&t[0], mr) < column_value(&t[2], mr));
     }
 
     #[test]

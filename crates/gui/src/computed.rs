@@ -86,7 +86,7 @@ impl Computed {
     /// The current position as a table column, if it assembles.
     pub(crate) fn current_column(&self) -> Option<Column> {
         match self.current() {
-            Some(Ok(c)) => Some(Ok((c.position.characteristics, c.derived))),
+            Some(Ok(c)) => Some(c.column()),
             _ => None,
         }
     }

@@ -10,14 +10,16 @@ use crate::scene::colors;
 use crate::view_state::ViewState;
 use crate::workspace::Workspace;
 use eframe::egui::{self, Color32, RichText, Ui};
-use egui_plot::{GridInput, GridMark, Legend, Line, LineStyle, Plot, Points, VLine};
-use hardpoint_characteristics::Characteristic;
+use egui_plot::{GridInput, GridMark, HLine, Legend, Line, LineStyle, Plot, Points, VLine};
 use hardpoint_characteristics::curves::{Key, Quantity};
 use hardpoint_characteristics::display::tick_label;
+use hardpoint_characteristics::{Characteristic, RideCharacteristic};
 use hardpoint_kinematics::Mode;
 
 const CURRENT: Color32 = Color32::from_rgb(78, 155, 245);
 const BASELINE: Color32 = Color32::from_rgb(190, 190, 190);
+/// The damper's stroke limits on the damper-length curve.
+const STROKE_LIMIT: Color32 = Color32::from_rgb(230, 120, 90);
 
 /// Draws the curves view of `workspace`'s document (and its baseline) with the choices of
 /// `view` and the outer-wheel camber check `camber` (once it has been computed).
@@ -147,14 +149,26 @@ fn curve_choice(ui: &mut Ui, workspace: &mut Workspace, view: &mut ViewState, ch
     egui::ScrollArea::vertical()
         .id_salt("curve-choice-scroll")
         .show(ui, |ui| {
+            // The ride characteristics only for a suspension with an actuation or bar.
+            let ride = workspace.doc().model.analyser.ride_model().is_some();
             let keys = Characteristic::ALL
                 .map(Key::Characteristic)
                 .into_iter()
-                .chain(Quantity::ALL.map(Key::Derived));
+                .chain(Quantity::ALL.map(Key::Derived))
+                .chain(
+                    RideCharacteristic::ALL
+                        .map(Key::Ride)
+                        .into_iter()
+                        .filter(|_| ride),
+                );
             for k in keys {
                 if k == Key::Derived(Quantity::RollAngle) {
                     ui.separator();
                     ui.label(RichText::new("Derived (gradients)").strong());
+                }
+                if k == Key::Ride(RideCharacteristic::ALL[0]) {
+                    ui.separator();
+                    ui.label(RichText::new("Ride (actuation and bar)").strong());
                 }
                 let mut on = view.plotted.contains(&k);
                 if ui
@@ -204,6 +218,11 @@ fn plots(ui: &mut Ui, workspace: &Workspace, view: &ViewState, computed: &mut Co
     let spacing = ui.spacing().item_spacing;
     let h = ((ui.available_height() - spacing.y * rows as f32) / rows as f32).max(150.0);
     let w = ((ui.available_width() - spacing.x * (cols as f32 - 1.0)) / cols as f32).max(200.0);
+    let stroke = doc
+        .model
+        .analyser
+        .ride_model()
+        .and_then(|r| r.damper_length);
     let plot_one = |ui: &mut Ui, k: Key| {
         let title = format!("{} ({})", k.label(axle), k.unit());
         let mut plot = Plot::new(("curve", k.key()));
@@ -247,6 +266,20 @@ fn plots(ui: &mut Ui, workspace: &Workspace, view: &ViewState, computed: &mut Co
                 p.vline(
                     VLine::new("current pose", x_now).color(colors::SELECTED.gamma_multiply(0.6)),
                 );
+                if k == Key::Ride(RideCharacteristic::DamperLength)
+                    && let Some((compressed, extended)) = stroke
+                {
+                    for (name, y) in [
+                        ("fully compressed", compressed),
+                        ("fully extended", extended),
+                    ] {
+                        p.hline(
+                            HLine::new(name, y)
+                                .color(STROKE_LIMIT)
+                                .style(LineStyle::dashed_dense()),
+                        );
+                    }
+                }
                 if let Some(y) = now
                     .as_ref()
                     .and_then(|c| analysis::column_value(c, k))

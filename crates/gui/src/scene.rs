@@ -44,7 +44,17 @@ pub mod colors {
     pub const SELECTED: Color32 = Color32::from_rgb(255, 225, 77);
     /// Background of the view.
     pub const BACKGROUND: Color32 = Color32::from_rgb(30, 34, 42);
+    /// Push- or pullrod.
+    pub const ROD: Color32 = Color32::from_rgb(255, 150, 110);
+    /// Rocker (bellcrank).
+    pub const ROCKER: Color32 = Color32::from_rgb(205, 165, 115);
+    /// Spring-damper.
+    pub const DAMPER: Color32 = Color32::from_rgb(235, 235, 235);
+    /// Anti-roll bar and its drop links.
+    pub const BAR: Color32 = Color32::from_rgb(160, 200, 90);
 }
+
+mod linkage;
 
 /// A 3D point in the display frame (mm).
 pub type P3 = Point;
@@ -408,6 +418,23 @@ pub fn build(model: &Model, current: &Current, opts: &SceneOptions) -> Scene {
         }
         .draw(&other_map, &mut s.prims);
     }
+    // What "fit axle" frames besides the corners: the linkage's points.
+    let mut linkage_extent = vec![];
+    // The actuation and the bar, where they can be placed (the characteristics panel says why not).
+    if let (Some(model_ride), Some(Ok(parts))) = (model.analyser.ride_model(), &current.ride) {
+        let l = &model_ride.linkage;
+        linkage::draw(l, &parts.linkage, &this_map, 1.0, &mut s.prims);
+        let markers = linkage::markers(&parts.linkage, &this_map, &file_this);
+        linkage_extent.extend(markers.iter().map(|m| m.pos));
+        s.markers.extend(markers);
+        let opposite = l.solve(corner, other).ok();
+        if let Some(o) = opposite.as_ref() {
+            if opts.opposite {
+                linkage::draw(l, o, &other_map, 0.45, &mut s.prims);
+            }
+            linkage::draw_bar_tube(l, &parts.linkage, &this_map, &other_map, &mut s.prims);
+        }
+    }
 
     // Contact patches: a footprint on the ground plane.
     let tyre_w = model.susp.wheel.width.unwrap_or(0.85 * wheel.0);
@@ -514,6 +541,7 @@ pub fn build(model: &Model, current: &Current, opts: &SceneOptions) -> Scene {
     s.focus.push(to.this(&(pose.wcn + Point::new(r, 0.0, 0.0))));
     s.focus.push(to.this(&(pose.wcn - Point::new(r, 0.0, 0.0))));
     s.all = s.focus.clone();
+    s.all.extend(linkage_extent);
     for p in [pose.wcn, pose.cp, pose.lca3, pose.uca3] {
         s.all.push(to.this(&Point::new(p.x, -p.y, p.z)));
     }

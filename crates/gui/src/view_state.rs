@@ -169,6 +169,16 @@ impl ViewState {
         };
     }
 
+    /// What the curves view plots.
+    pub fn plotted(&self) -> &[Key] {
+        &self.plotted
+    }
+
+    /// Chooses what the curves view plots.
+    pub fn set_plotted(&mut self, keys: Vec<Key>) {
+        self.plotted = keys;
+    }
+
     /// The x-axis of the curves.
     pub fn x_axis(&self) -> XAxis {
         self.x_axis

@@ -7,6 +7,7 @@
 
 use eframe::egui::Vec2;
 use egui_kittest::SnapshotOptions;
+use egui_kittest::kittest::Queryable;
 use hardpoint_gui::{HardpointApp, View, screenshot};
 use std::process::Command;
 
@@ -16,25 +17,39 @@ fn on_ci() -> bool {
 }
 
 fn snapshot(view: View) {
+    snapshot_of(view, view.key(), |_| {}, |_| {});
+}
+
+/// A snapshot named `name` of the example in `view`, set up by `setup` before the first frame
+/// and by `act` (clicks) once it has settled.
+fn snapshot_of(
+    view: View,
+    name: &str,
+    setup: impl FnOnce(&mut HardpointApp),
+    act: impl FnOnce(&mut egui_kittest::Harness<'_, HardpointApp>),
+) {
     let rs = match screenshot::render_state() {
         Ok(rs) => rs,
-        Err(e) if on_ci() => panic!("CI is set, and the {} snapshot has {e}", view.key()),
+        Err(e) if on_ci() => panic!("CI is set, and the {name} snapshot has {e}"),
         Err(e) => {
-            eprintln!("skipping the {} snapshot: {e}", view.key());
+            eprintln!("skipping the {name} snapshot: {e}");
             return;
         }
     };
     let mut app = HardpointApp::example();
     app.view_state_mut().set_view(view);
     app.chrome_mut().set_show_frame_time(false);
+    setup(&mut app);
     let mut h = screenshot::harness(app, Vec2::new(1280.0, 800.0), rs);
     screenshot::settle(&mut h, 8);
+    act(&mut h);
+    screenshot::settle(&mut h, 4);
     // Measured against these references: Mesa's llvmpipe (OpenGL through EGL, as on CI)
     // renders them pixel for pixel; lavapipe (Vulkan) differs in at most 28 pixels of a view,
     // none by more than a per-pixel threshold of 0.6. One changed digit of a number in the
     // editor changes 15 to 31 pixels above any threshold up to 10, so no pixel may fail.
     let options = SnapshotOptions::new().threshold(0.6).max_failed_pixels(0);
-    h.snapshot_options(view.key(), &options);
+    h.snapshot_options(name, &options);
 }
 
 #[test]
@@ -50,6 +65,35 @@ fn curves_view() {
 #[test]
 fn optimise_view() {
     snapshot(View::Optimise);
+}
+
+/// The example's pushrod, rocker, damper and anti-roll bar, with the whole axle in view.
+#[test]
+fn analysis_linkage() {
+    snapshot_of(
+        View::Analysis,
+        "analysis_linkage",
+        |_| {},
+        |h| {
+            h.get_by_label("Fit axle").click();
+        },
+    );
+}
+
+/// Motion ratio, wheel rate and the damper length with its stroke limits.
+#[test]
+fn curves_ride() {
+    use hardpoint_characteristics::RideCharacteristic::*;
+    use hardpoint_characteristics::curves::Key;
+    snapshot_of(
+        View::Curves,
+        "curves_ride",
+        |app| {
+            let keys = [MotionRatio, WheelRate, DamperLength, ArbWheelRate].map(Key::Ride);
+            app.view_state_mut().set_plotted(keys.to_vec());
+        },
+        |_| {},
+    );
 }
 
 /// Runs this test binary's `curves_view` with no graphics backend to choose from (wgpu's

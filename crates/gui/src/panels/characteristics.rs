@@ -7,8 +7,8 @@ use crate::scene;
 use crate::view_state::ViewState;
 use crate::workspace::Workspace;
 use eframe::egui::{self, Color32, RichText, Ui};
-use hardpoint_characteristics::Characteristic;
 use hardpoint_characteristics::curves::{Key, Quantity};
+use hardpoint_characteristics::{Characteristic, RideCharacteristic};
 use hardpoint_kinematics::Mode;
 
 /// Draws the characteristics table of `workspace`'s document (and its baseline) at down,
@@ -24,9 +24,9 @@ pub(crate) fn show(
     let axle = doc.model.susp.axle;
     let travel = doc.model.susp.analysis.travel;
     let current: Option<Column> = computed.current_column();
-    let baseline_now: Option<Column> = workspace.baseline().map(|b| {
-        analysis::current(&b.model, view.motion).map(|c| (c.position.characteristics, c.derived))
-    });
+    let baseline_now: Option<Column> = workspace
+        .baseline()
+        .map(|b| analysis::current(&b.model, view.motion).and_then(|c| c.column()));
     ui.horizontal(|ui| {
         ui.heading("Characteristics");
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
@@ -69,6 +69,24 @@ pub(crate) fn show(
             .map(Key::Derived),
         );
     }
+    // The ride characteristics of a suspension with an actuation or bar: all of them, or the
+    // ones a spring is chosen by.
+    let ride_from = keys.len();
+    if doc.model.analyser.ride_model().is_some() {
+        use RideCharacteristic::*;
+        let ride: &[RideCharacteristic] = if view.all_characteristics {
+            &RideCharacteristic::ALL
+        } else {
+            &[
+                MotionRatio,
+                WheelRate,
+                RideFrequency,
+                DamperStrokeUsed,
+                ArbWheelRate,
+            ]
+        };
+        keys.extend(ride.iter().map(|&c| Key::Ride(c)));
+    }
     let cell = |ui: &mut Ui, key: Key, col: &Column, color: Option<Color32>, strong: bool| {
         let mut t =
             RichText::new(analysis::fmt_value(key, analysis::column_value(col, key))).monospace();
@@ -80,9 +98,12 @@ pub(crate) fn show(
         }
         ui.label(t);
     };
+    // The room below the table: the 3D view's options, the colour legend (three rows with an
+    // actuation and bar) and the travel readout. Too little and the layout settles only over
+    // several frames.
     egui::ScrollArea::vertical()
         .id_salt("characteristics-scroll")
-        .max_height((ui.available_height() - 190.0).max(120.0))
+        .max_height((ui.available_height() - 215.0).max(120.0))
         .show(ui, |ui| {
             egui::Grid::new("characteristics-grid")
                 .striped(true)
@@ -106,6 +127,10 @@ pub(crate) fn show(
                     for (i, &k) in keys.iter().enumerate() {
                         if i == derived_from {
                             ui.label(RichText::new("derived (curves)").strong().small());
+                            ui.end_row();
+                        }
+                        if i == ride_from {
+                            ui.label(RichText::new("ride (actuation, bar)").strong().small());
                             ui.end_row();
                         }
                         ui.label(k.label(axle)).on_hover_text(k.key());
@@ -133,6 +158,29 @@ pub(crate) fn show(
                     );
                 }
             }
+            // The linkage at the current position: why it cannot be placed, or what is out of
+            // its working range (a damper past a stop, a rocker near toggle).
+            let ride = match computed.current() {
+                Some(Ok(c)) => c.ride,
+                _ => None,
+            };
+            match ride {
+                Some(Err(e)) => {
+                    ui.label(
+                        RichText::new(format!("✖ now: {e}"))
+                            .color(Color32::from_rgb(255, 110, 100)),
+                    );
+                }
+                Some(Ok(r)) => {
+                    for w in r.ride.warnings() {
+                        ui.label(
+                            RichText::new(format!("⚠ now: {w}"))
+                                .color(Color32::from_rgb(255, 200, 90)),
+                        );
+                    }
+                }
+                None => {}
+            }
         });
     ui.separator();
     ui.label(RichText::new("3D view").strong());
@@ -153,6 +201,18 @@ pub(crate) fn show(
         legend(ui, scene::colors::KINGPIN, "kingpin axis");
         legend(ui, scene::colors::TYRE, "tyre");
         legend(ui, scene::colors::RIM, "rim inner radius");
+        if let Some(r) = doc.model.analyser.ride_model() {
+            if r.linkage.has_rocker() {
+                legend(ui, scene::colors::ROD, "push/pullrod");
+                legend(ui, scene::colors::ROCKER, "rocker");
+            }
+            if r.linkage.has_spring() {
+                legend(ui, scene::colors::DAMPER, "spring-damper");
+            }
+            if r.linkage.has_bar() {
+                legend(ui, scene::colors::BAR, "anti-roll bar");
+            }
+        }
         if view.scene_options.instant_centres {
             legend(ui, scene::colors::IC, "instant centres");
             legend(ui, scene::colors::RC, "roll centre");
