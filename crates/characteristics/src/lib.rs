@@ -1,7 +1,9 @@
 //! # hardpoint-characteristics
 //!
 //! Every suspension characteristic of the FS-BMK thesis (Table 2) and the ones engineers read
-//! next, computed from solved poses of [`hardpoint_kinematics`].
+//! next, computed from solved poses of [`hardpoint_kinematics`], and the [`ride`]
+//! characteristics of a corner's actuation and anti-roll bar (motion ratio, wheel and ride
+//! rate, frequencies, damper stroke, bar twist and rate).
 //!
 //! ```
 //! use hardpoint_characteristics::{Analyser, Characteristic};
@@ -46,6 +48,7 @@
 //! | [`Context::roll3_values`] | the same three, only the (position, characteristic) slots of a [`Roll3Request`] | the values, into a slice |
 //! | [`Context::characteristics`], [`Context::characteristics_pair`] | poses you solved yourself, prepared with [`Context::prepare`] | [`Characteristics`] |
 //! | [`DesignBatch::roll3`], [`DesignBatch::roll3_all`], [`DesignBatch::roll3_one`] | roll3 of many designs of one corner (four at a time), or of one | a [`DesignResult`] per design |
+//! | [`Analyser::ride`], [`RideModel::roll3`] | a position an analyser solved; roll3 | [`RidePose`] (the linkage's points and the [`Ride`] characteristics); `[Ride; 3]` |
 //!
 //! An optimiser's inner loop builds the corner and its [`Context`] per design and calls
 //! [`Context::roll3_values`]; finite differences and studies of many designs call

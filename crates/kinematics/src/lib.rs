@@ -2,7 +2,10 @@
 //!
 //! Exact kinematics of a double-wishbone suspension corner: the ten-hardpoint model, the
 //! vehicle frames files are written in, the suspension file format and the pose solver for
-//! bump/droop travel and steering-rack displacement.
+//! bump/droop travel and steering-rack displacement; the [`motion`] of its bodies (where a
+//! point on an arm or the upright goes, and its velocity per mm of wheel travel) and the
+//! [`actuation`] that carries the load to the spring (push- or pullrod, rocker, spring-damper,
+//! anti-roll bar).
 //!
 //! A pose at a given LCA3 travel is solved in closed form (circle–sphere intersections, no
 //! iteration). A pose at a given wheel-centre travel ([`TravelAt::WheelCentre`], the default)
