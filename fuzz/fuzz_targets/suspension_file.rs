@@ -1,11 +1,13 @@
 //! Arbitrary bytes as a suspension file: `Suspension::from_toml_str` must return a value or an
 //! error, never panic. A file that loads must analyse (it was validated), every number of its
-//! poses and characteristics at −T, 0, +T must be finite, and writing it back must read back
-//! to the same suspension.
+//! poses and characteristics at −T, 0, +T must be finite, and so must its ride
+//! (`Analyser::ride`, with an `[actuation]` or `[anti_roll_bar]`) at those positions, or be
+//! an error (`PoseError::Linkage` or `Degenerate`); writing it back must read back to the same
+//! suspension.
 #![no_main]
 
 use hardpoint_characteristics::Analyser;
-use hardpoint_fuzz::{check_characteristics, check_position};
+use hardpoint_fuzz::{check_analyser_ride, check_characteristics, check_position};
 use hardpoint_kinematics::{Mode, Suspension};
 use libfuzzer_sys::fuzz_target;
 
@@ -27,7 +29,9 @@ fuzz_target!(|data: &[u8]| {
         for t in [-a.travel, 0.0, a.travel] {
             for steer in [0.0, 5.0] {
                 if let Ok(p) = analyser.position(t, steer, mode, a.travel_at) {
-                    check_position(&format!("{t} mm, steer {steer}, {mode}"), &p);
+                    let what = format!("{t} mm, steer {steer}, {mode}");
+                    check_position(&what, &p);
+                    check_analyser_ride(&what, &analyser, &p);
                 }
             }
         }
