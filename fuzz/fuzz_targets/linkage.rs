@@ -2,10 +2,11 @@
 //! `[anti_roll_bar]` replaced by arbitrary ones (a push- or pullrod on the lower arm, the upper
 //! arm or the upright and a rocker, or a direct-acting damper on any of the three, or none; a
 //! bar whose drop link hangs from the rocker or an arm, with or without ARA; with or without
-//! damper lengths, tyre rate and masses), points near the example's (offsets from 1/1024 mm
-//! up to ±1e6 mm), any values, or on another point (a hardpoint or a link point) to within
-//! a few 2⁻²⁰ mm; optionally the hardpoints nudged, the corner mirrored to the right side, and
-//! the file's text edited (lines of the two tables dropped or added).
+//! damper lengths, tyre rate and masses, each near the example's or any value), points near
+//! the example's (offsets from 1/1024 mm up to ±1e6 mm), any values, or on another point (a
+//! hardpoint or a link point) to within a few 2⁻²⁰ mm; optionally the hardpoints nudged, the
+//! corner mirrored to the right side, and the file's text edited (lines of the two tables
+//! dropped or added).
 //!
 //! The suspension is written with `to_toml_string` and read back with
 //! `Suspension::from_toml_str`: it loads or gives an error (whose message builds), never
@@ -134,8 +135,10 @@ struct Input {
     spring_rate: Num,
     /// Relative to 0.8 and 1.2 × the damper's length at the reference.
     damper_length: Option<(Num, Num)>,
-    tyre_rate: bool,
-    masses: bool,
+    /// The tyre's vertical rate (the example's is 100 N/mm), if any.
+    tyre_rate: Option<Num>,
+    /// The sprung and unsprung masses (65 and 11 kg), if any.
+    masses: Option<(Num, Num)>,
     /// The hardpoints plus `d · 2^(scale − 8) / 1024` mm.
     hardpoints: Option<[[i8; 3]; 10]>,
     /// The corner mirrored (y negated) to the right side.
@@ -272,11 +275,9 @@ fn build(input: &Input) -> Suspension {
     });
     let mut s = base.clone();
     s.hardpoints = hp;
-    s.wheel.vertical_rate = input.tyre_rate.then_some(100.0);
-    if !input.masses {
-        s.vehicle.sprung_mass = None;
-        s.vehicle.unsprung_mass = None;
-    }
+    s.wheel.vertical_rate = input.tyre_rate.map(|k| k.value(100.0));
+    s.vehicle.sprung_mass = input.masses.map(|(m, _)| m.value(65.0));
+    s.vehicle.unsprung_mass = input.masses.map(|(_, m)| m.value(11.0));
     s.analysis.travel = input.travel_range.value(30.0);
     s.actuation = actuation;
     s.anti_roll_bar = anti_roll_bar;
