@@ -42,4 +42,4 @@ pub use optimiser::{
     BackendError, BackendInfo, Budget, Evaluator, Factory, LocalProblem, LocalResult, LocalStatus,
     Optimiser, Registry,
 };
-pub use problem::{Issue, PositionSpec, Problem, ProblemSpec, Term, Variable};
+pub use problem::{Issue, PositionSpec, Problem, ProblemSpec, Term, TermKey, Variable};

@@ -1,9 +1,10 @@
 //! The objective and constraints of a [`Problem`] (thesis eq. 164–169).
 
 use crate::optimiser::LocalProblem;
-use crate::problem::{Problem, Term};
+use crate::problem::{Problem, Term, TermKey};
 use hardpoint_characteristics::{
-    Characteristics, Context, DesignBatch, DesignResult, PoseData, Roll3Position, Roll3Request,
+    Characteristic, Characteristics, Context, DesignBatch, DesignResult, Ride, RideModel,
+    Roll3Position, Roll3Request,
 };
 use hardpoint_kinematics::{Corner, GeometryError, Hardpoints, Mode, Side, Suspension};
 use hardpoint_simd::{self as simd, Isa};
@@ -89,6 +90,9 @@ pub struct SuspensionProblem {
     /// Fast path when the travels are exactly {−T, 0, +T} in roll mode: the terms'
     /// characteristics, computed by [`Context::roll3_values`] and nothing else.
     roll3: Option<Roll3Request>,
+    /// The slots whose term is a ride characteristic (computed from the linkage after the
+    /// corner's characteristics; their entries of `roll3` are placeholders).
+    ride_slots: Vec<usize>,
     /// The constraints in the order of `g[1..]`: the bands, then the lower and the upper
     /// limits (each in term order).
     limits: Vec<Limit>,
@@ -192,12 +196,17 @@ impl SuspensionProblem {
             travels = vec![-problem.travel, 0.0, problem.travel];
             // In slot order.
             request = Some(Roll3Request::new(slot_term.iter().map(|&k| {
-                (
-                    Roll3Position::ALL[term_travel[k]],
-                    problem.terms[k].characteristic,
-                )
+                let c = match problem.terms[k].characteristic {
+                    TermKey::Characteristic(c) => c,
+                    // A placeholder (always defined): the slot gets the ride value after.
+                    TermKey::Ride(_) => Characteristic::Camber,
+                };
+                (Roll3Position::ALL[term_travel[k]], c)
             })));
         }
+        let ride_slots = (0..slot_term.len())
+            .filter(|&i| matches!(problem.terms[slot_term[i]].characteristic, TermKey::Ride(_)))
+            .collect();
         let base_corner = s.hardpoints.map(|p| signs.apply(p));
         let var_slots: Vec<(usize, f64)> = problem
             .variables
@@ -229,6 +238,7 @@ impl SuspensionProblem {
             travels,
             term_travel,
             roll3: request,
+            ride_slots,
             constraints: Constraints::new(&limits, &term_slot),
             batch: DesignBatch::new(side, s.wheel.radius, s.axle, &s.vehicle),
             limits,
@@ -282,18 +292,22 @@ impl SuspensionProblem {
         let ctx = Context::new(corner, s.axle, &s.vehicle);
         let at = self.problem.travel_at;
         if let Some(request) = &self.roll3 {
-            return ctx
-                .roll3_values(corner, self.problem.travel, at, request, out)
-                .map_err(Failure::Pose);
+            ctx.roll3_values(corner, self.problem.travel, at, request, out)
+                .map_err(Failure::Pose)?;
+            if !self.ride_slots.is_empty() {
+                let rides = self
+                    .ride_model(corner)?
+                    .roll3(corner, self.problem.travel, at)
+                    .map_err(Failure::Pose)?;
+                for &slot in &self.ride_slots {
+                    out[slot] = self.term_value(&[], &rides, self.slot_term[slot])?;
+                }
+            }
+            return Ok(());
         }
-        let solve = |t: f64| -> Result<PoseData, Failure> {
-            corner
-                .solve_rack(t, 0.0, at)
-                .map(|p| ctx.prepare(&p))
-                .map_err(Failure::Pose)
-        };
+        let solve = |t: f64| corner.solve_rack(t, 0.0, at).map_err(Failure::Pose);
         let mode = self.problem.mode;
-        let ch = self
+        let poses = self
             .travels
             .iter()
             .map(|&t| {
@@ -302,13 +316,49 @@ impl SuspensionProblem {
                     Mode::Roll => solve(-t)?,
                     Mode::Bump => this,
                 };
-                Ok(ctx.characteristics(mode, &this, &other))
+                Ok((this, other))
             })
             .collect::<Result<Vec<_>, Failure>>()?;
+        let ch: Vec<Characteristics> = poses
+            .iter()
+            .map(|(this, other)| {
+                let this = ctx.prepare(this);
+                let other = match mode {
+                    Mode::Roll => ctx.prepare(other),
+                    Mode::Bump => this,
+                };
+                ctx.characteristics(mode, &this, &other)
+            })
+            .collect();
+        let rides = if self.ride_slots.is_empty() {
+            vec![]
+        } else {
+            let model = self.ride_model(corner)?;
+            poses
+                .iter()
+                .zip(&self.travels)
+                .map(|((this, other), &t)| {
+                    model
+                        .ride(corner, this, other, t, 0.0)
+                        .map(|r| r.ride)
+                        .map_err(Failure::Pose)
+                })
+                .collect::<Result<Vec<_>, Failure>>()?
+        };
         for (v, &k) in out.iter_mut().zip(&self.slot_term) {
-            *v = self.term_value(&ch, k)?;
+            *v = self.term_value(&ch, &rides, k)?;
         }
         Ok(())
+    }
+
+    /// The ride model of the problem's actuation and bar on the design's `corner`.
+    fn ride_model(&self, corner: &Corner) -> Result<RideModel, Failure> {
+        match RideModel::new(&self.problem.suspension, corner) {
+            Ok(Some(m)) => Ok(m),
+            // `Problem::load` refuses ride terms without an actuation or bar.
+            Ok(None) => Err(Failure::Undefined(self.slot_term[self.ride_slots[0]])),
+            Err(e) => Err(Failure::Geometry(e.into())),
+        }
     }
 
     /// The corner-frame hardpoints of design `x`: each free coordinate times its axis sign
@@ -326,10 +376,16 @@ impl SuspensionProblem {
         hp
     }
 
-    /// The value of term `k` from the characteristics at the problem's travels.
+    /// The value of term `k` from the characteristics (or, for a ride term, the ride
+    /// characteristics) at the problem's travels.
     #[inline]
-    fn term_value(&self, ch: &[Characteristics], k: usize) -> Result<f64, Failure> {
-        match ch[self.term_travel[k]].get(self.problem.terms[k].characteristic) {
+    fn term_value(&self, ch: &[Characteristics], rides: &[Ride], k: usize) -> Result<f64, Failure> {
+        let i = self.term_travel[k];
+        let value = match self.problem.terms[k].characteristic {
+            TermKey::Characteristic(c) => ch[i].get(c),
+            TermKey::Ride(r) => rides[i].get(r),
+        };
+        match value {
             Some(v) if v.is_finite() => Ok(v),
             // A NaN value would make its bell term NaN and the objective 0, the best.
             Some(_) => Err(Failure::NotFinite(k)),
@@ -539,7 +595,8 @@ impl LocalProblem for SuspensionProblem {
         let (n, m) = (self.dim(), self.n_constraints());
         let k = fs.len();
         let mut done = 0;
-        if let Some(request) = &self.roll3 {
+        // Ride terms are computed one design at a time (the linkage has no four-lane path).
+        if let Some(request) = self.roll3.as_ref().filter(|_| self.ride_slots.is_empty()) {
             let travel = self.problem.travel;
             let fast = self.problem.travel_at == hardpoint_kinematics::TravelAt::Lca3
                 && travel != 0.0

@@ -20,7 +20,7 @@
 //! flatness = 1
 //! ```
 
-use hardpoint_characteristics::Characteristic;
+use hardpoint_characteristics::{Characteristic, RideCharacteristic, UnknownCharacteristic};
 use hardpoint_kinematics::{FileError, Hardpoint, Mode, Suspension, TravelAt};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -66,11 +66,80 @@ impl fmt::Display for PositionSpec {
     }
 }
 
+/// What a term reads: a characteristic of the corner, or a ride characteristic of its
+/// actuation and anti-roll bar (the suspension file's `[actuation]`, `[anti_roll_bar]`).
+///
+/// ```
+/// use hardpoint_optim::TermKey;
+/// use hardpoint_characteristics::{Characteristic, RideCharacteristic};
+/// assert_eq!("camber".parse(), Ok(TermKey::Characteristic(Characteristic::Camber)));
+/// assert_eq!("motion_ratio".parse(), Ok(TermKey::Ride(RideCharacteristic::MotionRatio)));
+/// assert!("wobble".parse::<TermKey>().is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TermKey {
+    /// A characteristic of the corner.
+    Characteristic(Characteristic),
+    /// A ride characteristic.
+    Ride(RideCharacteristic),
+}
+
+impl TermKey {
+    /// The key as in files.
+    pub const fn key(self) -> &'static str {
+        match self {
+            TermKey::Characteristic(c) => c.key(),
+            TermKey::Ride(r) => r.key(),
+        }
+    }
+
+    /// The unit.
+    pub const fn unit(self) -> &'static str {
+        match self {
+            TermKey::Characteristic(c) => c.unit(),
+            TermKey::Ride(r) => r.unit(),
+        }
+    }
+
+    /// A human label (the anti-features named for `axle`).
+    pub const fn label(self, axle: hardpoint_kinematics::Axle) -> &'static str {
+        match self {
+            TermKey::Characteristic(c) => c.label(axle),
+            TermKey::Ride(r) => r.label(),
+        }
+    }
+}
+
+impl fmt::Display for TermKey {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.key())
+    }
+}
+
+impl std::str::FromStr for TermKey {
+    type Err = UnknownCharacteristic;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.parse::<Characteristic>() {
+            Ok(c) => Ok(TermKey::Characteristic(c)),
+            Err(e) => s
+                .parse::<RideCharacteristic>()
+                .map(TermKey::Ride)
+                .map_err(|_| {
+                    UnknownCharacteristic(format!(
+                        "{}; or a ride characteristic (with an [actuation] or [anti_roll_bar]): {}",
+                        e.0,
+                        RideCharacteristic::ALL.map(|r| r.key()).join(", ")
+                    ))
+                }),
+        }
+    }
+}
+
 /// One term: a characteristic at a position, its bell-shaped objective term and its limits.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Term {
     /// The characteristic.
-    pub characteristic: Characteristic,
+    pub characteristic: TermKey,
     /// Where it is evaluated.
     pub position: PositionSpec,
     /// Target value (required when `significance > 0`).
@@ -212,6 +281,23 @@ impl Problem {
         let name = path
             .file_stem()
             .map_or_else(|| shown.clone(), |s| s.to_string_lossy().into_owned());
+        let has_ride = suspension.actuation.is_some() || suspension.anti_roll_bar.is_some();
+        if let Some(i) = spec
+            .terms
+            .iter()
+            .position(|t| matches!(t.characteristic, TermKey::Ride(_)) && !has_ride)
+        {
+            return Err(FileError {
+                file: shown,
+                location: None,
+                key: Some(format!("term[{}].characteristic", i + 1)),
+                message: format!(
+                    "{} is a ride characteristic: the suspension {} has no [actuation] or [anti_roll_bar]",
+                    spec.terms[i].characteristic,
+                    suspension_path.display()
+                ),
+            });
+        }
         Ok(spec.resolve(&name, suspension_path, suspension))
     }
 

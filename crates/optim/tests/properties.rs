@@ -163,7 +163,7 @@ proptest! {
         p.terms = picks
             .iter()
             .map(|&(pos, c)| Term {
-                characteristic: Characteristic::ALL[c],
+                characteristic: hardpoint_optim::TermKey::Characteristic(Characteristic::ALL[c]),
                 position: positions[pos],
                 min: None,
                 max: None,

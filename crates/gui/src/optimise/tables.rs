@@ -5,7 +5,6 @@
 use super::OptimiseState;
 use super::chart::bell_plot;
 use eframe::egui::{self, Color32, RichText, Ui};
-use hardpoint_characteristics::curves::Key;
 use hardpoint_characteristics::display;
 use hardpoint_kinematics::Hardpoint;
 use hardpoint_optim::Variable;
@@ -44,11 +43,7 @@ impl OptimiseState {
                 }
                 ui.end_row();
                 for (k, t) in p.terms.iter_mut().enumerate() {
-                    let label = format!(
-                        "{} {}",
-                        Key::Characteristic(t.characteristic).label(axle),
-                        t.position
-                    );
+                    let label = format!("{} {}", t.characteristic.label(axle), t.position);
                     if ui
                         .selectable_label(self.selected_term == k, &label)
                         .on_hover_text(t.label())

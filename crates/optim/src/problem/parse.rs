@@ -3,8 +3,7 @@
 //! supplied by the caller to [`ProblemSpec::resolve`]).
 
 use super::rules::{self, TermField};
-use super::{PositionSpec, ProblemSpec, Term, Variable, coordinate_label};
-use hardpoint_characteristics::Characteristic;
+use super::{PositionSpec, ProblemSpec, Term, TermKey, Variable, coordinate_label};
 use hardpoint_kinematics::{FileError, Hardpoint, Mode, TravelAt};
 use serde::Deserialize;
 use std::collections::{BTreeMap, HashMap};
@@ -157,7 +156,7 @@ fn term(
     err: &impl Fn(Option<Range<usize>>, String, String) -> FileError,
 ) -> Result<Term, FileError> {
     let key = |k: &str| format!("term[{}].{k}", i + 1);
-    let characteristic: Characteristic = t.characteristic.get_ref().parse().map_err(
+    let characteristic: TermKey = t.characteristic.get_ref().parse().map_err(
         |e: hardpoint_characteristics::UnknownCharacteristic| {
             err(
                 Some(t.characteristic.span()),
