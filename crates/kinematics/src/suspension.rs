@@ -191,6 +191,9 @@ pub struct Suspension {
     pub actuation: Option<Actuation>,
     /// The anti-roll bar (points in `frame`), if modelled.
     pub anti_roll_bar: Option<AntiRollBar>,
+    /// The file's `[[load_case]]` and `[members]` tables as written (keys `load_case` and
+    /// `members`), for `hardpoint-loads` to read; written back unchanged.
+    pub load_tables: toml::Table,
 }
 
 /// A problem with a suspension (or other input) file: where it is and what is wrong.
@@ -308,6 +311,8 @@ struct RawFile {
     analysis: Option<RawAnalysis>,
     actuation: Option<raw_actuation::RawActuation>,
     anti_roll_bar: Option<raw_actuation::RawBar>,
+    load_case: Option<toml::Value>,
+    members: Option<toml::Value>,
 }
 
 #[derive(Deserialize)]
@@ -563,6 +568,10 @@ impl Suspension {
             analysis,
             actuation,
             anti_roll_bar,
+            load_tables: [("load_case", raw.load_case), ("members", raw.members)]
+                .into_iter()
+                .filter_map(|(k, v)| v.map(|v| (k.to_string(), v)))
+                .collect(),
         };
         let corner = s.corner().map_err(|e| {
             let hp = geometry_hardpoint(&e);
@@ -726,6 +735,12 @@ impl Suspension {
             a.mode
         );
         raw_actuation::write(&mut s, self.actuation.as_ref(), self.anti_roll_bar.as_ref());
+        if !self.load_tables.is_empty()
+            && let Ok(t) = toml::to_string(&self.load_tables)
+        {
+            s.push('\n');
+            s.push_str(&t);
+        }
         s
     }
 }

@@ -385,6 +385,27 @@ impl Linkage {
         }
     }
 
+    /// The body that carries the rod's outer end, in the rocker layout.
+    pub fn rod_body(&self) -> Option<Body> {
+        match &self.spring {
+            Some(Spring::Rocker { rod_on, .. }) => Some(*rod_on),
+            _ => None,
+        }
+    }
+
+    /// The body that carries a direct-acting damper's outer end.
+    pub fn damper_body(&self) -> Option<Body> {
+        match &self.spring {
+            Some(Spring::Direct { damper_on, .. }) => Some(*damper_on),
+            _ => None,
+        }
+    }
+
+    /// The body that carries the bar's drop link.
+    pub fn bar_link_on(&self) -> Option<LinkOn> {
+        self.bar.as_ref().map(|b| b.link_on)
+    }
+
     /// Whether the bar's drop link hangs from the rocker.
     pub fn bar_on_rocker(&self) -> bool {
         self.bar

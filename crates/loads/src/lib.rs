@@ -1,0 +1,150 @@
+//! # hardpoint-loads
+//!
+//! Member forces of a double-wishbone corner with its actuation under tyre loads (the static
+//! equilibrium of [`statics`]), and the safety factors of its tubes ([`strength`]), for the
+//! load cases of a suspension file ([`case`]).
+//!
+//! ```
+//! use hardpoint_kinematics::Suspension;
+//! use hardpoint_loads::{Loads, Member};
+//! let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
+//! let loads = Loads::new(&susp)?;
+//! let bump = &loads.cases()[0]; // the default "bump 3 g"
+//! let f = loads.solve(bump)?;
+//! // Under a vertical load the pushrod is in compression.
+//! assert!(f.forces.get(Member::Rod).unwrap().axial < 0.0);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! All forces are in N, positive in tension for members; points and vectors in the corner
+//! frame (x forward, y outboard, z up) unless said otherwise; [`Loads::to_file_frame`] maps
+//! points and forces back to the file's frame.
+#![warn(missing_docs)]
+
+pub mod case;
+pub mod statics;
+pub mod strength;
+
+pub use case::{CaseError, LoadCase};
+pub use statics::{Forces, Member, MemberForce, StaticsError};
+pub use strength::{Safety, TARGET_FACTOR, Tube};
+
+use hardpoint_kinematics::{
+    Corner, GeometryError, Linkage, Mode, Point, PoseError, Suspension, TravelAt,
+};
+
+/// Why the loads of a file or case cannot be computed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum LoadError {
+    /// The corner does not build.
+    #[error(transparent)]
+    Geometry(#[from] GeometryError),
+    /// A load case or member entry is wrong.
+    #[error(transparent)]
+    Case(#[from] CaseError),
+    /// The case's pose does not assemble.
+    #[error(transparent)]
+    Pose(#[from] PoseError),
+    /// The equilibrium has no solution.
+    #[error(transparent)]
+    Statics(#[from] StaticsError),
+}
+
+/// A suspension ready for its load cases.
+#[derive(Clone, Debug)]
+pub struct Loads {
+    susp: Suspension,
+    corner: Corner,
+    linkage: Option<Linkage>,
+    cases: Vec<LoadCase>,
+    tubes: Vec<(Member, Tube)>,
+    /// Torsional rate of the bar (N·mm/rad).
+    bar_rate: f64,
+}
+
+/// One case's result.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CaseResult {
+    /// The forces.
+    pub forces: Forces,
+    /// Each tube member's safety factors, in [`Member::ALL`] order.
+    pub safety: Vec<(Member, Safety)>,
+}
+
+impl Loads {
+    /// The corner, linkage, load cases and tubes of a suspension file.
+    pub fn new(susp: &Suspension) -> Result<Loads, LoadError> {
+        let corner = susp.corner()?;
+        let linkage = susp.linkage(&corner).map_err(GeometryError::from)?;
+        Ok(Loads {
+            cases: case::cases(susp)?,
+            tubes: strength::tubes(susp)?,
+            bar_rate: susp
+                .anti_roll_bar
+                .map_or(0.0, |b| b.rate * 1000.0 * 180.0 / std::f64::consts::PI),
+            susp: susp.clone(),
+            corner,
+            linkage,
+        })
+    }
+
+    /// The load cases (the file's, or the defaults).
+    pub fn cases(&self) -> &[LoadCase] {
+        &self.cases
+    }
+
+    /// The tubes of the members.
+    pub fn tubes(&self) -> &[(Member, Tube)] {
+        &self.tubes
+    }
+
+    /// Solves one case: the pose at its travel and steer (the file's travel measure and mode:
+    /// in roll mode the opposite wheel at the opposite travel twists the bar), then the
+    /// equilibrium.
+    pub fn solve(&self, case: &LoadCase) -> Result<CaseResult, LoadError> {
+        let at: TravelAt = self.susp.analysis.travel_at;
+        let pose = self.corner.solve(case.travel, case.steer, at)?;
+        let other_travel = match self.susp.analysis.mode {
+            Mode::Roll => -case.travel,
+            Mode::Bump => case.travel,
+        };
+        let rack = -self.corner.rack_outboard(case.steer);
+        let linkage_error = |e: hardpoint_kinematics::LinkageError| e.at(case.travel, case.steer);
+        let (parts, twist) = match &self.linkage {
+            None => (None, 0.0),
+            Some(l) => {
+                let this = l.solve(&self.corner, &pose).map_err(linkage_error)?;
+                let twist = match this.bar {
+                    None => 0.0,
+                    Some(b) => {
+                        let other = self.corner.solve_rack(other_travel, rack, at)?;
+                        let o = l.solve(&self.corner, &other).map_err(linkage_error)?;
+                        o.bar.map_or(0.0, |ob| b.lever_angle - ob.lever_angle)
+                    }
+                };
+                (Some(this), twist)
+            }
+        };
+        let forces = statics::solve(
+            &self.corner,
+            &self.susp.vehicle,
+            self.linkage.as_ref(),
+            &pose,
+            parts.as_ref(),
+            twist,
+            self.bar_rate,
+            case,
+        )?;
+        let safety = self
+            .tubes
+            .iter()
+            .filter_map(|(m, tube)| forces.get(*m).map(|f| (*m, Safety::of(tube, f))))
+            .collect();
+        Ok(CaseResult { forces, safety })
+    }
+
+    /// A corner-frame point in the file's frame.
+    pub fn to_file_frame(&self, p: &Point) -> Point {
+        self.susp.to_file_frame(p)
+    }
+}

@@ -1,0 +1,519 @@
+//! Static equilibrium of the corner and its actuation under a load at the contact patch.
+//!
+//! The model (all in the corner frame, forces in N, lengths in mm):
+//! * the **upright** is a rigid body (six equations) loaded by the case's force and moment,
+//!   by the ball joints LCA3 and UCA3 (three unknown components each), the tie rod, and the
+//!   rod or a direct-acting damper when they are mounted on it;
+//! * each **arm** turns about its pivot axis: only the moment about that axis must vanish
+//!   (the pivots' reactions do no work about it); it carries its ball joint and whatever is
+//!   mounted on it (the rod, a direct-acting damper, the bar's drop link);
+//! * the **rocker** likewise about its axis (rod, damper, drop link);
+//! * the tie rod, the rod, the spring-damper and the drop link are **two-force members**
+//!   (pin-ended): one unknown axial force each, positive in tension;
+//! * the **spring-damper** carries whatever balances the rest (its force is an unknown);
+//! * the **anti-roll bar** carries the torque of its twist at the case's pose (zero at the
+//!   reference; the case is one corner, and a bar twists only when the two sides differ), so its
+//!   drop link's force is known before the solve.
+//!
+//! That is 9 unknowns and 9 equations with a rocker, 8 and 8 with a direct-acting damper (one
+//! dense LU solve). Without an actuation the corner alone cannot carry a vertical load (it is
+//! a mechanism): that is an error, as is any layout whose equations are singular.
+//!
+//! Longitudinal forces act where their torque is reacted (Milliken, ch. 17): braking at the
+//! contact patch when the brakes are on the upright and at the wheel centre when they are
+//! inboard; drive force likewise with hub motors / driveshafts. The case's force is applied at
+//! the contact patch, its longitudinal component moved to the wheel centre where the file says
+//! the torque goes inboard.
+//!
+//! The arms' pivot reactions follow from each arm's equilibrium once the joint and mount
+//! forces are known; their split along the pivot axis is statically indeterminate and taken
+//! equal (the least-squares split). A wishbone leg is a two-force member when nothing else is
+//! mounted on its arm: its axial force is then exact. On an arm that carries a mount the legs
+//! also bend, and the reported axial force is the pivot reaction's component along the leg.
+
+use crate::case::LoadCase;
+use hardpoint_kinematics::{
+    Body, Corner, Hardpoint, LinkOn, Linkage, LinkagePose, Point, Pose, Vehicle,
+};
+use nalgebra::{DMatrix, DVector};
+use std::fmt;
+
+/// A member of the corner, as the output names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Member {
+    /// Lower wishbone, front leg LCA1–LCA3.
+    LcaFront,
+    /// Lower wishbone, rear leg LCA2–LCA3.
+    LcaRear,
+    /// Upper wishbone, front leg UCA1–UCA3.
+    UcaFront,
+    /// Upper wishbone, rear leg UCA2–UCA3.
+    UcaRear,
+    /// Tie rod TR1–TR2.
+    TieRod,
+    /// Push- or pullrod PR1–PR2.
+    Rod,
+    /// Spring-damper DM1–DM2.
+    Damper,
+    /// Anti-roll bar drop link AR1–AR2.
+    DropLink,
+}
+
+impl Member {
+    /// Every member, in output order.
+    pub const ALL: [Member; 8] = [
+        Member::LcaFront,
+        Member::LcaRear,
+        Member::UcaFront,
+        Member::UcaRear,
+        Member::TieRod,
+        Member::Rod,
+        Member::Damper,
+        Member::DropLink,
+    ];
+
+    /// The key in JSON and tables.
+    pub const fn key(self) -> &'static str {
+        match self {
+            Member::LcaFront => "LCA_front",
+            Member::LcaRear => "LCA_rear",
+            Member::UcaFront => "UCA_front",
+            Member::UcaRear => "UCA_rear",
+            Member::TieRod => "tie_rod",
+            Member::Rod => "rod",
+            Member::Damper => "damper",
+            Member::DropLink => "drop_link",
+        }
+    }
+}
+
+impl fmt::Display for Member {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.key())
+    }
+}
+
+/// One member's axial force and its end points in the pose (corner frame).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MemberForce {
+    /// Which member.
+    pub member: Member,
+    /// Axial force (N), positive in tension.
+    pub axial: f64,
+    /// One end (the chassis or inboard end).
+    pub a: Point,
+    /// The other end.
+    pub b: Point,
+    /// The leg is on an arm that carries a mount (rod, damper or drop link): it also bends, and
+    /// `axial` is the pivot reaction's component along it.
+    pub bends: bool,
+}
+
+/// The forces of one load case, in the corner frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Forces {
+    /// Every member present, in [`Member::ALL`] order.
+    pub members: Vec<MemberForce>,
+    /// Force of the lower arm on the upright at LCA3 (N).
+    pub lca3: Point,
+    /// Force of the upper arm on the upright at UCA3 (N).
+    pub uca3: Point,
+    /// Reactions of the chassis on the lower arm at LCA1 and LCA2 (N).
+    pub lca_pivots: [Point; 2],
+    /// Reactions of the chassis on the upper arm at UCA1 and UCA2 (N).
+    pub uca_pivots: [Point; 2],
+    /// Torque of the anti-roll bar on this side's lever about its axis (N·mm).
+    pub bar_torque: f64,
+    /// Where the case's force acts on the upright (the contact patch, or the wheel centre for
+    /// the longitudinal part whose torque goes inboard).
+    pub point: Point,
+}
+
+impl Forces {
+    /// The force of one member, if the corner has it.
+    pub fn get(&self, m: Member) -> Option<&MemberForce> {
+        self.members.iter().find(|f| f.member == m)
+    }
+}
+
+/// Why a case has no static solution.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum StaticsError {
+    /// The corner has no spring: it is a mechanism and cannot carry a vertical load.
+    #[error(
+        "the corner has no [actuation]: without a spring it is a mechanism and carries no vertical load"
+    )]
+    NoSpring,
+    /// The equations are singular: the members named cannot carry the load together.
+    #[error("the linkage cannot carry the load: the equilibrium is singular ({members})")]
+    Singular {
+        /// The members and joints that take part in the singular direction.
+        members: String,
+    },
+}
+
+/// Unknown indices: LCA3 force (3), UCA3 force (3), tie rod, damper, rod.
+const F_L: usize = 0;
+const F_U: usize = 3;
+const T_TIE: usize = 6;
+const T_DAMPER: usize = 7;
+const T_ROD: usize = 8;
+
+fn unit(v: Point) -> Point {
+    v / v.norm()
+}
+
+/// Solves the equilibrium of `case` at `pose` (with the linkage's parts at `parts`, the
+/// bar's twist `bar_twist` in rad and torsional rate `bar_rate` in N·mm/rad).
+#[allow(clippy::too_many_arguments)]
+pub fn solve(
+    corner: &Corner,
+    vehicle: &Vehicle,
+    linkage: Option<&Linkage>,
+    pose: &Pose,
+    parts: Option<&LinkagePose>,
+    bar_twist: f64,
+    bar_rate: f64,
+    case: &LoadCase,
+) -> Result<Forces, StaticsError> {
+    use Hardpoint::*;
+    let r = corner.reference();
+    let (Some(linkage), Some(parts)) = (linkage, parts) else {
+        return Err(StaticsError::NoSpring);
+    };
+    let Some(spring) = &parts.spring else {
+        return Err(StaticsError::NoSpring);
+    };
+    let rocker = spring.rod.as_ref().zip(linkage.rocker_axis());
+    let n = if rocker.is_some() { 9 } else { 8 };
+    // Equation rows: upright forces 0..3, upright moments 3..6 (about LCA3, scaled by
+    // 1/scale), lower arm 6, upper arm 7, rocker 8.
+    let scale = (pose.uca3 - pose.lca3).norm();
+    let mut a = DMatrix::<f64>::zeros(n, n);
+    let mut b = DVector::<f64>::zeros(n);
+    let o = pose.lca3;
+    // A force of `dir` per unit of unknown `j` (or a known force when `j` is None) acting at
+    // `at` on the upright.
+    let on_upright =
+        |a: &mut DMatrix<f64>, b: &mut DVector<f64>, j: Option<usize>, dir: Point, at: Point| {
+            let m = (at - o).cross(&dir) / scale;
+            for k in 0..3 {
+                match j {
+                    Some(j) => {
+                        a[(k, j)] += dir[k];
+                        a[(3 + k, j)] += m[k];
+                    }
+                    None => {
+                        b[k] -= dir[k];
+                        b[3 + k] -= m[k];
+                    }
+                }
+            }
+        };
+    // A force on an arm or the rocker turning about `pivot`–`axis`: its moment about the axis
+    // into row `row`.
+    let about = |pivot: &Point, axis: &Point, dir: &Point, at: &Point| {
+        axis.dot(&(at - pivot).cross(dir)) / scale
+    };
+
+    // Ball joints: the arm's force on the upright, and its reverse on the arm.
+    for k in 0..3 {
+        let e = Point::from_fn(|i, _| if i == k { 1.0 } else { 0.0 });
+        on_upright(&mut a, &mut b, Some(F_L + k), e, pose.lca3);
+        on_upright(&mut a, &mut b, Some(F_U + k), e, pose.uca3);
+    }
+    let lca_axis = unit(r[Lca1] - r[Lca2]);
+    let uca_axis = unit(r[Uca1] - r[Uca2]);
+    for k in 0..3 {
+        let e = Point::from_fn(|i, _| if i == k { 1.0 } else { 0.0 });
+        a[(6, F_L + k)] += about(&r[Lca1], &lca_axis, &-e, &pose.lca3);
+        a[(7, F_U + k)] += about(&r[Uca1], &uca_axis, &-e, &pose.uca3);
+    }
+    // Tie rod (tension pulls TR2 towards TR1).
+    on_upright(
+        &mut a,
+        &mut b,
+        Some(T_TIE),
+        unit(pose.tr1 - pose.tr2),
+        pose.tr2,
+    );
+
+    // The body a mount is on: its row and axis, or the upright.
+    let arm_row = |body: Body| match body {
+        Body::Lca => Some((6, r[Lca1], lca_axis)),
+        Body::Uca => Some((7, r[Uca1], uca_axis)),
+        Body::Upright => None,
+    };
+    // A force per unit of unknown `j` (or known) of direction `dir` at `at` on `body`.
+    let on_body = |a: &mut DMatrix<f64>,
+                   b: &mut DVector<f64>,
+                   body: Body,
+                   j: Option<usize>,
+                   dir: Point,
+                   at: Point| {
+        match arm_row(body) {
+            None => on_upright(a, b, j, dir, at),
+            Some((row, pivot, axis)) => {
+                let m = about(&pivot, &axis, &dir, &at);
+                match j {
+                    Some(j) => a[(row, j)] += m,
+                    None => b[row] -= m,
+                }
+            }
+        }
+    };
+
+    // Spring-damper: compression pushes DM1 away from DM2 with force C (unknown T_DAMPER is
+    // the tension, −C).
+    let d_dir = unit(spring.dm2 - spring.dm1); // tension pulls DM1 towards DM2
+    let mut mounted = [false; 2]; // something other than the ball joint on the LCA, UCA
+    let mark = |m: &mut [bool; 2], body: Body| match body {
+        Body::Lca => m[0] = true,
+        Body::Uca => m[1] = true,
+        Body::Upright => {}
+    };
+    match rocker {
+        Some((rod, (pivot, axis))) => {
+            let body = linkage.rod_body().unwrap_or(Body::Upright);
+            mark(&mut mounted, body);
+            // Rod tension pulls PR1 towards PR2 and PR2 towards PR1.
+            on_body(
+                &mut a,
+                &mut b,
+                body,
+                Some(T_ROD),
+                unit(rod.pr2 - rod.pr1),
+                rod.pr1,
+            );
+            a[(8, T_ROD)] += about(&pivot, &axis, &unit(rod.pr1 - rod.pr2), &rod.pr2);
+            a[(8, T_DAMPER)] += about(&pivot, &axis, &d_dir, &spring.dm1);
+        }
+        None => {
+            let body = linkage.damper_body().unwrap_or(Body::Upright);
+            mark(&mut mounted, body);
+            on_body(&mut a, &mut b, body, Some(T_DAMPER), d_dir, spring.dm1);
+        }
+    }
+
+    // The bar: the drop link's force from the bar's torque on the lever (known).
+    let mut drop = None;
+    let mut bar_torque = 0.0;
+    if let (Some(bar), Some((pivot, axis))) = (&parts.bar, linkage.bar_axis()) {
+        // The bar resists the twist: torque −k·Δ on this lever about its axis. The link's
+        // tension t pulls AR2 towards AR1: moment t·axis·((AR2 − pivot) × û) balances it.
+        bar_torque = -bar_rate * bar_twist;
+        let u = unit(bar.ar1 - bar.ar2);
+        let arm = axis.dot(&(bar.ar2 - pivot).cross(&u));
+        let tension = if arm.abs() > 0.0 {
+            -bar_torque / arm
+        } else {
+            0.0
+        };
+        let tension = if tension.is_finite() { tension } else { 0.0 };
+        drop = Some(tension);
+        // On its body at AR1: pulls AR1 towards AR2.
+        let f = unit(bar.ar2 - bar.ar1) * tension;
+        match linkage.bar_link_on() {
+            Some(LinkOn::Rocker) => {
+                if let Some((pivot, axis)) = linkage.rocker_axis()
+                    && n == 9
+                {
+                    b[8] -= about(&pivot, &axis, &f, &bar.ar1);
+                }
+            }
+            Some(LinkOn::Lca) => {
+                mark(&mut mounted, Body::Lca);
+                on_body(&mut a, &mut b, Body::Lca, None, f, bar.ar1);
+            }
+            Some(LinkOn::Uca) => {
+                mark(&mut mounted, Body::Uca);
+                on_body(&mut a, &mut b, Body::Uca, None, f, bar.ar1);
+            }
+            None => {}
+        }
+    }
+
+    // The case's force: longitudinal part at the wheel centre where its torque goes inboard
+    // (braking or drive, by its sign).
+    let inboard = if case.force.x < 0.0 {
+        vehicle.brake_inboard
+    } else {
+        vehicle.drive_inboard
+    };
+    let (fx, rest) = (
+        Point::new(case.force.x, 0.0, 0.0),
+        Point::new(0.0, case.force.y, case.force.z),
+    );
+    let point = pose.cp;
+    on_upright(&mut a, &mut b, None, rest, pose.cp);
+    on_upright(
+        &mut a,
+        &mut b,
+        None,
+        fx,
+        if inboard { pose.wcn } else { pose.cp },
+    );
+    for k in 0..3 {
+        b[3 + k] -= case.moment[k] / scale;
+    }
+
+    let x = solve_dense(a, b, n)?;
+    let f_l = Point::new(x[F_L], x[F_L + 1], x[F_L + 2]);
+    let f_u = Point::new(x[F_U], x[F_U + 1], x[F_U + 2]);
+
+    // The arms' pivot reactions from their equilibrium.
+    let mut mount_forces: [Vec<(Point, Point)>; 2] =
+        [vec![(-f_l, pose.lca3)], vec![(-f_u, pose.uca3)]];
+    let mut add_mount = |body: Body, f: Point, at: Point| match body {
+        Body::Lca => mount_forces[0].push((f, at)),
+        Body::Uca => mount_forces[1].push((f, at)),
+        Body::Upright => {}
+    };
+    match rocker {
+        Some((rod, _)) => {
+            let body = linkage.rod_body().unwrap_or(Body::Upright);
+            add_mount(body, unit(rod.pr2 - rod.pr1) * x[T_ROD], rod.pr1);
+        }
+        None => {
+            let body = linkage.damper_body().unwrap_or(Body::Upright);
+            add_mount(body, d_dir * x[T_DAMPER], spring.dm1);
+        }
+    }
+    if let (Some(bar), Some(t)) = (&parts.bar, drop) {
+        let f = unit(bar.ar2 - bar.ar1) * t;
+        match linkage.bar_link_on() {
+            Some(LinkOn::Lca) => add_mount(Body::Lca, f, bar.ar1),
+            Some(LinkOn::Uca) => add_mount(Body::Uca, f, bar.ar1),
+            _ => {}
+        }
+    }
+    let lca_pivots = pivot_reactions(&r[Lca1], &r[Lca2], &mount_forces[0]);
+    let uca_pivots = pivot_reactions(&r[Uca1], &r[Uca2], &mount_forces[1]);
+
+    let mut members = vec![];
+    let leg = |m: Member, pivot: Point, joint: Point, reaction: Point, bends: bool| MemberForce {
+        member: m,
+        // Tension: the chassis pulls the arm towards the pivot.
+        axial: reaction.dot(&unit(pivot - joint)),
+        a: pivot,
+        b: joint,
+        bends,
+    };
+    members.push(leg(
+        Member::LcaFront,
+        r[Lca1],
+        pose.lca3,
+        lca_pivots[0],
+        mounted[0],
+    ));
+    members.push(leg(
+        Member::LcaRear,
+        r[Lca2],
+        pose.lca3,
+        lca_pivots[1],
+        mounted[0],
+    ));
+    members.push(leg(
+        Member::UcaFront,
+        r[Uca1],
+        pose.uca3,
+        uca_pivots[0],
+        mounted[1],
+    ));
+    members.push(leg(
+        Member::UcaRear,
+        r[Uca2],
+        pose.uca3,
+        uca_pivots[1],
+        mounted[1],
+    ));
+    let two_force = |m: Member, axial: f64, a: Point, b: Point| MemberForce {
+        member: m,
+        axial,
+        a,
+        b,
+        bends: false,
+    };
+    members.push(two_force(Member::TieRod, x[T_TIE], pose.tr1, pose.tr2));
+    if let Some((rod, _)) = rocker {
+        members.push(two_force(Member::Rod, x[T_ROD], rod.pr2, rod.pr1));
+    }
+    members.push(two_force(
+        Member::Damper,
+        x[T_DAMPER],
+        spring.dm2,
+        spring.dm1,
+    ));
+    if let (Some(bar), Some(t)) = (&parts.bar, drop) {
+        members.push(two_force(Member::DropLink, t, bar.ar2, bar.ar1));
+    }
+    Ok(Forces {
+        members,
+        lca3: f_l,
+        uca3: f_u,
+        lca_pivots,
+        uca_pivots,
+        bar_torque,
+        point,
+    })
+}
+
+/// The chassis's reactions at the pivots `p1`, `p2` of an arm loaded by `loads` (force, point):
+/// force and moment balance, the split along the pivot axis equal (least squares).
+fn pivot_reactions(p1: &Point, p2: &Point, loads: &[(Point, Point)]) -> [Point; 2] {
+    let f: Point = loads.iter().map(|(f, _)| f).sum();
+    let m: Point = loads.iter().map(|(f, at)| (at - p1).cross(f)).sum();
+    // R1 + R2 = −f; d × R2 = −m (moments about p1), d = p2 − p1.
+    let d = p2 - p1;
+    let d2 = d.norm_squared();
+    let r2_perp = (d.cross(&-m)) * (-1.0 / d2);
+    let r2_perp = r2_perp - d * (r2_perp.dot(&d) / d2);
+    let axial = -f.dot(&d) / d2; // total axial share, along d (per |d|²)
+    let r2 = r2_perp + d * (0.5 * axial);
+    [-f - r2, r2]
+}
+
+/// LU solve with a singularity check; on failure the unknowns of the singular direction name
+/// the members.
+fn solve_dense(a: DMatrix<f64>, b: DVector<f64>, n: usize) -> Result<DVector<f64>, StaticsError> {
+    let max = a.amax();
+    let lu = a.clone().lu();
+    let u = lu.u();
+    let min_pivot = (0..n)
+        .map(|i| u[(i, i)].abs())
+        .fold(f64::INFINITY, f64::min);
+    if let Some(x) = lu.solve(&b)
+        && min_pivot > 1e-10 * max
+        && x.iter().all(|v| v.is_finite())
+    {
+        return Ok(x);
+    }
+    // The null direction from the SVD names what cannot carry the load.
+    let names = [
+        "LCA3", "LCA3", "LCA3", "UCA3", "UCA3", "UCA3", "tie_rod", "damper", "rod",
+    ];
+    let svd = a.svd(false, true);
+    let mut members: Vec<&str> = vec![];
+    if let Some(vt) = svd.v_t {
+        let (k, _) =
+            svd.singular_values
+                .iter()
+                .enumerate()
+                .fold(
+                    (0, f64::INFINITY),
+                    |(bk, bv), (k, &v)| if v < bv { (k, v) } else { (bk, bv) },
+                );
+        for j in 0..n {
+            if vt[(k, j)].abs() > 0.2 && !members.contains(&names[j]) {
+                members.push(names[j]);
+            }
+        }
+    }
+    Err(StaticsError::Singular {
+        members: if members.is_empty() {
+            "every member".into()
+        } else {
+            members.join(", ")
+        },
+    })
+}
