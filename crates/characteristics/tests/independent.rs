@@ -156,6 +156,7 @@ fn build(base: &[V3; 10], c: &Case) -> (Suspension, RefCorner) {
         analysis: Analysis::default(),
         actuation: None,
         anti_roll_bar: None,
+        load_tables: Default::default(),
     };
     let reference = RefCorner {
         hp,

@@ -6,6 +6,7 @@ mod analyze;
 mod args;
 mod bench;
 mod error;
+mod loads;
 mod optimize;
 mod output;
 mod plot;
@@ -39,6 +40,9 @@ enum Command {
     /// the processor's best instruction set (AVX2 where it has it; HARDPOINT_SIMD=baseline
     /// keeps SSE2), which the report names.
     Bench(bench::Args),
+    /// Member forces (tension positive) and tube safety factors under the file's load cases
+    /// (or the FS defaults).
+    Loads(loads::Args),
     /// Optimise hardpoints: multi-start local search on a problem file.
     #[command(visible_alias = "optimise")]
     Optimize(optimize::Args),
@@ -53,6 +57,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Analyze(a) => analyze::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Loads(a) => loads::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Compare(a) => optimize::compare(a),
     }

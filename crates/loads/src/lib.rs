@@ -102,14 +102,41 @@ impl Loads {
     /// in roll mode the opposite wheel at the opposite travel twists the bar), then the
     /// equilibrium.
     pub fn solve(&self, case: &LoadCase) -> Result<CaseResult, LoadError> {
+        self.solve_at(&[case]).map(|mut r| r.remove(0))
+    }
+
+    /// Solves every case; the cases at one pose share its solve and one factorisation of the
+    /// equilibrium. The results in the order of `cases`; the first error stops.
+    pub fn solve_all(&self, cases: &[LoadCase]) -> Result<Vec<CaseResult>, LoadError> {
+        let mut out: Vec<Option<CaseResult>> = vec![None; cases.len()];
+        let mut done = vec![false; cases.len()];
+        for i in 0..cases.len() {
+            if done[i] {
+                continue;
+            }
+            let same: Vec<usize> = (i..cases.len())
+                .filter(|&j| cases[j].travel == cases[i].travel && cases[j].steer == cases[i].steer)
+                .collect();
+            let group: Vec<&LoadCase> = same.iter().map(|&j| &cases[j]).collect();
+            for (j, r) in same.iter().zip(self.solve_at(&group)?) {
+                out[*j] = Some(r);
+                done[*j] = true;
+            }
+        }
+        Ok(out.into_iter().flatten().collect())
+    }
+
+    /// The cases `cases`, all at the pose of the first.
+    fn solve_at(&self, cases: &[&LoadCase]) -> Result<Vec<CaseResult>, LoadError> {
+        let (travel, steer) = (cases[0].travel, cases[0].steer);
         let at: TravelAt = self.susp.analysis.travel_at;
-        let pose = self.corner.solve(case.travel, case.steer, at)?;
+        let pose = self.corner.solve(travel, steer, at)?;
         let other_travel = match self.susp.analysis.mode {
-            Mode::Roll => -case.travel,
-            Mode::Bump => case.travel,
+            Mode::Roll => -travel,
+            Mode::Bump => travel,
         };
-        let rack = -self.corner.rack_outboard(case.steer);
-        let linkage_error = |e: hardpoint_kinematics::LinkageError| e.at(case.travel, case.steer);
+        let rack = -self.corner.rack_outboard(steer);
+        let linkage_error = |e: hardpoint_kinematics::LinkageError| e.at(travel, steer);
         let (parts, twist) = match &self.linkage {
             None => (None, 0.0),
             Some(l) => {
@@ -133,14 +160,19 @@ impl Loads {
             parts.as_ref(),
             twist,
             self.bar_rate,
-            case,
+            cases,
         )?;
-        let safety = self
-            .tubes
-            .iter()
-            .filter_map(|(m, tube)| forces.get(*m).map(|f| (*m, Safety::of(tube, f))))
-            .collect();
-        Ok(CaseResult { forces, safety })
+        Ok(forces
+            .into_iter()
+            .map(|forces| {
+                let safety = self
+                    .tubes
+                    .iter()
+                    .filter_map(|(m, tube)| forces.get(*m).map(|f| (*m, Safety::of(tube, f))))
+                    .collect();
+                CaseResult { forces, safety }
+            })
+            .collect())
     }
 
     /// A corner-frame point in the file's frame.

@@ -35,7 +35,11 @@ use crate::case::LoadCase;
 use hardpoint_kinematics::{
     Body, Corner, Hardpoint, LinkOn, Linkage, LinkagePose, Point, Pose, Vehicle,
 };
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{SMatrix, SVector};
+
+/// The equations: 9 × 9 (with a direct-acting damper the rod's unknown is pinned to 0).
+type Matrix = SMatrix<f64, 9, 9>;
+type Vector = SVector<f64, 9>;
 use std::fmt;
 
 /// A member of the corner, as the output names it.
@@ -163,8 +167,9 @@ fn unit(v: Point) -> Point {
     v / v.norm()
 }
 
-/// Solves the equilibrium of `case` at `pose` (with the linkage's parts at `parts`, the
-/// bar's twist `bar_twist` in rad and torsional rate `bar_rate` in N·mm/rad).
+/// Solves the equilibrium of each of `cases` at `pose` (with the linkage's parts at `parts`,
+/// the bar's twist `bar_twist` in rad and torsional rate `bar_rate` in N·mm/rad): one
+/// factorisation for all of them (the cases' own travel and steer are not read).
 #[allow(clippy::too_many_arguments)]
 pub fn solve(
     corner: &Corner,
@@ -174,8 +179,8 @@ pub fn solve(
     parts: Option<&LinkagePose>,
     bar_twist: f64,
     bar_rate: f64,
-    case: &LoadCase,
-) -> Result<Forces, StaticsError> {
+    cases: &[&LoadCase],
+) -> Result<Vec<Forces>, StaticsError> {
     use Hardpoint::*;
     let r = corner.reference();
     let (Some(linkage), Some(parts)) = (linkage, parts) else {
@@ -189,27 +194,29 @@ pub fn solve(
     // Equation rows: upright forces 0..3, upright moments 3..6 (about LCA3, scaled by
     // 1/scale), lower arm 6, upper arm 7, rocker 8.
     let scale = (pose.uca3 - pose.lca3).norm();
-    let mut a = DMatrix::<f64>::zeros(n, n);
-    let mut b = DVector::<f64>::zeros(n);
+    let mut a = Matrix::zeros();
+    let mut b = Vector::zeros();
+    if n == 8 {
+        a[(8, T_ROD)] = 1.0;
+    }
     let o = pose.lca3;
     // A force of `dir` per unit of unknown `j` (or a known force when `j` is None) acting at
     // `at` on the upright.
-    let on_upright =
-        |a: &mut DMatrix<f64>, b: &mut DVector<f64>, j: Option<usize>, dir: Point, at: Point| {
-            let m = (at - o).cross(&dir) / scale;
-            for k in 0..3 {
-                match j {
-                    Some(j) => {
-                        a[(k, j)] += dir[k];
-                        a[(3 + k, j)] += m[k];
-                    }
-                    None => {
-                        b[k] -= dir[k];
-                        b[3 + k] -= m[k];
-                    }
+    let on_upright = |a: &mut Matrix, b: &mut Vector, j: Option<usize>, dir: Point, at: Point| {
+        let m = (at - o).cross(&dir) / scale;
+        for k in 0..3 {
+            match j {
+                Some(j) => {
+                    a[(k, j)] += dir[k];
+                    a[(3 + k, j)] += m[k];
+                }
+                None => {
+                    b[k] -= dir[k];
+                    b[3 + k] -= m[k];
                 }
             }
-        };
+        }
+    };
     // A force on an arm or the rocker turning about `pivot`–`axis`: its moment about the axis
     // into row `row`.
     let about = |pivot: &Point, axis: &Point, dir: &Point, at: &Point| {
@@ -245,23 +252,19 @@ pub fn solve(
         Body::Upright => None,
     };
     // A force per unit of unknown `j` (or known) of direction `dir` at `at` on `body`.
-    let on_body = |a: &mut DMatrix<f64>,
-                   b: &mut DVector<f64>,
-                   body: Body,
-                   j: Option<usize>,
-                   dir: Point,
-                   at: Point| {
-        match arm_row(body) {
-            None => on_upright(a, b, j, dir, at),
-            Some((row, pivot, axis)) => {
-                let m = about(&pivot, &axis, &dir, &at);
-                match j {
-                    Some(j) => a[(row, j)] += m,
-                    None => b[row] -= m,
+    let on_body =
+        |a: &mut Matrix, b: &mut Vector, body: Body, j: Option<usize>, dir: Point, at: Point| {
+            match arm_row(body) {
+                None => on_upright(a, b, j, dir, at),
+                Some((row, pivot, axis)) => {
+                    let m = about(&pivot, &axis, &dir, &at);
+                    match j {
+                        Some(j) => a[(row, j)] += m,
+                        None => b[row] -= m,
+                    }
                 }
             }
-        }
-    };
+        };
 
     // Spring-damper: compression pushes DM1 away from DM2 with force C (unknown T_DAMPER is
     // the tension, −C).
@@ -333,129 +336,141 @@ pub fn solve(
         }
     }
 
-    // The case's force: longitudinal part at the wheel centre where its torque goes inboard
-    // (braking or drive, by its sign).
-    let inboard = if case.force.x < 0.0 {
-        vehicle.brake_inboard
-    } else {
-        vehicle.drive_inboard
-    };
-    let (fx, rest) = (
-        Point::new(case.force.x, 0.0, 0.0),
-        Point::new(0.0, case.force.y, case.force.z),
-    );
-    let point = pose.cp;
-    on_upright(&mut a, &mut b, None, rest, pose.cp);
-    on_upright(
-        &mut a,
-        &mut b,
-        None,
-        fx,
-        if inboard { pose.wcn } else { pose.cp },
-    );
-    for k in 0..3 {
-        b[3 + k] -= case.moment[k] / scale;
-    }
-
-    let x = solve_dense(a, b, n)?;
-    let f_l = Point::new(x[F_L], x[F_L + 1], x[F_L + 2]);
-    let f_u = Point::new(x[F_U], x[F_U + 1], x[F_U + 2]);
-
-    // The arms' pivot reactions from their equilibrium.
-    let mut mount_forces: [Vec<(Point, Point)>; 2] =
-        [vec![(-f_l, pose.lca3)], vec![(-f_u, pose.uca3)]];
-    let mut add_mount = |body: Body, f: Point, at: Point| match body {
-        Body::Lca => mount_forces[0].push((f, at)),
-        Body::Uca => mount_forces[1].push((f, at)),
-        Body::Upright => {}
-    };
-    match rocker {
-        Some((rod, _)) => {
-            let body = linkage.rod_body().unwrap_or(Body::Upright);
-            add_mount(body, unit(rod.pr2 - rod.pr1) * x[T_ROD], rod.pr1);
+    // A known force `f` at `at` on the upright, into the right-hand side.
+    let known_on_upright = |b: &mut Vector, f: Point, at: Point| {
+        let m = (at - o).cross(&f) / scale;
+        for k in 0..3 {
+            b[k] -= f[k];
+            b[3 + k] -= m[k];
         }
-        None => {
-            let body = linkage.damper_body().unwrap_or(Body::Upright);
-            add_mount(body, d_dir * x[T_DAMPER], spring.dm1);
-        }
-    }
-    if let (Some(bar), Some(t)) = (&parts.bar, drop) {
-        let f = unit(bar.ar2 - bar.ar1) * t;
-        match linkage.bar_link_on() {
-            Some(LinkOn::Lca) => add_mount(Body::Lca, f, bar.ar1),
-            Some(LinkOn::Uca) => add_mount(Body::Uca, f, bar.ar1),
-            _ => {}
-        }
-    }
-    let lca_pivots = pivot_reactions(&r[Lca1], &r[Lca2], &mount_forces[0]);
-    let uca_pivots = pivot_reactions(&r[Uca1], &r[Uca2], &mount_forces[1]);
+    };
+    let lu = factorise(a, n)?;
+    cases
+        .iter()
+        .map(|case| {
+            let mut b = b.clone();
+            // The case's force: longitudinal part at the wheel centre where its torque goes inboard
+            // (braking or drive, by its sign).
+            let inboard = if case.force.x < 0.0 {
+                vehicle.brake_inboard
+            } else {
+                vehicle.drive_inboard
+            };
+            let (fx, rest) = (
+                Point::new(case.force.x, 0.0, 0.0),
+                Point::new(0.0, case.force.y, case.force.z),
+            );
+            let point = pose.cp;
+            known_on_upright(&mut b, rest, pose.cp);
+            known_on_upright(&mut b, fx, if inboard { pose.wcn } else { pose.cp });
+            for k in 0..3 {
+                b[3 + k] -= case.moment[k] / scale;
+            }
 
-    let mut members = vec![];
-    let leg = |m: Member, pivot: Point, joint: Point, reaction: Point, bends: bool| MemberForce {
-        member: m,
-        // Tension: the chassis pulls the arm towards the pivot.
-        axial: reaction.dot(&unit(pivot - joint)),
-        a: pivot,
-        b: joint,
-        bends,
-    };
-    members.push(leg(
-        Member::LcaFront,
-        r[Lca1],
-        pose.lca3,
-        lca_pivots[0],
-        mounted[0],
-    ));
-    members.push(leg(
-        Member::LcaRear,
-        r[Lca2],
-        pose.lca3,
-        lca_pivots[1],
-        mounted[0],
-    ));
-    members.push(leg(
-        Member::UcaFront,
-        r[Uca1],
-        pose.uca3,
-        uca_pivots[0],
-        mounted[1],
-    ));
-    members.push(leg(
-        Member::UcaRear,
-        r[Uca2],
-        pose.uca3,
-        uca_pivots[1],
-        mounted[1],
-    ));
-    let two_force = |m: Member, axial: f64, a: Point, b: Point| MemberForce {
-        member: m,
-        axial,
-        a,
-        b,
-        bends: false,
-    };
-    members.push(two_force(Member::TieRod, x[T_TIE], pose.tr1, pose.tr2));
-    if let Some((rod, _)) = rocker {
-        members.push(two_force(Member::Rod, x[T_ROD], rod.pr2, rod.pr1));
-    }
-    members.push(two_force(
-        Member::Damper,
-        x[T_DAMPER],
-        spring.dm2,
-        spring.dm1,
-    ));
-    if let (Some(bar), Some(t)) = (&parts.bar, drop) {
-        members.push(two_force(Member::DropLink, t, bar.ar2, bar.ar1));
-    }
-    Ok(Forces {
-        members,
-        lca3: f_l,
-        uca3: f_u,
-        lca_pivots,
-        uca_pivots,
-        bar_torque,
-        point,
-    })
+            let x = lu.solve(&b).ok_or_else(|| StaticsError::Singular {
+                members: "every member".into(),
+            })?;
+            let f_l = Point::new(x[F_L], x[F_L + 1], x[F_L + 2]);
+            let f_u = Point::new(x[F_U], x[F_U + 1], x[F_U + 2]);
+
+            // The arms' pivot reactions from their equilibrium.
+            let mut mount_forces: [Vec<(Point, Point)>; 2] =
+                [vec![(-f_l, pose.lca3)], vec![(-f_u, pose.uca3)]];
+            let mut add_mount = |body: Body, f: Point, at: Point| match body {
+                Body::Lca => mount_forces[0].push((f, at)),
+                Body::Uca => mount_forces[1].push((f, at)),
+                Body::Upright => {}
+            };
+            match rocker {
+                Some((rod, _)) => {
+                    let body = linkage.rod_body().unwrap_or(Body::Upright);
+                    add_mount(body, unit(rod.pr2 - rod.pr1) * x[T_ROD], rod.pr1);
+                }
+                None => {
+                    let body = linkage.damper_body().unwrap_or(Body::Upright);
+                    add_mount(body, d_dir * x[T_DAMPER], spring.dm1);
+                }
+            }
+            if let (Some(bar), Some(t)) = (&parts.bar, drop) {
+                let f = unit(bar.ar2 - bar.ar1) * t;
+                match linkage.bar_link_on() {
+                    Some(LinkOn::Lca) => add_mount(Body::Lca, f, bar.ar1),
+                    Some(LinkOn::Uca) => add_mount(Body::Uca, f, bar.ar1),
+                    _ => {}
+                }
+            }
+            let lca_pivots = pivot_reactions(&r[Lca1], &r[Lca2], &mount_forces[0]);
+            let uca_pivots = pivot_reactions(&r[Uca1], &r[Uca2], &mount_forces[1]);
+
+            let mut members = vec![];
+            let leg =
+                |m: Member, pivot: Point, joint: Point, reaction: Point, bends: bool| MemberForce {
+                    member: m,
+                    // Tension: the chassis pulls the arm towards the pivot.
+                    axial: reaction.dot(&unit(pivot - joint)),
+                    a: pivot,
+                    b: joint,
+                    bends,
+                };
+            members.push(leg(
+                Member::LcaFront,
+                r[Lca1],
+                pose.lca3,
+                lca_pivots[0],
+                mounted[0],
+            ));
+            members.push(leg(
+                Member::LcaRear,
+                r[Lca2],
+                pose.lca3,
+                lca_pivots[1],
+                mounted[0],
+            ));
+            members.push(leg(
+                Member::UcaFront,
+                r[Uca1],
+                pose.uca3,
+                uca_pivots[0],
+                mounted[1],
+            ));
+            members.push(leg(
+                Member::UcaRear,
+                r[Uca2],
+                pose.uca3,
+                uca_pivots[1],
+                mounted[1],
+            ));
+            let two_force = |m: Member, axial: f64, a: Point, b: Point| MemberForce {
+                member: m,
+                axial,
+                a,
+                b,
+                bends: false,
+            };
+            members.push(two_force(Member::TieRod, x[T_TIE], pose.tr1, pose.tr2));
+            if let Some((rod, _)) = rocker {
+                members.push(two_force(Member::Rod, x[T_ROD], rod.pr2, rod.pr1));
+            }
+            members.push(two_force(
+                Member::Damper,
+                x[T_DAMPER],
+                spring.dm2,
+                spring.dm1,
+            ));
+            if let (Some(bar), Some(t)) = (&parts.bar, drop) {
+                members.push(two_force(Member::DropLink, t, bar.ar2, bar.ar1));
+            }
+            Ok(Forces {
+                members,
+                lca3: f_l,
+                uca3: f_u,
+                lca_pivots,
+                uca_pivots,
+                bar_torque,
+                point,
+            })
+        })
+        .collect()
 }
 
 /// The chassis's reactions at the pivots `p1`, `p2` of an arm loaded by `loads` (force, point):
@@ -473,22 +488,21 @@ fn pivot_reactions(p1: &Point, p2: &Point, loads: &[(Point, Point)]) -> [Point; 
     [-f - r2, r2]
 }
 
-/// LU solve with a singularity check; on failure the unknowns of the singular direction name
-/// the members.
-fn solve_dense(a: DMatrix<f64>, b: DVector<f64>, n: usize) -> Result<DVector<f64>, StaticsError> {
+/// The LU factorisation of the equations, or an error naming what cannot carry a load (the
+/// unknowns of the singular direction, from the SVD) when they are singular.
+fn factorise(
+    a: Matrix,
+    n: usize,
+) -> Result<nalgebra::LU<f64, nalgebra::U9, nalgebra::U9>, StaticsError> {
     let max = a.amax();
     let lu = a.clone().lu();
     let u = lu.u();
     let min_pivot = (0..n)
         .map(|i| u[(i, i)].abs())
         .fold(f64::INFINITY, f64::min);
-    if let Some(x) = lu.solve(&b)
-        && min_pivot > 1e-10 * max
-        && x.iter().all(|v| v.is_finite())
-    {
-        return Ok(x);
+    if min_pivot > 1e-10 * max && max.is_finite() {
+        return Ok(lu);
     }
-    // The null direction from the SVD names what cannot carry the load.
     let names = [
         "LCA3", "LCA3", "LCA3", "UCA3", "UCA3", "UCA3", "tie_rod", "damper", "rod",
     ];

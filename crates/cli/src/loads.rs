@@ -1,0 +1,216 @@
+//! `hardpoint loads`: member forces and safety factors under the file's load cases.
+
+use crate::error::CliError;
+use crate::output::{self, Format, csv_num, fixed, fixed_opt, num, opt, point};
+use hardpoint_kinematics::Suspension;
+use hardpoint_loads::{CaseResult, LoadCase, Loads, Member, TARGET_FACTOR};
+use serde_json::{Map, Value, json};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Arguments of `hardpoint loads`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Suspension file (TOML) with an [actuation]; its [[load_case]] entries, or the FS
+    /// defaults (which need [vehicle] sprung_mass).
+    pub file: PathBuf,
+    /// Only the case of this name.
+    #[arg(long)]
+    pub case: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+    /// Write the output to this file (atomically) instead of stdout.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+pub fn run(args: Args) -> Result<(), CliError> {
+    let susp = Suspension::load(&args.file)?;
+    let file = args.file.display().to_string();
+    let input = |e: &dyn std::fmt::Display| CliError::input(format!("{file}: {e}"));
+    let loads = Loads::new(&susp).map_err(|e| input(&e))?;
+    let cases: Vec<&LoadCase> = match &args.case {
+        None => loads.cases().iter().collect(),
+        Some(name) => {
+            let found: Vec<&LoadCase> = loads.cases().iter().filter(|c| &c.name == name).collect();
+            if found.is_empty() {
+                return Err(input(&format!(
+                    "no load case named {name:?}; the cases: {}",
+                    loads
+                        .cases()
+                        .iter()
+                        .map(|c| format!("{:?}", c.name))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+            }
+            found
+        }
+    };
+    let owned: Vec<LoadCase> = cases.iter().map(|c| (*c).clone()).collect();
+    let results = loads.solve_all(&owned).map_err(|e| input(&e))?;
+    let text = match args.format {
+        Format::Table => table(&susp, &cases, &results),
+        Format::Json => {
+            let mut s = serde_json::to_string_pretty(&to_json(&susp, &loads, &cases, &results))
+                .map_err(|e| CliError::Internal(e.to_string()))?;
+            s.push('\n');
+            s
+        }
+        Format::Csv => csv(&cases, &results)?,
+    };
+    output::emit(args.out.as_deref(), &text)
+}
+
+fn table(susp: &Suspension, cases: &[&LoadCase], results: &[CaseResult]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{} — member forces (N, + tension) and safety factors (yield / buckling, target {})",
+        susp.name.as_deref().unwrap_or("suspension"),
+        fixed(TARGET_FACTOR, 1)
+    );
+    for (c, r) in cases.iter().zip(results) {
+        let _ = writeln!(
+            out,
+            "\n{} — force at the contact patch [{}, {}, {}] N (x forward, y outboard, z up), travel {} mm, steer {} mm",
+            c.name,
+            fixed(c.force.x, 0),
+            fixed(c.force.y, 0),
+            fixed(c.force.z, 0),
+            fixed(c.travel, 1),
+            fixed(c.steer, 1)
+        );
+        let _ = writeln!(
+            out,
+            "  {:<11}{:>10}{:>9}{:>10}",
+            "member", "axial", "yield", "buckling"
+        );
+        for f in &r.forces.members {
+            let s = r
+                .safety
+                .iter()
+                .find(|(m, _)| *m == f.member)
+                .map(|(_, s)| s);
+            let flag = if s.and_then(|s| s.min()).is_some_and(|m| m < TARGET_FACTOR) {
+                "  ✖ below target"
+            } else {
+                ""
+            };
+            let bends = if f.bends {
+                "  (leg of an arm with a mount: also bends)"
+            } else {
+                ""
+            };
+            let _ = writeln!(
+                out,
+                "  {:<11}{:>10}{:>9}{:>10}{flag}{bends}",
+                f.member.key(),
+                fixed(f.axial, 0),
+                fixed_opt(s.and_then(|s| s.yield_factor), 1, "—"),
+                fixed_opt(s.and_then(|s| s.buckling_factor), 1, "—"),
+            );
+        }
+    }
+    // The worst case per member.
+    let _ = writeln!(out, "\nworst case per member (smallest safety factor):");
+    for m in Member::ALL {
+        let worst = cases
+            .iter()
+            .zip(results)
+            .filter_map(|(c, r)| {
+                let s = r.safety.iter().find(|(k, _)| *k == m)?.1.min()?;
+                Some((s, c.name.as_str()))
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some((s, name)) = worst {
+            let pass = if s >= TARGET_FACTOR { "pass" } else { "FAIL" };
+            let _ = writeln!(out, "  {:<11}{:>8}  {pass}  ({name})", m.key(), fixed(s, 2));
+        }
+    }
+    out
+}
+
+fn to_json(susp: &Suspension, loads: &Loads, cases: &[&LoadCase], results: &[CaseResult]) -> Value {
+    let file = |p| point(&loads.to_file_frame(p));
+    let signs = susp.signs().map(|s| s.0).unwrap_or([1.0; 3]);
+    let force_in_file = |v: &hardpoint_kinematics::Point| {
+        json!([
+            num(v.x * signs[0]),
+            num(v.y * signs[1]),
+            num(v.z * signs[2])
+        ])
+    };
+    let cases: Vec<Value> = cases
+        .iter()
+        .zip(results)
+        .map(|(c, r)| {
+            let mut members = Map::new();
+            let mut safety = Map::new();
+            for f in &r.forces.members {
+                members.insert(
+                    f.member.key().into(),
+                    json!({ "axial": num(f.axial), "a": file(&f.a), "b": file(&f.b), "bends": f.bends }),
+                );
+            }
+            for (m, s) in &r.safety {
+                safety.insert(
+                    m.key().into(),
+                    json!({ "yield": opt(s.yield_factor), "buckling": opt(s.buckling_factor) }),
+                );
+            }
+            json!({
+                "name": c.name,
+                "travel": num(c.travel),
+                "steer": num(c.steer),
+                "force": force_in_file(&c.force),
+                "point": file(&r.forces.point),
+                "members": members,
+                "safety": safety,
+            })
+        })
+        .collect();
+    json!({
+        "name": susp.name,
+        "frame": susp.frame.name(),
+        "target_factor": num(TARGET_FACTOR),
+        "cases": cases,
+    })
+}
+
+fn csv(cases: &[&LoadCase], results: &[CaseResult]) -> Result<String, CliError> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let internal = |e: csv::Error| CliError::Internal(e.to_string());
+    w.write_record([
+        "case",
+        "member",
+        "axial",
+        "yield_factor",
+        "buckling_factor",
+        "bends",
+    ])
+    .map_err(internal)?;
+    for (c, r) in cases.iter().zip(results) {
+        for f in &r.forces.members {
+            let s = r
+                .safety
+                .iter()
+                .find(|(m, _)| *m == f.member)
+                .map(|(_, s)| *s);
+            w.write_record([
+                c.name.clone(),
+                f.member.key().to_string(),
+                csv_num(Some(f.axial)),
+                csv_num(s.and_then(|s| s.yield_factor)),
+                csv_num(s.and_then(|s| s.buckling_factor)),
+                f.bends.to_string(),
+            ])
+            .map_err(internal)?;
+        }
+    }
+    let bytes = w
+        .into_inner()
+        .map_err(|e| CliError::Internal(e.to_string()))?;
+    String::from_utf8(bytes).map_err(|e| CliError::Internal(e.to_string()))
+}
