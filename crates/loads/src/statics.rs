@@ -348,7 +348,7 @@ pub fn solve(
     cases
         .iter()
         .map(|case| {
-            let mut b = b.clone();
+            let mut b = b;
             // The case's force: longitudinal part at the wheel centre where its torque goes inboard
             // (braking or drive, by its sign).
             let inboard = if case.force.x < 0.0 {
@@ -495,7 +495,7 @@ fn factorise(
     n: usize,
 ) -> Result<nalgebra::LU<f64, nalgebra::U9, nalgebra::U9>, StaticsError> {
     let max = a.amax();
-    let lu = a.clone().lu();
+    let lu = a.lu();
     let u = lu.u();
     let min_pivot = (0..n)
         .map(|i| u[(i, i)].abs())
