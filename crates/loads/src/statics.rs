@@ -128,8 +128,8 @@ pub struct Forces {
     pub uca_pivots: [Point; 2],
     /// Torque of the anti-roll bar on this side's lever about its axis (N·mm).
     pub bar_torque: f64,
-    /// Where the case's force acts on the upright (the contact patch, or the wheel centre for
-    /// the longitudinal part whose torque goes inboard).
+    /// The contact patch, where the case's force acts on the upright (its longitudinal part
+    /// acts at the wheel centre instead when its torque goes inboard: see the module docs).
     pub point: Point,
 }
 
@@ -399,47 +399,38 @@ pub fn solve(
                     _ => {}
                 }
             }
-            let lca_pivots = pivot_reactions(&r[Lca1], &r[Lca2], &mount_forces[0]);
-            let uca_pivots = pivot_reactions(&r[Uca1], &r[Uca2], &mount_forces[1]);
+            let (lca_pivots, lca_legs) =
+                arm_legs(&r[Lca1], &r[Lca2], &pose.lca3, &mount_forces[0], mounted[0]);
+            let (uca_pivots, uca_legs) =
+                arm_legs(&r[Uca1], &r[Uca2], &pose.uca3, &mount_forces[1], mounted[1]);
 
             let mut members = vec![];
-            let leg =
-                |m: Member, pivot: Point, joint: Point, reaction: Point, bends: bool| MemberForce {
+            for (m, pivot, joint, axial, bends) in [
+                (
+                    Member::LcaFront,
+                    r[Lca1],
+                    pose.lca3,
+                    lca_legs[0],
+                    mounted[0],
+                ),
+                (Member::LcaRear, r[Lca2], pose.lca3, lca_legs[1], mounted[0]),
+                (
+                    Member::UcaFront,
+                    r[Uca1],
+                    pose.uca3,
+                    uca_legs[0],
+                    mounted[1],
+                ),
+                (Member::UcaRear, r[Uca2], pose.uca3, uca_legs[1], mounted[1]),
+            ] {
+                members.push(MemberForce {
                     member: m,
-                    // Tension: the chassis pulls the arm towards the pivot.
-                    axial: reaction.dot(&unit(pivot - joint)),
+                    axial,
                     a: pivot,
                     b: joint,
                     bends,
-                };
-            members.push(leg(
-                Member::LcaFront,
-                r[Lca1],
-                pose.lca3,
-                lca_pivots[0],
-                mounted[0],
-            ));
-            members.push(leg(
-                Member::LcaRear,
-                r[Lca2],
-                pose.lca3,
-                lca_pivots[1],
-                mounted[0],
-            ));
-            members.push(leg(
-                Member::UcaFront,
-                r[Uca1],
-                pose.uca3,
-                uca_pivots[0],
-                mounted[1],
-            ));
-            members.push(leg(
-                Member::UcaRear,
-                r[Uca2],
-                pose.uca3,
-                uca_pivots[1],
-                mounted[1],
-            ));
+                });
+            }
             let two_force = |m: Member, axial: f64, a: Point, b: Point| MemberForce {
                 member: m,
                 axial,
@@ -471,6 +462,33 @@ pub fn solve(
             })
         })
         .collect()
+}
+
+/// The chassis's reactions at an arm's pivots `p1`, `p2` and its legs' axial forces (tension
+/// positive), the arm loaded by `loads` (force, point; the first at the ball joint `joint`).
+/// With nothing mounted (`mounted` false) the legs are two-force members: the ball joint's
+/// load splits along them, exactly. Otherwise the reactions balance the arm with their split
+/// along the pivot axis taken equal, and a leg's force is its reaction's component along it.
+fn arm_legs(
+    p1: &Point,
+    p2: &Point,
+    joint: &Point,
+    loads: &[(Point, Point)],
+    mounted: bool,
+) -> ([Point; 2], [f64; 2]) {
+    let e = [unit(p1 - joint), unit(p2 - joint)];
+    if !mounted {
+        // t1 e1 + t2 e2 = −(load on the joint): the normal equations of the 3 × 2 system
+        // (consistent: the arm's moment balance put the load in the plane of its legs).
+        let f = -loads[0].0;
+        let (a, b, c) = (e[0].dot(&e[0]), e[0].dot(&e[1]), e[1].dot(&e[1]));
+        let (u, v) = (e[0].dot(&f), e[1].dot(&f));
+        let det = a * c - b * b;
+        let t = [(c * u - b * v) / det, (a * v - b * u) / det];
+        return ([e[0] * t[0], e[1] * t[1]], t);
+    }
+    let r = pivot_reactions(p1, p2, loads);
+    (r, [r[0].dot(&e[0]), r[1].dot(&e[1])])
 }
 
 /// The chassis's reactions at the pivots `p1`, `p2` of an arm loaded by `loads` (force, point):

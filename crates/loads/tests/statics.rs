@@ -25,11 +25,8 @@
 //!    thicker than its radius, an unknown member.
 //! 6. **Safety factors** of one tube against σ_y·A/|F| and π²EI/(L²|F|) worked by hand.
 //!
-//! Two tests are ignored because they fail on a bug of the library (`statics.rs`): the legs of
-//! an arm with nothing mounted on it are documented as exact two-force members, but their
-//! axial force is reported as the equal-split pivot reaction projected on the leg, not the
-//! truss force (on the planar corner −36.414 N against −43.938 N by hand; on the example's
-//! variants up to 25 % low, 1121 N for 1487 N, so the safety factors are too high).
+//! The legs of an arm with nothing mounted on it are two-force members: their axial forces are
+//! checked against the truss split of the ball joint's load and, on the planar corner, by hand.
 //!
 //! Frames: the library's points and forces are in the corner frame (x forward, y outboard,
 //! z up; mm, N, N·mm); the example file is SAE (z down), the planar file ISO (a left corner:
@@ -502,8 +499,6 @@ fn truss_legs(joint_load: &Point, joint: &Point, p1: &Point, p2: &Point) -> (f64
 }
 
 #[test]
-#[ignore = "bug: an unmounted arm's legs report the equal-split pivot reaction projected on \
-            the leg, not the two-force (truss) axial force the docs promise"]
 fn legs_of_an_unmounted_arm_carry_the_truss_forces() {
     use Hardpoint::*;
     let mut worst = Worst::default();
@@ -748,8 +743,11 @@ fn planar_corner_by_hand() {
     // DM1 → DM2 = (0, −50, 300)/√92500 at r = (0, 200, 0): 200·300·T/√92500
     //   ⇒ T = −3e5·√92500/(200·300) = −5·√92500 = −1520.69 N (compression).
     // The damper's force on the arm: T·(0, −50, 300)/√92500 = (0, 250, −1500) N.
-    // Pivot reactions: the loads on the arm sum to (0, 330, −500) N and lie in x = 0, so by
-    // symmetry each pivot carries half: (0, −165, 250) N; likewise (0, 40, 0) N at UCA1,2.
+    // Pivot reactions: the loads on the lower arm sum to (0, 330, −500) N and lie in x = 0, so
+    // by symmetry each pivot carries half: (0, −165, 250) N. The upper arm's legs are two-force
+    // members, so each pivot's reaction lies along its leg: t·e_i with e_1,2 =
+    // (±100, −220, 0)/√58400 and t = −43.938 N: (∓80·100/440, 80·220/440, 0) =
+    // (∓18.1818, 40, 0) N at UCA1 (x = +100) and UCA2.
     let s = load(PLANAR);
     let loads = Loads::new(&s).unwrap();
     let case = &loads.cases()[0];
@@ -765,9 +763,8 @@ fn planar_corner_by_hand() {
     for p in &f.lca_pivots {
         check("LCA pivot", p, Point::new(0.0, -165.0, 250.0));
     }
-    for p in &f.uca_pivots {
-        check("UCA pivot", p, Point::new(0.0, 40.0, 0.0));
-    }
+    check("UCA1", &f.uca_pivots[0], Point::new(-8000.0 / 440.0, 40.0, 0.0));
+    check("UCA2", &f.uca_pivots[1], Point::new(8000.0 / 440.0, 40.0, 0.0));
     let axial = |m: Member| member(&f, m).axial;
     assert!(
         axial(Member::TieRod).abs() < tol,
@@ -785,8 +782,6 @@ fn planar_corner_by_hand() {
 }
 
 #[test]
-#[ignore = "bug: an unmounted arm's legs report the equal-split pivot reaction projected on \
-            the leg (−36.414 N here), not the two-force axial force (−43.938 N)"]
 fn planar_corner_upper_legs_by_hand() {
     // The working of `planar_corner_by_hand`: each upper leg carries t = −80·√58400/440 N.
     let s = load(PLANAR);

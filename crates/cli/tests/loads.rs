@@ -1,0 +1,111 @@
+//! `hardpoint loads` end to end: the JSON's shape and frames, a case chosen by name, the
+//! bump case's numbers against the library, and errors that name what is wrong.
+
+use hardpoint_kinematics::Suspension;
+use hardpoint_loads::{Loads, Member};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn example() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/suspension.toml")
+}
+
+fn hardpoint(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args(args)
+        .output()
+        .expect("run hardpoint")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8(b.to_vec()).unwrap()
+}
+
+#[test]
+fn json_has_every_case_member_and_factor_in_the_file_frame() {
+    let file = example();
+    let o = hardpoint(&["loads", file.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["frame"], "sae");
+    let cases = v["cases"].as_array().unwrap();
+    assert_eq!(cases[0]["name"], "bump 3 g");
+    // The example is SAE (z down): the ground pushes the tyre up, a negative z.
+    let fz = cases[0]["force"][2].as_f64().unwrap();
+    assert!(fz < 0.0, "{fz}");
+    // The library's figures for the same case, member by member, and the file-frame ends.
+    let susp = Suspension::load(&file).unwrap();
+    let loads = Loads::new(&susp).unwrap();
+    let lib = loads.solve(&loads.cases()[0]).unwrap();
+    for m in Member::ALL {
+        let f = lib.forces.get(m).unwrap();
+        let j = &cases[0]["members"][m.key()];
+        assert_eq!(j["axial"].as_f64().unwrap(), f.axial, "{m}");
+        let a = susp.to_file_frame(&f.a);
+        assert_eq!(j["a"][1].as_f64().unwrap(), a.y, "{m}");
+    }
+    assert!(cases[0]["safety"]["rod"]["buckling"].as_f64().unwrap() > 0.0);
+    // Tension is positive: the damper pushes back in bump.
+    assert!(cases[0]["members"]["damper"]["axial"].as_f64().unwrap() < 0.0);
+}
+
+#[test]
+fn one_case_by_name_and_an_unknown_name_lists_the_cases() {
+    let file = example();
+    let f = file.to_str().unwrap();
+    let o = hardpoint(&["loads", f, "--case", "braking 1.5 g", "--format", "csv"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(out.lines().skip(1).all(|l| l.starts_with("braking 1.5 g,")), "{out}");
+    let o = hardpoint(&["loads", f, "--case", "wobble"]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = text(&o.stderr);
+    assert!(e.contains("no load case named \"wobble\"") && e.contains("bump 3 g"), "{e}");
+}
+
+#[test]
+fn a_corner_without_masses_or_actuation_is_an_error_naming_why() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut susp = Suspension::load(example()).unwrap();
+    susp.vehicle.sprung_mass = None;
+    let no_mass = dir.path().join("no_mass.toml");
+    std::fs::write(&no_mass, susp.to_toml_string()).unwrap();
+    let o = hardpoint(&["loads", no_mass.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("vehicle.sprung_mass"), "{}", text(&o.stderr));
+
+    let mut susp = Suspension::load(example()).unwrap();
+    susp.actuation = None;
+    susp.anti_roll_bar = None;
+    let bare = dir.path().join("bare.toml");
+    std::fs::write(&bare, susp.to_toml_string()).unwrap();
+    let o = hardpoint(&["loads", bare.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("no [actuation]"), "{}", text(&o.stderr));
+}
+
+#[test]
+fn file_load_cases_are_read_and_written_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = std::fs::read_to_string(example()).unwrap();
+    let with = format!(
+        "{base}\n[[load_case]]\nname = \"pothole\"\nfz = -5000.0\ntravel = 10.0\n\n[members.rod]\nwall = 1.25\n"
+    );
+    let path = dir.path().join("cases.toml");
+    std::fs::write(&path, &with).unwrap();
+    let o = hardpoint(&["loads", path.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let cases = v["cases"].as_array().unwrap();
+    assert_eq!(cases.len(), 1);
+    assert_eq!(cases[0]["name"], "pothole");
+    assert_eq!(cases[0]["travel"], 10.0);
+    // fz in N in the file's (SAE) frame: −5000 is upward.
+    assert_eq!(cases[0]["force"][2].as_f64().unwrap(), -5000.0);
+    // The suspension keeps the tables through a write and a read.
+    let susp = Suspension::load(&path).unwrap();
+    let again = Suspension::from_toml_str(&susp.to_toml_string(), "again.toml").unwrap();
+    assert_eq!(again, susp);
+    assert!(again.load_tables.contains_key("load_case"));
+}
