@@ -57,11 +57,17 @@ fn one_case_by_name_and_an_unknown_name_lists_the_cases() {
     let o = hardpoint(&["loads", f, "--case", "braking 1.5 g", "--format", "csv"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
     let out = text(&o.stdout);
-    assert!(out.lines().skip(1).all(|l| l.starts_with("braking 1.5 g,")), "{out}");
+    assert!(
+        out.lines().skip(1).all(|l| l.starts_with("braking 1.5 g,")),
+        "{out}"
+    );
     let o = hardpoint(&["loads", f, "--case", "wobble"]);
     assert_eq!(o.status.code(), Some(2));
     let e = text(&o.stderr);
-    assert!(e.contains("no load case named \"wobble\"") && e.contains("bump 3 g"), "{e}");
+    assert!(
+        e.contains("no load case named \"wobble\"") && e.contains("bump 3 g"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -73,7 +79,11 @@ fn a_corner_without_masses_or_actuation_is_an_error_naming_why() {
     std::fs::write(&no_mass, susp.to_toml_string()).unwrap();
     let o = hardpoint(&["loads", no_mass.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o.stderr).contains("vehicle.sprung_mass"), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("vehicle.sprung_mass"),
+        "{}",
+        text(&o.stderr)
+    );
 
     let mut susp = Suspension::load(example()).unwrap();
     susp.actuation = None;
@@ -82,7 +92,11 @@ fn a_corner_without_masses_or_actuation_is_an_error_naming_why() {
     std::fs::write(&bare, susp.to_toml_string()).unwrap();
     let o = hardpoint(&["loads", bare.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o.stderr).contains("no [actuation]"), "{}", text(&o.stderr));
+    assert!(
+        text(&o.stderr).contains("no [actuation]"),
+        "{}",
+        text(&o.stderr)
+    );
 }
 
 #[test]

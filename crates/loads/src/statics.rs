@@ -25,11 +25,13 @@
 //! the contact patch, its longitudinal component moved to the wheel centre where the file says
 //! the torque goes inboard.
 //!
-//! The arms' pivot reactions follow from each arm's equilibrium once the joint and mount
-//! forces are known; their split along the pivot axis is statically indeterminate and taken
-//! equal (the least-squares split). A wishbone leg is a two-force member when nothing else is
-//! mounted on its arm: its axial force is then exact. On an arm that carries a mount the legs
-//! also bend, and the reported axial force is the pivot reaction's component along the leg.
+//! A wishbone whose arm carries nothing but its ball joint is two two-force legs (rod ends or
+//! bearings at the pivots): the ball joint's load splits along them, exactly, and each
+//! pivot's reaction lies along its leg. On an arm that also carries a mount (the rod, a
+//! damper, a drop link) the legs bend as well: the pivot reactions then follow from the arm's
+//! equilibrium with their split along the pivot axis, statically indeterminate, taken equal
+//! (the least-squares split), and a leg's reported axial force is its pivot reaction's
+//! component along it.
 
 use crate::case::LoadCase;
 use hardpoint_kinematics::{
