@@ -142,7 +142,9 @@ impl Loads {
             Some(l) => {
                 let this = l.solve(&self.corner, &pose).map_err(linkage_error)?;
                 let twist = match this.bar {
+                    // At the reference both levers are where the file puts them.
                     None => 0.0,
+                    Some(_) if travel == 0.0 && steer == 0.0 => 0.0,
                     Some(b) => {
                         let other = self.corner.solve_rack(other_travel, rack, at)?;
                         let o = l.solve(&self.corner, &other).map_err(linkage_error)?;

@@ -376,12 +376,21 @@ pub fn solve(
             let f_u = Point::new(x[F_U], x[F_U + 1], x[F_U + 2]);
 
             // The arms' pivot reactions from their equilibrium.
-            let mut mount_forces: [Vec<(Point, Point)>; 2] =
-                [vec![(-f_l, pose.lca3)], vec![(-f_u, pose.uca3)]];
-            let mut add_mount = |body: Body, f: Point, at: Point| match body {
-                Body::Lca => mount_forces[0].push((f, at)),
-                Body::Uca => mount_forces[1].push((f, at)),
-                Body::Upright => {}
+            // Each arm's loads (force, point): its ball joint, then up to two mounts.
+            let none = (Point::zeros(), Point::zeros());
+            let mut mount_forces = [
+                [(-f_l, pose.lca3), none, none],
+                [(-f_u, pose.uca3), none, none],
+            ];
+            let mut counts = [1, 1];
+            let mut add_mount = |body: Body, f: Point, at: Point| {
+                let k = match body {
+                    Body::Lca => 0,
+                    Body::Uca => 1,
+                    Body::Upright => return,
+                };
+                mount_forces[k][counts[k]] = (f, at);
+                counts[k] += 1;
             };
             match rocker {
                 Some((rod, _)) => {
