@@ -79,8 +79,10 @@ impl RideModel {
         } else {
             None
         };
+        let ride = self.characteristics(&this, opposite.as_ref());
+        ride.check(travel, steer)?;
         Ok(RidePose {
-            ride: self.characteristics(&this, opposite.as_ref()),
+            ride,
             linkage: this,
         })
     }
@@ -100,11 +102,15 @@ impl RideModel {
         let d = solve(&down, -travel)?;
         let r = solve(&corner.reference_pose(), 0.0)?;
         let u = solve(&up, travel)?;
-        Ok([
+        let rides = [
             self.characteristics(&d, Some(&u)),
             self.characteristics(&r, Some(&r)),
             self.characteristics(&u, Some(&d)),
-        ])
+        ];
+        for (ride, t) in rides.iter().zip([-travel, 0.0, travel]) {
+            ride.check(t, 0.0)?;
+        }
+        Ok(rides)
     }
 
     /// The ride characteristics of a solved linkage and, for the bar, of the opposite side's.
@@ -115,7 +121,10 @@ impl RideModel {
         let wheel_rate = motion_ratio
             .zip(self.spring_rate)
             .map(|(mr, k)| k * mr * mr);
-        let ride_rate = wheel_rate.zip(self.tyre_rate).map(|(w, t)| w * t / (w + t));
+        // w·t/(w + t), as w·(t/(w + t)): the product of two large rates overflowed.
+        let ride_rate = wheel_rate
+            .zip(self.tyre_rate)
+            .map(|(w, t)| w * (t / (w + t)));
         // √(k / m) / 2π with k in N/m (N/mm × 1000) and m in kg.
         let frequency = |rate: f64, mass: f64| (rate * 1000.0 / mass).sqrt() / (2.0 * PI);
         let ride_frequency = ride_rate
@@ -234,6 +243,19 @@ impl Ride {
         RideCharacteristic::ALL
             .into_iter()
             .map(|c| (c, self.get(c)))
+    }
+
+    /// `Ok(())` if every defined value is finite, else the first that is not, as
+    /// [`PoseError::Undefined`] at `travel` and `steer` (never an infinity passed on silently).
+    pub fn check(&self, travel: f64, steer: f64) -> Result<(), PoseError> {
+        match self.iter().find(|(_, v)| v.is_some_and(|v| !v.is_finite())) {
+            None => Ok(()),
+            Some((c, _)) => Err(PoseError::Undefined {
+                characteristic: c.key(),
+                travel,
+                steer,
+            }),
+        }
     }
 
     /// The values outside their working range, as messages: a damper past a stop, a rocker

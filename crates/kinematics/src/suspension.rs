@@ -46,6 +46,12 @@ mod raw_actuation;
 /// characteristics were NaN). The solver's own bound, re-exported.
 pub use crate::solver::MAX_LENGTH;
 
+/// Smallest rate (N/mm, Nm/deg) or mass (kg) a suspension file may give.
+pub const MIN_RATE: f64 = 1e-6;
+
+/// Largest rate (N/mm, Nm/deg) or mass (kg) a suspension file may give.
+pub const MAX_RATE: f64 = 1e6;
+
 /// Smallest length (mm) a suspension file may give (wheel radius, wheelbase, CG height …): a
 /// CG height of 1e-300 mm made the anti-features infinite.
 pub const MIN_LENGTH: f64 = 1e-6;
@@ -489,7 +495,17 @@ impl Suspension {
                 .transpose()?,
             vertical_rate: None,
         };
-        let rate = |key: &str, v: &Spanned<f64>| num(key, v, positive, "> 0");
+        // Rates (N/mm) and masses (kg): between 1e-6 and 1e6, so that no frequency or series
+        // rate computed from them overflows (a sprung mass of 1e-316 kg made the ride
+        // frequency infinite).
+        let rate = |key: &str, v: &Spanned<f64>| {
+            num(
+                key,
+                v,
+                |x| (MIN_RATE..=MAX_RATE).contains(&x),
+                "between 1e-6 and 1e6",
+            )
+        };
         let wheel = Wheel {
             vertical_rate: raw
                 .wheel

@@ -900,8 +900,13 @@ fn decreasing_damper_lengths_are_refused() {
 }
 
 #[test]
-fn zero_or_nan_spring_rate_is_refused() {
-    for (value, says) in [("0.0", "> 0"), ("nan", "finite"), ("-35.0", "> 0")] {
+fn zero_nan_or_huge_spring_rate_is_refused() {
+    for (value, says) in [
+        ("0.0", "between 1e-6 and 1e6"),
+        ("nan", "finite"),
+        ("-35.0", "between 1e-6 and 1e6"),
+        ("1e308", "between 1e-6 and 1e6"),
+    ] {
         let text = edit(
             "actuation",
             "spring_rate",

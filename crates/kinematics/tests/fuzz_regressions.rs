@@ -299,3 +299,56 @@ fn the_range_check_is_per_coordinate_behind_its_fast_sum() {
     }
     assert!(Corner::new(&hp, Side::Left, 210.0).is_ok());
 }
+
+/// Ride inputs the `linkage` fuzz target found (`fuzz/README.md`): rates, masses and damper
+/// lengths that loaded and made a ride value infinite (a subnormal sprung mass, a spring rate
+/// of 1e308, …). Each is refused now, naming its key.
+#[test]
+fn extreme_ride_inputs_are_refused() {
+    let example = include_str!("../../../examples/vulpes-r/suspension.toml");
+    for (line_start, replacement, key) in [
+        (
+            "damper_length =",
+            "damper_length = [5e-324, 1e-323]",
+            "actuation.damper_length",
+        ),
+        (
+            "sprung_mass =",
+            "sprung_mass = 1e-316",
+            "vehicle.sprung_mass",
+        ),
+        (
+            "unsprung_mass =",
+            "unsprung_mass = 1e-316",
+            "vehicle.unsprung_mass",
+        ),
+        (
+            "spring_rate =",
+            "spring_rate = 1e308",
+            "actuation.spring_rate",
+        ),
+        ("rate = 3.0", "rate = 1e306", "anti_roll_bar.rate"),
+        (
+            "vertical_rate =",
+            "vertical_rate = 1e300",
+            "wheel.vertical_rate",
+        ),
+    ] {
+        let text: String = example
+            .lines()
+            .map(|l| {
+                if l.starts_with(line_start) {
+                    replacement
+                } else {
+                    l
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n");
+        assert_ne!(text, example, "{line_start} not found in the example");
+        let e = hardpoint_kinematics::Suspension::from_toml_str(&text, "fuzz.toml")
+            .expect_err(replacement)
+            .to_string();
+        assert!(e.contains(key), "{replacement}: {e}");
+    }
+}

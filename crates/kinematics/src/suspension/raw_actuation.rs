@@ -97,8 +97,8 @@ impl RawActuation {
             text,
             "actuation.spring_rate",
             &self.spring_rate,
-            |x| x > 0.0,
-            "> 0 N/mm",
+            |x| (super::MIN_RATE..=super::MAX_RATE).contains(&x),
+            "between 1e-6 and 1e6 N/mm",
         )?;
         let damper_length = match &self.damper_length {
             None => None,
@@ -106,7 +106,7 @@ impl RawActuation {
                 let v = sp.get_ref();
                 let ok = v.len() == 2
                     && v.iter()
-                        .all(|x| x.is_finite() && *x > 0.0 && *x <= super::MAX_LENGTH)
+                        .all(|x| (super::MIN_LENGTH..=super::MAX_LENGTH).contains(x))
                     && v[0] < v[1];
                 if !ok {
                     return Err(FileError::at(
@@ -115,7 +115,7 @@ impl RawActuation {
                         Some(sp.span()),
                         Some("actuation.damper_length".into()),
                         format!(
-                            "expected [fully compressed, fully extended] eye-to-eye lengths (mm), positive and increasing, got {v:?}"
+                            "expected [fully compressed, fully extended] eye-to-eye lengths (mm), between 1e-6 and 1e6 and increasing, got {v:?}"
                         ),
                     ));
                 }
@@ -203,8 +203,8 @@ impl RawBar {
             text,
             "anti_roll_bar.rate",
             &self.rate,
-            |x| x > 0.0,
-            "> 0 Nm/deg",
+            |x| (super::MIN_RATE..=super::MAX_RATE).contains(&x),
+            "between 1e-6 and 1e6 Nm/deg",
         )?;
         let ara = match &self.ara {
             None => None,
