@@ -33,6 +33,10 @@ pub struct Args {
     /// Write the output to this file (atomically) instead of stdout.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// For a car file: steering-wheel angles in deg (positive = a left turn), a list or a
+    /// range `-90:90:10`. Default −90, −45, 0, 45, 90.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
+    pub steering_wheel: Option<Values>,
 }
 
 /// The resolved settings of an analysis.
@@ -44,6 +48,21 @@ pub struct Settings {
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
+    // A car file names its corner files.
+    if std::fs::read_to_string(&args.file).is_ok_and(|t| hardpoint_car::is_car_file(&t)) {
+        return crate::car::run(
+            &args.file,
+            args.steering_wheel.as_ref(),
+            args.format,
+            args.out.as_deref(),
+        );
+    }
+    if args.steering_wheel.is_some() {
+        return Err(CliError::input(format!(
+            "{}: --steering-wheel is for a car file (one with front = … and rear = …); for a corner give --steer (mm of rack)",
+            args.file.display()
+        )));
+    }
     let susp = Suspension::load(&args.file)?;
     let file = args.file.display().to_string();
     let t = susp.analysis.travel;

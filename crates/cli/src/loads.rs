@@ -11,8 +11,8 @@ use std::path::PathBuf;
 /// Arguments of `hardpoint loads`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Suspension file (TOML) with an [actuation]; its [[load_case]] entries, or the FS
-    /// defaults (which need [vehicle] sprung_mass).
+    /// Suspension file (TOML) with an `[actuation]`; its `[[load_case]]` entries, or the FS
+    /// defaults (which need `[vehicle] sprung_mass`).
     pub file: PathBuf,
     /// Only the case of this name.
     #[arg(long)]

@@ -5,6 +5,7 @@
 mod analyze;
 mod args;
 mod bench;
+mod car;
 mod error;
 mod loads;
 mod optimize;
@@ -32,7 +33,8 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Characteristics of a suspension at a few positions (default −T, 0, +T).
+    /// Characteristics of a suspension at a few positions (default −T, 0, +T), or of a car
+    /// file (steering at steering-wheel angles and the roll balance).
     #[command(visible_alias = "analyse")]
     Analyze(analyze::Args),
     /// Time the core: N evaluations of the down/reference/up poses with every characteristic

@@ -1,0 +1,130 @@
+//! Roll balance of the two axles in steady-state cornering (Milliken, *Race Car Vehicle
+//! Dynamics*, ch. 18).
+//!
+//! Assumptions: a rigid chassis; small roll angles; the roll axis is the straight line
+//! through the two axles' roll centres at the reference; the sprung mass's CG lies on the
+//! car's centreline at `cg_height`, at the longitudinal position the static front weight share
+//! gives (`x_cg = x_front − (1 − weight_front)·L`), and the sprung mass is shared between the
+//! axles as the total weight is; each axle's unsprung mass (two of its corner file's
+//! `unsprung_mass`, 0 when not given) has its CG at `unsprung_cg_height` (default: the wheel
+//! radius).
+//!
+//! * **Roll stiffness** of an axle: `K = T²/2 · k` per radian, with T the track and k the wheel
+//!   rate in roll — the spring's wheel rate plus the bar's (both from the corner's ride model at
+//!   the reference) in series with the tyre's vertical rate where given — in Nm/deg.
+//! * **Roll gradient**: `m_s g h / (K_f + K_r − m_s g h)`, deg/g, with h the sprung CG's height
+//!   above the roll axis.
+//! * **Lateral load transfer** of an axle per g:
+//!   `ΔW = (1/T) [W_s s z_rc + W_s h K/(K_f + K_r − W_s h) + W_u z_u]` — geometric through the
+//!   roll centre at height `z_rc`, elastic through the roll stiffness, unsprung — with the
+//!   axle's share `s` of the sprung weight; **LLTD front** is the front's share of the total,
+//!   %.
+
+use crate::{AxleModel, Car};
+use hardpoint_kinematics::{Mode, PoseError};
+
+/// Standard gravity (m/s²).
+const G: f64 = 9.806_65;
+
+/// The roll balance of the car (see the [module docs](self)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RollBalance {
+    /// Roll-centre heights `[front, rear]` at the reference (mm); `None` at infinity.
+    pub roll_centre_height: [Option<f64>; 2],
+    /// Height of the roll axis under the CG (mm).
+    pub roll_axis_height_at_cg: Option<f64>,
+    /// Roll stiffness `[front, rear]` (Nm/deg); `None` without an actuation or bar.
+    pub roll_stiffness: [Option<f64>; 2],
+    /// Roll gradient (deg/g).
+    pub roll_gradient: Option<f64>,
+    /// Front share of the total lateral load transfer (%).
+    pub lltd_front: Option<f64>,
+    /// Sprung mass: the car's mass less the four unsprung masses (kg).
+    pub sprung_mass: f64,
+}
+
+/// An axle's wheel rate in roll (N/mm) at the reference: spring and bar, with the tyre in
+/// series where its rate is given; `None` without a ride model.
+fn roll_wheel_rate(axle: &AxleModel) -> Result<Option<f64>, PoseError> {
+    let a = &axle.analyser;
+    let s = axle.suspension.analysis;
+    let p = a.position(0.0, 0.0, Mode::Roll, s.travel_at)?;
+    let Some(ride) = a.ride(&p).transpose()? else {
+        return Ok(None);
+    };
+    let r = ride.ride;
+    let k = r.wheel_rate.unwrap_or(0.0) + r.arb_wheel_rate.unwrap_or(0.0);
+    if k == 0.0 {
+        return Ok(None);
+    }
+    Ok(Some(match axle.suspension.wheel.vertical_rate {
+        Some(t) => k * (t / (k + t)),
+        None => k,
+    }))
+}
+
+impl Car {
+    /// The roll balance at the reference.
+    pub fn roll_balance(&self) -> Result<RollBalance, PoseError> {
+        let v = &self.file.vehicle;
+        let rc = |axle: &AxleModel| -> Result<Option<f64>, PoseError> {
+            let s = axle.suspension.analysis;
+            let p = axle.analyser.position(0.0, 0.0, Mode::Roll, s.travel_at)?;
+            Ok(p.characteristics.roll_centre_height)
+        };
+        let z = [rc(&self.front)?, rc(&self.rear)?];
+        let l = self.wheelbase();
+        // From the front axle back to the CG.
+        let behind_front = (1.0 - v.weight_front) * l;
+        let axis_at_cg = match z {
+            [Some(f), Some(r)] => Some(f + (r - f) * behind_front / l),
+            _ => None,
+        };
+        let tracks = [self.front.track(), self.rear.track()];
+        // K = T²/2 · k (N·mm/rad) in Nm/deg.
+        let stiffness = |axle: &AxleModel, t: f64| -> Result<Option<f64>, PoseError> {
+            Ok(roll_wheel_rate(axle)?
+                .map(|k| t * t / 2.0 * k / 1000.0 * std::f64::consts::PI / 180.0))
+        };
+        let k = [
+            stiffness(&self.front, tracks[0])?,
+            stiffness(&self.rear, tracks[1])?,
+        ];
+        let unsprung =
+            |axle: &AxleModel| 2.0 * axle.suspension.vehicle.unsprung_mass.unwrap_or(0.0);
+        let m_u = [unsprung(&self.front), unsprung(&self.rear)];
+        let m_s = v.mass - m_u[0] - m_u[1];
+        // Sprung weight (N) times the CG's height above the roll axis (m), and the roll
+        // stiffnesses in N·m/rad.
+        let (gradient, lltd) = match (axis_at_cg, k, z) {
+            (Some(axis), [Some(kf), Some(kr)], [Some(zf), Some(zr)]) if m_s > 0.0 => {
+                let per_rad = 180.0 / std::f64::consts::PI;
+                let (kf, kr) = (kf * per_rad, kr * per_rad);
+                let w_s = m_s * G;
+                let h = (v.cg_height - axis) / 1000.0;
+                let net = kf + kr - w_s * h;
+                let gradient = (net > 0.0).then(|| (w_s * h / net).to_degrees());
+                let z_u = |axle: &AxleModel| {
+                    v.unsprung_cg_height.unwrap_or(axle.suspension.wheel.radius) / 1000.0
+                };
+                let transfer = |t: f64, share: f64, z_rc: f64, k: f64, m_u: f64, axle| {
+                    (w_s * share * z_rc / 1000.0 + w_s * h * k / net + m_u * G * z_u(axle))
+                        / (t / 1000.0)
+                };
+                let front = transfer(tracks[0], v.weight_front, zf, kf, m_u[0], &self.front);
+                let rear = transfer(tracks[1], 1.0 - v.weight_front, zr, kr, m_u[1], &self.rear);
+                let lltd = (net > 0.0).then(|| 100.0 * front / (front + rear));
+                (gradient, lltd)
+            }
+            _ => (None, None),
+        };
+        Ok(RollBalance {
+            roll_centre_height: z,
+            roll_axis_height_at_cg: axis_at_cg,
+            roll_stiffness: k,
+            roll_gradient: gradient,
+            lltd_front: lltd,
+            sprung_mass: m_s,
+        })
+    }
+}
