@@ -763,8 +763,16 @@ fn planar_corner_by_hand() {
     for p in &f.lca_pivots {
         check("LCA pivot", p, Point::new(0.0, -165.0, 250.0));
     }
-    check("UCA1", &f.uca_pivots[0], Point::new(-8000.0 / 440.0, 40.0, 0.0));
-    check("UCA2", &f.uca_pivots[1], Point::new(8000.0 / 440.0, 40.0, 0.0));
+    check(
+        "UCA1",
+        &f.uca_pivots[0],
+        Point::new(-8000.0 / 440.0, 40.0, 0.0),
+    );
+    check(
+        "UCA2",
+        &f.uca_pivots[1],
+        Point::new(8000.0 / 440.0, 40.0, 0.0),
+    );
     let axial = |m: Member| member(&f, m).axial;
     assert!(
         axial(Member::TieRod).abs() < tol,
