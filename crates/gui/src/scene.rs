@@ -138,6 +138,9 @@ impl Default for SceneOptions {
 pub struct Scene {
     /// Lines and fills.
     pub prims: Vec<Prim>,
+    /// Lines and fills drawn after, and so over, every one of `prims` (the Loads view's
+    /// member forces).
+    pub overlay: Vec<Prim>,
     /// Hoverable points.
     pub markers: Vec<Marker>,
     /// Points that frame the modelled corner (camera fit).
@@ -197,6 +200,20 @@ fn dashed(prims: &mut Vec<Prim>, a: P3, b: P3, color: Color32, width: f32) {
 
 fn fade(c: Color32, alpha: f32) -> Color32 {
     c.gamma_multiply(alpha)
+}
+
+impl Scene {
+    /// Dims every primitive (not the markers) to `alpha` of its opacity, so that an overlay
+    /// stands out.
+    pub fn dim(&mut self, alpha: f32) {
+        for p in &mut self.prims {
+            match p {
+                Prim::Segment { color, .. } | Prim::Fill { color, .. } => {
+                    *color = fade(*color, alpha);
+                }
+            }
+        }
+    }
 }
 
 /// A circle of radius `r` about `centre` in the plane normal to the unit vector `axis`.

@@ -230,47 +230,12 @@ pub fn show(
         camera.needs_fit = true;
     }
 
-    // Painter's algorithm: far primitives first.
+    // Painter's algorithm: far primitives first; the overlay after them, again far first.
     let painter = painter.with_clip_rect(rect);
-    let mut shapes: Vec<(f64, Shape)> = Vec::with_capacity(scene.prims.len() + 16);
-    for prim in &scene.prims {
-        match prim {
-            Prim::Segment {
-                a,
-                b,
-                color,
-                width,
-                dashed,
-            } => {
-                let (pa, da) = camera.project(a, &rect);
-                let (pb, db) = camera.project(b, &rect);
-                let stroke = Stroke::new(*width, *color);
-                let depth = 0.5 * (da + db);
-                if *dashed {
-                    for s in Shape::dashed_line(&[pa, pb], stroke, 6.0, 4.0) {
-                        shapes.push((depth, s));
-                    }
-                } else {
-                    shapes.push((depth, Shape::line_segment([pa, pb], stroke)));
-                }
-            }
-            Prim::Fill { pts, color } => {
-                let mut depth = 0.0;
-                let screen: Vec<Pos2> = pts
-                    .iter()
-                    .map(|p| {
-                        let (s, d) = camera.project(p, &rect);
-                        depth += d;
-                        s
-                    })
-                    .collect();
-                depth /= pts.len().max(1) as f64;
-                shapes.push((depth, Shape::convex_polygon(screen, *color, Stroke::NONE)));
-            }
-        }
+    painter.extend(depth_sorted(&scene.prims, camera, &rect));
+    if !scene.overlay.is_empty() {
+        painter.extend(depth_sorted(&scene.overlay, camera, &rect));
     }
-    shapes.sort_by(|a, b| a.0.total_cmp(&b.0));
-    painter.extend(shapes.into_iter().map(|(_, s)| s));
 
     // Markers on top, nearest last; the hovered one is the nearest within 10 px.
     let pointer = response.hover_pos();
@@ -365,6 +330,49 @@ pub fn show(
         out.hovered = Some(m.clone());
     }
     out
+}
+
+/// The shapes of `prims` as `camera` sees them in `rect`, far ones first.
+fn depth_sorted(prims: &[Prim], camera: &Camera, rect: &Rect) -> Vec<Shape> {
+    let mut shapes: Vec<(f64, Shape)> = Vec::with_capacity(prims.len() + 16);
+    for prim in prims {
+        match prim {
+            Prim::Segment {
+                a,
+                b,
+                color,
+                width,
+                dashed,
+            } => {
+                let (pa, da) = camera.project(a, rect);
+                let (pb, db) = camera.project(b, rect);
+                let stroke = Stroke::new(*width, *color);
+                let depth = 0.5 * (da + db);
+                if *dashed {
+                    for s in Shape::dashed_line(&[pa, pb], stroke, 6.0, 4.0) {
+                        shapes.push((depth, s));
+                    }
+                } else {
+                    shapes.push((depth, Shape::line_segment([pa, pb], stroke)));
+                }
+            }
+            Prim::Fill { pts, color } => {
+                let mut depth = 0.0;
+                let screen: Vec<Pos2> = pts
+                    .iter()
+                    .map(|p| {
+                        let (s, d) = camera.project(p, rect);
+                        depth += d;
+                        s
+                    })
+                    .collect();
+                depth /= pts.len().max(1) as f64;
+                shapes.push((depth, Shape::convex_polygon(screen, *color, Stroke::NONE)));
+            }
+        }
+    }
+    shapes.sort_by(|a, b| a.0.total_cmp(&b.0));
+    shapes.into_iter().map(|(_, s)| s).collect()
 }
 
 /// The file frame's axes (X red, Y green, Z blue) in the bottom-left corner.

@@ -6,11 +6,27 @@ use crate::document::Document;
 use crate::scene;
 use crate::view_state::ViewState;
 use crate::view3d::{self, Preset};
-use eframe::egui::{RichText, Ui};
+use eframe::egui::{self, RichText, Ui};
 
 /// Draws the 3D view of `doc` at the current pose (or the last one that assembled), with its
 /// toolbar; a click selects a hardpoint.
 pub(crate) fn show(ui: &mut Ui, doc: &Document, view: &mut ViewState, computed: &mut Computed) {
+    toolbar(ui, doc, view);
+    let overlay = match computed.current() {
+        Some(Err(e)) => Some(format!(
+            "does not assemble here — showing the last pose\n{e}"
+        )),
+        _ => doc
+            .error
+            .as_ref()
+            .map(|_| "the editor's geometry is invalid — showing the last valid one".into()),
+    };
+    computed.build_scene(&doc.model, &view.scene_options);
+    draw(ui, doc, view, computed, overlay.as_deref());
+}
+
+/// The 3D view's toolbar: the preset directions, fitting and the selected hardpoint's name.
+pub(crate) fn toolbar(ui: &mut Ui, doc: &Document, view: &mut ViewState) {
     let side = doc.model.side;
     ui.horizontal(|ui| {
         ui.label("View:");
@@ -44,16 +60,17 @@ pub(crate) fn show(ui: &mut Ui, doc: &Document, view: &mut ViewState, computed: 
             );
         }
     });
-    let overlay = match computed.current() {
-        Some(Err(e)) => Some(format!(
-            "does not assemble here — showing the last pose\n{e}"
-        )),
-        _ => doc
-            .error
-            .as_ref()
-            .map(|_| "the editor's geometry is invalid — showing the last valid one".into()),
-    };
-    computed.build_scene(&doc.model, &view.scene_options);
+}
+
+/// Draws `computed`'s scene of `doc` with `overlay` text over it; a click selects a
+/// hardpoint. Returns where the view is on screen.
+pub(crate) fn draw(
+    ui: &mut Ui,
+    doc: &Document,
+    view: &mut ViewState,
+    computed: &mut Computed,
+    overlay: Option<&str>,
+) -> egui::Rect {
     let frame = (doc.model.susp.frame, doc.model.signs, doc.model.side);
     let r = view3d::show(
         ui,
@@ -61,11 +78,12 @@ pub(crate) fn show(ui: &mut Ui, doc: &Document, view: &mut ViewState, computed: 
         computed.scene(),
         view.selected,
         frame,
-        overlay.as_deref(),
+        overlay,
         view.scene_options.labels,
     );
     computed.set_drawn(r.hovered, r.rect);
     if let Some(h) = r.clicked {
         view.toggle_selected(h);
     }
+    r.rect
 }
