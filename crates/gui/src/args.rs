@@ -30,7 +30,7 @@ pub struct Args {
     #[arg(long, value_name = "OUT.png")]
     pub screenshot: Option<PathBuf>,
 
-    /// The view to show first: analysis, curves or optimise.
+    /// The view to show first: analysis, curves, optimise or loads.
     #[arg(long, value_name = "VIEW", default_value = "analysis", value_parser = parse_view)]
     pub view: View,
 
@@ -60,9 +60,10 @@ impl Size {
     }
 }
 
-/// Parses `--view`: `analysis`, `curves` or `optimise` (also `optimize`), any case.
+/// Parses `--view`: `analysis`, `curves`, `optimise` (also `optimize`) or `loads`, any case.
 pub fn parse_view(s: &str) -> Result<View, String> {
-    View::from_key(s.trim()).ok_or_else(|| "expected analysis, curves or optimise".to_string())
+    View::from_key(s.trim())
+        .ok_or_else(|| "expected analysis, curves, optimise or loads".to_string())
 }
 
 /// Parses `--size WIDTHxHEIGHT` (`x`, `X` or `×` between the numbers).

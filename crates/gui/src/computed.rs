@@ -1,10 +1,11 @@
 //! What the views show, computed from the document and the view state: the current pose
 //! (solved once a frame) and the last one that assembled, the characteristics table, the roll
-//! range and the sweeps (each cached until what it depends on changes), and the 3D scene with
-//! what the pointer was over.
+//! range, the sweeps and the load cases (each cached until what it depends on changes), and the
+//! 3D scene with what the pointer was over.
 
 use crate::analysis::{self, Column, Current, Motion, Ranges, XAxis};
 use crate::document::{Document, Model};
+use crate::loads::{self, LoadTable};
 use crate::scene::{self, Marker, Scene, SceneOptions};
 use crate::view_state::ViewState;
 use crate::workspace::Baseline;
@@ -49,6 +50,9 @@ fn travel_key(doc: &Document) -> TravelKey {
     (doc.revision, doc.model.susp.analysis.travel.to_bits())
 }
 
+/// What the Loads view's scene depends on: the revision, the case and what the 3D view draws.
+type LoadsSceneKey = (u64, usize, SceneOptions);
+
 /// The results the views draw, and the 3D view's report of its last frame.
 #[derive(Debug, Default)]
 pub struct Computed {
@@ -58,6 +62,8 @@ pub struct Computed {
     roll_range: Option<(TravelKey, (f64, f64))>,
     sweep: Option<(SweepKey, Curve)>,
     baseline_sweep: Option<(SweepKey, Curve)>,
+    loads: Option<(u64, Result<LoadTable, String>)>,
+    loads_scene: Option<(LoadsSceneKey, Option<String>)>,
     scene: Scene,
     hovered: Option<Marker>,
     view_rect: Option<egui::Rect>,
@@ -148,11 +154,82 @@ impl Computed {
         self.baseline_sweep.as_ref().map(|(_, s)| s)
     }
 
+    /// The load cases of `doc`, each solved, or why its loads cannot be computed (cached per
+    /// revision).
+    pub fn loads(&mut self, doc: &Document) -> &Result<LoadTable, String> {
+        if self.loads.as_ref().is_none_or(|(k, _)| *k != doc.revision) {
+            self.loads = Some((doc.revision, loads::solve(&doc.model)));
+        }
+        &self.loads.as_ref().expect("just filled").1
+    }
+
+    /// Builds the Loads view's scene of `doc`: the model at the pose of its load case `case`
+    /// (dimmed), its members drawn over it by their forces and framed by "Fit". Where the case has no result the
+    /// scene is the last pose that assembled, without forces. Returns why the pose or the
+    /// forces are missing, if they are (cached per revision, case and options).
+    pub(crate) fn build_loads_scene(
+        &mut self,
+        doc: &Document,
+        case: usize,
+        options: &SceneOptions,
+    ) -> Option<String> {
+        let key = (doc.revision, case, *options);
+        if let Some((k, problem)) = &self.loads_scene
+            && *k == key
+        {
+            return problem.clone();
+        }
+        let found = match self.loads(doc) {
+            Err(_) => Err(()),
+            Ok(t) => Ok(t.cases.get(case).cloned().zip(t.results.get(case).cloned())),
+        };
+        let (built, problem) = match found {
+            Err(()) => (
+                None,
+                Some("no member forces: the panel says why".to_string()),
+            ),
+            Ok(None) => (None, None),
+            Ok(Some((c, Err(e)))) => (None, Some(format!("{}: {e}", c.name))),
+            Ok(Some((c, Ok(r)))) => {
+                let motion = Motion {
+                    travel: c.travel,
+                    steer: c.steer,
+                };
+                match analysis::current(&doc.model, motion) {
+                    Ok(cur) => {
+                        let mut s = scene::build(&doc.model, &cur, options);
+                        s.dim(0.4);
+                        s.overlay = loads::force_prims(&doc.model, &r);
+                        // "Fit" frames every member drawn, the actuation's too.
+                        for p in &s.overlay {
+                            if let scene::Prim::Segment { a, b, .. } = p {
+                                s.focus.extend([*a, *b]);
+                            }
+                        }
+                        (Some(s), None)
+                    }
+                    Err(e) => (None, Some(format!("{}: {e}", c.name))),
+                }
+            }
+        };
+        match built {
+            Some(s) => self.scene = s,
+            None => match self.last_good {
+                Some(cur) => self.scene = scene::build(&doc.model, &cur, options),
+                None => self.scene = Scene::default(),
+            },
+        }
+        self.loads_scene = Some((key, problem.clone()));
+        problem
+    }
+
     /// Builds the 3D scene of `model` at the last pose that assembled (if any).
     pub(crate) fn build_scene(&mut self, model: &Model, options: &SceneOptions) {
         if let Some(cur) = self.last_good {
             self.scene = scene::build(model, &cur, options);
         }
+        // The Loads view's scene is built again when it is shown next.
+        self.loads_scene = None;
     }
 
     /// The 3D scene as last drawn.

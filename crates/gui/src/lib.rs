@@ -2,11 +2,12 @@
 //!
 //! A desktop app (eframe/egui + egui_plot) to edit, see, move and optimise a
 //! double-wishbone suspension corner. Every number comes from
-//! [`hardpoint_kinematics`] and [`hardpoint_characteristics`]; the GUI has no kinematics of
-//! its own.
+//! [`hardpoint_kinematics`], [`hardpoint_characteristics`] and [`hardpoint_loads`]; the GUI
+//! has no kinematics or statics of its own.
 //!
 //! * [`document`] — the edited suspension, the library's validation, saving, recent files.
 //! * [`analysis`] — current position, table, curves and the camber check (library calls).
+//! * [`loads`] — the load cases' member forces and safety factors ([`hardpoint_loads`]).
 //! * [`scene`] and [`view3d`] — the 3D picture (nalgebra projection, egui painter).
 //! * [`app`] — the application: its parts, drawn and orchestrated each frame;
 //!   [`screenshot`] renders it headless. The parts:
@@ -33,6 +34,7 @@ mod editor;
 pub mod files;
 pub mod frame_stats;
 pub mod jobs;
+pub mod loads;
 pub mod optimise;
 mod panels;
 mod plots;

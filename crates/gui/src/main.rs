@@ -1,4 +1,4 @@
-//! `hardpoint-gui [FILE] [--screenshot OUT.png] [--view analysis|curves|optimise]
+//! `hardpoint-gui [FILE] [--screenshot OUT.png] [--view analysis|curves|optimise|loads]
 //! [--size WxH] [--optimise SECONDS]`: the desktop app, or with `--screenshot` a headless picture
 //! of it. The arguments are [`hardpoint_gui::args::Args`].
 

@@ -11,7 +11,7 @@ use hardpoint_characteristics::Characteristic;
 use hardpoint_characteristics::curves::Key;
 use hardpoint_kinematics::{Hardpoint, Side};
 
-/// The three views of the central area.
+/// The four views of the central area.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum View {
     /// 3D view, motion and the characteristics table.
@@ -21,11 +21,13 @@ pub enum View {
     Curves,
     /// The optimiser (phase 2).
     Optimise,
+    /// Member forces and safety factors under the load cases, drawn over the 3D view.
+    Loads,
 }
 
 impl View {
     /// All views, in tab order.
-    pub const ALL: [View; 3] = [View::Analysis, View::Curves, View::Optimise];
+    pub const ALL: [View; 4] = [View::Analysis, View::Curves, View::Optimise, View::Loads];
 
     /// Tab label.
     pub fn label(self) -> &'static str {
@@ -33,15 +35,17 @@ impl View {
             View::Analysis => "Analysis",
             View::Curves => "Curves",
             View::Optimise => "Optimise",
+            View::Loads => "Loads",
         }
     }
 
-    /// The name used on the command line (`analysis`, `curves`, `optimise`).
+    /// The name used on the command line (`analysis`, `curves`, `optimise`, `loads`).
     pub fn key(self) -> &'static str {
         match self {
             View::Analysis => "analysis",
             View::Curves => "curves",
             View::Optimise => "optimise",
+            View::Loads => "loads",
         }
     }
 
@@ -51,6 +55,7 @@ impl View {
             "analysis" => Some(View::Analysis),
             "curves" => Some(View::Curves),
             "optimise" | "optimize" => Some(View::Optimise),
+            "loads" => Some(View::Loads),
             _ => None,
         }
     }
@@ -90,6 +95,8 @@ pub struct ViewState {
     pub(crate) plotted: Vec<Key>,
     /// Show all 26 characteristics in the table (else the thesis's 17).
     pub(crate) all_characteristics: bool,
+    /// The load case the Loads view shows (index into the document's cases).
+    pub(crate) load_case: usize,
 }
 
 impl ViewState {
@@ -114,6 +121,7 @@ impl ViewState {
                 Key::Characteristic(Characteristic::HalfTrackChange),
             ],
             all_characteristics: false,
+            load_case: 0,
         }
     }
 
@@ -189,6 +197,16 @@ impl ViewState {
         self.x_axis = axis;
     }
 
+    /// The index of the load case the Loads view shows (in the document's cases).
+    pub fn load_case(&self) -> usize {
+        self.load_case
+    }
+
+    /// Shows the load case of index `i` in the Loads view.
+    pub fn set_load_case(&mut self, i: usize) {
+        self.load_case = i;
+    }
+
     /// Moves the playing animation on to the time of `ctx`, within `ranges`.
     pub(crate) fn animate(&mut self, ctx: &egui::Context, ranges: Ranges) {
         let Some(play) = self.play else { return };
@@ -207,6 +225,7 @@ impl ViewState {
         self.motion = Motion::default();
         self.play = None;
         self.selected = None;
+        self.load_case = 0;
         if side_changed {
             self.camera.preset(Preset::Iso, side);
         }

@@ -65,6 +65,7 @@ fn views_and_sizes_in_the_accepted_spellings() {
         ("Curves", View::Curves),
         ("optimise", View::Optimise),
         ("optimize", View::Optimise),
+        ("Loads", View::Loads),
     ] {
         assert_eq!(parse(&["--view", s]).unwrap().view, v, "{s}");
     }
@@ -105,7 +106,7 @@ fn bad_values_are_refused_with_a_message_naming_the_argument() {
             &["--size=wide x 9"],
             "`wide` is not a whole number of pixels",
         ),
-        (&["--view=nowhere"], "expected analysis, curves or optimise"),
+        (&["--view=nowhere"], "expected analysis, curves, optimise or loads"),
         (
             &["--optimise=0"],
             "time must be a positive number of seconds, got 0",
@@ -193,7 +194,7 @@ fn the_binary_exits_0_for_help_and_2_for_usage_errors_in_either_form() {
             &["--size", "10x10"],
             "width and height must be 200 to 8192 pixels",
         ),
-        (&["--view=nowhere"], "expected analysis, curves or optimise"),
+        (&["--view=nowhere"], "expected analysis, curves, optimise or loads"),
         (
             &["--optimise=0"],
             "time must be a positive number of seconds, got 0",

@@ -1,4 +1,4 @@
-//! Rendered snapshots of the three views (wgpu; a software adapter such as Mesa's llvmpipe or
+//! Rendered snapshots of the four views (wgpu; a software adapter such as Mesa's llvmpipe or
 //! lavapipe is enough). On a machine with no adapter at all they are skipped with a message,
 //! unless the environment variable `CI` is set (to anything but `0` or `false`): CI installs
 //! Mesa, so there a missing adapter fails them.
@@ -65,6 +65,12 @@ fn curves_view() {
 #[test]
 fn optimise_view() {
     snapshot(View::Optimise);
+}
+
+/// The bump case's member forces over the 3D view, its table and the worst case per member.
+#[test]
+fn loads() {
+    snapshot_of(View::Loads, "loads", |_| {}, |_| {});
 }
 
 /// The example's pushrod, rocker, damper and anti-roll bar, with the whole axle in view.

@@ -359,3 +359,51 @@ fn hovering_a_point_names_it_and_clicking_selects_it() {
     h.run();
     assert_eq!(h.state().view_state().selected(), None);
 }
+
+#[test]
+fn the_loads_view_shows_the_library_forces_of_the_selected_case() {
+    use hardpoint_gui::loads::axial_text;
+    use hardpoint_loads::{Loads, Member};
+    let susp = hardpoint_gui::document::example();
+    let loads = Loads::new(&susp).unwrap();
+    let rod = |name: &str| {
+        let case = loads.cases().iter().find(|c| c.name == name).unwrap();
+        let f = loads.solve(case).unwrap();
+        axial_text(f.forces.get(Member::Rod).unwrap().axial)
+    };
+    let (bump, kerb) = (rod("bump 3 g"), rod("kerb strike"));
+    assert_ne!(bump, kerb);
+
+    let mut h = example();
+    h.run();
+    h.get_by_label("Loads").click();
+    h.run();
+    assert_eq!(h.state().view_state().view(), View::Loads);
+    // The bump case is selected first.
+    assert_eq!(h.state().view_state().load_case(), 0);
+    assert!(h.query_all_by_label(&bump).count() >= 1, "{bump} shown");
+    assert_eq!(h.query_all_by_label(&kerb).count(), 0);
+    h.get_by_label("worst case per member (smallest safety factor)");
+
+    h.get_by_label("kerb strike").click();
+    h.run();
+    assert!(h.query_all_by_label(&kerb).count() >= 1, "{kerb} shown");
+    assert_eq!(h.query_all_by_label(&bump).count(), 0);
+    // The 3D view draws the case's members over the scene.
+    let overlay = &h.state().computed().scene().overlay;
+    assert!(!overlay.is_empty());
+}
+
+#[test]
+fn the_loads_view_says_why_a_file_has_no_loads() {
+    let mut susp = hardpoint_gui::document::example();
+    susp.vehicle.sprung_mass = None;
+    let want = hardpoint_loads::Loads::new(&susp).unwrap_err().to_string();
+    let doc = Document::new(susp, None).unwrap();
+    let mut app = HardpointApp::new(doc, RecentFiles::default());
+    app.view_state_mut().set_view(View::Loads);
+    let mut h = harness(app);
+    h.run();
+    h.get_by_label(&format!("✖ no member forces: {want}"));
+    assert!(h.state().computed().scene().overlay.is_empty());
+}

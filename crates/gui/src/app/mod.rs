@@ -16,7 +16,7 @@ use crate::computed::Computed;
 use crate::document::{Document, RecentFiles};
 use crate::files::PendingAction;
 use crate::jobs::Jobs;
-use crate::panels::{characteristics, motion_bar, scene_view, status_bar};
+use crate::panels::{characteristics, loads, motion_bar, scene_view, status_bar};
 use crate::view_state::{View, ViewState};
 use crate::workspace::Workspace;
 use crate::{editor, plots};
@@ -141,7 +141,8 @@ impl HardpointApp {
                     &mut self.chrome,
                 )
             });
-        if self.view_state.view != View::Optimise {
+        // The Loads view draws each case at its own pose.
+        if !matches!(self.view_state.view, View::Optimise | View::Loads) {
             egui::Panel::bottom("motion").show(ui, |ui| {
                 motion_bar::show(
                     ui,
@@ -195,6 +196,28 @@ impl HardpointApp {
                     self.jobs
                         .optimise_mut()
                         .show(ui, &mut self.workspace, &mut self.chrome)
+                });
+            }
+            View::Loads => {
+                egui::Panel::right("load-cases")
+                    .resizable(true)
+                    .default_size(470.0)
+                    .min_size(330.0)
+                    .show(ui, |ui| {
+                        loads::show_cases(
+                            ui,
+                            self.workspace.doc(),
+                            &mut self.view_state,
+                            &mut self.computed,
+                        )
+                    });
+                egui::CentralPanel::default().show(ui, |ui| {
+                    loads::show_scene(
+                        ui,
+                        self.workspace.doc(),
+                        &mut self.view_state,
+                        &mut self.computed,
+                    )
                 });
             }
         }

@@ -1,12 +1,14 @@
-//! The panels of the analysis view and the app's bars, each drawn from the parts it reads
-//! and changes.
+//! The panels of the analysis and loads views and the app's bars, each drawn from the parts
+//! it reads and changes.
 //!
 //! * `motion_bar` — play, reference, travel, roll and steer;
 //! * `characteristics` — the table, the 3D view's options and colours;
 //! * `scene_view` — the 3D view and its toolbar;
-//! * `status_bar` — the last message and the document's file.
+//! * `status_bar` — the last message and the document's file;
+//! * `loads` — the Loads view: the load cases, their member forces and the 3D view of them.
 
 pub(crate) mod characteristics;
+pub(crate) mod loads;
 pub(crate) mod motion_bar;
 pub(crate) mod scene_view;
 pub(crate) mod status_bar;
