@@ -35,7 +35,8 @@ pub struct Steering {
     pub ackermann: Option<f64>,
     /// Steering ratio (deg of steering wheel per deg of mean road-wheel angle).
     pub steering_ratio: Option<f64>,
-    /// Turning radius of the outer front contact patch (m); `None` at the straight-ahead.
+    /// Turning radius of the outer front contact patch (m); `None` at the straight-ahead (and
+    /// wherever the outer wheel's axis is parallel to the rear axle line).
     pub turning_radius: Option<f64>,
     /// The positions of the front wheels `[FL, FR]`, each in its own corner frame with every
     /// corner characteristic (its opposite wheel is the other front wheel).
@@ -122,12 +123,13 @@ impl Car {
         let t = self.front.track();
         let ideal = (l / (l / d_o.tan() - t)).atan();
         let ackermann = (ideal != d_o).then(|| 100.0 * (di - d_o) / (ideal - d_o));
-        // The turn centre: where the outer wheel's axis on the ground, through its contact
-        // patch along (−sin δ, cos δ) (x forward, y left), meets the rear axle line. The
-        // corner frame's x is the vehicle's.
-        let x = wheels[outer].pose.cp.x;
-        let sin = delta[outer].to_radians().sin();
-        let radius = (sin != 0.0).then(|| ((x - self.rear.contact_patch.x) / sin).abs() / 1000.0);
+        // The turn centre: where the outer wheel's spin axis, on the ground through its
+        // contact patch, meets the rear axle line (x = the rear contact patches'). The corner
+        // frame's x is the vehicle's; the distance along the axis's horizontal projection.
+        let p = &wheels[outer].pose;
+        let (ax, ay) = (p.axis.x, p.axis.y);
+        let radius = (ax != 0.0)
+            .then(|| ((self.rear.contact_patch.x - p.cp.x) / ax).abs() * ax.hypot(ay) / 1000.0);
         (
             ackermann.filter(|a| a.is_finite()),
             radius.filter(|r| r.is_finite()),

@@ -425,7 +425,6 @@ fn turning_radius_by_construction() {
 /// The docs define the turn centre by the outer wheel's axis. With static toe the axis is not
 /// at δ from the lateral: the construction with the pose's own spin axis.
 #[test]
-#[ignore = "bug: with static toe, turning_radius uses the road-wheel angle δ (from straight-ahead), not the outer wheel's axis the steering.rs docs define the turn centre by (2.3° toe-out, θ = 30°: 16.96 m, the axis gives 30.36 m)"]
 fn turning_radius_follows_the_wheel_axis_with_static_toe() {
     // 1 mm of SPN forward on a 25 mm spin-axis base: about 2.3° of static toe-out.
     let front = edit(
