@@ -106,7 +106,10 @@ fn bad_values_are_refused_with_a_message_naming_the_argument() {
             &["--size=wide x 9"],
             "`wide` is not a whole number of pixels",
         ),
-        (&["--view=nowhere"], "expected analysis, curves, optimise or loads"),
+        (
+            &["--view=nowhere"],
+            "expected analysis, curves, optimise or loads",
+        ),
         (
             &["--optimise=0"],
             "time must be a positive number of seconds, got 0",
@@ -194,7 +197,10 @@ fn the_binary_exits_0_for_help_and_2_for_usage_errors_in_either_form() {
             &["--size", "10x10"],
             "width and height must be 200 to 8192 pixels",
         ),
-        (&["--view=nowhere"], "expected analysis, curves, optimise or loads"),
+        (
+            &["--view=nowhere"],
+            "expected analysis, curves, optimise or loads",
+        ),
         (
             &["--optimise=0"],
             "time must be a positive number of seconds, got 0",

@@ -407,3 +407,37 @@ fn the_loads_view_says_why_a_file_has_no_loads() {
     h.get_by_label(&format!("✖ no member forces: {want}"));
     assert!(h.state().computed().scene().overlay.is_empty());
 }
+
+#[test]
+fn the_loads_view_draws_a_case_at_its_own_pose() {
+    use hardpoint_gui::scene::{Prim, ToDisplay};
+    use hardpoint_loads::{Loads, Member};
+    let text = format!(
+        "{}\n[[load_case]]\nname = \"bump at 20 mm\"\nfz_g = 3.0\ntravel = 20.0\n",
+        hardpoint_gui::document::EXAMPLE_TOML
+    );
+    let susp = Suspension::from_toml_str(&text, "bump-at-20.toml").unwrap();
+    let loads = Loads::new(&susp).unwrap();
+    let forces = loads.solve(&loads.cases()[0]).unwrap().forces;
+    let lca_front = *forces.get(Member::LcaFront).unwrap();
+    let doc = Document::new(susp, None).unwrap();
+    let to = ToDisplay::new(doc.model.side);
+    let mut app = HardpointApp::new(doc, RecentFiles::default());
+    app.view_state_mut().set_view(View::Loads);
+    let mut h = harness(app);
+    h.run();
+    assert!(h.query_all_by_label("bump at 20 mm").count() >= 1);
+    let scene = h.state().computed().scene();
+    // The corner is drawn at the case's pose: its LCA3 is the ball joint the forces act at.
+    let lca3 = scene
+        .markers
+        .iter()
+        .find(|m| m.hardpoint == Some(Hardpoint::Lca3))
+        .unwrap();
+    assert!((lca3.pos - to.this(&lca_front.b)).norm() < 1e-6);
+    assert!(scene.overlay.iter().any(|p| matches!(p,
+        Prim::Segment { a, b, .. } if *a == to.this(&lca_front.a) && *b == to.this(&lca_front.b))));
+    // Not the reference pose.
+    let reference = hardpoint_gui::document::example().hardpoints[Hardpoint::Lca3];
+    assert!((lca3.file - reference).norm() > 5.0);
+}

@@ -211,25 +211,25 @@ pub(crate) fn show_scene(
         Err(_) => None,
     };
     let rect = scene_view::draw(ui, doc, view, computed, overlay.as_deref());
-    legend(ui, rect, largest);
+    if let Some(m) = largest.filter(|m| *m > 0.0) {
+        legend(ui, rect, m);
+    }
 }
 
-/// The colours and the width scale, in the top-right corner of the view at `rect`.
-fn legend(ui: &Ui, rect: egui::Rect, largest: Option<f64>) {
+/// The colours and the width scale (`largest` |force|, N), in the bottom-right corner of the
+/// view at `rect`.
+fn legend(ui: &Ui, rect: egui::Rect, largest: f64) {
     let painter = ui.painter().with_clip_rect(rect);
     let font = FontId::proportional(12.0);
     let text = Color32::from_gray(220);
-    let scale = match largest {
-        Some(m) if m > 0.0 => format!("width by |force|: widest {} N", fixed(m, 0)),
-        _ => "no member forces".to_string(),
-    };
+    let scale = format!("width by |force|: widest {} N", fixed(largest, 0));
     let scale_galley = painter.layout_no_wrap(scale, font.clone(), text);
     let rows = [(TENSION, "tension"), (COMPRESSION, "compression")];
     let line_h = 18.0;
     let w = scale_galley.size().x.max(120.0) + 16.0;
     let h = line_h * 2.0 + scale_galley.size().y + 16.0;
-    // Below the view's line of mouse hints.
-    let top_left = rect.right_top() + vec2(-w - 8.0, 26.0);
+    // Above the scale bar: clear of the mouse hints and the messages at the top.
+    let top_left = rect.right_bottom() + vec2(-w - 8.0, -h - 44.0);
     let bg = egui::Rect::from_min_size(top_left, vec2(w, h));
     painter.rect_filled(bg, 4.0, Color32::from_black_alpha(170));
     let mut y = bg.top() + 8.0 + line_h / 2.0;
