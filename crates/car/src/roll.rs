@@ -21,6 +21,7 @@
 //!   %.
 
 use crate::{AxleModel, Car};
+use hardpoint_characteristics::Position;
 use hardpoint_kinematics::{Mode, PoseError};
 
 /// Standard gravity (m/s²).
@@ -45,11 +46,8 @@ pub struct RollBalance {
 
 /// An axle's wheel rate in roll (N/mm) at the reference: spring and bar, with the tyre in
 /// series where its rate is given; `None` without a ride model.
-fn roll_wheel_rate(axle: &AxleModel) -> Result<Option<f64>, PoseError> {
-    let a = &axle.analyser;
-    let s = axle.suspension.analysis;
-    let p = a.position(0.0, 0.0, Mode::Roll, s.travel_at)?;
-    let Some(ride) = a.ride(&p).transpose()? else {
+fn roll_wheel_rate(axle: &AxleModel, reference: &Position) -> Result<Option<f64>, PoseError> {
+    let Some(ride) = axle.analyser.ride(reference).transpose()? else {
         return Ok(None);
     };
     let r = ride.ride;
@@ -67,12 +65,13 @@ impl Car {
     /// The roll balance at the reference.
     pub fn roll_balance(&self) -> Result<RollBalance, PoseError> {
         let v = &self.file.vehicle;
-        let rc = |axle: &AxleModel| -> Result<Option<f64>, PoseError> {
+        // Each axle's reference position, solved once for its roll centre and its rates.
+        let reference = |axle: &AxleModel| {
             let s = axle.suspension.analysis;
-            let p = axle.analyser.position(0.0, 0.0, Mode::Roll, s.travel_at)?;
-            Ok(p.characteristics.roll_centre_height)
+            axle.analyser.position(0.0, 0.0, Mode::Roll, s.travel_at)
         };
-        let z = [rc(&self.front)?, rc(&self.rear)?];
+        let refs = [reference(&self.front)?, reference(&self.rear)?];
+        let z = refs.map(|p| p.characteristics.roll_centre_height);
         let l = self.wheelbase();
         // From the front axle back to the CG.
         let behind_front = (1.0 - v.weight_front) * l;
@@ -82,13 +81,14 @@ impl Car {
         };
         let tracks = [self.front.track(), self.rear.track()];
         // K = T²/2 · k (N·mm/rad) in Nm/deg.
-        let stiffness = |axle: &AxleModel, t: f64| -> Result<Option<f64>, PoseError> {
-            Ok(roll_wheel_rate(axle)?
-                .map(|k| t * t / 2.0 * k / 1000.0 * std::f64::consts::PI / 180.0))
-        };
+        let stiffness =
+            |axle: &AxleModel, t: f64, p: &Position| -> Result<Option<f64>, PoseError> {
+                Ok(roll_wheel_rate(axle, p)?
+                    .map(|k| t * t / 2.0 * k / 1000.0 * std::f64::consts::PI / 180.0))
+            };
         let k = [
-            stiffness(&self.front, tracks[0])?,
-            stiffness(&self.rear, tracks[1])?,
+            stiffness(&self.front, tracks[0], &refs[0])?,
+            stiffness(&self.rear, tracks[1], &refs[1])?,
         ];
         let unsprung =
             |axle: &AxleModel| 2.0 * axle.suspension.vehicle.unsprung_mass.unwrap_or(0.0);

@@ -109,9 +109,8 @@ impl Loads {
     /// equilibrium. The results in the order of `cases`; the first error stops.
     pub fn solve_all(&self, cases: &[LoadCase]) -> Result<Vec<CaseResult>, LoadError> {
         let mut out: Vec<Option<CaseResult>> = vec![None; cases.len()];
-        let mut done = vec![false; cases.len()];
         for i in 0..cases.len() {
-            if done[i] {
+            if out[i].is_some() {
                 continue;
             }
             let same: Vec<usize> = (i..cases.len())
@@ -120,7 +119,6 @@ impl Loads {
             let group: Vec<&LoadCase> = same.iter().map(|&j| &cases[j]).collect();
             for (j, r) in same.iter().zip(self.solve_at(&group)?) {
                 out[*j] = Some(r);
-                done[*j] = true;
             }
         }
         Ok(out.into_iter().flatten().collect())
