@@ -22,10 +22,10 @@
 
 use crate::{AxleModel, Car};
 use hardpoint_characteristics::Position;
-use hardpoint_kinematics::{Mode, PoseError};
+use hardpoint_kinematics::PoseError;
 
 /// Standard gravity (m/s²).
-const G: f64 = 9.806_65;
+pub(crate) const G: f64 = 9.806_65;
 
 /// The roll balance of the car (see the [module docs](self)).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,20 +65,11 @@ impl Car {
     /// The roll balance at the reference.
     pub fn roll_balance(&self) -> Result<RollBalance, PoseError> {
         let v = &self.file.vehicle;
-        // Each axle's reference position, solved once for its roll centre and its rates.
-        let reference = |axle: &AxleModel| {
-            let s = axle.suspension.analysis;
-            axle.analyser.position(0.0, 0.0, Mode::Roll, s.travel_at)
-        };
-        let refs = [reference(&self.front)?, reference(&self.rear)?];
-        let z = refs.map(|p| p.characteristics.roll_centre_height);
-        let l = self.wheelbase();
-        // From the front axle back to the CG.
-        let behind_front = (1.0 - v.weight_front) * l;
-        let axis_at_cg = match z {
-            [Some(f), Some(r)] => Some(f + (r - f) * behind_front / l),
-            _ => None,
-        };
+        let refs = self.reference();
+        let z = refs
+            .each_ref()
+            .map(|p| p.characteristics.roll_centre_height);
+        let axis_at_cg = self.axis_at_cg(z);
         let tracks = [self.front.track(), self.rear.track()];
         // K = T²/2 · k (N·mm/rad) in Nm/deg.
         let stiffness =

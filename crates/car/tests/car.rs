@@ -4,10 +4,12 @@
 //! hardpoints, a parallel-steer front axle whose angles have a closed form, the mirror
 //! symmetry of the axle, the roll balance from the ride model's rates, and the file errors.
 
+mod support;
+
 use hardpoint_car::{Car, CarFile};
 use hardpoint_characteristics::Analyser;
 use hardpoint_kinematics::{Corner, Hardpoint, Mode, Point, Pose, Side, Suspension};
-use std::path::{Path, PathBuf};
+use support::{TempCar, edit, example_car, example_text, load, temp_car};
 
 /// Standard gravity (m/s²), as Milliken's g.
 const G: f64 = 9.806_65;
@@ -19,48 +21,6 @@ const RACK_RATIO: f64 = 90.0;
 const THETAS: [f64; 12] = [
     -180.0, -120.0, -90.0, -30.0, -5.0, -0.5, 0.5, 5.0, 30.0, 90.0, 120.0, 180.0,
 ];
-
-fn example_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r")
-}
-
-fn example_text(name: &str) -> String {
-    std::fs::read_to_string(example_dir().join(name)).unwrap()
-}
-
-fn example_car() -> Car {
-    Car::new(CarFile::load(example_dir().join("car.toml")).unwrap()).unwrap()
-}
-
-/// `text` with its one occurrence of `from` replaced by `to` (panics unless there is exactly
-/// one, so that an edit cannot silently miss).
-fn edit(text: &str, from: &str, to: &str) -> String {
-    assert_eq!(text.matches(from).count(), 1, "{from:?} must occur once");
-    text.replacen(from, to, 1)
-}
-
-/// A car in a temporary folder: `car.toml`, `front.toml` and `suspension.toml` as given.
-struct TempCar {
-    _dir: tempfile::TempDir,
-    path: PathBuf,
-}
-
-fn temp_car(car: &str, front: &str, rear: &str) -> TempCar {
-    let dir = tempfile::tempdir().unwrap();
-    for (name, text) in [
-        ("car.toml", car),
-        ("front.toml", front),
-        ("suspension.toml", rear),
-    ] {
-        std::fs::write(dir.path().join(name), text).unwrap();
-    }
-    let path = dir.path().join("car.toml");
-    TempCar { _dir: dir, path }
-}
-
-fn load(t: &TempCar) -> Car {
-    Car::new(CarFile::load(&t.path).unwrap()).unwrap()
-}
 
 /// The reference contact patch of a corner file in the vehicle ISO frame (x forward, y left,
 /// z up), from the file's own WCN, SPN and wheel radius: the lowest point of the wheel circle.

@@ -37,6 +37,15 @@ pub struct Args {
     /// range `-90:90:10`. Default −90, −45, 0, 45, 90.
     #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
     pub steering_wheel: Option<Values>,
+    /// For a car file: body roll angles in deg (positive = right side down), a list or a range.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
+    pub roll: Option<Values>,
+    /// For a car file: heaves in mm (positive = body towards the ground), a list or a range.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
+    pub heave: Option<Values>,
+    /// For a car file: pitch angles in deg (positive = nose down), a list or a range.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
+    pub pitch: Option<Values>,
 }
 
 /// The resolved settings of an analysis.
@@ -50,16 +59,35 @@ pub struct Settings {
 pub fn run(args: Args) -> Result<(), CliError> {
     // A car file names its corner files.
     if std::fs::read_to_string(&args.file).is_ok_and(|t| hardpoint_car::is_car_file(&t)) {
-        return crate::car::run(
-            &args.file,
-            args.steering_wheel.as_ref(),
-            args.format,
-            args.out.as_deref(),
-        );
+        let corner_only = [
+            ("--travel", args.travel.is_some()),
+            ("--steer", args.steer != 0.0),
+            ("--mode", args.mode.is_some()),
+            ("--travel-at", args.travel_at.is_some()),
+        ];
+        if let Some((flag, _)) = corner_only.iter().find(|(_, given)| *given) {
+            return Err(CliError::input(format!(
+                "{}: {flag} is for a corner file; a car moves with --heave, --roll, --pitch and --steering-wheel",
+                args.file.display()
+            )));
+        }
+        let motions = crate::car::Motions {
+            steering_wheel: args.steering_wheel.as_ref(),
+            roll: args.roll.as_ref(),
+            heave: args.heave.as_ref(),
+            pitch: args.pitch.as_ref(),
+        };
+        return crate::car::run(&args.file, &motions, args.format, args.out.as_deref());
     }
-    if args.steering_wheel.is_some() {
+    let car_only = [
+        ("--steering-wheel", args.steering_wheel.is_some()),
+        ("--roll", args.roll.is_some()),
+        ("--heave", args.heave.is_some()),
+        ("--pitch", args.pitch.is_some()),
+    ];
+    if let Some((flag, _)) = car_only.iter().find(|(_, given)| *given) {
         return Err(CliError::input(format!(
-            "{}: --steering-wheel is for a car file (one with front = … and rear = …); for a corner give --steer (mm of rack)",
+            "{}: {flag} is for a car file (one with front = … and rear = …); a corner moves with --travel and --steer (mm of rack)",
             args.file.display()
         )));
     }

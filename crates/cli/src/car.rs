@@ -1,104 +1,217 @@
-//! `hardpoint analyze CAR.toml`: the car's steering at steering-wheel angles and its roll
-//! balance.
+//! `hardpoint analyze CAR.toml`: the car in body motions (heave, roll, pitch, steering wheel
+//! and their combinations), its roll and pitch balance.
 
 use crate::args::Values;
 use crate::error::CliError;
-use crate::output::{self, Format, csv_num, fixed, fixed_opt, num, opt};
-use hardpoint_car::{Car, CarFile, RollBalance, Steering};
-use hardpoint_characteristics::Characteristic;
+use crate::output::{self, Format, csv_num, fixed, fixed_opt, num, opt, point};
+use hardpoint_car::{
+    Car, CarFile, CarMotion, CarPosition, PitchBalance, RollBalance, WHEEL_SIDES, WHEELS,
+    to_vehicle,
+};
+use hardpoint_characteristics::{Characteristic, RideCharacteristic};
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// Steering-wheel angles when none are given (deg).
+/// Steering-wheel angles when no motion is given (deg).
 const DEFAULT_ANGLES: [f64; 5] = [-90.0, -45.0, 0.0, 45.0, 90.0];
 
-/// Runs the car analysis of `path` at the steering-wheel angles `angles`.
+/// The motions asked for on the command line; `None` where a motion is not given.
+pub struct Motions<'a> {
+    /// Steering-wheel angles (deg).
+    pub steering_wheel: Option<&'a Values>,
+    /// Roll angles (deg).
+    pub roll: Option<&'a Values>,
+    /// Heaves (mm).
+    pub heave: Option<&'a Values>,
+    /// Pitch angles (deg).
+    pub pitch: Option<&'a Values>,
+}
+
+impl Motions<'_> {
+    /// Every combination of the given values (heave, then roll, then pitch, then steering
+    /// wheel, the last varying fastest); a motion not given is 0, and with none given the
+    /// steering wheel takes [`DEFAULT_ANGLES`].
+    fn combinations(&self) -> Vec<CarMotion> {
+        let none = self.steering_wheel.is_none()
+            && self.roll.is_none()
+            && self.heave.is_none()
+            && self.pitch.is_none();
+        let list = |v: Option<&Values>| v.map_or(vec![0.0], |v| v.0.clone());
+        let angles = if none {
+            DEFAULT_ANGLES.to_vec()
+        } else {
+            list(self.steering_wheel)
+        };
+        let mut out = Vec::new();
+        for &heave in &list(self.heave) {
+            for &roll in &list(self.roll) {
+                for &pitch in &list(self.pitch) {
+                    for &steering_wheel in &angles {
+                        out.push(CarMotion {
+                            heave,
+                            roll,
+                            pitch,
+                            steering_wheel,
+                        });
+                    }
+                }
+            }
+        }
+        out
+    }
+}
+
+/// The car analysis of `path` in the motions asked for.
 pub fn run(
     path: &Path,
-    angles: Option<&Values>,
+    motions: &Motions,
     format: Format,
     out: Option<&Path>,
 ) -> Result<(), CliError> {
     let file = path.display().to_string();
     let car =
         Car::new(CarFile::load(path)?).map_err(|e| CliError::input(format!("{file}: {e}")))?;
-    let angles = angles.map_or(DEFAULT_ANGLES.to_vec(), |v| v.0.clone());
-    let positions = angles
+    let positions = motions
+        .combinations()
         .iter()
-        .map(|&a| {
-            car.steering(a)
-                .map_err(|e| CliError::input(format!("{file}: steering wheel {a}°: {e}")))
+        .map(|m| {
+            car.position(m)
+                .map_err(|e| CliError::input(format!("{file}: {}: {e}", describe(m))))
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let roll = car
-        .roll_balance()
-        .map_err(|e| CliError::input(format!("{file}: {e}")))?;
+    let rides = positions
+        .iter()
+        .map(|p| rides(&car, p).map_err(|e| CliError::input(format!("{file}: {e}"))))
+        .collect::<Result<Vec<_>, _>>()?;
+    let err = |e| CliError::input(format!("{file}: {e}"));
+    let roll = car.roll_balance().map_err(err)?;
+    let pitch = car.pitch_balance().map_err(err)?;
     let text = match format {
-        Format::Table => table(&car, &positions, &roll),
+        Format::Table => table(&car, &positions, &roll, &pitch),
         Format::Json => {
-            let mut s = serde_json::to_string_pretty(&to_json(&car, &positions, &roll))
+            let value = to_json(&car, &positions, &rides, &roll, &pitch);
+            let mut s = serde_json::to_string_pretty(&value)
                 .map_err(|e| CliError::Internal(e.to_string()))?;
             s.push('\n');
             s
         }
-        Format::Csv => csv(&positions)?,
+        Format::Csv => csv(&positions, &rides)?,
     };
     output::emit(out, &text)
 }
 
-/// The steering rows: key, label, unit, value of a position, decimals.
-type SteeringRow = (
+/// A motion as the user typed it, for error messages.
+fn describe(m: &CarMotion) -> String {
+    format!(
+        "heave {} mm, roll {}°, pitch {}°, steering wheel {}°",
+        m.heave, m.roll, m.pitch, m.steering_wheel
+    )
+}
+
+/// The ride characteristics of each wheel `[FL, FR, RL, RR]` (empty for an axle without an
+/// actuation or bar).
+type WheelRides = [Vec<(RideCharacteristic, Option<f64>)>; 4];
+
+fn rides(car: &Car, p: &CarPosition) -> Result<WheelRides, String> {
+    let mut out: WheelRides = Default::default();
+    for (i, wheel) in p.wheels.iter().enumerate() {
+        let axle = if i < 2 { &car.front } else { &car.rear };
+        if let Some(ride) = axle.analyser.ride(wheel) {
+            let ride = ride.map_err(|e| format!("the {} wheel: {e}", WHEELS[i]))?;
+            out[i] = ride.ride.iter().collect();
+        }
+    }
+    Ok(out)
+}
+
+/// The car-level rows of a position: key, label, unit, value, decimals.
+type CarRow = (
     &'static str,
     &'static str,
     &'static str,
-    fn(&Steering) -> Option<f64>,
+    fn(&CarPosition) -> Option<f64>,
     usize,
 );
 
-const STEERING_ROWS: [SteeringRow; 6] = [
-    ("rack", "rack displacement", "mm", |s| Some(s.rack), 2),
+const MOTION_ROWS: [CarRow; 4] = [
+    ("heave", "heave", "mm", |p| Some(p.motion.heave), 2),
+    ("roll", "roll", "deg", |p| Some(p.motion.roll), 2),
+    ("pitch", "pitch", "deg", |p| Some(p.motion.pitch), 2),
+    (
+        "steering_wheel",
+        "steering wheel",
+        "deg",
+        |p| Some(p.motion.steering_wheel),
+        1,
+    ),
+];
+
+const CAR_ROWS: [CarRow; 9] = [
+    ("rack", "rack displacement", "mm", |p| Some(p.rack), 2),
     (
         "road_wheel_angle_fl",
         "road-wheel angle FL",
         "deg",
-        |s| Some(s.road_wheel_angle[0]),
+        |p| Some(p.road_wheel_angle[0]),
         3,
     ),
     (
         "road_wheel_angle_fr",
         "road-wheel angle FR",
         "deg",
-        |s| Some(s.road_wheel_angle[1]),
+        |p| Some(p.road_wheel_angle[1]),
         3,
     ),
-    ("ackermann", "Ackermann", "%", |s| s.ackermann, 1),
+    ("ackermann", "Ackermann", "%", |p| p.ackermann, 1),
     (
         "steering_ratio",
         "steering ratio",
         "deg/deg",
-        |s| s.steering_ratio,
+        |p| p.steering_ratio,
         3,
     ),
     (
         "turning_radius",
         "turning radius (outer front)",
         "m",
-        |s| s.turning_radius,
+        |p| p.turning_radius,
         3,
+    ),
+    (
+        "front_roll_centre_height",
+        "front roll-centre height",
+        "mm",
+        |p| p.roll_centre_height[0],
+        2,
+    ),
+    (
+        "rear_roll_centre_height",
+        "rear roll-centre height",
+        "mm",
+        |p| p.roll_centre_height[1],
+        2,
+    ),
+    (
+        "roll_axis_height_at_cg",
+        "roll axis under the CG",
+        "mm",
+        |p| p.roll_axis_height_at_cg,
+        2,
     ),
 ];
 
-/// The front wheels' characteristics shown in the table (JSON has all).
-const WHEEL_ROWS: [Characteristic; 5] = [
+/// The wheels' characteristics shown in the table (JSON and CSV have all).
+const FRONT_ROWS: [Characteristic; 5] = [
     Characteristic::Camber,
     Characteristic::Toe,
     Characteristic::Caster,
     Characteristic::Kingpin,
     Characteristic::ScrubRadius,
 ];
+const REAR_ROWS: [Characteristic; 2] = [Characteristic::Camber, Characteristic::Toe];
 
-fn table(car: &Car, positions: &[Steering], roll: &RollBalance) -> String {
+fn table(car: &Car, positions: &[CarPosition], roll: &RollBalance, pitch: &PitchBalance) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
@@ -110,27 +223,34 @@ fn table(car: &Car, positions: &[Steering], roll: &RollBalance) -> String {
         fixed(car.file.rack_ratio, 1)
     );
     let (w, c) = (30, 11);
-    let _ = write!(out, "{:<w$} {:<8}", "steering wheel (deg)", "");
-    for p in positions {
-        let _ = write!(out, "{:>c$}", fixed(p.steering_wheel, 1));
-    }
-    out.push('\n');
-    for (_, label, unit, f, d) in STEERING_ROWS {
+    let row = |out: &mut String, label: &str, unit: &str, values: Vec<String>| {
         let _ = write!(out, "{label:<w$} {unit:<8}");
-        for p in positions {
-            let _ = write!(out, "{:>c$}", fixed_opt(f(p), d, "—"));
+        for v in values {
+            let _ = write!(out, "{v:>c$}");
         }
         out.push('\n');
+    };
+    for (_, label, unit, f, d) in MOTION_ROWS.iter().chain(&CAR_ROWS) {
+        let values = positions.iter().map(|p| fixed_opt(f(p), *d, "—")).collect();
+        row(&mut out, label, unit, values);
     }
-    for (i, wheel) in ["FL", "FR"].iter().enumerate() {
-        for ch in WHEEL_ROWS {
-            let label = format!("{} {wheel}", ch.label(car.front.suspension.axle));
-            let _ = write!(out, "{label:<w$} {:<8}", ch.unit());
-            for p in positions {
-                let v = p.wheels[i].characteristics.get(ch);
-                let _ = write!(out, "{:>c$}", fixed_opt(v, 3, "—"));
-            }
-            out.push('\n');
+    for (i, wheel) in WHEELS.iter().enumerate() {
+        let axle = if i < 2 { &car.front } else { &car.rear };
+        let rows: &[Characteristic] = if i < 2 { &FRONT_ROWS } else { &REAR_ROWS };
+        let at = axle.suspension.analysis.travel_at;
+        let label = format!("travel ({at}) {wheel}");
+        let values = positions
+            .iter()
+            .map(|p| fixed(p.wheels[i].travel, 3))
+            .collect();
+        row(&mut out, &label, "mm", values);
+        for ch in rows {
+            let label = format!("{} {wheel}", ch.label(axle.suspension.axle));
+            let values = positions
+                .iter()
+                .map(|p| fixed_opt(p.wheels[i].characteristics.get(*ch), 3, "—"))
+                .collect();
+            row(&mut out, &label, ch.unit(), values);
         }
     }
     let _ = writeln!(
@@ -138,6 +258,13 @@ fn table(car: &Car, positions: &[Steering], roll: &RollBalance) -> String {
         "\nroll balance (at rest, the car's mass and CG; Milliken ch. 18):"
     );
     for (key, unit, v, d) in roll_rows(roll) {
+        let _ = writeln!(out, "  {key:<28} {unit:<7}{:>12}", fixed_opt(v, d, "—"));
+    }
+    let _ = writeln!(
+        out,
+        "\npitch balance (at rest, the car's biases; Milliken ch. 17):"
+    );
+    for (key, unit, v, d) in pitch_rows(pitch) {
         let _ = writeln!(out, "  {key:<28} {unit:<7}{:>12}", fixed_opt(v, d, "—"));
     }
     out
@@ -157,65 +284,135 @@ fn roll_rows(r: &RollBalance) -> [(&'static str, &'static str, Option<f64>, usiz
     ]
 }
 
-fn to_json(car: &Car, positions: &[Steering], roll: &RollBalance) -> Value {
+/// The pitch balance as (key, unit, value, decimals).
+fn pitch_rows(p: &PitchBalance) -> [(&'static str, &'static str, Option<f64>, usize); 6] {
+    [
+        ("anti_dive_front", "%", p.anti_dive_front, 2),
+        ("anti_rise_front", "%", p.anti_rise_front, 2),
+        ("anti_squat_rear", "%", p.anti_squat_rear, 2),
+        ("anti_lift_rear", "%", p.anti_lift_rear, 2),
+        (
+            "pitch_gradient_braking",
+            "deg/g",
+            p.pitch_gradient_braking,
+            3,
+        ),
+        (
+            "pitch_gradient_traction",
+            "deg/g",
+            p.pitch_gradient_traction,
+            3,
+        ),
+    ]
+}
+
+/// A wheel's moved points in the vehicle's ISO frame.
+fn wheel_points(p: &CarPosition, i: usize) -> Map<String, Value> {
+    let pose = &p.wheels[i].pose;
+    let v = |q| point(&to_vehicle(q, WHEEL_SIDES[i]));
+    [
+        ("LCA3", &pose.lca3),
+        ("UCA3", &pose.uca3),
+        ("TR2", &pose.tr2),
+        ("WCN", &pose.wcn),
+        ("SPN", &pose.spn),
+        ("CP", &pose.cp),
+    ]
+    .into_iter()
+    .map(|(name, q)| (name.to_string(), v(q)))
+    .collect()
+}
+
+fn to_json(
+    car: &Car,
+    positions: &[CarPosition],
+    rides: &[WheelRides],
+    roll: &RollBalance,
+    pitch: &PitchBalance,
+) -> Value {
     let ps: Vec<Value> = positions
         .iter()
-        .map(|p| {
+        .zip(rides)
+        .map(|(p, ride)| {
             let mut wheels = Map::new();
-            for (i, name) in ["FL", "FR"].iter().enumerate() {
-                let ch: Map<String, Value> = p.wheels[i]
+            for (i, name) in WHEELS.iter().enumerate() {
+                let mut ch: Map<String, Value> = p.wheels[i]
                     .characteristics
                     .iter()
                     .map(|(c, v)| (c.key().to_string(), opt(v)))
                     .collect();
+                ch.extend(ride[i].iter().map(|(c, v)| (c.key().to_string(), opt(*v))));
                 wheels.insert(
                     (*name).into(),
-                    json!({ "characteristics": ch, "road_wheel_angle": num(p.road_wheel_angle[i]) }),
+                    json!({
+                        "travel": num(p.wheels[i].travel),
+                        "characteristics": ch,
+                        "hardpoints": wheel_points(p, i),
+                    }),
                 );
             }
-            let car_keys: Map<String, Value> = STEERING_ROWS
+            let car_keys: Map<String, Value> = CAR_ROWS
                 .iter()
                 .map(|(k, _, _, f, _)| ((*k).to_string(), opt(f(p))))
                 .collect();
             json!({
-                "heave": 0.0, "roll": 0.0, "pitch": 0.0,
-                "steering_wheel": num(p.steering_wheel),
+                "heave": num(p.motion.heave),
+                "roll": num(p.motion.roll),
+                "pitch": num(p.motion.pitch),
+                "steering_wheel": num(p.motion.steering_wheel),
                 "wheels": wheels,
                 "car": car_keys,
             })
         })
         .collect();
-    let roll: Map<String, Value> = roll_rows(roll)
-        .iter()
-        .map(|(k, _, v, _)| ((*k).to_string(), opt(*v)))
-        .collect();
+    let balance =
+        |rows: &[(&'static str, &'static str, Option<f64>, usize)]| -> Map<String, Value> {
+            rows.iter()
+                .map(|(k, _, v, _)| ((*k).to_string(), opt(*v)))
+                .collect()
+        };
     json!({
         "name": car.file.name,
+        "frame": "iso",
         "wheelbase": num(car.wheelbase()),
         "tracks": [num(car.front.track()), num(car.rear.track())],
         "positions": ps,
-        "roll_balance": roll,
+        "roll_balance": balance(&roll_rows(roll)),
+        "pitch_balance": balance(&pitch_rows(pitch)),
     })
 }
 
-fn csv(positions: &[Steering]) -> Result<String, CliError> {
+/// One row per position: the motion, the car keys, then every characteristic of each wheel
+/// (`camber_FL`, …) and its ride characteristics where it has them.
+fn csv(positions: &[CarPosition], rides: &[WheelRides]) -> Result<String, CliError> {
     let mut w = csv::Writer::from_writer(Vec::new());
     let internal = |e: csv::Error| CliError::Internal(e.to_string());
-    let mut header = vec!["steering_wheel".to_string()];
-    header.extend(STEERING_ROWS.iter().map(|r| r.0.to_string()));
-    for wheel in ["FL", "FR"] {
+    let car_rows = &CAR_ROWS;
+    let mut header: Vec<String> = MOTION_ROWS
+        .iter()
+        .chain(car_rows)
+        .map(|r| r.0.to_string())
+        .collect();
+    for (i, wheel) in WHEELS.iter().enumerate() {
         header.extend(
             Characteristic::ALL
                 .iter()
                 .map(|c| format!("{}_{wheel}", c.key())),
         );
+        if let Some(ride) = rides.first() {
+            header.extend(ride[i].iter().map(|(c, _)| format!("{}_{wheel}", c.key())));
+        }
     }
     w.write_record(&header).map_err(internal)?;
-    for p in positions {
-        let mut row = vec![csv_num(Some(p.steering_wheel))];
-        row.extend(STEERING_ROWS.iter().map(|r| csv_num((r.3)(p))));
-        for wheel in &p.wheels {
+    for (p, ride) in positions.iter().zip(rides) {
+        let mut row: Vec<String> = MOTION_ROWS
+            .iter()
+            .chain(car_rows)
+            .map(|r| csv_num((r.3)(p)))
+            .collect();
+        for (i, wheel) in p.wheels.iter().enumerate() {
             row.extend(wheel.characteristics.iter().map(|(_, v)| csv_num(v)));
+            row.extend(ride[i].iter().map(|(_, v)| csv_num(*v)));
         }
         w.write_record(&row).map_err(internal)?;
     }

@@ -1,0 +1,91 @@
+//! Pitch balance: the anti-features of both axles with the car's own biases and the steady
+//! pitch per g of braking and of traction (Milliken, *Race Car Vehicle Dynamics*, ch. 17).
+//!
+//! * **Anti-features** (%): the corners' [`Characteristic::AntiBrake`] and
+//!   [`Characteristic::AntiDrive`] at the reference, computed with the car's CG height,
+//!   wheelbase and drive and brake shares (see [`Car::new`]): anti-dive and anti-rise on the
+//!   front axle, anti-squat and anti-lift on the rear.
+//! * **Pitch gradient** (deg/g): at a longitudinal acceleration of 1 g the load transfer
+//!   `ΔW = m g h / L` (car mass m, CG height h, wheelbase L) moves from one axle to the other,
+//!   `ΔW/2` per wheel. The links carry the anti-feature's share of it; the springs the rest,
+//!   so a wheel's suspension deflects by `(ΔW/2)(1 − anti/100) / k` (k: the spring's wheel rate
+//!   at the reference; the bar adds nothing in pitch) and its tyre by `(ΔW/2) / k_t` (where
+//!   the corner file gives the tyre's vertical rate; otherwise the tyre is rigid). The body
+//!   pitches by `atan((δ_front + δ_rear) / L)`. In braking it pitches nose down (the front
+//!   compresses against anti-dive, the rear extends against anti-lift); in traction nose up
+//!   (the rear compresses against anti-squat, the front extends against anti-rise). Both
+//!   gradients are positive in their usual sense.
+//!
+//! Assumptions: small deflections; the anti-features and wheel rates of the reference; the
+//! load transfer through the car's CG, sprung and unsprung alike (as the anti-features are
+//! defined).
+
+use crate::{AxleModel, Car, roll::G};
+use hardpoint_characteristics::{Characteristic, Position};
+use hardpoint_kinematics::PoseError;
+
+/// The pitch balance of the car (see the [module docs](self)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PitchBalance {
+    /// Anti-dive of the front axle in braking (%).
+    pub anti_dive_front: Option<f64>,
+    /// Anti-rise of the front axle in traction (%; 0 without front drive).
+    pub anti_rise_front: Option<f64>,
+    /// Anti-squat of the rear axle in traction (%; 0 without rear drive).
+    pub anti_squat_rear: Option<f64>,
+    /// Anti-lift of the rear axle in braking (%).
+    pub anti_lift_rear: Option<f64>,
+    /// Nose-down pitch per g of braking (deg/g); `None` without both axles' spring rates.
+    pub pitch_gradient_braking: Option<f64>,
+    /// Nose-up pitch per g of traction (deg/g); `None` without both axles' spring rates.
+    pub pitch_gradient_traction: Option<f64>,
+}
+
+/// An axle's spring wheel rate (N/mm) and tyre rate (N/mm; `None` = rigid) at the reference.
+fn rates(axle: &AxleModel, reference: &Position) -> Result<Option<(f64, Option<f64>)>, PoseError> {
+    let Some(ride) = axle.analyser.ride(reference).transpose()? else {
+        return Ok(None);
+    };
+    Ok(ride
+        .ride
+        .wheel_rate
+        .filter(|k| *k > 0.0)
+        .map(|k| (k, axle.suspension.wheel.vertical_rate)))
+}
+
+impl Car {
+    /// The pitch balance at the reference.
+    pub fn pitch_balance(&self) -> Result<PitchBalance, PoseError> {
+        let [front, rear] = self.reference();
+        let anti = |p: &Position, c| p.characteristics.get(c);
+        let anti_dive_front = anti(front, Characteristic::AntiBrake);
+        let anti_rise_front = anti(front, Characteristic::AntiDrive);
+        let anti_squat_rear = anti(rear, Characteristic::AntiDrive);
+        let anti_lift_rear = anti(rear, Characteristic::AntiBrake);
+        let v = &self.file.vehicle;
+        let l = self.wheelbase();
+        // Per wheel (N): half the load transfer of 1 g.
+        let half = 0.5 * v.mass * G * v.cg_height / l;
+        // The deflection (mm) of one wheel against `anti` (%).
+        let deflection = |(k, tyre): (f64, Option<f64>), anti: f64| {
+            half * (1.0 - anti / 100.0) / k + tyre.map_or(0.0, |t| half / t)
+        };
+        let gradient = |a: Option<f64>, b: Option<f64>| -> Result<Option<f64>, PoseError> {
+            let (Some(kf), Some(kr), Some(a), Some(b)) =
+                (rates(&self.front, front)?, rates(&self.rear, rear)?, a, b)
+            else {
+                return Ok(None);
+            };
+            let total = deflection(kf, a) + deflection(kr, b);
+            Ok(Some((total / l).atan().to_degrees()).filter(|g| g.is_finite()))
+        };
+        Ok(PitchBalance {
+            pitch_gradient_braking: gradient(anti_dive_front, anti_lift_rear)?,
+            pitch_gradient_traction: gradient(anti_rise_front, anti_squat_rear)?,
+            anti_dive_front,
+            anti_rise_front,
+            anti_squat_rear,
+            anti_lift_rear,
+        })
+    }
+}

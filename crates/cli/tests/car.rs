@@ -1,0 +1,144 @@
+//! `hardpoint analyze CAR.toml` end to end: the JSON's shape, the combinations of motions,
+//! negative values as typed, the library's numbers, CSV, and the flags of the other kind of
+//! file refused with a message naming them.
+
+use hardpoint_car::{Car, CarFile, CarMotion};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn example(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/vulpes-r")
+        .join(name)
+}
+
+fn hardpoint(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args(args)
+        .output()
+        .expect("run hardpoint")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8(b.to_vec()).unwrap()
+}
+
+#[test]
+fn json_positions_are_every_combination_with_four_wheels() {
+    let car = example("car.toml");
+    let o = hardpoint(&[
+        "analyze",
+        car.to_str().unwrap(),
+        "--roll=-2,0,2",
+        "--steering-wheel",
+        "-90:90:90",
+        "--heave",
+        "5",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["name"], "VulpesR");
+    assert_eq!(v["frame"], "iso");
+    let ps = v["positions"].as_array().unwrap();
+    assert_eq!(ps.len(), 9, "3 rolls × 3 steering-wheel angles");
+    // The steering wheel varies fastest.
+    assert_eq!(ps[0]["roll"], -2.0);
+    assert_eq!(ps[0]["steering_wheel"], -90.0);
+    assert_eq!(ps[1]["steering_wheel"], 0.0);
+    assert_eq!(ps[3]["roll"], 0.0);
+    for p in ps {
+        assert_eq!(p["heave"], 5.0);
+        assert_eq!(p["pitch"], 0.0);
+        for w in ["FL", "FR", "RL", "RR"] {
+            let wheel = &p["wheels"][w];
+            assert!(wheel["characteristics"]["camber"].is_f64(), "{w}");
+            // The example's corners have a spring-damper: the ride keys are there too.
+            assert!(wheel["characteristics"]["motion_ratio"].is_f64(), "{w}");
+            assert_eq!(wheel["hardpoints"]["CP"].as_array().unwrap().len(), 3);
+        }
+        assert!(p["car"]["front_roll_centre_height"].is_f64());
+    }
+    // The library's numbers for one of them.
+    let lib = Car::new(CarFile::load(&car).unwrap()).unwrap();
+    let m = CarMotion {
+        heave: 5.0,
+        roll: 2.0,
+        pitch: 0.0,
+        steering_wheel: 90.0,
+    };
+    let want = lib.position(&m).unwrap();
+    let got = &ps[8];
+    assert_eq!(got["roll"], 2.0);
+    assert_eq!(
+        got["car"]["ackermann"].as_f64().unwrap(),
+        want.ackermann.unwrap()
+    );
+    assert_eq!(
+        got["wheels"]["FR"]["travel"].as_f64().unwrap(),
+        want.wheels[1].travel
+    );
+    assert_eq!(
+        got["wheels"]["FR"]["characteristics"]["camber"]
+            .as_f64()
+            .unwrap(),
+        want.wheels[1].characteristics.camber
+    );
+    // ISO frame: the right wheels' contact patches at negative y.
+    let cp = &got["wheels"]["RR"]["hardpoints"]["CP"];
+    assert!(cp[1].as_f64().unwrap() < 0.0);
+    let pb = &v["pitch_balance"];
+    assert!(pb["pitch_gradient_braking"].as_f64().unwrap() > 0.0);
+    assert!(v["roll_balance"]["roll_gradient"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn table_and_csv() {
+    let car = example("car.toml");
+    let c = car.to_str().unwrap();
+    let o = hardpoint(&["analyze", c, "--pitch", "-1,1"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let t = text(&o.stdout);
+    for row in [
+        "pitch",
+        "travel (lca3) RR",
+        "camber RL",
+        "pitch_gradient_braking",
+    ] {
+        assert!(t.contains(row), "{row} missing:\n{t}");
+    }
+    let o = hardpoint(&["analyze", c, "--heave=-10,10", "--format", "csv"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let csv = text(&o.stdout);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 3, "a header and two positions");
+    let header: Vec<&str> = lines[0].split(',').collect();
+    assert_eq!(&header[..4], ["heave", "roll", "pitch", "steering_wheel"]);
+    assert!(header.contains(&"camber_RR") && header.contains(&"motion_ratio_FL"));
+    assert_eq!(lines[1].split(',').count(), header.len());
+    assert!(lines[1].starts_with("-10,"));
+}
+
+#[test]
+fn corner_flags_on_a_car_and_car_flags_on_a_corner_are_refused() {
+    let car = example("car.toml");
+    let o = hardpoint(&["analyze", car.to_str().unwrap(), "--travel", "10"]);
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("--travel is for a corner file"));
+    let corner = example("suspension.toml");
+    let o = hardpoint(&["analyze", corner.to_str().unwrap(), "--roll", "1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("--roll is for a car file"));
+}
+
+#[test]
+fn a_motion_the_car_cannot_reach_names_the_motion_and_the_wheel() {
+    let car = example("car.toml");
+    let o = hardpoint(&["analyze", car.to_str().unwrap(), "--heave", "400"]);
+    assert!(!o.status.success());
+    let e = text(&o.stderr);
+    assert!(e.contains("heave 400 mm"), "{e}");
+    assert!(e.contains("wheel"), "{e}");
+}
