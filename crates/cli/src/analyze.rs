@@ -33,19 +33,9 @@ pub struct Args {
     /// Write the output to this file (atomically) instead of stdout.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// For a car file: steering-wheel angles in deg (positive = a left turn), a list or a
-    /// range `-90:90:10`. Default −90, −45, 0, 45, 90.
-    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
-    pub steering_wheel: Option<Values>,
-    /// For a car file: body roll angles in deg (positive = right side down), a list or a range.
-    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
-    pub roll: Option<Values>,
-    /// For a car file: heaves in mm (positive = body towards the ground), a list or a range.
-    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
-    pub heave: Option<Values>,
-    /// For a car file: pitch angles in deg (positive = nose down), a list or a range.
-    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
-    pub pitch: Option<Values>,
+    /// Motions of a car file.
+    #[command(flatten)]
+    pub motion: crate::car::MotionArgs,
 }
 
 /// The resolved settings of an analysis.
@@ -71,21 +61,15 @@ pub fn run(args: Args) -> Result<(), CliError> {
                 args.file.display()
             )));
         }
-        let motions = crate::car::Motions {
-            steering_wheel: args.steering_wheel.as_ref(),
-            roll: args.roll.as_ref(),
-            heave: args.heave.as_ref(),
-            pitch: args.pitch.as_ref(),
-        };
-        return crate::car::run(&args.file, &motions, args.format, args.out.as_deref());
+        return crate::car::run(
+            &args.file,
+            &args.motion,
+            &crate::car::ANALYZE_ANGLES,
+            args.format,
+            args.out.as_deref(),
+        );
     }
-    let car_only = [
-        ("--steering-wheel", args.steering_wheel.is_some()),
-        ("--roll", args.roll.is_some()),
-        ("--heave", args.heave.is_some()),
-        ("--pitch", args.pitch.is_some()),
-    ];
-    if let Some((flag, _)) = car_only.iter().find(|(_, given)| *given) {
+    if let Some(flag) = args.motion.first_given() {
         return Err(CliError::input(format!(
             "{}: {flag} is for a car file (one with front = … and rear = …); a corner moves with --travel and --steer (mm of rack)",
             args.file.display()

@@ -1,7 +1,7 @@
 //! `hardpoint analyze CAR.toml`: the car in body motions (heave, roll, pitch, steering wheel
 //! and their combinations), its roll and pitch balance.
 
-use crate::args::Values;
+use crate::args::{Values, parse_value_list};
 use crate::error::CliError;
 use crate::output::{self, Format, csv_num, fixed, fixed_opt, num, opt, point};
 use hardpoint_car::{
@@ -13,40 +13,59 @@ use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// Steering-wheel angles when no motion is given (deg).
-const DEFAULT_ANGLES: [f64; 5] = [-90.0, -45.0, 0.0, 45.0, 90.0];
+/// `analyze`'s steering-wheel angles when no motion is given (deg).
+pub const ANALYZE_ANGLES: [f64; 5] = [-90.0, -45.0, 0.0, 45.0, 90.0];
 
-/// The motions asked for on the command line; `None` where a motion is not given.
-pub struct Motions<'a> {
-    /// Steering-wheel angles (deg).
-    pub steering_wheel: Option<&'a Values>,
-    /// Roll angles (deg).
-    pub roll: Option<&'a Values>,
-    /// Heaves (mm).
-    pub heave: Option<&'a Values>,
-    /// Pitch angles (deg).
-    pub pitch: Option<&'a Values>,
+/// `sweep`'s steering-wheel angles when no motion is given (deg): the Ackermann curve.
+pub fn sweep_angles() -> Vec<f64> {
+    (-30..=30).map(|i| 5.0 * f64::from(i)).collect()
 }
 
-impl Motions<'_> {
+/// The body motions of a car file (`analyze` and `sweep`).
+#[derive(clap::Args, Debug, Default)]
+pub struct MotionArgs {
+    /// For a car file: steering-wheel angles in deg (positive = a left turn), a list or a
+    /// range `-90:90:10`.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
+    pub steering_wheel: Option<Values>,
+    /// For a car file: body roll angles in deg (positive = right side down), a list or a range.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
+    pub roll: Option<Values>,
+    /// For a car file: heaves in mm (positive = body towards the ground), a list or a range.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
+    pub heave: Option<Values>,
+    /// For a car file: pitch angles in deg (positive = nose down), a list or a range.
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_value_list)]
+    pub pitch: Option<Values>,
+}
+
+impl MotionArgs {
+    /// The first car flag given, for the message that refuses it on a corner file.
+    pub fn first_given(&self) -> Option<&'static str> {
+        [
+            ("--steering-wheel", self.steering_wheel.is_some()),
+            ("--roll", self.roll.is_some()),
+            ("--heave", self.heave.is_some()),
+            ("--pitch", self.pitch.is_some()),
+        ]
+        .into_iter()
+        .find_map(|(flag, given)| given.then_some(flag))
+    }
+
     /// Every combination of the given values (heave, then roll, then pitch, then steering
     /// wheel, the last varying fastest); a motion not given is 0, and with none given the
-    /// steering wheel takes [`DEFAULT_ANGLES`].
-    fn combinations(&self) -> Vec<CarMotion> {
-        let none = self.steering_wheel.is_none()
-            && self.roll.is_none()
-            && self.heave.is_none()
-            && self.pitch.is_none();
-        let list = |v: Option<&Values>| v.map_or(vec![0.0], |v| v.0.clone());
-        let angles = if none {
-            DEFAULT_ANGLES.to_vec()
+    /// steering wheel takes `default_angles`.
+    fn combinations(&self, default_angles: &[f64]) -> Vec<CarMotion> {
+        let list = |v: &Option<Values>| v.as_ref().map_or(vec![0.0], |v| v.0.clone());
+        let angles = if self.first_given().is_none() {
+            default_angles.to_vec()
         } else {
-            list(self.steering_wheel)
+            list(&self.steering_wheel)
         };
         let mut out = Vec::new();
-        for &heave in &list(self.heave) {
-            for &roll in &list(self.roll) {
-                for &pitch in &list(self.pitch) {
+        for &heave in &list(&self.heave) {
+            for &roll in &list(&self.roll) {
+                for &pitch in &list(&self.pitch) {
                     for &steering_wheel in &angles {
                         out.push(CarMotion {
                             heave,
@@ -62,10 +81,12 @@ impl Motions<'_> {
     }
 }
 
-/// The car analysis of `path` in the motions asked for.
+/// The car analysis of `path` in the motions asked for (`default_angles` of the steering
+/// wheel when none is).
 pub fn run(
     path: &Path,
-    motions: &Motions,
+    motions: &MotionArgs,
+    default_angles: &[f64],
     format: Format,
     out: Option<&Path>,
 ) -> Result<(), CliError> {
@@ -73,7 +94,7 @@ pub fn run(
     let car =
         Car::new(CarFile::load(path)?).map_err(|e| CliError::input(format!("{file}: {e}")))?;
     let positions = motions
-        .combinations()
+        .combinations(default_angles)
         .iter()
         .map(|m| {
             car.position(m)

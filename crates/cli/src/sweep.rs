@@ -68,6 +68,36 @@ pub struct Args {
     /// for the fastest sweep.
     #[arg(long)]
     pub no_gradients: bool,
+    /// Motions of a car file (default: the steering wheel over −150:150:5, the Ackermann
+    /// curve).
+    #[command(flatten)]
+    pub motion: crate::car::MotionArgs,
+}
+
+/// `sweep CAR.toml`: the car's positions (as `analyze` gives them) over the motions, CSV by
+/// default. The corner's options and plots are refused by name.
+fn run_car(args: &Args) -> Result<(), CliError> {
+    let corner_only = [
+        ("--travel", args.travel.is_some()),
+        ("--steer", args.steer.is_some()),
+        ("--mode", args.mode.is_some()),
+        ("--travel-at", args.travel_at.is_some()),
+        ("--plot", args.plot.is_some() || args.plot_out.is_some()),
+        ("--compare", !args.compare.is_empty()),
+    ];
+    if let Some((flag, _)) = corner_only.iter().find(|(_, given)| *given) {
+        return Err(CliError::input(format!(
+            "{}: {flag} is for a corner file; a car sweeps --heave, --roll, --pitch and --steering-wheel (plots of a car are not available: plot the CSV)",
+            args.file.display()
+        )));
+    }
+    crate::car::run(
+        &args.file,
+        &args.motion,
+        &crate::car::sweep_angles(),
+        args.format,
+        args.out.as_deref(),
+    )
 }
 
 fn parse_key(s: &str) -> Result<Key, String> {
@@ -106,6 +136,16 @@ impl Swept {
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
+    // A car file names its corner files: its positions, one row each.
+    if std::fs::read_to_string(&args.file).is_ok_and(|t| hardpoint_car::is_car_file(&t)) {
+        return run_car(&args);
+    }
+    if let Some(flag) = args.motion.first_given() {
+        return Err(CliError::input(format!(
+            "{}: {flag} is for a car file (one with front = … and rear = …); a corner sweeps --travel and --steer (mm of rack)",
+            args.file.display()
+        )));
+    }
     let susp = Suspension::load(&args.file)?;
     let file = args.file.display().to_string();
     let t = susp.analysis.travel;

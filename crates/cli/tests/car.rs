@@ -142,3 +142,33 @@ fn a_motion_the_car_cannot_reach_names_the_motion_and_the_wheel() {
     assert!(e.contains("heave 400 mm"), "{e}");
     assert!(e.contains("wheel"), "{e}");
 }
+
+#[test]
+fn sweep_of_a_car_is_the_ackermann_curve_by_default() {
+    let car = example("car.toml");
+    let c = car.to_str().unwrap();
+    let o = hardpoint(&["sweep", c]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let csv = text(&o.stdout);
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 62, "a header and −150:150:5");
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let value =
+        |line: &str, name: &str| -> String { line.split(',').nth(col(name)).unwrap().into() };
+    assert_eq!(value(lines[1], "steering_wheel"), "-150");
+    assert_eq!(value(lines[61], "steering_wheel"), "150");
+    // The straight-ahead row has no Ackermann; a 90° turn has the library's.
+    assert_eq!(value(lines[31], "ackermann"), "");
+    let lib = Car::new(CarFile::load(&car).unwrap()).unwrap();
+    let want = lib.steering(90.0).unwrap().ackermann.unwrap();
+    let got: f64 = value(lines[49], "ackermann").parse().unwrap();
+    assert_eq!(got, want);
+    // Roll sweeps as typed, and a corner's plot option is refused by name.
+    let o = hardpoint(&["sweep", c, "--roll=-2:2:1", "--steering-wheel", "0"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(text(&o.stdout).lines().count(), 6);
+    let o = hardpoint(&["sweep", c, "--plot", "camber", "--plot-out", "x.svg"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("--plot is for a corner file"));
+}
