@@ -47,12 +47,13 @@ echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -n 1), $(nproc) cor
 echo
 echo "| what | instructions (AVX2 where the processor has it) | SSE2 (HARDPOINT_SIMD=baseline) |"
 echo "|---|---:|---:|"
-declare -A eval_one eval_ride eval_four objective sweep61
+declare -A eval_one eval_ride eval_four eval_car objective sweep61
 for isa in dispatch baseline; do
     if [ $isa = baseline ]; then export HARDPOINT_SIMD=baseline; else unset HARDPOINT_SIMD; fi
     eval_one[$isa]=$(per_call 20000 $bin bench examples/vulpes-r/suspension.toml --evals @N@)
     eval_ride[$isa]=$(per_call 20000 $bin bench examples/vulpes-r/suspension.toml --ride --evals @N@)
     eval_four[$isa]=$(per_call 20000 $bin bench examples/vulpes-r/suspension.toml --batch --evals @N@)
+    eval_car[$isa]=$(per_call 200 $bin bench examples/vulpes-r/car.toml --evals @N@)
     objective[$isa]=$(per_call 20000 $bin bench examples/vulpes-r/wide.toml --evals @N@)
     sweep61[$isa]=$(per_call 2000 $sweep @N@)
 done
@@ -60,6 +61,7 @@ unset HARDPOINT_SIMD
 row "corner evaluation: prepare + down/reference/up in roll + every characteristic (\`hardpoint bench suspension.toml\`)" "${eval_one[dispatch]}" "${eval_one[baseline]}"
 row "the same with the linkage (pushrod, rocker, damper, bar) and every ride characteristic at the three positions (\`--ride\`)" "${eval_ride[dispatch]}" "${eval_ride[baseline]}"
 row "the same, per design, four designs per call (\`--batch\`)" "${eval_four[dispatch]}" "${eval_four[baseline]}"
+row "car evaluation: prepare both axles + 3 positions (roll -2°, 0, +2°) of all four wheels with ride characteristics + roll and pitch balance (\`hardpoint bench car.toml\`)" "${eval_car[dispatch]}" "${eval_car[baseline]}"
 row "wide objective and constraints at the start point (\`hardpoint bench wide.toml\`)" "${objective[dispatch]}" "${objective[baseline]}"
 row "61-position roll sweep, every characteristic (\`sweep_count\`)" "${sweep61[dispatch]}" "${sweep61[baseline]}"
 

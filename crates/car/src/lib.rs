@@ -101,12 +101,11 @@ impl AxleModel {
         let geometry = |error| CarError::Geometry { axle, error };
         let analyser = Analyser::new(susp).map_err(geometry)?;
         let side = susp.side().map_err(geometry)?;
-        let cp = susp.to_file_frame(&analyser.corner().reference_pose().cp);
-        let s = susp.frame.iso_signs();
+        let contact_patch = to_vehicle(&analyser.corner().reference_pose().cp, side);
         Ok(AxleModel {
             suspension: susp.clone(),
             side,
-            contact_patch: Point::new(cp.x * s[0], cp.y * s[1], cp.z * s[2]),
+            contact_patch,
             analyser,
         })
     }
@@ -125,6 +124,14 @@ impl AxleModel {
     pub fn track(&self) -> f64 {
         2.0 * self.contact_patch.y.abs()
     }
+}
+
+/// A corner file's reference contact patch in the vehicle's ISO frame (mm).
+fn reference_contact_patch(susp: &Suspension, axle: &'static str) -> Result<Point, CarError> {
+    let geometry = |error| CarError::Geometry { axle, error };
+    let side = susp.side().map_err(geometry)?;
+    let corner = susp.corner().map_err(geometry)?;
+    Ok(to_vehicle(&corner.reference_pose().cp, side))
 }
 
 /// A car ready for analysis.
@@ -151,8 +158,8 @@ impl Car {
     /// them on the rear) and each corner's sprung mass (the axle's share of the sprung mass, as
     /// in [`Car::roll_balance`], halved).
     pub fn new(file: CarFile) -> Result<Car, CarError> {
-        let front = AxleModel::new(&file.front, "front")?;
-        let rear = AxleModel::new(&file.rear, "rear")?;
+        let front_cp = reference_contact_patch(&file.front, "front")?;
+        let rear_cp = reference_contact_patch(&file.rear, "rear")?;
         use hardpoint_kinematics::Axle;
         if file.front.axle != Axle::Front || file.rear.axle != Axle::Rear {
             return Err(CarError::Inconsistent(format!(
@@ -160,7 +167,7 @@ impl Car {
                 file.front.axle, file.rear.axle
             )));
         }
-        let l = front.contact_patch.x - rear.contact_patch.x;
+        let l = front_cp.x - rear_cp.x;
         if l.is_nan() || l <= 0.0 {
             return Err(CarError::Inconsistent(format!(
                 "the front contact patch is {:.1} mm behind the rear one: front and rear corners swapped?",

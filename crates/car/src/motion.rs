@@ -128,8 +128,8 @@ impl Car {
         };
         let mean = |a: [f64; 2]| 0.5 * (a[0] + a[1]);
         let mean_at = |steering_wheel: f64| {
-            axle_wheels(&self.front, front, self.rack(steering_wheel), ["FL", "FR"])
-                .map(|[l, r]| mean(self.road_wheel_angles(&[l.pose, r.pose])))
+            axle_poses(&self.front, front, self.rack(steering_wheel), ["FL", "FR"])
+                .map(|poses| mean(self.road_wheel_angles(&poses)))
         };
         let steering_ratio = match (
             mean_at(motion.steering_wheel + RATIO_STEP),
@@ -267,17 +267,20 @@ fn wheel_travel(
     })
 }
 
-/// An axle's wheels `[left, right]` at their travels with the rack at `rack`, each with its
-/// characteristics against the other.
-fn axle_wheels(
+/// The rack displacements `[left, right]` of an axle's wheels in their corners' frames.
+fn steers(axle: &AxleModel, rack: f64) -> [f64; 2] {
+    [Side::Left, Side::Right].map(|s| steer_of(axle, s, rack))
+}
+
+/// The poses `[left, right]` of an axle's wheels at their travels with the rack at `rack`.
+fn axle_poses(
     axle: &AxleModel,
     travels: [f64; 2],
     rack: f64,
     names: [&'static str; 2],
-) -> Result<[Position; 2], CarError> {
+) -> Result<[Pose; 2], CarError> {
     let at = axle.suspension.analysis.travel_at;
-    let sides = [Side::Left, Side::Right];
-    let steer = sides.map(|s| steer_of(axle, s, rack));
+    let steer = steers(axle, rack);
     let solve = |i: usize| -> Result<Pose, CarError> {
         axle.corner()
             .solve(travels[i], steer[i], at)
@@ -286,7 +289,19 @@ fn axle_wheels(
                 error,
             })
     };
-    let poses = [solve(0)?, solve(1)?];
+    Ok([solve(0)?, solve(1)?])
+}
+
+/// An axle's wheels `[left, right]` at their travels with the rack at `rack`, each with its
+/// characteristics against the other.
+fn axle_wheels(
+    axle: &AxleModel,
+    travels: [f64; 2],
+    rack: f64,
+    names: [&'static str; 2],
+) -> Result<[Position; 2], CarError> {
+    let poses = axle_poses(axle, travels, rack, names)?;
+    let steer = steers(axle, rack);
     let position = |i: usize| -> Result<Position, CarError> {
         let characteristics = axle
             .analyser

@@ -46,6 +46,9 @@ pub fn run(args: Args) -> Result<(), CliError> {
     if is_problem_file(&args.file) {
         return run_problem(&args);
     }
+    if std::fs::read_to_string(&args.file).is_ok_and(|t| hardpoint_car::is_car_file(&t)) {
+        return run_car(&args);
+    }
     let susp = Suspension::load(&args.file)?;
     let file = args.file.display().to_string();
     let hp = susp
@@ -199,6 +202,51 @@ fn run_problem(args: &Args) -> Result<(), CliError> {
 
 /// Runs `eval` `n` times, summing its results into `black_box` so nothing is optimised away;
 /// returns the elapsed time and the nanoseconds per call.
+/// Body roll of the car evaluation's rolled positions (deg).
+const CAR_ROLL: f64 = 2.0;
+
+/// `hardpoint bench CAR.toml`: one evaluation = what a car optimiser pays per candidate:
+/// prepare the car from its two corners, put it in three positions (rolled −2°, at rest,
+/// rolled +2°: all four wheels on the ground, every characteristic, the car keys) and take
+/// the ride characteristics of every wheel, the roll balance and the pitch balance.
+fn run_car(args: &Args) -> Result<(), CliError> {
+    let file = args.file.display().to_string();
+    let err = |e: &dyn std::fmt::Display| CliError::input(format!("{file}: {e}"));
+    let car_file = hardpoint_car::CarFile::load(&args.file)?;
+    let eval = |f: &hardpoint_car::CarFile| -> Result<f64, CliError> {
+        let car = hardpoint_car::Car::new(f.clone()).map_err(|e| err(&e))?;
+        let mut sum = 0.0;
+        for roll in [-CAR_ROLL, 0.0, CAR_ROLL] {
+            let m = hardpoint_car::CarMotion {
+                roll,
+                ..Default::default()
+            };
+            let p = car.position(&m).map_err(|e| err(&e))?;
+            sum += p.wheels[1].characteristics.camber + p.steering_ratio.unwrap_or(0.0);
+            for (i, w) in p.wheels.iter().enumerate() {
+                let axle = if i < 2 { &car.front } else { &car.rear };
+                if let Some(r) = axle.analyser.ride(w) {
+                    sum += r.map_err(|e| err(&e))?.ride.wheel_rate.unwrap_or(0.0);
+                }
+            }
+        }
+        let roll = car.roll_balance().map_err(|e| err(&e))?;
+        let pitch = car.pitch_balance().map_err(|e| err(&e))?;
+        Ok(sum + roll.lltd_front.unwrap_or(0.0) + pitch.pitch_gradient_braking.unwrap_or(0.0))
+    };
+    eval(&car_file)?;
+    let (elapsed, ns) = time(args.evals, || eval(black_box(&car_file)))?;
+    crate::output::emit(
+        None,
+        &format!(
+            "{file}: {} car evaluations (prepare the car + 3 positions (roll ±{CAR_ROLL}°) with every wheel and ride characteristic + roll and pitch balance) in {:.3} s: {ns:.1} ns per evaluation ({})\n",
+            args.evals,
+            elapsed.as_secs_f64(),
+            simd::isa().name()
+        ),
+    )
+}
+
 fn time(
     n: u64,
     mut eval: impl FnMut() -> Result<f64, CliError>,
