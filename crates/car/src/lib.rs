@@ -29,12 +29,14 @@
 #![warn(missing_docs)]
 
 pub mod file;
+pub mod keys;
 pub mod motion;
 pub mod pitch;
 pub mod roll;
 pub mod steering;
 
 pub use file::{CarFile, CarVehicle, WHEELBASE_TOL, is_car_file};
+pub use keys::{BalanceKey, CarKey, UnknownCarKey};
 pub use motion::{CarMotion, CarPosition, GROUND_TOL, WHEEL_SIDES, WHEELS, to_vehicle};
 pub use pitch::PitchBalance;
 pub use roll::RollBalance;

@@ -5,8 +5,8 @@ use crate::args::{Values, parse_value_list};
 use crate::error::CliError;
 use crate::output::{self, Format, csv_num, fixed, fixed_opt, num, opt, point};
 use hardpoint_car::{
-    Car, CarFile, CarMotion, CarPosition, PitchBalance, RollBalance, WHEEL_SIDES, WHEELS,
-    to_vehicle,
+    BalanceKey, Car, CarFile, CarKey, CarMotion, CarPosition, PitchBalance, RollBalance,
+    WHEEL_SIDES, WHEELS, to_vehicle,
 };
 use hardpoint_characteristics::{Characteristic, RideCharacteristic};
 use serde_json::{Map, Value, json};
@@ -146,79 +146,25 @@ fn rides(car: &Car, p: &CarPosition) -> Result<WheelRides, String> {
     Ok(out)
 }
 
-/// The car-level rows of a position: key, label, unit, value, decimals.
-type CarRow = (
+/// The motion rows of a position: key, label, unit, value, decimals.
+type MotionRow = (
     &'static str,
     &'static str,
     &'static str,
-    fn(&CarPosition) -> Option<f64>,
+    fn(&CarPosition) -> f64,
     usize,
 );
 
-const MOTION_ROWS: [CarRow; 4] = [
-    ("heave", "heave", "mm", |p| Some(p.motion.heave), 2),
-    ("roll", "roll", "deg", |p| Some(p.motion.roll), 2),
-    ("pitch", "pitch", "deg", |p| Some(p.motion.pitch), 2),
+const MOTION_ROWS: [MotionRow; 4] = [
+    ("heave", "heave", "mm", |p| p.motion.heave, 2),
+    ("roll", "roll", "deg", |p| p.motion.roll, 2),
+    ("pitch", "pitch", "deg", |p| p.motion.pitch, 2),
     (
         "steering_wheel",
         "steering wheel",
         "deg",
-        |p| Some(p.motion.steering_wheel),
+        |p| p.motion.steering_wheel,
         1,
-    ),
-];
-
-const CAR_ROWS: [CarRow; 9] = [
-    ("rack", "rack displacement", "mm", |p| Some(p.rack), 2),
-    (
-        "road_wheel_angle_fl",
-        "road-wheel angle FL",
-        "deg",
-        |p| Some(p.road_wheel_angle[0]),
-        3,
-    ),
-    (
-        "road_wheel_angle_fr",
-        "road-wheel angle FR",
-        "deg",
-        |p| Some(p.road_wheel_angle[1]),
-        3,
-    ),
-    ("ackermann", "Ackermann", "%", |p| p.ackermann, 1),
-    (
-        "steering_ratio",
-        "steering ratio",
-        "deg/deg",
-        |p| p.steering_ratio,
-        3,
-    ),
-    (
-        "turning_radius",
-        "turning radius (outer front)",
-        "m",
-        |p| p.turning_radius,
-        3,
-    ),
-    (
-        "front_roll_centre_height",
-        "front roll-centre height",
-        "mm",
-        |p| p.roll_centre_height[0],
-        2,
-    ),
-    (
-        "rear_roll_centre_height",
-        "rear roll-centre height",
-        "mm",
-        |p| p.roll_centre_height[1],
-        2,
-    ),
-    (
-        "roll_axis_height_at_cg",
-        "roll axis under the CG",
-        "mm",
-        |p| p.roll_axis_height_at_cg,
-        2,
     ),
 ];
 
@@ -251,9 +197,16 @@ fn table(car: &Car, positions: &[CarPosition], roll: &RollBalance, pitch: &Pitch
         }
         out.push('\n');
     };
-    for (_, label, unit, f, d) in MOTION_ROWS.iter().chain(&CAR_ROWS) {
-        let values = positions.iter().map(|p| fixed_opt(f(p), *d, "—")).collect();
+    for (_, label, unit, f, d) in MOTION_ROWS {
+        let values = positions.iter().map(|p| fixed(f(p), d)).collect();
         row(&mut out, label, unit, values);
+    }
+    for k in CarKey::ALL {
+        let values = positions
+            .iter()
+            .map(|p| fixed_opt(k.get(p), k.decimals(), "—"))
+            .collect();
+        row(&mut out, k.label(), k.unit(), values);
     }
     for (i, wheel) in WHEELS.iter().enumerate() {
         let axle = if i < 2 { &car.front } else { &car.rear };
@@ -274,57 +227,23 @@ fn table(car: &Car, positions: &[CarPosition], roll: &RollBalance, pitch: &Pitch
             row(&mut out, &label, ch.unit(), values);
         }
     }
-    let _ = writeln!(
-        out,
-        "\nroll balance (at rest, the car's mass and CG; Milliken ch. 18):"
-    );
-    for (key, unit, v, d) in roll_rows(roll) {
-        let _ = writeln!(out, "  {key:<28} {unit:<7}{:>12}", fixed_opt(v, d, "—"));
-    }
-    let _ = writeln!(
-        out,
-        "\npitch balance (at rest, the car's biases; Milliken ch. 17):"
-    );
-    for (key, unit, v, d) in pitch_rows(pitch) {
-        let _ = writeln!(out, "  {key:<28} {unit:<7}{:>12}", fixed_opt(v, d, "—"));
+    for (title, keys) in [
+        (
+            "roll balance (at rest, the car's mass and CG; Milliken ch. 18):",
+            &BalanceKey::ROLL[..],
+        ),
+        (
+            "pitch balance (at rest, the car's biases; Milliken ch. 17):",
+            &BalanceKey::PITCH[..],
+        ),
+    ] {
+        let _ = writeln!(out, "\n{title}");
+        for k in keys {
+            let v = fixed_opt(k.get(roll, pitch), k.decimals(), "—");
+            let _ = writeln!(out, "  {:<28} {:<7}{v:>12}", k.key(), k.unit());
+        }
     }
     out
-}
-
-/// The roll balance as (key, unit, value, decimals).
-fn roll_rows(r: &RollBalance) -> [(&'static str, &'static str, Option<f64>, usize); 8] {
-    [
-        ("front_roll_centre_height", "mm", r.roll_centre_height[0], 2),
-        ("rear_roll_centre_height", "mm", r.roll_centre_height[1], 2),
-        ("roll_axis_height_at_cg", "mm", r.roll_axis_height_at_cg, 2),
-        ("front_roll_stiffness", "Nm/deg", r.roll_stiffness[0], 1),
-        ("rear_roll_stiffness", "Nm/deg", r.roll_stiffness[1], 1),
-        ("roll_gradient", "deg/g", r.roll_gradient, 3),
-        ("lltd_front", "%", r.lltd_front, 1),
-        ("sprung_mass", "kg", Some(r.sprung_mass), 1),
-    ]
-}
-
-/// The pitch balance as (key, unit, value, decimals).
-fn pitch_rows(p: &PitchBalance) -> [(&'static str, &'static str, Option<f64>, usize); 6] {
-    [
-        ("anti_dive_front", "%", p.anti_dive_front, 2),
-        ("anti_rise_front", "%", p.anti_rise_front, 2),
-        ("anti_squat_rear", "%", p.anti_squat_rear, 2),
-        ("anti_lift_rear", "%", p.anti_lift_rear, 2),
-        (
-            "pitch_gradient_braking",
-            "deg/g",
-            p.pitch_gradient_braking,
-            3,
-        ),
-        (
-            "pitch_gradient_traction",
-            "deg/g",
-            p.pitch_gradient_traction,
-            3,
-        ),
-    ]
 }
 
 /// A wheel's moved points in the vehicle's ISO frame.
@@ -372,9 +291,9 @@ fn to_json(
                     }),
                 );
             }
-            let car_keys: Map<String, Value> = CAR_ROWS
+            let car_keys: Map<String, Value> = CarKey::ALL
                 .iter()
-                .map(|(k, _, _, f, _)| ((*k).to_string(), opt(f(p))))
+                .map(|k| (k.key().to_string(), opt(k.get(p))))
                 .collect();
             json!({
                 "heave": num(p.motion.heave),
@@ -386,20 +305,19 @@ fn to_json(
             })
         })
         .collect();
-    let balance =
-        |rows: &[(&'static str, &'static str, Option<f64>, usize)]| -> Map<String, Value> {
-            rows.iter()
-                .map(|(k, _, v, _)| ((*k).to_string(), opt(*v)))
-                .collect()
-        };
+    let balance = |keys: &[BalanceKey]| -> Map<String, Value> {
+        keys.iter()
+            .map(|k| (k.key().to_string(), opt(k.get(roll, pitch))))
+            .collect()
+    };
     json!({
         "name": car.file.name,
         "frame": "iso",
         "wheelbase": num(car.wheelbase()),
         "tracks": [num(car.front.track()), num(car.rear.track())],
         "positions": ps,
-        "roll_balance": balance(&roll_rows(roll)),
-        "pitch_balance": balance(&pitch_rows(pitch)),
+        "roll_balance": balance(&BalanceKey::ROLL),
+        "pitch_balance": balance(&BalanceKey::PITCH),
     })
 }
 
@@ -408,12 +326,8 @@ fn to_json(
 fn csv(positions: &[CarPosition], rides: &[WheelRides]) -> Result<String, CliError> {
     let mut w = csv::Writer::from_writer(Vec::new());
     let internal = |e: csv::Error| CliError::Internal(e.to_string());
-    let car_rows = &CAR_ROWS;
-    let mut header: Vec<String> = MOTION_ROWS
-        .iter()
-        .chain(car_rows)
-        .map(|r| r.0.to_string())
-        .collect();
+    let mut header: Vec<String> = MOTION_ROWS.iter().map(|r| r.0.to_string()).collect();
+    header.extend(CarKey::ALL.iter().map(|k| k.key().to_string()));
     for (i, wheel) in WHEELS.iter().enumerate() {
         header.extend(
             Characteristic::ALL
@@ -428,9 +342,9 @@ fn csv(positions: &[CarPosition], rides: &[WheelRides]) -> Result<String, CliErr
     for (p, ride) in positions.iter().zip(rides) {
         let mut row: Vec<String> = MOTION_ROWS
             .iter()
-            .chain(car_rows)
-            .map(|r| csv_num((r.3)(p)))
+            .map(|r| csv_num(Some((r.3)(p))))
             .collect();
+        row.extend(CarKey::ALL.iter().map(|k| csv_num(k.get(p))));
         for (i, wheel) in p.wheels.iter().enumerate() {
             row.extend(wheel.characteristics.iter().map(|(_, v)| csv_num(v)));
             row.extend(ride[i].iter().map(|(_, v)| csv_num(*v)));
