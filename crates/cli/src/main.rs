@@ -9,6 +9,7 @@ mod car;
 mod error;
 mod loads;
 mod optimize;
+mod optimize_car;
 mod output;
 mod plot;
 mod sweep;

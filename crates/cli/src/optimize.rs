@@ -34,7 +34,8 @@ pub struct Args {
     /// Write every run as JSON.
     #[arg(long)]
     pub json: Option<PathBuf>,
-    /// Write the best design as a suspension file that `hardpoint analyze` reads.
+    /// Write the best design as a suspension file that `hardpoint analyze` reads (for a car
+    /// problem: a folder, with `car.toml`, `front.toml` and `rear.toml`).
     #[arg(long)]
     pub best: Option<PathBuf>,
     /// How many of the best runs the summary lists.
@@ -71,7 +72,7 @@ pub struct RunArgs {
 impl RunArgs {
     /// The settings, checked by [`MultiStart::check`]: its message, with `--` before the
     /// setting's name, for values out of range.
-    fn config(&self, target: Option<f64>) -> Result<MultiStart, CliError> {
+    pub(crate) fn config(&self, target: Option<f64>) -> Result<MultiStart, CliError> {
         let refused = |e: SettingError| CliError::input(format!("--{e}"));
         let time_limit = match (self.time, self.starts) {
             (Some(t), _) => Some(MultiStart::time_limit_secs(t).map_err(refused)?),
@@ -102,7 +103,7 @@ fn load(path: &Path) -> Result<SuspensionProblem, CliError> {
 }
 
 /// Ctrl-C sets the flag once; a second Ctrl-C exits at once.
-fn stop_flag() -> Arc<AtomicBool> {
+pub(crate) fn stop_flag() -> Arc<AtomicBool> {
     let stop = Arc::new(AtomicBool::new(false));
     let s = stop.clone();
     let _ = ctrlc::set_handler(move || {
@@ -114,7 +115,7 @@ fn stop_flag() -> Arc<AtomicBool> {
     stop
 }
 
-fn progress_bar(cfg: &MultiStart) -> indicatif::ProgressBar {
+pub(crate) fn progress_bar(cfg: &MultiStart) -> indicatif::ProgressBar {
     let bar = match cfg.max_starts {
         Some(n) => indicatif::ProgressBar::new(n as u64),
         None => indicatif::ProgressBar::new_spinner(),
@@ -127,7 +128,7 @@ fn progress_bar(cfg: &MultiStart) -> indicatif::ProgressBar {
     bar
 }
 
-fn describe_progress(p: &Progress) -> String {
+pub(crate) fn describe_progress(p: &Progress) -> String {
     match p.best_feasible {
         Some(b) => format!("· {} feasible · best {:.5}", p.feasible, b),
         None => format!(
@@ -138,6 +139,9 @@ fn describe_progress(p: &Progress) -> String {
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
+    if std::fs::read_to_string(&args.problem).is_ok_and(|t| hardpoint_optim::is_car_problem(&t)) {
+        return crate::optimize_car::run(&args);
+    }
     let sp = load(&args.problem)?;
     let registry = Registry::builtin();
     let backend = registry.create(&args.backend).map_err(CliError::input)?;

@@ -172,3 +172,35 @@ fn sweep_of_a_car_is_the_ackermann_curve_by_default() {
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("--plot is for a corner file"));
 }
+
+#[test]
+fn optimize_a_car_problem_writes_a_car_that_analyses() {
+    let problem = example("car-problem.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let best = dir.path().join("best");
+    let o = hardpoint(&[
+        "optimize",
+        problem.to_str().unwrap(),
+        "--starts",
+        "4",
+        "--threads",
+        "2",
+        "--best",
+        best.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(out.contains("best design, term by term"), "{out}");
+    assert!(out.contains("front.TR2.x"), "{out}");
+    // The written car loads, and its front corner carries the design.
+    let lib = Car::new(CarFile::load(best.join("car.toml")).unwrap()).unwrap();
+    let start = Car::new(CarFile::load(example("car.toml")).unwrap()).unwrap();
+    assert_eq!(lib.file.rear.hardpoints, start.file.rear.hardpoints);
+    assert_ne!(lib.file.front.hardpoints, start.file.front.hardpoints);
+    let o = hardpoint(&["analyze", best.join("car.toml").to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    // A report format that is not there for a car yet is refused by name.
+    let o = hardpoint(&["optimize", problem.to_str().unwrap(), "--json", "x.json"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("--json is not available for a car problem"));
+}

@@ -22,6 +22,7 @@
 #![warn(missing_docs)]
 
 pub mod backends;
+pub mod car_problem;
 mod multistart;
 mod objective;
 mod optimiser;
@@ -30,6 +31,7 @@ pub mod report;
 mod restore;
 
 pub use backends::{Cobyla, NelderMead, SlsqpRs};
+pub use car_problem::{CarProblem, CarRead, CarTerm, CarVariable, is_car_problem};
 pub use multistart::{
     MultiStart, Outcome, Progress, Run, SettingError, StopReason, VIOLATION_RESOLUTION, multistart,
     sort_runs, start_point,

@@ -22,11 +22,11 @@ pub const FEASIBILITY_TOL: f64 = 1e-6;
 mod bells;
 mod constraints;
 mod coordinates;
+mod scoring;
 
 pub use bells::bell;
-use bells::{Bell, Bells};
-use constraints::{Constraints, Limit};
 use coordinates::CoordBlock;
+pub(crate) use scoring::{Score, Scoring};
 
 /// Everything one evaluation of a design gives.
 #[derive(Clone, Debug, PartialEq)]
@@ -76,12 +76,9 @@ pub struct SuspensionProblem {
     /// The same mapping four coordinates at a time, for all 30 coordinates (see
     /// [`CoordBlock`]).
     coord_blocks: Vec<CoordBlock>,
-    /// The term whose value each slot of an evaluation holds: the terms with a band limit
-    /// first, then the others, each in term order (the bands' constraints then read their
-    /// values four at a time, in order).
-    slot_term: Vec<usize>,
-    /// The weighted bell of every slot (see [`Bells`]).
-    bells: Bells,
+    /// The terms' bells and limits on their values (see [`Scoring`]; the values are in its
+    /// slot order).
+    scoring: Scoring,
     lower: Vec<f64>,
     upper: Vec<f64>,
     /// Distinct travels needed, and for each term the index of its travel.
@@ -93,11 +90,6 @@ pub struct SuspensionProblem {
     /// The slots whose term is a ride characteristic (computed from the linkage after the
     /// corner's characteristics; their entries of `roll3` are placeholders).
     ride_slots: Vec<usize>,
-    /// The constraints in the order of `g[1..]`: the bands, then the lower and the upper
-    /// limits (each in term order).
-    limits: Vec<Limit>,
-    /// The same constraints prepared for [`LocalProblem::evaluate`] on slot values.
-    constraints: Constraints,
     /// The designs of this problem's car, for [`LocalProblem::evaluate_many`] four at a time.
     batch: DesignBatch,
 }
@@ -137,43 +129,9 @@ impl SuspensionProblem {
             };
             term_travel.push(i);
         }
-        // Scales below this would overflow the scaled constraints of an ordinary value to
-        // infinity (a file may give any width > 0 and limits any distance apart).
-        const MIN_SCALE: f64 = 1e-9;
-        let mut limits = Vec::new();
-        for (term, t) in problem.terms.iter().enumerate() {
-            let scale = t.width.clamp(MIN_SCALE, 1.0);
-            match (t.min, t.max) {
-                (Some(lo), Some(hi)) if 0.5 * (hi - lo) >= MIN_SCALE => limits.push(Limit::Band {
-                    term,
-                    // Halves first: no overflow for limits near ±f64::MAX.
-                    mid: 0.5 * lo + 0.5 * hi,
-                    half: 0.5 * (hi - lo),
-                }),
-                (lo, hi) => {
-                    if let Some(bound) = lo {
-                        limits.push(Limit::Lower { term, bound, scale });
-                    }
-                    if let Some(bound) = hi {
-                        limits.push(Limit::Upper { term, bound, scale });
-                    }
-                }
-            }
-        }
-        // Bands first, then lower, then upper limits: one loop of one kind each in `evaluate`.
-        limits.sort_by_key(Limit::kind);
-        // The slots: the terms of the bands in their order, then the others.
-        let mut slot_term: Vec<usize> = limits
-            .iter()
-            .filter(|l| l.kind() == 0)
-            .map(Limit::term)
-            .collect();
-        let banded = slot_term.clone();
-        slot_term.extend((0..problem.terms.len()).filter(|k| !banded.contains(k)));
-        let mut term_slot = vec![0; slot_term.len()];
-        for (s, &k) in slot_term.iter().enumerate() {
-            term_slot[k] = s;
-        }
+        let scores: Vec<Score> = problem.terms.iter().map(Term::score).collect();
+        let scoring = Scoring::new(&scores, &problem.weights());
+        let slot_term = &scoring.slot_term;
         let roll3 = problem.mode == Mode::Roll
             && travels
                 .iter()
@@ -219,30 +177,14 @@ impl SuspensionProblem {
             base_corner,
             var_slots,
             side,
-            bells: Bells::new(
-                slot_term.len(),
-                problem
-                    .weights()
-                    .into_iter()
-                    .zip(&problem.terms)
-                    .enumerate()
-                    .filter_map(|(k, (w, t))| {
-                        t.target
-                            .filter(|_| w > 0.0)
-                            .map(|target| (term_slot[k], w, Bell::new(target, t.width, t.flatness)))
-                    })
-                    .collect(),
-            ),
             lower: problem.lower(),
             upper: problem.upper(),
             travels,
             term_travel,
             roll3: request,
             ride_slots,
-            constraints: Constraints::new(&limits, &term_slot),
             batch: DesignBatch::new(side, s.wheel.radius, s.axle, &s.vehicle),
-            limits,
-            slot_term,
+            scoring,
             problem: problem.clone(),
         })
     }
@@ -300,7 +242,7 @@ impl SuspensionProblem {
                     .roll3(corner, self.problem.travel, at)
                     .map_err(Failure::Pose)?;
                 for &slot in &self.ride_slots {
-                    out[slot] = self.term_value(&[], &rides, self.slot_term[slot])?;
+                    out[slot] = self.term_value(&[], &rides, self.scoring.slot_term[slot])?;
                 }
             }
             return Ok(());
@@ -345,7 +287,7 @@ impl SuspensionProblem {
                 })
                 .collect::<Result<Vec<_>, Failure>>()?
         };
-        for (v, &k) in out.iter_mut().zip(&self.slot_term) {
+        for (v, &k) in out.iter_mut().zip(&self.scoring.slot_term) {
             *v = self.term_value(&ch, &rides, k)?;
         }
         Ok(())
@@ -356,7 +298,9 @@ impl SuspensionProblem {
         match RideModel::new(&self.problem.suspension, corner) {
             Ok(Some(m)) => Ok(m),
             // `Problem::load` refuses ride terms without an actuation or bar.
-            Ok(None) => Err(Failure::Undefined(self.slot_term[self.ride_slots[0]])),
+            Ok(None) => Err(Failure::Undefined(
+                self.scoring.slot_term[self.ride_slots[0]],
+            )),
             Err(e) => Err(Failure::Geometry(e.into())),
         }
     }
@@ -395,23 +339,14 @@ impl SuspensionProblem {
 
     /// The value of each term, or why the design cannot be evaluated.
     pub fn values(&self, x: &[f64]) -> Result<Vec<f64>, EvaluationError> {
-        let mut slots = vec![0.0; self.slot_term.len()];
+        let mut slots = vec![0.0; self.scoring.slot_term.len()];
         self.term_values(Isa::Baseline, x, &mut slots)
             .map_err(|f| EvaluationError(self.describe(f)))?;
         let mut values = vec![0.0; slots.len()];
-        for (&v, &k) in slots.iter().zip(&self.slot_term) {
+        for (&v, &k) in slots.iter().zip(&self.scoring.slot_term) {
             values[k] = v;
         }
         Ok(values)
-    }
-
-    /// Term values in slot order, padded with zeros to whole blocks of four.
-    fn to_slots(&self, values: &[f64]) -> Vec<f64> {
-        let mut slots = vec![0.0; padded(values.len())];
-        for (s, &k) in slots.iter_mut().zip(&self.slot_term) {
-            *s = values[k];
-        }
-        slots
     }
 
     fn describe(&self, f: Failure) -> String {
@@ -434,15 +369,14 @@ impl SuspensionProblem {
     /// [`LocalProblem::evaluate`] in whatever instruction set its caller is compiled for.
     #[inline(always)]
     fn evaluate_here(&self, isa: Isa, x: &[f64], g: &mut [f64]) -> f64 {
-        let n = self.slot_term.len();
+        let n = self.scoring.slot_term.len();
         // The slot values, zero up to a whole block of four.
         let (mut stack, mut heap) = ([0.0; SCRATCH], Vec::new());
         let slots = scratch(&mut stack, &mut heap, padded(n));
         match self.term_values(isa, x, &mut slots[..n]) {
             Ok(()) => {
                 g[0] = 1.0;
-                self.constraints.write(slots, &mut g[1..], isa);
-                (1.0 - self.bells.sum(slots, isa)).max(0.0)
+                self.scoring.score(slots, &mut g[1..], isa)
             }
             _ => {
                 g[0] = -1.0;
@@ -462,7 +396,7 @@ impl SuspensionProblem {
         ch: &[Characteristics; 3],
         g: &mut [f64],
     ) -> f64 {
-        let n = self.slot_term.len();
+        let n = self.scoring.slot_term.len();
         let (mut stack, mut heap) = ([0.0; SCRATCH], Vec::new());
         let slots = scratch(&mut stack, &mut heap, padded(n));
         for (v, &(position, c)) in slots.iter_mut().zip(request.slots()) {
@@ -478,8 +412,7 @@ impl SuspensionProblem {
             #[inline(always)]
             |isa| {
                 g[0] = 1.0;
-                self.constraints.write(slots, &mut g[1..], isa);
-                (1.0 - self.bells.sum(slots, isa)).max(0.0)
+                self.scoring.score(slots, &mut g[1..], isa)
             },
         )
     }
@@ -488,22 +421,18 @@ impl SuspensionProblem {
     /// the same bits as [`LocalProblem::evaluate`] gives for a design with these values.
     pub fn objective_of(&self, values: &[f64]) -> f64 {
         // Two lanes at a time: the same bits as four, outside the dispatch.
-        (1.0 - self.bells.sum(&self.to_slots(values), Isa::Baseline)).max(0.0)
+        self.scoring
+            .objective(&self.scoring.to_slots(values), Isa::Baseline)
     }
 
     /// Evaluates a design fully (for reports).
     pub fn evaluate_design(&self, x: &[f64]) -> Evaluation {
         match self.values(x) {
             Ok(values) => {
-                let mut g = vec![0.0; self.limits.len()];
-                self.constraints
-                    .write(&self.to_slots(&values), &mut g, Isa::Baseline);
-                let max_violation = self
-                    .limits
-                    .iter()
-                    .zip(&g)
-                    .map(|(l, &gi)| l.violation(gi))
-                    .fold(0.0, f64::max);
+                let mut g = vec![0.0; self.scoring.n_limits()];
+                self.scoring
+                    .score(&self.scoring.to_slots(&values), &mut g, Isa::Baseline);
+                let max_violation = self.scoring.max_violation(&g);
                 Evaluation {
                     objective: self.objective_of(&values),
                     values: values.into_iter().map(Some).collect(),
@@ -525,13 +454,10 @@ impl SuspensionProblem {
         let Ok(values) = self.values(x) else {
             return Vec::new();
         };
-        self.limits
-            .iter()
-            .filter_map(|l| {
-                let v = values[l.term()];
-                l.violated_bound(v)
-                    .map(|b| (self.problem.terms[l.term()].clone(), v, b))
-            })
+        self.scoring
+            .missed(&values)
+            .into_iter()
+            .map(|(k, v, b)| (self.problem.terms[k].clone(), v, b))
             .collect()
     }
 }
@@ -565,7 +491,7 @@ impl LocalProblem for SuspensionProblem {
 
     /// One assembly constraint (`+1` assembled, `−1` not) and one per limit.
     fn n_constraints(&self) -> usize {
-        1 + self.limits.len()
+        1 + self.scoring.n_limits()
     }
 
     fn lower(&self) -> &[f64] {
@@ -634,11 +560,7 @@ impl LocalProblem for SuspensionProblem {
         if g[0] < 0.0 {
             return f64::INFINITY;
         }
-        g[1..]
-            .iter()
-            .zip(&self.limits)
-            .map(|(gi, l)| l.violation(*gi))
-            .fold(0.0, f64::max)
+        self.scoring.max_violation(&g[1..])
     }
 
     fn feasibility_tol(&self) -> f64 {

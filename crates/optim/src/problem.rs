@@ -26,7 +26,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 mod parse;
-mod rules;
+pub(crate) mod rules;
 
 pub use rules::Issue;
 
@@ -157,6 +157,17 @@ pub struct Term {
 }
 
 impl Term {
+    /// What scores the term: its bell and limits.
+    pub(crate) fn score(&self) -> crate::objective::Score {
+        crate::objective::Score {
+            target: self.target,
+            min: self.min,
+            max: self.max,
+            width: self.width,
+            flatness: self.flatness,
+        }
+    }
+
     /// A label such as `camber down`.
     pub fn label(&self) -> String {
         format!("{} {}", self.characteristic.key(), self.position)
@@ -186,6 +197,22 @@ impl Variable {
 /// The label of coordinate `axis` (0 = x, 1 = y, 2 = z) of `hardpoint`, such as `LCA3.y`.
 fn coordinate_label(hardpoint: Hardpoint, axis: usize) -> String {
     format!("{hardpoint}.{}", ["x", "y", "z"][axis])
+}
+
+/// Weights `w_i = s_i / Σ s_j` of terms with significances `s` (see [`Problem::weights`]).
+pub(crate) fn weights_of(significances: &[f64]) -> Vec<f64> {
+    let sum: f64 = significances.iter().sum();
+    if sum.is_finite() && sum > 0.0 {
+        return significances.iter().map(|s| s / sum).collect();
+    }
+    // Significances near f64::MAX overflow the sum (and made every weight 0): scale by the
+    // largest first.
+    let max = significances.iter().copied().fold(0.0, f64::max);
+    if !(max > 0.0 && max.is_finite()) {
+        return vec![0.0; significances.len()];
+    }
+    let sum: f64 = significances.iter().map(|s| s / max).sum();
+    significances.iter().map(|s| s / max / sum).collect()
 }
 
 /// A validated optimisation problem.
@@ -311,25 +338,8 @@ impl Problem {
     /// Weights `w_i = s_i / Σ s_j` of the terms (thesis eq. 165): they sum to 1 when some
     /// significance is positive (as in every problem that loads), and are all 0 otherwise.
     pub fn weights(&self) -> Vec<f64> {
-        let sum: f64 = self.terms.iter().map(|t| t.significance).sum();
-        if sum.is_finite() && sum > 0.0 {
-            return self.terms.iter().map(|t| t.significance / sum).collect();
-        }
-        // Significances near f64::MAX overflow the sum (and made every weight 0): scale by
-        // the largest first.
-        let max = self
-            .terms
-            .iter()
-            .map(|t| t.significance)
-            .fold(0.0, f64::max);
-        if !(max > 0.0 && max.is_finite()) {
-            return vec![0.0; self.terms.len()];
-        }
-        let sum: f64 = self.terms.iter().map(|t| t.significance / max).sum();
-        self.terms
-            .iter()
-            .map(|t| t.significance / max / sum)
-            .collect()
+        let significances: Vec<f64> = self.terms.iter().map(|t| t.significance).collect();
+        weights_of(&significances)
     }
 
     /// Lower bounds of the free coordinates.

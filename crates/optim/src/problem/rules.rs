@@ -29,7 +29,7 @@ impl fmt::Display for Issue {
 
 /// A field of a term that a rule concerns.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) enum TermField {
+pub(crate) enum TermField {
     Travel,
     Target,
     Min,
@@ -40,7 +40,7 @@ pub(super) enum TermField {
 }
 
 impl TermField {
-    pub(super) fn key(self) -> &'static str {
+    pub(crate) fn key(self) -> &'static str {
         match self {
             TermField::Travel => "travel",
             TermField::Target => "target",
@@ -56,7 +56,7 @@ impl TermField {
 impl Variable {
     /// The first rule this bound breaks: both ends finite, within ±1e6 mm (as hardpoints
     /// are), lower ≤ upper.
-    pub(super) fn check(&self) -> Result<(), String> {
+    pub(crate) fn check(&self) -> Result<(), String> {
         let (lo, hi) = (self.lower, self.upper);
         if !(lo.is_finite() && hi.is_finite()) {
             return Err(format!("bounds must be finite numbers, got [{lo}, {hi}]"));
@@ -90,51 +90,61 @@ impl Term {
     /// flatness > 0, each finite and within ±1e12; a target wherever the significance is
     /// positive.
     pub(super) fn first_broken_rule(&self) -> Result<(), (TermField, String)> {
-        use TermField::*;
-        let at = |field: TermField| move |m: String| (field, m);
         if let PositionSpec::Travel(v) = self.position
             && !v.is_finite()
         {
-            return Err((Travel, format!("must be a finite number, got {v}")));
-        }
-        if let Some(v) = self.min {
-            bounded(v).map_err(at(Min))?;
-        }
-        if let Some(v) = self.max {
-            bounded(v).map_err(at(Max))?;
-        }
-        if let (Some(lo), Some(hi)) = (self.min, self.max)
-            && lo > hi
-        {
             return Err((
-                Max,
-                format!("lower limit {lo} is greater than upper limit {hi}"),
+                TermField::Travel,
+                format!("must be a finite number, got {v}"),
             ));
         }
-        bounded(self.significance).map_err(at(Significance))?;
-        if self.significance < 0.0 {
-            return Err((
-                Significance,
-                format!("must be ≥ 0, got {}", self.significance),
-            ));
-        }
-        for (field, v) in [(Width, self.width), (Flatness, self.flatness)] {
-            bounded(v).map_err(at(field))?;
-            if v <= 0.0 {
-                return Err((field, format!("must be > 0, got {v}")));
-            }
-        }
-        if let Some(v) = self.target {
-            bounded(v).map_err(at(Target))?;
-        }
-        if self.significance > 0.0 && self.target.is_none() {
-            return Err((
-                Target,
-                "a term with significance > 0 needs a `target`".into(),
-            ));
-        }
-        Ok(())
+        score_rules(&self.score(), self.significance)
     }
+}
+
+/// The first broken rule of a term's bell and limits (both kinds of problem): finite target
+/// and limits within ±1e12 with min ≤ max; significance ≥ 0, width > 0 and flatness > 0, each
+/// finite and within ±1e12; a target wherever the significance is positive.
+pub(crate) fn score_rules(
+    score: &crate::objective::Score,
+    significance: f64,
+) -> Result<(), (TermField, String)> {
+    use TermField::*;
+    let at = |field: TermField| move |m: String| (field, m);
+    if let Some(v) = score.min {
+        bounded(v).map_err(at(Min))?;
+    }
+    if let Some(v) = score.max {
+        bounded(v).map_err(at(Max))?;
+    }
+    if let (Some(lo), Some(hi)) = (score.min, score.max)
+        && lo > hi
+    {
+        return Err((
+            Max,
+            format!("lower limit {lo} is greater than upper limit {hi}"),
+        ));
+    }
+    bounded(significance).map_err(at(Significance))?;
+    if significance < 0.0 {
+        return Err((Significance, format!("must be ≥ 0, got {}", significance)));
+    }
+    for (field, v) in [(Width, score.width), (Flatness, score.flatness)] {
+        bounded(v).map_err(at(field))?;
+        if v <= 0.0 {
+            return Err((field, format!("must be > 0, got {v}")));
+        }
+    }
+    if let Some(v) = score.target {
+        bounded(v).map_err(at(Target))?;
+    }
+    if significance > 0.0 && score.target.is_none() {
+        return Err((
+            Target,
+            "a term with significance > 0 needs a `target`".into(),
+        ));
+    }
+    Ok(())
 }
 
 /// Every broken rule of a problem with these free coordinates and terms, in file order: each
@@ -162,13 +172,9 @@ pub(super) fn issues(variables: &[Variable], terms: &[Term]) -> Vec<Issue> {
         key: key.into(),
         message: message.into(),
     };
-    if terms.is_empty() {
-        out.push(whole("term", "the problem has no [[term]]"));
-    } else if terms.iter().all(|t| t.significance == 0.0) {
-        out.push(whole(
-            "term",
-            "every term has significance 0, so there is no objective: give at least one term a significance > 0",
-        ));
+    let significances: Vec<f64> = terms.iter().map(|t| t.significance).collect();
+    if let Err((key, message)) = problem_rules(&significances) {
+        out.push(whole(&key, &message));
     }
     if variables.is_empty() {
         out.push(whole(
@@ -177,4 +183,19 @@ pub(super) fn issues(variables: &[Variable], terms: &[Term]) -> Vec<Issue> {
         ));
     }
     out
+}
+
+/// The rules of a problem's terms taken together: at least one term, and one with
+/// significance > 0 (the objective).
+pub(crate) fn problem_rules(significances: &[f64]) -> Result<(), (String, String)> {
+    if significances.is_empty() {
+        Err(("term".into(), "the problem has no [[term]]".into()))
+    } else if significances.iter().all(|&s| s == 0.0) {
+        Err((
+            "term".into(),
+            "every term has significance 0, so there is no objective: give at least one term a significance > 0".into(),
+        ))
+    } else {
+        Ok(())
+    }
 }

@@ -1,0 +1,180 @@
+//! Car problems: each term's value is the car library's for the design (read from the right
+//! wheel, motion and balance), the design changes only the named axle's coordinate, the
+//! objective and limits are the thesis's formulas written out here, a short optimisation
+//! improves the start and meets every limit, and bad files name the field.
+
+use hardpoint_car::{Car, CarFile, CarMotion};
+use hardpoint_kinematics::Hardpoint;
+use hardpoint_optim::{CarProblem, LocalProblem, MultiStart, Registry, multistart};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+fn example(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/vulpes-r")
+        .join(name)
+}
+
+fn problem() -> CarProblem {
+    CarProblem::load(example("car-problem.toml")).unwrap()
+}
+
+#[test]
+fn each_term_reads_the_car_librarys_value() {
+    let p = problem();
+    let x = p.start_point();
+    let values = p.values(&x).unwrap();
+    let car = Car::new(CarFile::load(example("car.toml")).unwrap()).unwrap();
+    let at = |m: CarMotion| car.position(&m).unwrap();
+    let turn = at(CarMotion::steering(90.0));
+    let rolled = at(CarMotion {
+        roll: 1.5,
+        ..CarMotion::steering(90.0)
+    });
+    let heave = at(CarMotion {
+        heave: 20.0,
+        ..CarMotion::default()
+    });
+    let want = [
+        turn.ackermann.unwrap(),
+        rolled.wheels[1].characteristics.camber,
+        heave.wheels[0].characteristics.toe,
+        car.pitch_balance().unwrap().anti_dive_front.unwrap(),
+        car.roll_balance().unwrap().lltd_front.unwrap(),
+    ];
+    assert_eq!(values, want);
+}
+
+#[test]
+fn a_design_moves_only_its_axles_coordinate() {
+    let p = problem();
+    let mut x = p.start_point();
+    let i = p
+        .variables()
+        .iter()
+        .position(|v| v.label() == "front.TR2.x")
+        .unwrap();
+    x[i] = -700.0;
+    let d = p.design(&x);
+    assert_eq!(d.front.hardpoints[Hardpoint::Tr2].x, -700.0);
+    assert_eq!(d.rear, p.car().rear);
+    let mut start = p.car().front.clone();
+    start.hardpoints[Hardpoint::Tr2].x = -700.0;
+    assert_eq!(d.front, start);
+}
+
+/// exp(−|v − t|^k / m) (thesis eq. 164).
+fn bell(v: f64, t: f64, m: f64, k: f64) -> f64 {
+    (-(v - t).abs().powf(k) / m).exp()
+}
+
+#[test]
+fn objective_and_constraints_are_the_thesis_formulas() {
+    let p = problem();
+    let x = p.start_point();
+    let v = p.values(&x).unwrap();
+    let terms = p.terms();
+    let total: f64 = terms.iter().map(|t| t.significance).sum();
+    let sum: f64 = terms
+        .iter()
+        .zip(&v)
+        .filter(|(t, _)| t.significance > 0.0)
+        .map(|(t, &v)| t.significance / total * bell(v, t.target.unwrap(), t.width, t.flatness))
+        .sum();
+    let mut g = vec![0.0; p.n_constraints()];
+    let f = p.evaluate(&x, &mut g);
+    assert!((f - (1.0 - sum)).abs() < 1e-12, "{f} vs {}", 1.0 - sum);
+    assert_eq!(g[0], 1.0, "assembles");
+    // Every term here has a two-sided limit but camber (none): one band each, in term order,
+    // 1 − |v − mid| / half.
+    let bands: Vec<f64> = terms
+        .iter()
+        .zip(&v)
+        .filter_map(|(t, &v)| {
+            let (lo, hi) = (t.min?, t.max?);
+            Some(1.0 - (v - 0.5 * (lo + hi)).abs() / (0.5 * (hi - lo)))
+        })
+        .collect();
+    assert_eq!(g.len(), 1 + bands.len());
+    for (got, want) in g[1..].iter().zip(&bands) {
+        assert!((got - want).abs() < 1e-12, "{got} vs {want}");
+    }
+    // The example's front starts with anti-dive below 0: infeasible by that much.
+    let e = p.evaluate_design(&x);
+    assert!((e.max_violation - (0.0 - v[3])).abs() < 1e-12);
+    assert!(!e.feasible());
+}
+
+#[test]
+fn a_short_optimisation_meets_every_limit_and_improves_the_start() {
+    let p = problem();
+    let mut g = vec![0.0; p.n_constraints()];
+    let start = p.evaluate(&p.start_point(), &mut g);
+    let backend = Registry::builtin().create("slsqp-rs").unwrap();
+    let cfg = MultiStart {
+        max_starts: Some(6),
+        time_limit: None,
+        threads: 2,
+        seed: 3,
+        ..Default::default()
+    };
+    let out = multistart(
+        &p,
+        backend.as_ref(),
+        &cfg,
+        &AtomicBool::new(false),
+        &|_, _| {},
+    );
+    let best = out.best().unwrap();
+    assert!(best.feasible);
+    assert!(best.result.f < start, "{} vs start {start}", best.result.f);
+    let e = p.evaluate_design(&best.result.x);
+    assert!(e.feasible() && e.values[3].unwrap() >= 0.0);
+    for (x, v) in best.result.x.iter().zip(p.variables()) {
+        assert!(*x >= v.variable.lower && *x <= v.variable.upper);
+    }
+}
+
+fn load_error(edit: impl Fn(&str) -> String) -> String {
+    let text = edit(&std::fs::read_to_string(example("car-problem.toml")).unwrap());
+    let dir = tempfile::tempdir().unwrap();
+    for f in ["car.toml", "front.toml", "suspension.toml"] {
+        std::fs::copy(example(f), dir.path().join(f)).unwrap();
+    }
+    let path = dir.path().join("p.toml");
+    std::fs::write(&path, text).unwrap();
+    CarProblem::load(&path).unwrap_err().to_string()
+}
+
+#[test]
+fn bad_files_name_the_field() {
+    let e = load_error(|t| t.replacen("wheel = \"FR\"\n", "", 1));
+    assert!(
+        e.contains("term[2].wheel") && e.contains("give wheel"),
+        "{e}"
+    );
+    let e = load_error(|t| t.replacen("wheel = \"FR\"", "wheel = \"XX\"", 1));
+    assert!(e.contains("unknown wheel `XX`"), "{e}");
+    let e = load_error(|t| {
+        t.replacen(
+            "characteristic = \"lltd_front\"",
+            "characteristic = \"lltd_front\"\nroll = 1.0",
+            1,
+        )
+    });
+    assert!(
+        e.contains("term[5].characteristic") && e.contains("at rest"),
+        "{e}"
+    );
+    let e = load_error(|t| t.replacen("\"ackermann\"", "\"wobble\"", 1));
+    assert!(
+        e.contains("unknown characteristic `wobble`") && e.contains("roll_gradient"),
+        "{e}"
+    );
+    let e = load_error(|t| t.replacen("TR1 = {", "XYZ = {", 1));
+    assert!(e.contains("bounds.front.XYZ"), "{e}");
+    let e = load_error(|t| t.replacen("limits = [10.0, 100.0]", "limits = [100.0, 10.0]", 1));
+    assert!(e.contains("term[1].max") && e.contains("greater"), "{e}");
+    let e = load_error(|t| t.replacen("car = \"car.toml\"", "car = \"none.toml\"", 1));
+    assert!(e.contains("the car named in"), "{e}");
+}
