@@ -9,6 +9,9 @@ pub enum CliError {
     Input(String),
     /// A bug or an unexpected failure of the machine (I/O): exit code 1.
     Internal(String),
+    /// A check that failed where the user asked for failures to count (`check --strict`):
+    /// exit code 3.
+    Failed(String),
 }
 
 impl CliError {
@@ -22,6 +25,7 @@ impl CliError {
         match self {
             CliError::Input(_) => 2,
             CliError::Internal(_) => 1,
+            CliError::Failed(_) => 3,
         }
     }
 }
@@ -29,7 +33,7 @@ impl CliError {
 impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CliError::Input(m) | CliError::Internal(m) => f.write_str(m),
+            CliError::Input(m) | CliError::Internal(m) | CliError::Failed(m) => f.write_str(m),
         }
     }
 }

@@ -1,11 +1,13 @@
 //! `hardpoint`: analyse, sweep and optimise double-wishbone suspension corners.
 //!
-//! Exit codes: 0 success, 2 bad input or usage, 1 internal error (a bug: please report it).
+//! Exit codes: 0 success, 2 bad input or usage, 1 internal error (a bug: please report it),
+//! 3 a check that `--strict` makes fail (`hardpoint check`).
 
 mod analyze;
 mod args;
 mod bench;
 mod car;
+mod check;
 mod error;
 mod loads;
 mod optimize;
@@ -24,7 +26,7 @@ use std::process::ExitCode;
     version,
     about,
     long_about = None,
-    after_help = "Exit codes: 0 success; 2 bad input or usage (the message names the file, key or argument); 1 internal error (a bug: please report it)."
+    after_help = "Exit codes: 0 success; 2 bad input or usage (the message names the file, key or argument); 1 internal error (a bug: please report it); 3 failing items of `check --strict`."
 )]
 struct Cli {
     #[command(subcommand)]
@@ -42,6 +44,9 @@ enum Command {
     /// the processor's best instruction set (AVX2 where it has it; HARDPOINT_SIMD=baseline
     /// keeps SSE2), which the report names.
     Bench(bench::Args),
+    /// Packaging over the travel × rack grid: joint misalignment, rim and link clearances,
+    /// keep-out volumes, chassis-side planes (the file's `[packaging]` section, or defaults).
+    Check(check::Args),
     /// Member forces (tension positive) and tube safety factors under the file's load cases
     /// (or the FS defaults).
     Loads(loads::Args),
@@ -58,6 +63,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Analyze(a) => analyze::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Check(a) => check::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Loads(a) => loads::run(a),
         Command::Optimize(a) => optimize::run(a),

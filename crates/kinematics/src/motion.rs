@@ -71,9 +71,14 @@ impl Rotation {
     /// Where the point at `p` goes: Rodrigues' formula about the axis through `pivot`.
     #[inline]
     pub fn apply(&self, p: &Point) -> Point {
-        let v = p - self.pivot;
+        self.pivot + self.turn(&(p - self.pivot))
+    }
+
+    /// The direction (a free vector) `v` turned by the rotation: Rodrigues' formula.
+    #[inline]
+    pub fn turn(&self, v: &Point) -> Point {
         let u = &self.axis;
-        self.pivot + v * self.cos + u.cross(&v) * self.sin + u * (u.dot(&v) * (1.0 - self.cos))
+        v * self.cos + u.cross(v) * self.sin + u * (u.dot(v) * (1.0 - self.cos))
     }
 
     /// The angle (rad, −π to π).
@@ -238,6 +243,35 @@ impl<'a> BodyMotion<'a> {
                 let before = upright_frame(&r[Lca3], &r[Uca3], &r[Tr2]);
                 let now = upright_frame(&pose.lca3, &pose.uca3, &pose.tr2);
                 pose.lca3 + now * (before.transpose() * (p - r[Lca3]))
+            }
+        }
+    }
+
+    /// Where a direction (a free vector) fixed in `body`, `d` in the reference pose, points now:
+    /// the rotation part of [`BodyMotion::place`].
+    ///
+    /// ```
+    /// use hardpoint_kinematics::{Body, BodyMotion, Point, Suspension, TravelAt};
+    /// let corner = Suspension::load("../../examples/vulpes-r/suspension.toml")?.corner()?;
+    /// let pose = corner.solve(25.0, 10.0, TravelAt::Lca3)?;
+    /// let motion = BodyMotion::new(&corner, &pose)?;
+    /// let (p, d) = (Point::new(-2140.0, 600.0, 200.0), Point::new(0.0, 0.6, 0.8));
+    /// for body in [Body::Lca, Body::Uca, Body::Upright] {
+    ///     let moved = motion.place(body, &(p + d)) - motion.place(body, &p);
+    ///     assert!((motion.turn(body, &d) - moved).norm() < 1e-9);
+    /// }
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn turn(&self, body: Body, d: &Point) -> Point {
+        use Hardpoint::*;
+        let (r, pose) = (self.corner.reference(), self.pose);
+        match body {
+            Body::Lca => arm_rotation(&r[Lca1], &r[Lca2], &r[Lca3], &pose.lca3).turn(d),
+            Body::Uca => arm_rotation(&r[Uca1], &r[Uca2], &r[Uca3], &pose.uca3).turn(d),
+            Body::Upright => {
+                let before = upright_frame(&r[Lca3], &r[Uca3], &r[Tr2]);
+                let now = upright_frame(&pose.lca3, &pose.uca3, &pose.tr2);
+                now * (before.transpose() * d)
             }
         }
     }

@@ -197,8 +197,9 @@ pub struct Suspension {
     pub actuation: Option<Actuation>,
     /// The anti-roll bar (points in `frame`), if modelled.
     pub anti_roll_bar: Option<AntiRollBar>,
-    /// The file's `[[load_case]]` and `[members]` tables as written (keys `load_case` and
-    /// `members`), for `hardpoint-loads` to read; written back unchanged.
+    /// The file's tables that other crates read, as written: `[[load_case]]` and `[members]`
+    /// (keys `load_case` and `members`, for `hardpoint-loads`) and `[packaging]` (key
+    /// `packaging`, for `hardpoint-packaging`); written back unchanged.
     pub load_tables: toml::Table,
 }
 
@@ -319,6 +320,7 @@ struct RawFile {
     anti_roll_bar: Option<raw_actuation::RawBar>,
     load_case: Option<toml::Value>,
     members: Option<toml::Value>,
+    packaging: Option<toml::Value>,
 }
 
 #[derive(Deserialize)]
@@ -584,10 +586,14 @@ impl Suspension {
             analysis,
             actuation,
             anti_roll_bar,
-            load_tables: [("load_case", raw.load_case), ("members", raw.members)]
-                .into_iter()
-                .filter_map(|(k, v)| v.map(|v| (k.to_string(), v)))
-                .collect(),
+            load_tables: [
+                ("load_case", raw.load_case),
+                ("members", raw.members),
+                ("packaging", raw.packaging),
+            ]
+            .into_iter()
+            .filter_map(|(k, v)| v.map(|v| (k.to_string(), v)))
+            .collect(),
         };
         let corner = s.corner().map_err(|e| {
             let hp = geometry_hardpoint(&e);
