@@ -263,17 +263,7 @@ impl<'a> BodyMotion<'a> {
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn turn(&self, body: Body, d: &Point) -> Point {
-        use Hardpoint::*;
-        let (r, pose) = (self.corner.reference(), self.pose);
-        match body {
-            Body::Lca => arm_rotation(&r[Lca1], &r[Lca2], &r[Lca3], &pose.lca3).turn(d),
-            Body::Uca => arm_rotation(&r[Uca1], &r[Uca2], &r[Uca3], &pose.uca3).turn(d),
-            Body::Upright => {
-                let before = upright_frame(&r[Lca3], &r[Uca3], &r[Tr2]);
-                let now = upright_frame(&pose.lca3, &pose.uca3, &pose.tr2);
-                now * (before.transpose() * d)
-            }
-        }
+        body_rotation(self.corner, self.pose, body) * d
     }
 
     /// The velocity per millimetre of wheel-centre travel of the point of `body` that is now
@@ -289,6 +279,26 @@ impl<'a> BodyMotion<'a> {
             Body::Lca => &self.lca,
             Body::Uca => &self.uca,
             Body::Upright => &self.upright,
+        }
+    }
+}
+
+/// The rotation of `body` of `corner` from its reference pose to `pose`, as a matrix: what
+/// turns a direction fixed in the body (the rotation part of [`BodyMotion::place`]). It needs
+/// no velocities, so it is defined at dead points too.
+pub fn body_rotation(corner: &Corner, pose: &Pose, body: Body) -> Matrix3<f64> {
+    use Hardpoint::*;
+    let r = corner.reference();
+    let arm = |turn: Rotation| {
+        Matrix3::from_columns(&[Point::x(), Point::y(), Point::z()].map(|e| turn.turn(&e)))
+    };
+    match body {
+        Body::Lca => arm(arm_rotation(&r[Lca1], &r[Lca2], &r[Lca3], &pose.lca3)),
+        Body::Uca => arm(arm_rotation(&r[Uca1], &r[Uca2], &r[Uca3], &pose.uca3)),
+        Body::Upright => {
+            let before = upright_frame(&r[Lca3], &r[Uca3], &r[Tr2]);
+            let now = upright_frame(&pose.lca3, &pose.uca3, &pose.tr2);
+            now * before.transpose()
         }
     }
 }

@@ -24,27 +24,40 @@ pub fn point_segment(p: &Point, a: &Point, b: &Point) -> f64 {
 
 /// The shortest distance between the segments `a0`–`a1` and `b0`–`b1`.
 ///
-/// The squared distance `|a0 + s (a1 − a0) − b0 − t (b1 − b0)|²` is a convex quadratic on the
-/// square `0 ≤ s, t ≤ 1`: its minimum is the stationary point when that lies inside the square
-/// (the segments' common perpendicular), otherwise on an edge of the square, where it is the
-/// distance from an end of one segment to the other segment.
+/// The squared distance `f(s, t) = |a0 + s u − b0 − t v|²` (`u = a1 − a0`, `v = b1 − b0`) is a
+/// convex quadratic on the square `0 ≤ s, t ≤ 1`. Its minimum is found in three steps, each
+/// the exact minimiser of `f` along one line clamped to the square: `s` from the two lines'
+/// common perpendicular (0 for parallel segments), `t` best for that `s`, and, when `t` had to
+/// be clamped, `s` best for the clamped `t` (the minimum then lies on that edge).
 pub fn segment_segment(a0: &Point, a1: &Point, b0: &Point, b1: &Point) -> f64 {
     let (u, v, w) = (a1 - a0, b1 - b0, a0 - b0);
     let (uu, uv, vv) = (u.dot(&u), u.dot(&v), v.dot(&v));
     let (uw, vw) = (u.dot(&w), v.dot(&w));
-    // Normal equations: uu s − uv t = −uw, uv s − vv t = −vw.
-    let det = uu * vv - uv * uv;
-    if det > 1e-12 * uu * vv {
-        let s = (uv * vw - vv * uw) / det;
-        let t = (uu * vw - uv * uw) / det;
-        if (0.0..=1.0).contains(&s) && (0.0..=1.0).contains(&t) {
-            return (w + u * s - v * t).norm();
+    let unit = |x: f64| x.clamp(0.0, 1.0);
+    // ∂f/∂s = 0: uu s − uv t = −uw;  ∂f/∂t = 0: uv s − vv t = −vw.
+    let (s, t) = if uu == 0.0 && vv == 0.0 {
+        (0.0, 0.0)
+    } else if uu == 0.0 {
+        (0.0, unit(vw / vv))
+    } else if vv == 0.0 {
+        (unit(-uw / uu), 0.0)
+    } else {
+        let det = uu * vv - uv * uv;
+        let s = if det > 1e-12 * uu * vv {
+            unit((uv * vw - vv * uw) / det)
+        } else {
+            0.0
+        };
+        let t = (uv * s + vw) / vv;
+        if t < 0.0 {
+            (unit(-uw / uu), 0.0)
+        } else if t > 1.0 {
+            (unit((uv - uw) / uu), 1.0)
+        } else {
+            (s, t)
         }
-    }
-    point_segment(a0, b0, b1)
-        .min(point_segment(a1, b0, b1))
-        .min(point_segment(b0, a0, a1))
-        .min(point_segment(b1, a0, a1))
+    };
+    (w + u * s - v * t).norm()
 }
 
 /// A wheel rim's inner cylinder: the surface at `radius` about the spin axis through the

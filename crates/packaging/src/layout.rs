@@ -11,12 +11,13 @@
 //!   link's other end, and the body vertical when that is the chassis too.
 
 use crate::spec::{DEFAULT_ROD_END_HOUSING, DEFAULT_SPHERICAL_HOUSING, JointSpec, Spec, SpecError};
-use hardpoint_kinematics::motion::Rotation;
+use hardpoint_kinematics::motion::{Rotation, body_rotation};
 use hardpoint_kinematics::{
-    Actuator, Body, BodyMotion, Corner, Hardpoint, LinkOn, LinkPoint, Linkage, LinkagePose, Point,
-    Pose, Suspension,
+    Actuator, Body, Corner, Hardpoint, LinkOn, LinkPoint, Linkage, LinkagePose, Point, Pose,
+    Suspension,
 };
 use hardpoint_loads::Member;
+use nalgebra::Matrix3;
 
 /// What a part is fixed to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -295,7 +296,17 @@ impl Layout {
                 let (slot, other) = (t.ends[end], t.ends[1 - end]);
                 let name = slot_name(slot);
                 let js: JointSpec = spec.joints.get(name).copied().unwrap_or_default();
-                let link = (reference[other] - reference[slot]).normalize();
+                let along = reference[other] - reference[slot];
+                if along.norm().is_nan() || along.norm() < 1e-6 {
+                    return Err(err(
+                        format!("packaging.joints.{name}"),
+                        format!(
+                            "coincides with {}: the link has no length",
+                            slot_name(other)
+                        ),
+                    ));
+                }
+                let link = along.normalize();
                 let bolt = match js.bolt {
                     Some(b) => b,
                     None => {
@@ -374,25 +385,25 @@ fn err(key: impl Into<String>, message: impl Into<String>) -> SpecError {
 }
 
 /// The parts of a corner in one solved pose.
-pub struct Placed<'a> {
+pub struct Placed {
     /// Where every slot is (corner frame).
     pub at: [Point; SLOTS],
-    motion: BodyMotion<'a>,
+    /// The rotations of the lower arm, the upper arm and the upright from the reference.
+    bodies: [Matrix3<f64>; 3],
     rocker: Option<Rotation>,
     lever: Option<Rotation>,
 }
 
-impl<'a> Placed<'a> {
+impl Placed {
     /// The parts of `layout` in `pose`, with the parts of `linkage` as solved in the same pose
-    /// (`parts`) and the bodies' motion `motion`.
+    /// (`parts`).
     pub fn new(
         layout: &Layout,
         corner: &Corner,
         pose: &Pose,
         linkage: Option<&Linkage>,
         parts: Option<&LinkagePose>,
-        motion: BodyMotion<'a>,
-    ) -> Placed<'a> {
+    ) -> Placed {
         let mut at = layout.reference;
         for h in Hardpoint::ALL {
             at[hp(h)] = pose.point(corner, h);
@@ -421,7 +432,7 @@ impl<'a> Placed<'a> {
         }
         Placed {
             at,
-            motion,
+            bodies: [Body::Lca, Body::Uca, Body::Upright].map(|b| body_rotation(corner, pose, b)),
             rocker,
             lever,
         }
@@ -431,7 +442,14 @@ impl<'a> Placed<'a> {
     pub fn turn(&self, mount: Mount, d: &Point) -> Point {
         match mount {
             Mount::Chassis | Mount::Rack => *d,
-            Mount::Body(b) => self.motion.turn(b, d),
+            Mount::Body(b) => {
+                let i = match b {
+                    Body::Lca => 0,
+                    Body::Uca => 1,
+                    Body::Upright => 2,
+                };
+                self.bodies[i] * d
+            }
             Mount::Rocker => self.rocker.map_or(*d, |r| r.turn(d)),
             Mount::Lever => self.lever.map_or(*d, |r| r.turn(d)),
         }

@@ -61,8 +61,8 @@ pub use spec::{Grid, Spec, SpecError};
 
 use distance::RimCylinder;
 use hardpoint_kinematics::{
-    BodyMotion, Corner, GeometryError, LayoutError, Linkage, LinkageError, Mode, PoseError,
-    Suspension, TravelAt,
+    Corner, GeometryError, LayoutError, Linkage, LinkageError, Mode, PoseError, Suspension,
+    TravelAt,
 };
 use layout::{Layout, Placed, SLOTS, slot_name};
 
@@ -81,6 +81,16 @@ pub enum PackagingError {
     /// A pose of the grid does not assemble.
     #[error("the packaging grid reaches a pose that does not assemble: {0}")]
     Pose(#[from] PoseError),
+    /// A value of a pose is not a finite number (degenerate geometry).
+    #[error(
+        "a packaging value at travel {travel} mm, steer {steer} mm is not a finite number: the geometry is degenerate there"
+    )]
+    NotFinite {
+        /// Travel of the pose (mm).
+        travel: f64,
+        /// Rack displacement of the pose (mm).
+        steer: f64,
+    },
 }
 
 /// A corner prepared for its packaging check.
@@ -187,15 +197,12 @@ impl Packaging {
                 Some(l) => Some(l.solve(&self.corner, &pose).map_err(at_pose)?),
                 None => None,
             };
-            let motion = BodyMotion::new(&self.corner, &pose)
-                .map_err(|d| at_pose(LinkageError::DeadPoint(d)))?;
             let placed = Placed::new(
                 &self.layout,
                 &self.corner,
                 &pose,
                 self.linkage.as_ref(),
                 parts.as_ref(),
-                motion,
             );
             let rim = self.spec.rim_radius.map(|radius| {
                 let mid = self.spec.rim_offset;
@@ -212,6 +219,9 @@ impl Packaging {
                 let Some((value, part)) = self.measure(*m, &placed, rim.as_ref()) else {
                     continue;
                 };
+                if !value.is_finite() {
+                    return Err(PackagingError::NotFinite { travel, steer });
+                }
                 let maximum = !matches!(
                     m,
                     Measure::RimTube(_) | Measure::RimJoint(_) | Measure::Pair(..)

@@ -89,6 +89,24 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4000))]
+
+    #[test]
+    fn segment_segment_matches_the_distance_by_cases(a0 in point(), a1 in point(), b0 in point(), b1 in point(), k in 0usize..4) {
+        // Also nearly parallel and degenerate pairs.
+        let b1 = match k {
+            0 => b1,
+            1 => b0 + (a1 - a0) * 0.7,
+            2 => b0 + (a1 - a0) * -1.3 + Point::new(1e-9, 0.0, 0.0),
+            _ => b0,
+        };
+        let exact = segment_segment(&a0, &a1, &b0, &b1);
+        let cases = segment_distance_by_cases(a0, a1, b0, b1);
+        prop_assert!((exact - cases).abs() <= 1e-9 * (1.0 + cases), "{exact} vs {cases}");
+    }
+}
+
 #[test]
 fn hand_worked_distances() {
     let p = |x, y, z| Point::new(x, y, z);

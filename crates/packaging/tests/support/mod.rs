@@ -116,3 +116,33 @@ pub fn cylinder_signed_distance(a: V, b: V, radius: f64, p: V) -> f64 {
 pub fn sampled_min(a: V, b: V, n: usize, f: impl Fn(V) -> f64) -> f64 {
     samples(a, b, n).map(f).fold(f64::INFINITY, f64::min)
 }
+
+/// The distance from `p` to the segment `a`–`b`, by projecting and clamping.
+pub fn point_segment_distance(p: V, a: V, b: V) -> f64 {
+    let d = b - a;
+    let t = if d.norm_squared() > 0.0 {
+        ((p - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p - a - d * t).norm()
+}
+
+/// The distance between two segments by cases: the common perpendicular when its feet lie on
+/// both segments, else the least of the four end-to-segment distances (the minimum of a
+/// convex function on a square not at an interior stationary point is on an edge).
+pub fn segment_distance_by_cases(a0: V, a1: V, b0: V, b1: V) -> f64 {
+    let (u, v, w) = (a1 - a0, b1 - b0, a0 - b0);
+    let m = nalgebra::Matrix2::new(u.dot(&u), -u.dot(&v), u.dot(&v), -v.dot(&v));
+    let rhs = nalgebra::Vector2::new(-u.dot(&w), -v.dot(&w));
+    let edges = point_segment_distance(a0, b0, b1)
+        .min(point_segment_distance(a1, b0, b1))
+        .min(point_segment_distance(b0, a0, a1))
+        .min(point_segment_distance(b1, a0, a1));
+    match m.lu().solve(&rhs) {
+        Some(st) if (0.0..=1.0).contains(&st.x) && (0.0..=1.0).contains(&st.y) => {
+            edges.min((w + u * st.x - v * st.y).norm())
+        }
+        _ => edges,
+    }
+}
