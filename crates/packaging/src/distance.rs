@@ -78,6 +78,16 @@ pub struct RimCylinder {
 }
 
 impl RimCylinder {
+    /// The radial room between the rim and the point `p`: [`RimCylinder::room`] of the segment
+    /// from `p` to `p`.
+    pub fn point_room(&self, p: &Point) -> Option<f64> {
+        let r = p - self.centre;
+        let s = r.dot(&self.axis);
+        (self.lo..=self.hi)
+            .contains(&s)
+            .then(|| self.radius - (r - self.axis * s).norm())
+    }
+
     /// The radial room between the rim and the segment `p0`–`p1`: the rim's radius less the
     /// largest distance from the spin axis of the part of the segment that lies within the
     /// rim's width (negative when the segment passes through the rim); `None` when no part
@@ -207,9 +217,4 @@ fn outside_inside(q: &[f64]) -> f64 {
     let outside = q.iter().map(|x| x.max(0.0).powi(2)).sum::<f64>().sqrt();
     let inside = q.iter().copied().fold(f64::NEG_INFINITY, f64::max).min(0.0);
     outside + inside
-}
-
-/// The angle between two vectors (rad, 0 to π), accurate for small and large angles alike.
-pub fn angle(a: &Point, b: &Point) -> f64 {
-    a.cross(b).norm().atan2(a.dot(b))
 }

@@ -95,8 +95,8 @@ pub enum Housing {
     Link {
         /// The slot of the link's other end.
         other: usize,
-        /// The bolt's angle to the link at the reference (rad).
-        angle0: f64,
+        /// The bolt's angle to the link at the reference.
+        angle0: Tilt,
     },
 }
 
@@ -131,6 +131,8 @@ pub struct Layout {
     pub pairs: Vec<(usize, usize)>,
     /// The reference positions of the slots (corner frame; zero where absent).
     pub reference: [Point; SLOTS],
+    /// The slots of each of the spec's chassis-side planes.
+    pub chassis_side: Vec<Vec<usize>>,
 }
 
 impl Layout {
@@ -329,7 +331,7 @@ impl Layout {
                     bolt,
                     housing: Housing::Link {
                         other,
-                        angle0: crate::distance::angle(&bolt, &link),
+                        angle0: Tilt::between(&bolt, &link),
                     },
                     limit: js.limit.unwrap_or(spec.rod_end_limit),
                     housing_radius: js.housing_radius.unwrap_or(DEFAULT_ROD_END_HOUSING),
@@ -357,15 +359,21 @@ impl Layout {
                 }
             }
         }
+        let mut chassis_side = vec![];
         for c in &spec.chassis_side {
+            let mut slots = vec![];
             for p in &c.points {
-                if !(0..SLOTS).any(|i| present[i] && slot_name(i) == p) {
-                    return Err(err(
-                        format!("packaging.chassis_side.{}", c.name),
-                        format!("this corner has no point {p}"),
-                    ));
+                match (0..SLOTS).find(|&i| present[i] && slot_name(i) == p) {
+                    Some(i) => slots.push(i),
+                    None => {
+                        return Err(err(
+                            format!("packaging.chassis_side.{}", c.name),
+                            format!("this corner has no point {p}"),
+                        ));
+                    }
                 }
             }
+            chassis_side.push(slots);
         }
         Ok(Layout {
             present,
@@ -373,6 +381,7 @@ impl Layout {
             joints,
             pairs,
             reference,
+            chassis_side,
         })
     }
 }
@@ -455,16 +464,59 @@ impl Placed {
         }
     }
 
-    /// The misalignment of `joint` in this pose (rad): the angle between its bolt and its
-    /// housing's axis (see [`Housing`]).
-    pub fn misalignment(&self, joint: &Joint) -> f64 {
+    /// The misalignment of `joint` in this pose: the angle between its bolt and its housing's
+    /// axis (see [`Housing`]).
+    pub fn misalignment(&self, joint: &Joint) -> Tilt {
         let bolt = self.turn(joint.bolt_mount, &joint.bolt);
         match joint.housing {
-            Housing::Mount(m) => crate::distance::angle(&bolt, &self.turn(m, &joint.bolt)),
+            Housing::Mount(m) => Tilt::between(&bolt, &self.turn(m, &joint.bolt)),
             Housing::Link { other, angle0 } => {
                 let link = self.at[other] - self.at[joint.slot];
-                (crate::distance::angle(&bolt, &link) - angle0).abs()
+                Tilt::between(&bolt, &link).less(&angle0)
             }
         }
+    }
+}
+
+/// An angle from 0 to π as its sine and cosine (any common positive scale): compared by
+/// [`Tilt::key`] without an arc tangent in the loop over the grid, converted once at the end.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tilt {
+    /// Sine (≥ 0).
+    pub sin: f64,
+    /// Cosine.
+    pub cos: f64,
+}
+
+impl Tilt {
+    /// The angle between two vectors.
+    pub fn between(a: &Point, b: &Point) -> Tilt {
+        let scale = 1.0 / (a.norm() * b.norm());
+        Tilt {
+            sin: a.cross(b).norm() * scale,
+            cos: a.dot(b) * scale,
+        }
+    }
+
+    /// The magnitude of the difference `self − other` of two angles.
+    pub fn less(&self, other: &Tilt) -> Tilt {
+        Tilt {
+            sin: (self.sin * other.cos - self.cos * other.sin).abs(),
+            cos: self.cos * other.cos + self.sin * other.sin,
+        }
+    }
+
+    /// A number that grows with the angle over 0 to π (the sine up to π/2, then 2 less it).
+    pub fn key(&self) -> f64 {
+        if self.cos >= 0.0 {
+            self.sin
+        } else {
+            2.0 - self.sin
+        }
+    }
+
+    /// The angle (rad).
+    pub fn radians(&self) -> f64 {
+        self.sin.atan2(self.cos)
     }
 }

@@ -122,10 +122,51 @@ enum Part {
     Tube(usize),
 }
 
+/// The worst value of every measure so far.
+struct Scan {
+    worst: Vec<Option<Worst>>,
+    /// Whether the worst of each measure is its largest value (else its smallest).
+    maximum: Vec<bool>,
+    /// Whether every value seen was finite.
+    finite: bool,
+}
+
+impl Scan {
+    /// Measure `k` has `value` at the pose `at`.
+    #[inline]
+    fn see(
+        &mut self,
+        k: usize,
+        value: f64,
+        at: (f64, f64),
+        part: Option<Part>,
+        tilt: Option<layout::Tilt>,
+    ) {
+        self.finite &= value.is_finite();
+        let maximum = self.maximum[k];
+        let w = &mut self.worst[k];
+        let worse = match w {
+            None => true,
+            Some(w) if maximum => value > w.value,
+            Some(w) => value < w.value,
+        };
+        if worse {
+            *w = Some(Worst {
+                value,
+                tilt,
+                at,
+                part,
+            });
+        }
+    }
+}
+
 /// The worst value of one measure so far.
 #[derive(Clone, Copy, Debug)]
 struct Worst {
+    /// The value, or for a misalignment [`layout::Tilt::key`] of `tilt`.
     value: f64,
+    tilt: Option<layout::Tilt>,
     at: (f64, f64),
     part: Option<Part>,
 }
@@ -189,7 +230,19 @@ impl Packaging {
     /// `travel_at` says, rack displacement positive towards the vehicle's right).
     pub fn check_poses(&self, poses: &[(f64, f64)]) -> Result<Report, PackagingError> {
         let measures = self.measures();
-        let mut worst: Vec<Option<Worst>> = vec![None; measures.len()];
+        let mut scan = Scan {
+            worst: vec![None; measures.len()],
+            maximum: measures
+                .iter()
+                .map(|m| {
+                    !matches!(
+                        m,
+                        Measure::RimTube(_) | Measure::RimJoint(_) | Measure::Pair(..)
+                    )
+                })
+                .collect(),
+            finite: true,
+        };
         for &(travel, steer) in poses {
             let pose = self.corner.solve(travel, steer, self.travel_at)?;
             let at_pose = |e: LinkageError| PackagingError::Pose(e.at(travel, steer));
@@ -215,111 +268,100 @@ impl Packaging {
                     hi: mid + half,
                 }
             });
-            for (m, w) in measures.iter().zip(worst.iter_mut()) {
-                let Some((value, part)) = self.measure(*m, &placed, rim.as_ref()) else {
-                    continue;
-                };
-                if !value.is_finite() {
-                    return Err(PackagingError::NotFinite { travel, steer });
-                }
-                let maximum = !matches!(
-                    m,
-                    Measure::RimTube(_) | Measure::RimJoint(_) | Measure::Pair(..)
-                );
-                let worse = w.is_none_or(|w| {
-                    if maximum {
-                        value > w.value
-                    } else {
-                        value < w.value
-                    }
-                });
-                if worse {
-                    *w = Some(Worst {
-                        value,
-                        at: (travel, steer),
-                        part,
-                    });
-                }
+            self.scan_pose(&placed, rim.as_ref(), (travel, steer), &mut scan);
+            if !scan.finite {
+                return Err(PackagingError::NotFinite { travel, steer });
             }
         }
         let items = measures
             .iter()
-            .zip(worst)
+            .zip(scan.worst)
             .filter_map(|(m, w)| w.map(|w| self.item(*m, w)))
             .collect();
         Ok(Report { items })
     }
 
-    /// The value of one measure in a pose, and the part it was found at; `None` when the part
-    /// is not within the rim's width.
-    fn measure(
+    /// Every measure of one pose into `scan`, in the order of [`Packaging::measures`].
+    fn scan_pose(
         &self,
-        m: Measure,
         placed: &Placed,
         rim: Option<&RimCylinder>,
-    ) -> Option<(f64, Option<Part>)> {
+        at: (f64, f64),
+        scan: &mut Scan,
+    ) {
         let l = &self.layout;
-        let at = &placed.at;
-        let ends = |t: usize| {
-            let [a, b] = l.tubes[t].ends;
-            (&at[a], &at[b])
-        };
-        Some(match m {
-            Measure::Misalignment(j) => (placed.misalignment(&l.joints[j]).to_degrees(), None),
-            Measure::RimTube(t) => {
-                let (a, b) = ends(t);
-                (rim?.room(a, b)? - l.tubes[t].radius, None)
-            }
-            Measure::RimJoint(j) => {
-                let c = &at[l.joints[j].slot];
-                (rim?.room(c, c)? - l.joints[j].housing_radius, None)
-            }
-            Measure::Pair(i, j) => {
-                let ((a0, a1), (b0, b1)) = (ends(i), ends(j));
-                let d = distance::segment_segment(a0, a1, b0, b1);
-                (d - l.tubes[i].radius - l.tubes[j].radius, None)
-            }
-            Measure::KeepOut(k) => {
-                let shape = &self.spec.keep_out[k].shape;
-                let mut deepest = (f64::NEG_INFINITY, None);
-                let mut deeper = |x: f64, part: Part| {
-                    if x > deepest.0 {
-                        deepest = (x, Some(part));
-                    }
-                };
-                for (t, tube) in l.tubes.iter().enumerate() {
-                    let (a, b) = ends(t);
-                    deeper(tube.radius - shape.segment_distance(a, b), Part::Tube(t));
+        let p = &placed.at;
+        let ends = |t: &layout::Tube| (&p[t.ends[0]], &p[t.ends[1]]);
+        let mut k = 0;
+        for joint in &l.joints {
+            let tilt = placed.misalignment(joint);
+            scan.see(k, tilt.key(), at, None, Some(tilt));
+            k += 1;
+        }
+        if let Some(rim) = rim {
+            for tube in &l.tubes {
+                let (a, b) = ends(tube);
+                if let Some(room) = rim.room(a, b) {
+                    scan.see(k, room - tube.radius, at, None, None);
                 }
-                for j in &l.joints {
-                    let c = &at[j.slot];
-                    deeper(
-                        j.housing_radius - shape.signed_distance(c),
-                        Part::Slot(j.slot),
-                    );
-                }
-                for s in (0..SLOTS).filter(|&s| l.present[s]) {
-                    deeper(-shape.signed_distance(&at[s]), Part::Slot(s));
-                }
-                deepest
+                k += 1;
             }
-            Measure::ChassisSide(c) => {
-                let plane = &self.spec.chassis_side[c];
-                let mut farthest = (f64::NEG_INFINITY, None);
-                for s in (0..SLOTS).filter(|&s| l.present[s]) {
-                    if plane.points.iter().any(|p| p == slot_name(s)) {
-                        let x = plane.normal.dot(&(at[s] - plane.point));
-                        if x > farthest.0 {
-                            farthest = (x, Some(Part::Slot(s)));
-                        }
-                    }
+            for joint in &l.joints {
+                if let Some(room) = rim.point_room(&p[joint.slot]) {
+                    scan.see(k, room - joint.housing_radius, at, None, None);
                 }
-                farthest
+                k += 1;
             }
-        })
+        }
+        for &(i, j) in &l.pairs {
+            let (ti, tj) = (&l.tubes[i], &l.tubes[j]);
+            let ((a0, a1), (b0, b1)) = (ends(ti), ends(tj));
+            let d = distance::segment_segment(a0, a1, b0, b1);
+            scan.see(k, d - ti.radius - tj.radius, at, None, None);
+            k += 1;
+        }
+        for keep in &self.spec.keep_out {
+            let shape = &keep.shape;
+            let mut deepest = (f64::NEG_INFINITY, None);
+            let mut deeper = |x: f64, part: Part| {
+                if x > deepest.0 {
+                    deepest = (x, Some(part));
+                }
+            };
+            for (t, tube) in l.tubes.iter().enumerate() {
+                let (a, b) = ends(tube);
+                deeper(tube.radius - shape.segment_distance(a, b), Part::Tube(t));
+            }
+            for j in &l.joints {
+                deeper(
+                    j.housing_radius - shape.signed_distance(&p[j.slot]),
+                    Part::Slot(j.slot),
+                );
+            }
+            for s in (0..SLOTS).filter(|&s| l.present[s]) {
+                deeper(-shape.signed_distance(&p[s]), Part::Slot(s));
+            }
+            scan.see(k, deepest.0, at, deepest.1, None);
+            k += 1;
+        }
+        for (plane, slots) in self.spec.chassis_side.iter().zip(&l.chassis_side) {
+            let mut farthest = (f64::NEG_INFINITY, None);
+            for &s in slots {
+                let x = plane.normal.dot(&(p[s] - plane.point));
+                if x > farthest.0 {
+                    farthest = (x, Some(Part::Slot(s)));
+                }
+            }
+            scan.see(k, farthest.0, at, farthest.1, None);
+            k += 1;
+        }
+        debug_assert_eq!(k, scan.worst.len());
     }
 
-    fn item(&self, m: Measure, w: Worst) -> Item {
+    fn item(&self, m: Measure, mut w: Worst) -> Item {
+        if let Some(t) = w.tilt {
+            w.value = t.radians().to_degrees();
+        }
         let l = &self.layout;
         let tube = |t: usize| l.tubes[t].member.key().to_string();
         let joint = |j: usize| slot_name(l.joints[j].slot).to_string();
