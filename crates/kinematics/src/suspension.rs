@@ -27,6 +27,10 @@
 //! travel_at = "lca3"     # "wheel_centre" (default) | "lca3"
 //! mode = "roll"          # "roll" (default) | "bump"
 //! ```
+//!
+//! Optional tables read by other crates are kept as written in
+//! [`Suspension::load_tables`]: `[[load_case]]` and `[members]` (`hardpoint-loads`),
+//! `[packaging]` (`hardpoint-packaging`).
 
 use crate::actuation::{Actuation, AntiRollBar, LayoutError, Linkage};
 use crate::frame::{AxisSigns, Frame, Side};
