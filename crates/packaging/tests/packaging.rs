@@ -284,3 +284,60 @@ fn the_packaging_section_is_written_back_unchanged() {
     );
     assert_eq!(a, b);
 }
+
+#[test]
+fn parallel_legs_of_the_parallelogram_keep_their_hand_worked_distance() {
+    // The upper front leg is the lower one moved up 200 mm, in every pose at zero rack (both
+    // arms turn by θ about parallel axes 200 mm apart). Two equal parallel segments offset by
+    // (0, 0, 200) are as far apart as the offset's part square to them: with the leg along
+    // (−100, 350 cos θ, 350 sin θ), 200 √(1 − (350 sin θ)² / (100² + 350²)), least at full
+    // travel (350 sin θ = 40), less both tubes' radii.
+    let report = Packaging::new(&parallelogram("")).unwrap().check().unwrap();
+    let pair = item(&report, Check::LinkClearance, &["LCA_front", "UCA_front"]);
+    let expected =
+        200.0 * (1.0 - 40.0f64.powi(2) / (100.0f64.powi(2) + 350.0f64.powi(2))).sqrt() - 15.875;
+    assert!(
+        (pair.worst - expected).abs() < 1e-9,
+        "{} vs {expected}",
+        pair.worst
+    );
+    assert_eq!(pair.at.travel.abs(), 40.0);
+    // The front and rear legs of one arm share LCA3: not a pair.
+    assert!(
+        !report
+            .items
+            .iter()
+            .any(|i| i.parts == ["LCA_front", "LCA_rear"])
+    );
+}
+
+#[test]
+fn travel_at_the_wheel_centre_is_the_grid_the_file_measures() {
+    let text = vulpes()
+        .to_toml_string()
+        .replace("travel_at = \"lca3\"", "travel_at = \"wheel_centre\"");
+    let susp = Suspension::from_toml_str(&text, "wcn.toml").unwrap();
+    let p = Packaging::new(&susp).unwrap();
+    let corner = susp.corner().unwrap();
+    // Each pose is the solver's at that wheel-centre travel: the same misalignment as the LCA3
+    // pose with the same points.
+    let wcn = corner.solve(30.0, 20.0, TravelAt::WheelCentre).unwrap();
+    let lca3_grid = Packaging::new(&vulpes()).unwrap();
+    let a = item(
+        &p.check_poses(&[(30.0, 20.0)]).unwrap(),
+        Check::Misalignment,
+        &["TR1"],
+    )
+    .worst;
+    let b = item(
+        &lca3_grid.check_poses(&[(wcn.lca3_travel, 20.0)]).unwrap(),
+        Check::Misalignment,
+        &["TR1"],
+    )
+    .worst;
+    assert!((a - b).abs() < 1e-6, "{a} vs {b}");
+    assert!(
+        (wcn.lca3_travel - 30.0).abs() > 0.1,
+        "the two measures differ here"
+    );
+}
