@@ -22,12 +22,19 @@ fn text(b: &[u8]) -> String {
     String::from_utf8(b.to_vec()).unwrap()
 }
 
-/// The example with `extra` added to a `[packaging]` section, in a temporary folder.
+/// The example with the keys of `extra` added to its `[packaging]` section, in a temporary
+/// folder (unknown keys as well: the file is written as TOML, not checked here).
 fn with_packaging(extra: &str) -> (tempfile::TempDir, PathBuf) {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("corner.toml");
-    let base = std::fs::read_to_string(example()).unwrap();
-    std::fs::write(&path, format!("{base}\n[packaging]\n{extra}\n")).unwrap();
+    let mut susp = Suspension::load(example()).unwrap();
+    let section = susp
+        .load_tables
+        .entry("packaging")
+        .or_insert_with(|| toml::Value::Table(Default::default()));
+    let extra: toml::Table = toml::from_str(extra).unwrap();
+    section.as_table_mut().unwrap().extend(extra);
+    std::fs::write(&path, susp.to_toml_string()).unwrap();
     (dir, path)
 }
 
@@ -63,7 +70,13 @@ fn json_has_one_item_per_check_with_its_pose_as_the_library_gives() {
         assert_eq!(j["at"]["steer"].as_f64().unwrap(), i.at.steer);
         assert_eq!(j["at"]["mode"], "roll");
     }
-    for key in ["misalignment", "rim_clearance", "link_clearance"] {
+    for key in [
+        "misalignment",
+        "rim_clearance",
+        "link_clearance",
+        "keep_out",
+        "chassis_side",
+    ] {
         assert!(items.iter().any(|i| i["check"] == key), "no {key}");
     }
     assert_eq!(v["pass"].as_bool().unwrap(), lib.pass());
@@ -120,10 +133,7 @@ fn out_writes_the_file() {
 fn bad_packaging_entries_exit_2_naming_the_file_and_key() {
     for (extra, key) in [
         ("grid = [9, 0]", "packaging.grid"),
-        (
-            "[packaging.joints.LCA9]\nlimit = 3.0",
-            "packaging.joints.LCA9",
-        ),
+        ("[joints.LCA9]\nlimit = 3.0", "packaging.joints.LCA9"),
         ("rim_widht = 3.0", "rim_widht"),
     ] {
         let (_dir, path) = with_packaging(extra);

@@ -247,13 +247,15 @@ fn bad_packaging_entries_are_errors_naming_the_key() {
         "packaging.keep_out[0]"
     );
     assert_eq!(spec_key("rim_radius = -3.0"), "packaging.rim_radius");
-    let grid = Suspension::from_toml_str(
-        &vulpes()
-            .to_toml_string()
-            .replace("[analysis]", "[packaging]\ngrid = [0, 5]\n\n[analysis]"),
-        "x.toml",
-    )
-    .unwrap();
+    let mut grid = vulpes();
+    let section = grid
+        .load_tables
+        .entry("packaging")
+        .or_insert_with(|| toml::Value::Table(Default::default()));
+    section
+        .as_table_mut()
+        .unwrap()
+        .insert("grid".into(), toml::Value::try_from([0, 5]).unwrap());
     assert!(
         matches!(Packaging::new(&grid), Err(PackagingError::Spec(e)) if e.key == "packaging.grid")
     );
