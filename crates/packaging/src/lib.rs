@@ -328,18 +328,25 @@ impl Packaging {
                     deepest = (x, Some(part));
                 }
             };
-            for (t, tube) in l.tubes.iter().enumerate() {
-                let (a, b) = ends(tube);
-                deeper(tube.radius - shape.segment_distance(a, b), Part::Tube(t));
+            // Each point's signed distance once: the points, the joints' centres and, for a
+            // plane (linear along a segment), the tubes' ends.
+            let mut sd = [0.0; SLOTS];
+            for s in (0..SLOTS).filter(|&s| l.present[s]) {
+                sd[s] = shape.signed_distance(&p[s]);
+                deeper(-sd[s], Part::Slot(s));
             }
             for j in &l.joints {
-                deeper(
-                    j.housing_radius - shape.signed_distance(&p[j.slot]),
-                    Part::Slot(j.slot),
-                );
+                deeper(j.housing_radius - sd[j.slot], Part::Slot(j.slot));
             }
-            for s in (0..SLOTS).filter(|&s| l.present[s]) {
-                deeper(-shape.signed_distance(&p[s]), Part::Slot(s));
+            let plane = matches!(shape, distance::Shape::Plane { .. });
+            for (t, tube) in l.tubes.iter().enumerate() {
+                let d = if plane {
+                    sd[tube.ends[0]].min(sd[tube.ends[1]])
+                } else {
+                    let (a, b) = ends(tube);
+                    shape.segment_distance(a, b)
+                };
+                deeper(tube.radius - d, Part::Tube(t));
             }
             scan.see(k, deepest.0, at, deepest.1, None);
             k += 1;
