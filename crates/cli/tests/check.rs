@@ -149,3 +149,14 @@ fn bad_packaging_entries_exit_2_naming_the_file_and_key() {
     let o = hardpoint(&["check", "/no/such/file.toml"]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn help_documents_the_exit_status() {
+    let o = hardpoint(&["check", "--help"]);
+    assert_eq!(o.status.code(), Some(0));
+    let help = text(&o.stdout);
+    assert!(
+        help.contains("with --strict, 3 when any item fails"),
+        "{help}"
+    );
+}
