@@ -343,3 +343,18 @@ fn travel_at_the_wheel_centre_is_the_grid_the_file_measures() {
         "the two measures differ here"
     );
 }
+
+#[test]
+fn the_example_damper_swings_in_the_rocker_plane_without_misaligning() {
+    // Both damper eyes are at x = −2140 and the rocker turns about a longitudinal axis: the
+    // damper stays in the plane x = −2140, square to both bolts (along the rocker's axis), in
+    // every pose of the grid.
+    let report = Packaging::new(&vulpes()).unwrap().check().unwrap();
+    for j in ["DM1", "DM2"] {
+        let m = item(&report, Check::Misalignment, &[j]).worst;
+        assert!(m.abs() < 1e-9, "{j}: {m} deg");
+    }
+    // The pushrod's lower end rides on the lower arm, whose axis is not longitudinal: PR1
+    // leaves that plane and the rod ends misalign, a little.
+    assert!(item(&report, Check::Misalignment, &["PR1"]).worst > 1e-3);
+}
