@@ -71,9 +71,14 @@ impl Rotation {
     /// Where the point at `p` goes: Rodrigues' formula about the axis through `pivot`.
     #[inline]
     pub fn apply(&self, p: &Point) -> Point {
-        let v = p - self.pivot;
+        self.pivot + self.turn(&(p - self.pivot))
+    }
+
+    /// The direction (a free vector) `v` turned by the rotation: Rodrigues' formula.
+    #[inline]
+    pub fn turn(&self, v: &Point) -> Point {
         let u = &self.axis;
-        self.pivot + v * self.cos + u.cross(&v) * self.sin + u * (u.dot(&v) * (1.0 - self.cos))
+        v * self.cos + u.cross(v) * self.sin + u * (u.dot(v) * (1.0 - self.cos))
     }
 
     /// The angle (rad, −π to π).
@@ -242,6 +247,25 @@ impl<'a> BodyMotion<'a> {
         }
     }
 
+    /// Where a direction (a free vector) fixed in `body`, `d` in the reference pose, points now:
+    /// the rotation part of [`BodyMotion::place`].
+    ///
+    /// ```
+    /// use hardpoint_kinematics::{Body, BodyMotion, Point, Suspension, TravelAt};
+    /// let corner = Suspension::load("../../examples/vulpes-r/suspension.toml")?.corner()?;
+    /// let pose = corner.solve(25.0, 10.0, TravelAt::Lca3)?;
+    /// let motion = BodyMotion::new(&corner, &pose)?;
+    /// let (p, d) = (Point::new(-2140.0, 600.0, 200.0), Point::new(0.0, 0.6, 0.8));
+    /// for body in [Body::Lca, Body::Uca, Body::Upright] {
+    ///     let moved = motion.place(body, &(p + d)) - motion.place(body, &p);
+    ///     assert!((motion.turn(body, &d) - moved).norm() < 1e-9);
+    /// }
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn turn(&self, body: Body, d: &Point) -> Point {
+        body_rotation(self.corner, self.pose, body) * d
+    }
+
     /// The velocity per millimetre of wheel-centre travel of the point of `body` that is now
     /// at `p`.
     #[inline]
@@ -255,6 +279,26 @@ impl<'a> BodyMotion<'a> {
             Body::Lca => &self.lca,
             Body::Uca => &self.uca,
             Body::Upright => &self.upright,
+        }
+    }
+}
+
+/// The rotation of `body` of `corner` from its reference pose to `pose`, as a matrix: what
+/// turns a direction fixed in the body (the rotation part of [`BodyMotion::place`]). It needs
+/// no velocities, so it is defined at dead points too.
+pub fn body_rotation(corner: &Corner, pose: &Pose, body: Body) -> Matrix3<f64> {
+    use Hardpoint::*;
+    let r = corner.reference();
+    let arm = |turn: Rotation| {
+        Matrix3::from_columns(&[Point::x(), Point::y(), Point::z()].map(|e| turn.turn(&e)))
+    };
+    match body {
+        Body::Lca => arm(arm_rotation(&r[Lca1], &r[Lca2], &r[Lca3], &pose.lca3)),
+        Body::Uca => arm(arm_rotation(&r[Uca1], &r[Uca2], &r[Uca3], &pose.uca3)),
+        Body::Upright => {
+            let before = upright_frame(&r[Lca3], &r[Uca3], &r[Tr2]);
+            let now = upright_frame(&pose.lca3, &pose.uca3, &pose.tr2);
+            now * before.transpose()
         }
     }
 }

@@ -27,6 +27,10 @@
 //! travel_at = "lca3"     # "wheel_centre" (default) | "lca3"
 //! mode = "roll"          # "roll" (default) | "bump"
 //! ```
+//!
+//! Optional tables read by other crates are kept as written in
+//! [`Suspension::load_tables`]: `[[load_case]]` and `[members]` (`hardpoint-loads`),
+//! `[packaging]` (`hardpoint-packaging`).
 
 use crate::actuation::{Actuation, AntiRollBar, LayoutError, Linkage};
 use crate::frame::{AxisSigns, Frame, Side};
@@ -197,8 +201,9 @@ pub struct Suspension {
     pub actuation: Option<Actuation>,
     /// The anti-roll bar (points in `frame`), if modelled.
     pub anti_roll_bar: Option<AntiRollBar>,
-    /// The file's `[[load_case]]` and `[members]` tables as written (keys `load_case` and
-    /// `members`), for `hardpoint-loads` to read; written back unchanged.
+    /// The file's tables that other crates read, as written: `[[load_case]]` and `[members]`
+    /// (keys `load_case` and `members`, for `hardpoint-loads`) and `[packaging]` (key
+    /// `packaging`, for `hardpoint-packaging`); written back unchanged.
     pub load_tables: toml::Table,
 }
 
@@ -319,6 +324,7 @@ struct RawFile {
     anti_roll_bar: Option<raw_actuation::RawBar>,
     load_case: Option<toml::Value>,
     members: Option<toml::Value>,
+    packaging: Option<toml::Value>,
 }
 
 #[derive(Deserialize)]
@@ -584,10 +590,14 @@ impl Suspension {
             analysis,
             actuation,
             anti_roll_bar,
-            load_tables: [("load_case", raw.load_case), ("members", raw.members)]
-                .into_iter()
-                .filter_map(|(k, v)| v.map(|v| (k.to_string(), v)))
-                .collect(),
+            load_tables: [
+                ("load_case", raw.load_case),
+                ("members", raw.members),
+                ("packaging", raw.packaging),
+            ]
+            .into_iter()
+            .filter_map(|(k, v)| v.map(|v| (k.to_string(), v)))
+            .collect(),
         };
         let corner = s.corner().map_err(|e| {
             let hp = geometry_hardpoint(&e);
