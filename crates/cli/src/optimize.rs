@@ -282,6 +282,21 @@ fn summary(
             lim
         );
     }
+    if let Some(margins) = sp.packaging_margins_of(&best.result.x) {
+        let _ = writeln!(
+            s,
+            "\npackaging of the best design (worst margin over the grid, ≥ 0 passes):"
+        );
+        for (check, m) in margins {
+            let _ = writeln!(
+                s,
+                "  {:<28} {:>11} {}",
+                check.key(),
+                fixed(m, 4),
+                check.unit()
+            );
+        }
+    }
     let _ = writeln!(
         s,
         "\nbest hardpoints ({} frame, mm):",

@@ -44,4 +44,6 @@ pub use optimiser::{
     BackendError, BackendInfo, Budget, Evaluator, Factory, LocalProblem, LocalResult, LocalStatus,
     Optimiser, Registry,
 };
-pub use problem::{Issue, PositionSpec, Problem, ProblemSpec, Term, TermKey, Variable};
+pub use problem::{
+    Issue, PackagingSpec, PositionSpec, Problem, ProblemSpec, Term, TermKey, Variable,
+};

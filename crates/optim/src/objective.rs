@@ -16,6 +16,10 @@ pub const INFEASIBLE_OBJECTIVE: f64 = 2.0;
 /// Constraint value (scaled) of every constraint of a design that cannot be evaluated.
 pub const INFEASIBLE_CONSTRAINT: f64 = -10.0;
 
+/// The margin a packaging constraint takes when the design has no item of its check (nothing
+/// to keep clear): comfortably met.
+pub const NO_PACKAGING_ITEM: f64 = 1000.0;
+
 /// Tolerance (in each characteristic's unit) within which a limit counts as met.
 pub const FEASIBILITY_TOL: f64 = 1e-6;
 
@@ -36,7 +40,8 @@ pub struct Evaluation {
     pub objective: f64,
     /// Each term's characteristic value (`None`: the design does not evaluate there).
     pub values: Vec<Option<f64>>,
-    /// Largest limit violation in the characteristic's unit (0 when every limit is met); a
+    /// Largest limit violation in the characteristic's unit (0 when every limit is met), and
+    /// of the enforced packaging checks (how far the worst margin is below 0, deg or mm); a
     /// design that does not assemble has violation `f64::INFINITY`.
     pub max_violation: f64,
     /// Why the design could not be evaluated, if it could not.
@@ -90,6 +95,8 @@ pub struct SuspensionProblem {
     /// The slots whose term is a ride characteristic (computed from the linkage after the
     /// corner's characteristics; their entries of `roll3` are placeholders).
     ride_slots: Vec<usize>,
+    /// The packaging checks enforced, if any: their constraints follow the limits'.
+    packaging: Option<crate::problem::PackagingSpec>,
     /// The designs of this problem's car, for [`LocalProblem::evaluate_many`] four at a time.
     batch: DesignBatch,
 }
@@ -184,6 +191,7 @@ impl SuspensionProblem {
             roll3: request,
             ride_slots,
             batch: DesignBatch::new(side, s.wheel.radius, s.axle, &s.vehicle),
+            packaging: problem.packaging.clone(),
             scoring,
             problem: problem.clone(),
         })
@@ -373,10 +381,18 @@ impl SuspensionProblem {
         // The slot values, zero up to a whole block of four.
         let (mut stack, mut heap) = ([0.0; SCRATCH], Vec::new());
         let slots = scratch(&mut stack, &mut heap, padded(n));
-        match self.term_values(isa, x, &mut slots[..n]) {
-            Ok(()) => {
+        let packed = match &self.packaging {
+            None => Ok(()),
+            Some(spec) => {
+                let m = self.scoring.n_limits();
+                self.packaging_margins(spec, x, &mut g[1 + m..])
+            }
+        };
+        match (self.term_values(isa, x, &mut slots[..n]), packed) {
+            (Ok(()), Ok(())) => {
                 g[0] = 1.0;
-                self.scoring.score(slots, &mut g[1..], isa)
+                let m = self.scoring.n_limits();
+                self.scoring.score(slots, &mut g[1..1 + m], isa)
             }
             _ => {
                 g[0] = -1.0;
@@ -384,6 +400,54 @@ impl SuspensionProblem {
                 INFEASIBLE_OBJECTIVE
             }
         }
+    }
+
+    /// The smallest margin of each enforced packaging check for design `x` (into `out`, one
+    /// per check; a check with no item for the design has nothing to keep, and gets
+    /// [`NO_PACKAGING_ITEM`]), or `Err` where the check cannot be made.
+    fn packaging_margins(
+        &self,
+        spec: &crate::problem::PackagingSpec,
+        x: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), ()> {
+        let mut p = hardpoint_packaging::Packaging::new(&self.suspension(x)).map_err(|_| ())?;
+        if spec.travel_steps.is_some() || spec.rack_steps.is_some() {
+            let g = p.spec().grid;
+            p.set_grid(hardpoint_packaging::Grid {
+                n_travel: spec.travel_steps.unwrap_or(g.n_travel),
+                n_rack: spec.rack_steps.unwrap_or(g.n_rack),
+                ..g
+            })
+            .map_err(|_| ())?;
+        }
+        let report = p.check().map_err(|_| ())?;
+        for (o, check) in out.iter_mut().zip(&spec.checks) {
+            *o = report
+                .items
+                .iter()
+                .filter(|i| i.check == *check)
+                .map(|i| i.margin())
+                .fold(NO_PACKAGING_ITEM, f64::min);
+        }
+        if out.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(())
+        }
+    }
+
+    /// The smallest margin of each enforced packaging check for design `x` (deg or mm, ≥ 0
+    /// where it passes), as the optimiser's constraints see them; `None` without packaging
+    /// checks or where the design cannot be checked.
+    pub fn packaging_margins_of(
+        &self,
+        x: &[f64],
+    ) -> Option<Vec<(hardpoint_packaging::Check, f64)>> {
+        let spec = self.packaging.as_ref()?;
+        let mut out = vec![0.0; spec.checks.len()];
+        self.packaging_margins(spec, x, &mut out).ok()?;
+        Some(spec.checks.iter().copied().zip(out).collect())
     }
 
     /// The objective and constraints (into `g`) of a design with the characteristics `ch` at
@@ -432,7 +496,24 @@ impl SuspensionProblem {
                 let mut g = vec![0.0; self.scoring.n_limits()];
                 self.scoring
                     .score(&self.scoring.to_slots(&values), &mut g, Isa::Baseline);
-                let max_violation = self.scoring.max_violation(&g);
+                let mut max_violation = self.scoring.max_violation(&g);
+                if self.packaging.is_some() {
+                    match self.packaging_margins_of(x) {
+                        Some(margins) => {
+                            for (_, m) in margins {
+                                max_violation = max_violation.max(-m);
+                            }
+                        }
+                        None => {
+                            return Evaluation {
+                                objective: INFEASIBLE_OBJECTIVE,
+                                values: values.into_iter().map(Some).collect(),
+                                max_violation: f64::INFINITY,
+                                failure: Some("the packaging check cannot be made".into()),
+                            };
+                        }
+                    }
+                }
                 Evaluation {
                     objective: self.objective_of(&values),
                     values: values.into_iter().map(Some).collect(),
@@ -489,9 +570,10 @@ impl LocalProblem for SuspensionProblem {
         self.lower.len()
     }
 
-    /// One assembly constraint (`+1` assembled, `−1` not) and one per limit.
+    /// One assembly constraint (`+1` assembled, `−1` not), one per limit, then one per
+    /// enforced packaging check.
     fn n_constraints(&self) -> usize {
-        1 + self.scoring.n_limits()
+        1 + self.scoring.n_limits() + self.packaging.as_ref().map_or(0, |p| p.checks.len())
     }
 
     fn lower(&self) -> &[f64] {
@@ -521,8 +603,9 @@ impl LocalProblem for SuspensionProblem {
         let (n, m) = (self.dim(), self.n_constraints());
         let k = fs.len();
         let mut done = 0;
-        // Ride terms are computed one design at a time (the linkage has no four-lane path).
-        if let Some(request) = self.roll3.as_ref().filter(|_| self.ride_slots.is_empty()) {
+        // Ride terms and packaging checks are computed one design at a time.
+        let one_by_one = !self.ride_slots.is_empty() || self.packaging.is_some();
+        if let Some(request) = self.roll3.as_ref().filter(|_| !one_by_one) {
             let travel = self.problem.travel;
             let fast = self.problem.travel_at == hardpoint_kinematics::TravelAt::Lca3
                 && travel != 0.0
@@ -560,7 +643,12 @@ impl LocalProblem for SuspensionProblem {
         if g[0] < 0.0 {
             return f64::INFINITY;
         }
-        self.scoring.max_violation(&g[1..])
+        let m = self.scoring.n_limits();
+        let packaging = g[1 + m..]
+            .iter()
+            .map(|&v| (-v).max(0.0))
+            .fold(0.0, f64::max);
+        self.scoring.max_violation(&g[1..1 + m]).max(packaging)
     }
 
     fn feasibility_tol(&self) -> f64 {

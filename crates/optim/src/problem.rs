@@ -199,6 +199,28 @@ fn coordinate_label(hardpoint: Hardpoint, axis: usize) -> String {
     format!("{hardpoint}.{}", ["x", "y", "z"][axis])
 }
 
+/// The suspension's packaging checks enforced as constraints (a problem file's `[packaging]`):
+/// for each named check, the smallest margin of its items over the grid (`hardpoint check`'s
+/// margin: room left to the item's limit, in deg or mm) must be ≥ 0. The limits and the parts
+/// are the suspension file's own `[packaging]` settings.
+///
+/// ```toml
+/// [packaging]
+/// checks = ["misalignment", "rim_clearance"]   # default: every check
+/// travel_steps = 5                              # the grid (default: the suspension's)
+/// rack_steps = 3
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct PackagingSpec {
+    /// The checks enforced, each once, in [`Check::ALL`](hardpoint_packaging::Check::ALL)
+    /// order.
+    pub checks: Vec<hardpoint_packaging::Check>,
+    /// Points of the grid along the travel, if the problem sets them (else the suspension's).
+    pub travel_steps: Option<usize>,
+    /// Points of the grid along the rack, if the problem sets them (else the suspension's).
+    pub rack_steps: Option<usize>,
+}
+
 /// Weights `w_i = s_i / Σ s_j` of terms with significances `s` (see [`Problem::weights`]).
 pub(crate) fn weights_of(significances: &[f64]) -> Vec<f64> {
     let sum: f64 = significances.iter().sum();
@@ -234,6 +256,8 @@ pub struct Problem {
     pub variables: Vec<Variable>,
     /// The terms.
     pub terms: Vec<Term>,
+    /// Packaging checks enforced as constraints, if any.
+    pub packaging: Option<PackagingSpec>,
     /// Non-fatal remarks (e.g. the suspension's start point lies outside its bounds).
     pub warnings: Vec<String>,
 }
@@ -254,6 +278,8 @@ pub struct ProblemSpec {
     pub variables: Vec<Variable>,
     /// The terms, in file order.
     pub terms: Vec<Term>,
+    /// Packaging checks enforced as constraints, if any.
+    pub packaging: Option<PackagingSpec>,
 }
 
 impl ProblemSpec {
@@ -286,6 +312,7 @@ impl ProblemSpec {
             suspension,
             variables: self.variables,
             terms: self.terms,
+            packaging: self.packaging,
             warnings,
         }
     }
@@ -321,6 +348,19 @@ impl Problem {
                 message: format!(
                     "{} is a ride characteristic: the suspension {} has no [actuation] or [anti_roll_bar]",
                     spec.terms[i].characteristic,
+                    suspension_path.display()
+                ),
+            });
+        }
+        if spec.packaging.is_some()
+            && let Err(e) = hardpoint_packaging::Packaging::new(&suspension)
+        {
+            return Err(FileError {
+                file: shown,
+                location: None,
+                key: Some("packaging".into()),
+                message: format!(
+                    "the suspension {} cannot be checked: {e}",
                     suspension_path.display()
                 ),
             });

@@ -3,7 +3,7 @@
 //! supplied by the caller to [`ProblemSpec::resolve`]).
 
 use super::rules::{self, TermField};
-use super::{PositionSpec, ProblemSpec, Term, TermKey, Variable, coordinate_label};
+use super::{PackagingSpec, PositionSpec, ProblemSpec, Term, TermKey, Variable, coordinate_label};
 use hardpoint_kinematics::{FileError, Hardpoint, Mode, TravelAt};
 use serde::Deserialize;
 use std::collections::{BTreeMap, HashMap};
@@ -22,6 +22,15 @@ struct RawProblem {
     bounds: BTreeMap<Spanned<String>, Spanned<RawBounds>>,
     #[serde(default, rename = "term")]
     terms: Vec<Spanned<RawTerm>>,
+    packaging: Option<RawPackaging>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawPackaging {
+    checks: Option<Vec<Spanned<String>>>,
+    travel_steps: Option<Spanned<usize>>,
+    rack_steps: Option<Spanned<usize>>,
 }
 
 #[derive(Deserialize)]
@@ -135,7 +144,12 @@ impl ProblemSpec {
             };
             return Err(err(span, key, issue.message));
         }
+        let packaging = match &raw.packaging {
+            None => None,
+            Some(p) => Some(packaging(p, &err)?),
+        };
         Ok(ProblemSpec {
+            packaging,
             suspension: PathBuf::from(raw.suspension.into_inner()),
             travel,
             mode: raw.mode,
@@ -144,6 +158,68 @@ impl ProblemSpec {
             terms,
         })
     }
+}
+
+/// The `[packaging]` section.
+fn packaging(
+    p: &RawPackaging,
+    err: &impl Fn(Option<Range<usize>>, String, String) -> FileError,
+) -> Result<PackagingSpec, FileError> {
+    use hardpoint_packaging::Check;
+    let checks = match &p.checks {
+        None => Check::ALL.to_vec(),
+        Some(names) => {
+            let mut checks = Vec::new();
+            for n in names {
+                let c = Check::ALL
+                    .into_iter()
+                    .find(|c| c.key() == n.get_ref().as_str())
+                    .ok_or_else(|| {
+                        err(
+                            Some(n.span()),
+                            "packaging.checks".into(),
+                            format!(
+                                "unknown check `{}`; known: {}",
+                                n.get_ref(),
+                                Check::ALL.map(|c| c.key()).join(", ")
+                            ),
+                        )
+                    })?;
+                if !checks.contains(&c) {
+                    checks.push(c);
+                }
+            }
+            checks.sort_by_key(|c| Check::ALL.iter().position(|a| a == c));
+            checks
+        }
+    };
+    if checks.is_empty() {
+        return Err(err(
+            None,
+            "packaging.checks".into(),
+            "name at least one check, or leave `checks` out for all".into(),
+        ));
+    }
+    let steps = |v: &Option<Spanned<usize>>, key: &str| match v {
+        None => Ok(None),
+        Some(n) if (1..=hardpoint_packaging::spec::MAX_GRID).contains(n.get_ref()) => {
+            Ok(Some(*n.get_ref()))
+        }
+        Some(n) => Err(err(
+            Some(n.span()),
+            format!("packaging.{key}"),
+            format!(
+                "must be between 1 and {}, got {}",
+                hardpoint_packaging::spec::MAX_GRID,
+                n.get_ref()
+            ),
+        )),
+    };
+    Ok(PackagingSpec {
+        checks,
+        travel_steps: steps(&p.travel_steps, "travel_steps")?,
+        rack_steps: steps(&p.rack_steps, "rack_steps")?,
+    })
 }
 
 /// Term `i` (from 0) of the file, with the spans of its values in `spans`. The checks here are
