@@ -32,7 +32,7 @@ pub struct Args {
 }
 
 /// Whether the file is a problem file: a top-level `suspension = …` key.
-fn is_problem_file(path: &Path) -> bool {
+pub fn is_problem_file(path: &Path) -> bool {
     std::fs::read_to_string(path).is_ok_and(|text| {
         text.lines().any(|l| {
             l.trim_start()

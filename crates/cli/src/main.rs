@@ -11,6 +11,7 @@ mod loads;
 mod optimize;
 mod output;
 mod plot;
+mod sens;
 mod sweep;
 
 use clap::{Parser, Subcommand};
@@ -50,6 +51,10 @@ enum Command {
     Optimize(optimize::Args),
     /// Run several backends on one problem with the same budget and seed.
     Compare(optimize::CompareArgs),
+    /// Sensitivities: each characteristic's derivative per mm of each hardpoint coordinate
+    /// (a suspension file) or of a problem's free coordinates, ranked, and for a problem the
+    /// design directions and the term combinations no free move changes.
+    Sens(sens::Args),
     /// Curves over travel, steer or the roll+steer grid, their gradients, and plots.
     Sweep(sweep::Args),
 }
@@ -62,6 +67,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Loads(a) => loads::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Compare(a) => optimize::compare(a),
+        Command::Sens(a) => sens::run(a),
     }
 }
 

@@ -17,6 +17,15 @@ pub enum Format {
     Csv,
 }
 
+/// Output format of a command that has no CSV form.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Report {
+    /// Aligned text for people.
+    Table,
+    /// JSON for programs.
+    Json,
+}
+
 /// An optional number as JSON.
 pub fn opt(x: Option<f64>) -> Value {
     x.map_or(Value::Null, num)
