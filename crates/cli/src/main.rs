@@ -13,6 +13,7 @@ mod output;
 mod plot;
 mod sens;
 mod sweep;
+mod tolerance;
 
 use clap::{Parser, Subcommand};
 use error::CliError;
@@ -55,6 +56,10 @@ enum Command {
     /// (a suspension file) or of a problem's free coordinates, ranked, and for a problem the
     /// design directions and the term combinations no free move changes.
     Sens(sens::Args),
+    /// Manufacturing tolerances: Monte Carlo of every characteristic (or a problem's terms)
+    /// with every hardpoint off nominal; mean, spread, percentiles, share outside the limits
+    /// and the coordinates that contribute most.
+    Tolerance(tolerance::Args),
     /// Curves over travel, steer or the roll+steer grid, their gradients, and plots.
     Sweep(sweep::Args),
 }
@@ -68,6 +73,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Optimize(a) => optimize::run(a),
         Command::Compare(a) => optimize::compare(a),
         Command::Sens(a) => sens::run(a),
+        Command::Tolerance(a) => tolerance::run(a),
     }
 }
 

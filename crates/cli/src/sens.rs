@@ -33,8 +33,10 @@ pub struct Args {
     pub out: Option<PathBuf>,
 }
 
-/// The model of a suspension or problem file: problem files have a `suspension = …` key.
-pub fn load_model(path: &Path) -> Result<(Model, bool), CliError> {
+/// The model of a suspension or problem file (problem files have a `suspension = …` key) and
+/// whether it is a problem's; a problem's terms are functions of its free coordinates, or of
+/// all 30 with `all_coordinates`.
+pub fn load_model(path: &Path, all_coordinates: bool) -> Result<(Model, bool), CliError> {
     let file = path.display().to_string();
     let input = |e: &dyn std::fmt::Display| CliError::input(format!("{file}: {e}"));
     if crate::bench::is_problem_file(path) {
@@ -42,7 +44,12 @@ pub fn load_model(path: &Path) -> Result<(Model, bool), CliError> {
         for w in &problem.warnings {
             eprintln!("hardpoint: warning: {file}: {w}");
         }
-        Ok((Model::of_problem(&problem).map_err(|e| input(&e))?, true))
+        let model = if all_coordinates {
+            Model::of_problem_all_coordinates(&problem)
+        } else {
+            Model::of_problem(&problem)
+        };
+        Ok((model.map_err(|e| input(&e))?, true))
     } else {
         let susp = Suspension::load(path)?;
         Ok((Model::of_suspension(&susp).map_err(|e| input(&e))?, false))
@@ -89,7 +96,7 @@ pub fn select(
 
 pub fn run(args: Args) -> Result<(), CliError> {
     let file = args.file.display().to_string();
-    let (model, is_problem) = load_model(&args.file)?;
+    let (model, is_problem) = load_model(&args.file, false)?;
     let model = select(
         &model,
         args.characteristic.as_deref(),
@@ -122,7 +129,7 @@ fn decompose(model: &Model, j: &Jacobian) -> Result<Directions, hardpoint_guidan
 }
 
 /// The positions of the terms, in the order they first appear.
-fn positions(model: &Model) -> Vec<PositionSpec> {
+pub fn positions(model: &Model) -> Vec<PositionSpec> {
     let mut out: Vec<PositionSpec> = Vec::new();
     for t in model.terms() {
         if !out.contains(&t.position) {
@@ -132,14 +139,14 @@ fn positions(model: &Model) -> Vec<PositionSpec> {
     out
 }
 
-fn mode(m: hardpoint_kinematics::Mode) -> &'static str {
+pub fn mode(m: hardpoint_kinematics::Mode) -> &'static str {
     match m {
         hardpoint_kinematics::Mode::Roll => "roll",
         hardpoint_kinematics::Mode::Bump => "bump",
     }
 }
 
-fn position_key(p: PositionSpec) -> String {
+pub fn position_key(p: PositionSpec) -> String {
     match p {
         PositionSpec::Travel(_) => "travel".into(),
         other => other.to_string(),

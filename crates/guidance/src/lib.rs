@@ -1,7 +1,8 @@
 //! # hardpoint-guidance
 //!
 //! Design guidance on hardpoint's exact kinematics: which hardpoint moves change which
-//! characteristic, by how much per millimetre ([`jacobian()`], [`rank`], [`directions()`]).
+//! characteristic, by how much per millimetre ([`jacobian()`], [`rank`], [`directions()`]),
+//! and how much the characteristics scatter under manufacturing tolerances ([`tolerance`]).
 //!
 //! ```
 //! use hardpoint_guidance::{Model, jacobian, rank};
@@ -33,6 +34,7 @@ mod error;
 mod jacobian;
 mod model;
 pub mod rank;
+pub mod tolerance;
 
 pub use directions::{Direction, Directions, directions};
 pub use error::GuidanceError;

@@ -2,8 +2,8 @@
 //! hardpoint coordinates.
 
 use crate::GuidanceError;
-use hardpoint_characteristics::{Analyser, Characteristic, RideCharacteristic};
-use hardpoint_kinematics::{Hardpoint, Suspension};
+use hardpoint_characteristics::{Analyser, Characteristic, DesignBatch, RideCharacteristic};
+use hardpoint_kinematics::{AxisSigns, Hardpoint, Hardpoints, Mode, Suspension};
 use hardpoint_optim::{PositionSpec, Problem, SuspensionProblem, Term, TermKey, Variable};
 use std::path::PathBuf;
 
@@ -28,6 +28,47 @@ use std::path::PathBuf;
 #[derive(Clone, Debug)]
 pub struct Model {
     evaluator: SuspensionProblem,
+    /// Where every term is a corner characteristic at down, reference or up in roll: the
+    /// batched evaluation of [`Model::values_many`].
+    batch: Option<Batch>,
+}
+
+/// The batched evaluation of a model: [`DesignBatch::roll3`] on corner-frame hardpoints.
+#[derive(Clone, Debug)]
+struct Batch {
+    designs: DesignBatch,
+    signs: AxisSigns,
+    /// For each term, its position (0 down, 1 reference, 2 up) and characteristic.
+    slots: Vec<(usize, Characteristic)>,
+}
+
+impl Batch {
+    fn new(problem: &Problem) -> Result<Option<Self>, GuidanceError> {
+        if problem.mode != Mode::Roll {
+            return Ok(None);
+        }
+        let mut slots = Vec::new();
+        for t in &problem.terms {
+            let (TermKey::Characteristic(c), Some(i)) = (
+                t.characteristic,
+                match t.position {
+                    PositionSpec::Down => Some(0),
+                    PositionSpec::Reference => Some(1),
+                    PositionSpec::Up => Some(2),
+                    PositionSpec::Travel(_) => None,
+                },
+            ) else {
+                return Ok(None);
+            };
+            slots.push((i, c));
+        }
+        let s = &problem.suspension;
+        Ok(Some(Batch {
+            designs: DesignBatch::new(s.side()?, s.wheel.radius, s.axle, &s.vehicle),
+            signs: s.signs()?,
+            slots,
+        }))
+    }
 }
 
 impl Model {
@@ -35,6 +76,7 @@ impl Model {
     pub fn of_problem(problem: &Problem) -> Result<Self, GuidanceError> {
         Ok(Model {
             evaluator: SuspensionProblem::new(problem)?,
+            batch: Batch::new(problem)?,
         })
     }
 
@@ -173,6 +215,37 @@ impl Model {
         self.evaluator
             .values(x)
             .map_err(|e| GuidanceError::Design(e.0))
+    }
+
+    /// [`Model::values`] of many designs (`xs`: one design after the other), `None` for a
+    /// design that does not evaluate. Where every term is a corner characteristic at the
+    /// down, reference or up position in roll, four designs at a time by
+    /// [`DesignBatch::roll3`] (the same values, bit for bit, as one at a time).
+    pub fn values_many(&self, xs: &[f64]) -> Vec<Option<Vec<f64>>> {
+        let n = self.coordinates().len();
+        if n == 0 {
+            return Vec::new();
+        }
+        let designs = xs.chunks_exact(n);
+        let Some(batch) = &self.batch else {
+            return designs.map(|x| self.values(x).ok()).collect();
+        };
+        let p = self.problem();
+        let hp: Vec<Hardpoints> = designs
+            .map(|x| self.evaluator.hardpoints(x).map(|q| batch.signs.apply(q)))
+            .collect();
+        let results = batch.designs.roll3_all(&hp, p.travel, p.travel_at);
+        results
+            .into_iter()
+            .map(|r| {
+                let ch = r.ok()?;
+                batch
+                    .slots
+                    .iter()
+                    .map(|&(i, c)| ch[i].get(c).filter(|v| v.is_finite()))
+                    .collect()
+            })
+            .collect()
     }
 
     /// The index of coordinate `axis` (0 = x, 1 = y, 2 = z) of `hardpoint`, if it is one of
