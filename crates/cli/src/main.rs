@@ -7,6 +7,7 @@ mod args;
 mod bench;
 mod car;
 mod error;
+mod fix;
 mod loads;
 mod optimize;
 mod output;
@@ -60,6 +61,10 @@ enum Command {
     /// with every hardpoint off nominal; mean, spread, percentiles, share outside the limits
     /// and the coordinates that contribute most.
     Tolerance(tolerance::Args),
+    /// Least-change fix: the smallest weighted move of a problem's free coordinates (bounds
+    /// kept) that brings its violated limits into range, and the single or paired moves that
+    /// would do it alone.
+    Fix(fix::Args),
     /// Curves over travel, steer or the roll+steer grid, their gradients, and plots.
     Sweep(sweep::Args),
 }
@@ -74,6 +79,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Compare(a) => optimize::compare(a),
         Command::Sens(a) => sens::run(a),
         Command::Tolerance(a) => tolerance::run(a),
+        Command::Fix(a) => fix::run(a),
     }
 }
 

@@ -2,7 +2,8 @@
 //!
 //! Design guidance on hardpoint's exact kinematics: which hardpoint moves change which
 //! characteristic, by how much per millimetre ([`jacobian()`], [`rank`], [`directions()`]),
-//! and how much the characteristics scatter under manufacturing tolerances ([`tolerance`]).
+//! how much the characteristics scatter under manufacturing tolerances ([`tolerance`]), and
+//! the smallest move that brings a problem's violated limits into range ([`fix`]).
 //!
 //! ```
 //! use hardpoint_guidance::{Model, jacobian, rank};
@@ -31,6 +32,7 @@
 
 pub mod directions;
 mod error;
+pub mod fix;
 mod jacobian;
 mod model;
 pub mod rank;

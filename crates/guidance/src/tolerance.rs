@@ -11,7 +11,7 @@
 //! | [`Distribution::Normal`], either shape | each coordinate normal, `σ = t/3` (`t` is 3σ; an isotropic normal is the same per coordinate and per point) | `t²/9` |
 //!
 //! The first-order prediction of a term's standard deviation is `sqrt(Σ_j J_j² var_j)` with `J`
-//! the [`jacobian`] at the nominal design; a coordinate's contribution is its share
+//! the [`jacobian`](crate::jacobian()) at the nominal design; a coordinate's contribution is its share
 //! `J_j² var_j / Σ_k J_k² var_k` of that variance, and the samples' own slope
 //! `cov(term, error_j) / var(error_j)` checks it (the errors are independent).
 
