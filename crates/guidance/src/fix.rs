@@ -18,8 +18,9 @@
 //! A single-coordinate or paired fix is the same program with the move restricted to one
 //! direction ([`fix_along`]).
 
+use crate::jacobian::derivatives;
 use crate::rank::PAIRS;
-use crate::{GuidanceError, Model, directional};
+use crate::{GuidanceError, Model};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus};
 use hardpoint_optim::FEASIBILITY_TOL;
@@ -178,11 +179,7 @@ pub fn fix_along(
     while steps < settings.max_steps {
         steps += 1;
         let values = model.values(&x)?;
-        let columns: Vec<Vec<f64>> = basis
-            .iter()
-            .zip(labels)
-            .map(|(b, l)| directional(model, &x, b, l))
-            .collect::<Result<_, _>>()?;
+        let columns = derivatives(model, &x, basis, labels)?;
         let target = program.solve(&values, &columns, &u, steps)?;
         let delta: Vec<f64> = target.iter().zip(&u).map(|(a, b)| a - b).collect();
         let mut alpha = 1.0;

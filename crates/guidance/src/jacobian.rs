@@ -43,18 +43,20 @@ impl Jacobian {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn jacobian(model: &Model, x: &[f64]) -> Result<Jacobian, GuidanceError> {
-    let values = model.values(x)?;
     let n = x.len();
-    let mut d = vec![vec![0.0; n]; values.len()];
-    let mut unit = vec![0.0; n];
-    for j in 0..n {
-        unit[j] = 1.0;
-        let column = directional(model, x, &unit, &model.coordinates()[j].label())?;
-        unit[j] = 0.0;
-        for (row, v) in d.iter_mut().zip(column) {
-            row[j] = v;
-        }
-    }
+    let directions: Vec<Vec<f64>> = (0..n)
+        .map(|j| {
+            let mut e = vec![0.0; n];
+            e[j] = 1.0;
+            e
+        })
+        .collect();
+    let labels: Vec<String> = model.coordinates().iter().map(|v| v.label()).collect();
+    let values = model.values(x)?;
+    let columns = derivatives(model, x, &directions, &labels)?;
+    let d = (0..values.len())
+        .map(|i| columns.iter().map(|c| c[i]).collect())
+        .collect();
     Ok(Jacobian { values, d })
 }
 
@@ -67,22 +69,67 @@ pub fn directional(
     direction: &[f64],
     label: &str,
 ) -> Result<Vec<f64>, GuidanceError> {
-    let at = |t: f64| -> Result<Vec<f64>, GuidanceError> {
-        let moved: Vec<f64> = x.iter().zip(direction).map(|(a, b)| a + t * b).collect();
-        model.values(&moved).map_err(|e| GuidanceError::Moved {
-            coordinate: label.to_string(),
-            step: t,
-            message: e.to_string(),
-        })
-    };
+    model.values(x)?;
+    let mut columns = derivatives(
+        model,
+        x,
+        std::slice::from_ref(&direction.to_vec()),
+        &[label.to_string()],
+    )?;
+    Ok(columns.remove(0))
+}
+
+/// The derivatives along each of `directions` (named by `labels`): the four moved designs of
+/// every direction evaluated together by [`Model::values_many`].
+pub(crate) fn derivatives(
+    model: &Model,
+    x: &[f64],
+    directions: &[Vec<f64>],
+    labels: &[String],
+) -> Result<Vec<Vec<f64>>, GuidanceError> {
     let h = STEP;
-    let (p, m) = (at(h)?, at(-h)?);
-    let (p2, m2) = (at(0.5 * h)?, at(-0.5 * h)?);
-    Ok((0..p.len())
-        .map(|i| {
-            let wide = (p[i] - m[i]) / (2.0 * h);
-            let narrow = (p2[i] - m2[i]) / h;
-            (4.0 * narrow - wide) / 3.0
+    let steps = [h, -h, 0.5 * h, -0.5 * h];
+    let n = x.len();
+    if directions.iter().any(|d| d.len() != n) {
+        return Err(GuidanceError::setting(
+            "direction",
+            format!("{n} entries expected"),
+        ));
+    }
+    let mut xs = Vec::with_capacity(4 * n * directions.len());
+    for d in directions {
+        for t in steps {
+            xs.extend(x.iter().zip(d).map(|(a, b)| a + t * b));
+        }
+    }
+    let m = model.terms().len();
+    let mut v = vec![0.0; xs.len() / n * m];
+    model.values_many(&xs, &mut v);
+    directions
+        .iter()
+        .enumerate()
+        .map(|(k, _)| {
+            let at = |s: usize| &v[(4 * k + s) * m..(4 * k + s + 1) * m];
+            if let Some(s) = (0..4).find(|&s| at(s).iter().any(|y| y.is_nan())) {
+                let design = &xs[(4 * k + s) * n..(4 * k + s + 1) * n];
+                let message = match model.values(design) {
+                    Err(e) => e.to_string(),
+                    Ok(_) => "a term is not finite".to_string(),
+                };
+                return Err(GuidanceError::Moved {
+                    coordinate: labels[k].clone(),
+                    step: steps[s],
+                    message,
+                });
+            }
+            let (p, mi, p2, m2) = (at(0), at(1), at(2), at(3));
+            Ok((0..m)
+                .map(|i| {
+                    let wide = (p[i] - mi[i]) / (2.0 * h);
+                    let narrow = (p2[i] - m2[i]) / h;
+                    (4.0 * narrow - wide) / 3.0
+                })
+                .collect())
         })
-        .collect())
+        .collect()
 }

@@ -217,35 +217,46 @@ impl Model {
             .map_err(|e| GuidanceError::Design(e.0))
     }
 
-    /// [`Model::values`] of many designs (`xs`: one design after the other), `None` for a
-    /// design that does not evaluate. Where every term is a corner characteristic at the
-    /// down, reference or up position in roll, four designs at a time by
-    /// [`DesignBatch::roll3`] (the same values, bit for bit, as one at a time).
-    pub fn values_many(&self, xs: &[f64]) -> Vec<Option<Vec<f64>>> {
-        let n = self.coordinates().len();
-        if n == 0 {
-            return Vec::new();
+    /// [`Model::values`] of many designs (`xs`: one design after the other) into `out` (the
+    /// terms of one design after the other), NaN for every term of a design that does not
+    /// evaluate. Where every term is a corner characteristic at the down, reference or up
+    /// position in roll, four designs at a time by [`DesignBatch::roll3`] (the same values,
+    /// bit for bit, as one at a time).
+    pub fn values_many(&self, xs: &[f64], out: &mut [f64]) {
+        let (n, m) = (self.coordinates().len(), self.terms().len());
+        if n == 0 || m == 0 {
+            return;
         }
-        let designs = xs.chunks_exact(n);
+        let designs = xs.chunks_exact(n).zip(out.chunks_exact_mut(m));
         let Some(batch) = &self.batch else {
-            return designs.map(|x| self.values(x).ok()).collect();
+            for (x, o) in designs {
+                match self.values(x) {
+                    Ok(v) => o.copy_from_slice(&v),
+                    Err(_) => o.fill(f64::NAN),
+                }
+            }
+            return;
         };
         let p = self.problem();
-        let hp: Vec<Hardpoints> = designs
+        let hp: Vec<Hardpoints> = xs
+            .chunks_exact(n)
             .map(|x| self.evaluator.hardpoints(x).map(|q| batch.signs.apply(q)))
             .collect();
         let results = batch.designs.roll3_all(&hp, p.travel, p.travel_at);
-        results
-            .into_iter()
-            .map(|r| {
-                let ch = r.ok()?;
-                batch
-                    .slots
-                    .iter()
-                    .map(|&(i, c)| ch[i].get(c).filter(|v| v.is_finite()))
-                    .collect()
-            })
-            .collect()
+        for (r, (_, o)) in results.into_iter().zip(designs) {
+            match r {
+                Ok(ch) => {
+                    for (v, &(i, c)) in o.iter_mut().zip(&batch.slots) {
+                        *v = ch[i].get(c).filter(|v| v.is_finite()).unwrap_or(f64::NAN);
+                    }
+                    // A term undefined in one design is undefined for the design.
+                    if o.iter().any(|v| v.is_nan()) {
+                        o.fill(f64::NAN);
+                    }
+                }
+                Err(_) => o.fill(f64::NAN),
+            }
+        }
     }
 
     /// The index of coordinate `axis` (0 = x, 1 = y, 2 = z) of `hardpoint`, if it is one of

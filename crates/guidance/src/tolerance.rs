@@ -130,6 +130,9 @@ pub struct Spread {
 /// How many contributions each term keeps.
 pub const CONTRIBUTIONS: usize = 5;
 
+/// Samples per batched evaluation call.
+const BLOCK: usize = 64;
+
 /// Samples per random stream: chunk `k` of the samples draws from stream `k` of the seed.
 const CHUNK: usize = 1024;
 
@@ -193,17 +196,21 @@ pub fn spread(model: &Model, tol: &Tolerances) -> Result<Spread, GuidanceError> 
             e
         })
         .collect();
-    let values: Vec<Option<Vec<f64>>> = errors
-        .par_chunks(64 * n)
-        .flat_map_iter(|block| {
-            let xs: Vec<f64> = block
+    // The terms of every sample, one sample after the other (NaN: it does not evaluate).
+    let mut values = vec![0.0; tol.samples * m];
+    values
+        .par_chunks_mut(BLOCK * m)
+        .zip(errors.par_chunks(BLOCK * n))
+        .for_each(|(out, e)| {
+            let xs: Vec<f64> = e
                 .chunks_exact(n)
                 .flat_map(|e| e.iter().zip(&nominal).map(|(a, b)| a + b))
                 .collect();
-            model.values_many(&xs)
-        })
+            model.values_many(&xs, out);
+        });
+    let kept: Vec<usize> = (0..tol.samples)
+        .filter(|&k| !values[k * m].is_nan())
         .collect();
-    let kept: Vec<usize> = (0..tol.samples).filter(|&k| values[k].is_some()).collect();
     if kept.len() < 2 {
         return Err(GuidanceError::Design(format!(
             "{} of {} samples do not evaluate",
@@ -211,6 +218,8 @@ pub fn spread(model: &Model, tol: &Tolerances) -> Result<Spread, GuidanceError> 
             tol.samples
         )));
     }
+    let error_columns = columns(&errors, n, &kept);
+    let value_columns = columns(&values, m, &kept);
     let variance: Vec<f64> = model
         .coordinates()
         .iter()
@@ -219,10 +228,7 @@ pub fn spread(model: &Model, tol: &Tolerances) -> Result<Spread, GuidanceError> 
     let terms = (0..m)
         .into_par_iter()
         .map(|i| {
-            let mut v: Vec<f64> = kept
-                .iter()
-                .map(|&k| values[k].as_ref().map_or(f64::NAN, |x| x[i]))
-                .collect();
+            let mut v = value_columns[i].clone();
             let count = v.len() as f64;
             let mean = v.iter().sum::<f64>() / count;
             let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (count - 1.0);
@@ -244,8 +250,7 @@ pub fn spread(model: &Model, tol: &Tolerances) -> Result<Spread, GuidanceError> 
                 .take(CONTRIBUTIONS)
                 .map(|j| {
                     let (mut cov, mut ee) = (0.0, 0.0);
-                    for (&k, &x) in kept.iter().zip(&v) {
-                        let e = errors[k * n + j];
+                    for (&e, &x) in error_columns[j].iter().zip(&v) {
                         cov += (x - mean) * e;
                         ee += e * e;
                     }
@@ -275,6 +280,29 @@ pub fn spread(model: &Model, tol: &Tolerances) -> Result<Spread, GuidanceError> 
         samples: tol.samples,
         failed: tol.samples - kept.len(),
     })
+}
+
+/// The columns of a row-major matrix `data` with `width` columns, of the rows `rows` only:
+/// eight columns (a cache line of each row) at a time, in parallel.
+fn columns(data: &[f64], width: usize, rows: &[usize]) -> Vec<Vec<f64>> {
+    let groups: Vec<Vec<Vec<f64>>> = (0..width.div_ceil(8))
+        .into_par_iter()
+        .map(|g| {
+            let cols = g * 8..(g * 8 + 8).min(width);
+            let mut out: Vec<Vec<f64>> = cols
+                .clone()
+                .map(|_| Vec::with_capacity(rows.len()))
+                .collect();
+            for &r in rows {
+                let row = &data[r * width..(r + 1) * width];
+                for (o, c) in out.iter_mut().zip(cols.clone()) {
+                    o.push(row[c]);
+                }
+            }
+            out
+        })
+        .collect();
+    groups.into_iter().flatten().collect()
 }
 
 /// One sample's errors of the model's coordinates into `e`.

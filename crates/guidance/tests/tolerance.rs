@@ -191,14 +191,23 @@ fn batched_values_are_the_single_values() {
                 .collect::<Vec<_>>()
         })
         .collect();
-    let many = model.values_many(&xs);
-    assert_eq!(many.len(), 9);
-    for (k, v) in many.iter().enumerate() {
-        assert_eq!(
-            v.as_ref().unwrap(),
-            &model.values(&xs[k * n..(k + 1) * n]).unwrap()
-        );
+    let m = model.terms().len();
+    let mut many = vec![0.0; 10 * m];
+    // The tenth design has a lower arm without an axis: it does not evaluate.
+    let mut xs = xs;
+    let mut broken = x0.clone();
+    let (lca1, lca2) = (3 * Hardpoint::Lca1.index(), 3 * Hardpoint::Lca2.index());
+    for k in 0..3 {
+        broken[lca2 + k] = broken[lca1 + k];
     }
+    xs.extend(&broken);
+    model.values_many(&xs, &mut many);
+    for k in 0..9 {
+        let one = model.values(&xs[k * n..(k + 1) * n]).unwrap();
+        assert_eq!(&many[k * m..(k + 1) * m], &one[..]);
+    }
+    assert!(many[9 * m..].iter().all(|v| v.is_nan()));
+    assert!(model.values(&broken).is_err());
 }
 
 /// With a lower limit at the nominal value, about half of the samples fall outside (the
