@@ -179,7 +179,7 @@ pub fn fix_along(
     while steps < settings.max_steps {
         steps += 1;
         let values = model.values(&x)?;
-        let columns = derivatives(model, &x, basis, labels)?;
+        let columns = derivatives(model, &x, basis, &|k| labels[k].clone())?;
         let target = program.solve(&values, &columns, &u, steps)?;
         let delta: Vec<f64> = target.iter().zip(&u).map(|(a, b)| a - b).collect();
         let mut alpha = 1.0;

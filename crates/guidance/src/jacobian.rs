@@ -51,9 +51,8 @@ pub fn jacobian(model: &Model, x: &[f64]) -> Result<Jacobian, GuidanceError> {
             e
         })
         .collect();
-    let labels: Vec<String> = model.coordinates().iter().map(|v| v.label()).collect();
     let values = model.values(x)?;
-    let columns = derivatives(model, x, &directions, &labels)?;
+    let columns = derivatives(model, x, &directions, &|j| model.coordinates()[j].label())?;
     let d = (0..values.len())
         .map(|i| columns.iter().map(|c| c[i]).collect())
         .collect();
@@ -70,22 +69,19 @@ pub fn directional(
     label: &str,
 ) -> Result<Vec<f64>, GuidanceError> {
     model.values(x)?;
-    let mut columns = derivatives(
-        model,
-        x,
-        std::slice::from_ref(&direction.to_vec()),
-        &[label.to_string()],
-    )?;
+    let mut columns = derivatives(model, x, std::slice::from_ref(&direction.to_vec()), &|_| {
+        label.to_string()
+    })?;
     Ok(columns.remove(0))
 }
 
-/// The derivatives along each of `directions` (named by `labels`): the four moved designs of
-/// every direction evaluated together by [`Model::values_many`].
+/// The derivatives along each of `directions` (direction `k` named `label(k)` in errors): the
+/// four moved designs of every direction evaluated together by [`Model::values_many`].
 pub(crate) fn derivatives(
     model: &Model,
     x: &[f64],
     directions: &[Vec<f64>],
-    labels: &[String],
+    label: &dyn Fn(usize) -> String,
 ) -> Result<Vec<Vec<f64>>, GuidanceError> {
     let h = STEP;
     let steps = [h, -h, 0.5 * h, -0.5 * h];
@@ -117,7 +113,7 @@ pub(crate) fn derivatives(
                     Ok(_) => "a term is not finite".to_string(),
                 };
                 return Err(GuidanceError::Moved {
-                    coordinate: labels[k].clone(),
+                    coordinate: label(k),
                     step: steps[s],
                     message,
                 });
