@@ -81,7 +81,9 @@ pub struct Fix {
 }
 
 /// The least-change fix of `start` (a design of `model`, whose problem gives the limits and
-/// bounds) over all of the model's coordinates.
+/// bounds) over all of the model's coordinates. A start that meets every limit is returned
+/// as it is ([`FixStatus::AlreadyFeasible`]) even outside the bounds; otherwise each step
+/// keeps the bounds (and moves a start outside them inside).
 pub fn fix(model: &Model, start: &[f64], settings: &FixSettings) -> Result<Fix, GuidanceError> {
     let n = model.coordinates().len();
     let basis: Vec<Vec<f64>> = (0..n)

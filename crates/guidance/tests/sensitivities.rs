@@ -56,6 +56,44 @@ fn suspension_jacobian_matches_central_differences() {
     assert!(checked >= 17 * 3 * 30, "{checked}");
 }
 
+/// The ride characteristics of the example's pushrod, rocker, damper and bar with respect to
+/// all 30 coordinates agree with central differences of `Analyser::ride` in the same way.
+#[test]
+fn ride_jacobian_matches_central_differences() {
+    let susp = Suspension::load(SUSPENSION).unwrap();
+    let model = Model::of_suspension(&susp).unwrap();
+    let j = jacobian(&model, &model.design()).unwrap();
+    let a = susp.analysis;
+    let mut checked = 0;
+    for (i, term) in model.terms().iter().enumerate() {
+        let TermKey::Ride(r) = term.characteristic else {
+            continue;
+        };
+        let at = support::At {
+            travel: term.position.travel(a.travel),
+            mode: a.mode,
+            at: a.travel_at,
+        };
+        let reference: Vec<(f64, f64)> = support::coordinates()
+            .into_iter()
+            .map(|(p, axis)| support::central_ride_with_error(&susp, p, axis, r, at, 1e-3))
+            .collect();
+        let row_max = reference.iter().fold(0.0f64, |m, v| m.max(v.0.abs()));
+        for (k, &(d, err)) in reference.iter().enumerate() {
+            let tol = (1e-6 * d.abs().max(1e-3 * row_max)).max(1e-10) + err;
+            assert!(
+                (j.d[i][k] - d).abs() <= tol,
+                "{} w.r.t. {}: {} against {d}",
+                term.label(),
+                model.coordinates()[k].label(),
+                j.d[i][k]
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 30 * 30, "{checked}");
+}
+
 /// By hand: `lca3_wcn_distance = (LCA3 − WCN)·a` with `a` the unit spin axis (WCN − SPN)
 /// outboard, on the rigid upright, so at every position its derivative with respect to LCA3
 /// is `a` in the file's frame, and it does not depend on the inner pivots.
