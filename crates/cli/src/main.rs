@@ -9,12 +9,15 @@ mod bench;
 mod car;
 mod check;
 mod error;
+mod fix;
 mod loads;
 mod optimize;
 mod optimize_car;
 mod output;
 mod plot;
+mod sens;
 mod sweep;
+mod tolerance;
 
 use clap::{Parser, Subcommand};
 use error::CliError;
@@ -56,6 +59,18 @@ enum Command {
     Optimize(optimize::Args),
     /// Run several backends on one problem with the same budget and seed.
     Compare(optimize::CompareArgs),
+    /// Sensitivities: each characteristic's derivative per mm of each hardpoint coordinate
+    /// (a suspension file) or of a problem's free coordinates, ranked, and for a problem the
+    /// design directions and the term combinations no free move changes.
+    Sens(sens::Args),
+    /// Manufacturing tolerances: Monte Carlo of every characteristic (or a problem's terms)
+    /// with every hardpoint off nominal; mean, spread, percentiles, share outside the limits
+    /// and the coordinates that contribute most.
+    Tolerance(tolerance::Args),
+    /// Least-change fix: the smallest weighted move of a problem's free coordinates (bounds
+    /// kept) that brings its violated limits into range, and the single or paired moves that
+    /// would do it alone.
+    Fix(fix::Args),
     /// Curves over travel, steer or the roll+steer grid, their gradients, and plots.
     Sweep(sweep::Args),
 }
@@ -69,6 +84,9 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Loads(a) => loads::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Compare(a) => optimize::compare(a),
+        Command::Sens(a) => sens::run(a),
+        Command::Tolerance(a) => tolerance::run(a),
+        Command::Fix(a) => fix::run(a),
     }
 }
 
