@@ -7,6 +7,8 @@ mod args;
 mod bench;
 mod car;
 mod error;
+mod export;
+mod import;
 mod loads;
 mod optimize;
 mod output;
@@ -50,6 +52,11 @@ enum Command {
     Optimize(optimize::Args),
     /// Run several backends on one problem with the same budget and seed.
     Compare(optimize::CompareArgs),
+    /// Write a corner's named points and members, per pose, as CSV or STEP for CAD.
+    Export(export::Args),
+    /// Read a CAD or spreadsheet point table into a suspension file (what matched what on
+    /// stderr).
+    Import(import::Args),
     /// Curves over travel, steer or the roll+steer grid, their gradients, and plots.
     Sweep(sweep::Args),
 }
@@ -62,6 +69,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Loads(a) => loads::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Compare(a) => optimize::compare(a),
+        Command::Export(a) => export::run(a),
+        Command::Import(a) => import::run(a),
     }
 }
 

@@ -1,0 +1,148 @@
+//! `hardpoint import` and `hardpoint export` end to end: files, the report, exit codes.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn example() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/suspension.toml")
+}
+
+fn hardpoint(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+        .args(args)
+        .output()
+        .expect("run hardpoint")
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8(b.to_vec()).unwrap()
+}
+
+#[test]
+fn export_then_import_reproduces_the_file_and_reports_the_matches() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("points.csv");
+    let toml = dir.path().join("corner.toml");
+    let (csv_s, toml_s, ex) = (csv.to_str().unwrap(), toml.to_str().unwrap(), example());
+    let ex = ex.to_str().unwrap();
+    let o = hardpoint(&[
+        "export",
+        ex,
+        "--format",
+        "csv",
+        "--frame",
+        "solidworks",
+        "--units",
+        "in",
+        "-o",
+        csv_s,
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let written = std::fs::read_to_string(&csv).unwrap();
+    assert!(written.starts_with("# hardpoint export: VulpesR rear; frame solidworks; unit in; poses ride\nname,x (in),y (in),z (in)\nLCA1,"), "{written}");
+    let o = hardpoint(&[
+        "import",
+        csv_s,
+        "-o",
+        toml_s,
+        "--frame",
+        "solidworks",
+        "--base",
+        ex,
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let report = text(&o.stderr);
+    assert!(report.starts_with(&format!("import: {csv_s} -> {toml_s}: 19 points; unit in (stated on line 2); table frame solidworks, file frame sae\n")), "{report}");
+    assert!(
+        report
+            .contains("\n  LCA1      3  LCA1           name     -2038.670   -411.710   -132.320\n"),
+        "{report}"
+    );
+    assert!(
+        report.ends_with(&format!(
+            "checks passed: the corner assembles; wrote {toml_s}\n"
+        )),
+        "{report}"
+    );
+    // The written file analyses like the original.
+    let a = hardpoint(&["analyze", ex, "--format", "csv"]);
+    let b = hardpoint(&["analyze", toml_s, "--format", "csv"]);
+    assert!(b.status.success(), "{}", text(&b.stderr));
+    // Inches round the coordinates at 1e-16: every value agrees to 1e-9.
+    let (a, b) = (text(&a.stdout), text(&b.stdout));
+    assert_eq!(a.lines().next(), b.lines().next());
+    for (ra, rb) in a.lines().zip(b.lines()).skip(1) {
+        for (x, y) in ra.split(',').zip(rb.split(',')) {
+            let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+            assert!((x - y).abs() <= 1e-9 * x.abs().max(1.0), "{x} vs {y}");
+        }
+    }
+}
+
+#[test]
+fn bad_tables_exit_2_naming_the_file_and_row() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("bad.csv");
+    std::fs::write(&csv, "LCA1, 1, 2, 3\nLCA2, 1, two, 3\n").unwrap();
+    let out = dir.path().join("x.toml");
+    let o = hardpoint(&[
+        "import",
+        csv.to_str().unwrap(),
+        "-o",
+        out.to_str().unwrap(),
+        "--axle",
+        "rear",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        text(&o.stderr),
+        format!(
+            "hardpoint: {}: line 2: y of `LCA2` is `two`, not a number\n",
+            csv.display()
+        )
+    );
+    assert!(!out.exists(), "nothing is written on an error");
+    let o = hardpoint(&[
+        "import",
+        csv.to_str().unwrap(),
+        "-o",
+        "x.toml",
+        "--name",
+        "LCA2=LCA9",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("`LCA9` is not a point"),
+        "{}",
+        text(&o.stderr)
+    );
+}
+
+#[test]
+fn export_poses_go_to_stdout_with_their_suffixes() {
+    let o = hardpoint(&[
+        "export",
+        example().to_str().unwrap(),
+        "--format",
+        "csv",
+        "--pose",
+        "all",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    // 20 points per pose: 10 hardpoints, CP, 9 actuation and bar points (no ARA).
+    let rows = out
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("name"))
+        .count();
+    assert_eq!(rows, 5 * 20);
+    for name in [
+        "LCA3,",
+        "LCA3_bump,",
+        "LCA3_droop,",
+        "TR1_rack_left,",
+        "TR1_rack_right,",
+    ] {
+        assert!(out.lines().any(|l| l.starts_with(name)), "{name}");
+    }
+}
