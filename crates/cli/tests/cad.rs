@@ -146,3 +146,35 @@ fn export_poses_go_to_stdout_with_their_suffixes() {
         assert!(out.lines().any(|l| l.starts_with(name)), "{name}");
     }
 }
+
+#[test]
+fn step_export_is_written_atomically_and_reproducibly() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("corner.step");
+    let run = || {
+        let o = Command::new(env!("CARGO_BIN_EXE_hardpoint"))
+            .args([
+                "export",
+                example().to_str().unwrap(),
+                "--format",
+                "step",
+                "--pose",
+                "all",
+            ])
+            .args(["--units", "in", "-o", f.to_str().unwrap()])
+            .env("SOURCE_DATE_EPOCH", "1798434000")
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        std::fs::read_to_string(&f).unwrap()
+    };
+    let (a, b) = (run(), run());
+    assert_eq!(a, b);
+    assert!(
+        a.contains("FILE_NAME('VulpesR rear','2026-12-28T05:00:00',"),
+        "{a}"
+    );
+    assert!(a.contains("GEOMETRIC_CURVE_SET('rack_right',("));
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    assert_eq!(leftovers.len(), 1, "no temporary files left");
+}

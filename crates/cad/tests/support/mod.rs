@@ -7,6 +7,8 @@
 
 #![allow(dead_code)]
 
+pub mod step_parser;
+
 /// World basis: forward, left, up.
 const FWD: [f64; 3] = [1.0, 0.0, 0.0];
 const LEFT: [f64; 3] = [0.0, 1.0, 0.0];
