@@ -145,12 +145,11 @@ pub fn defaults(axle: Axle) -> (Wheel, Vehicle, Analysis) {
 /// The matched rows: point, row, how.
 type Found = Vec<(PointId, Row, How)>;
 
-/// Parses the table and matches its rows; notes on rows skipped or ignored.
+/// Matches the table's rows; notes on rows skipped or ignored.
 fn matched(
-    text: &str,
+    table: table::Table,
     opts: &ImportOptions,
 ) -> Result<(table::Table, Found, Vec<String>), ImportError> {
-    let table = table::parse(text)?;
     let by_hand: BTreeMap<String, PointId> = opts
         .names
         .iter()
@@ -334,7 +333,16 @@ pub fn import(
     base: Option<&Suspension>,
     opts: &ImportOptions,
 ) -> Result<Imported, ImportError> {
-    let (table, found, mut notes) = matched(text, opts)?;
+    import_table(table::parse(text)?, base, opts)
+}
+
+/// [`import()`] of a table already read (from a spreadsheet: [`crate::xlsx::read`]).
+pub fn import_table(
+    table: table::Table,
+    base: Option<&Suspension>,
+    opts: &ImportOptions,
+) -> Result<Imported, ImportError> {
+    let (table, found, mut notes) = matched(table, opts)?;
     let mut warnings = Vec::new();
     let unit = match (opts.units, table.unit) {
         (Some(u), stated) => {

@@ -2,8 +2,9 @@
 //!
 //! CAD and spreadsheet exchange for [hardpoint](https://docs.rs/hardpoint-kinematics):
 //! read a named point table as CAD tools and spreadsheets export it ([`import()`]), write a
-//! corner's named points and members in its poses as CSV ([`export::csv`]) or as a STEP
-//! AP214 wireframe ([`step::write`]).
+//! corner's named points and members in its poses as CSV ([`export::csv`]), as a STEP
+//! AP214 wireframe ([`step::write`]) or in a workbook with its characteristics
+//! ([`xlsx::write`]); spreadsheets are read by [`xlsx::read`].
 //!
 //! The functions take text and return values; the `hardpoint` command line reads and writes
 //! the files.
@@ -77,8 +78,11 @@ pub mod names;
 pub mod step;
 pub mod table;
 pub mod units;
+pub mod xlsx;
 
 pub use axes::{AxisMap, CadFrame};
-pub use import::{How, ImportError, ImportOptions, Imported, Match, defaults, import};
+pub use import::{
+    How, ImportError, ImportOptions, Imported, Match, defaults, import, import_table,
+};
 pub use names::PointId;
 pub use units::Unit;

@@ -95,6 +95,9 @@ pub enum TableError {
         /// The first unit.
         first_unit: Unit,
     },
+    /// A workbook that cannot be read, or has no such sheet.
+    #[error("{0}")]
+    Workbook(String),
     /// A header without x, y and z columns.
     #[error("line {line}: the header names no `{axis}` column (expected x, y and z columns)")]
     Header {
@@ -260,7 +263,17 @@ pub fn parse(text: &str) -> Result<Table, TableError> {
         })
         .collect();
     let d = delimiter(&lines);
-    let decimal_comma = d != Delimiter::Char(',');
+    let rows = lines.iter().map(|&(line, l)| (line, split(l, d))).collect();
+    parse_cells(rows, d != Delimiter::Char(','))
+}
+
+/// Reads rows of cells, each with its 1-based line (or sheet row), by the rules of the
+/// module docs; `decimal_comma` accepts `1,5` for 1.5. [`parse`] splits a text into such
+/// rows; a spreadsheet reader gives them directly.
+pub fn parse_cells(
+    lines: Vec<(usize, Vec<String>)>,
+    decimal_comma: bool,
+) -> Result<Table, TableError> {
     let mut unit: Option<StatedUnit> = None;
     let mut state = |u: Option<Unit>, line: usize| -> Result<(), TableError> {
         match (u, unit) {
@@ -280,13 +293,14 @@ pub fn parse(text: &str) -> Result<Table, TableError> {
     let mut rows = Vec::new();
     let mut header = None;
     let mut columns: Option<Columns> = None;
-    for (k, &(line, l)) in lines.iter().enumerate() {
-        let cells = split(l, d);
+    for (line, cells) in lines {
+        let cells: Vec<String> = cells.into_iter().map(|c| c.trim().to_string()).collect();
         if cells.iter().all(|c| c.is_empty()) {
             continue;
         }
         let is_num = |c: &String| number(c, decimal_comma).is_some();
-        if k == 0 && cells.iter().filter(|c| is_num(c)).count() < 3 {
+        let first = rows.is_empty() && header.is_none();
+        if first && cells.iter().filter(|c| is_num(c)).count() < 3 {
             let w: Vec<String> = cells.iter().flat_map(|c| words(c)).collect();
             if AXES.iter().any(|a| w.iter().any(|x| x == a)) {
                 let cols = header_columns(&cells, line)?;

@@ -15,6 +15,9 @@ pub enum ExportFormat {
     Csv,
     /// STEP AP214: named points and member polylines, one curve set per pose.
     Step,
+    /// An Excel workbook: the points, the characteristics at −T, 0, +T and a travel sweep
+    /// (needs -o).
+    Xlsx,
 }
 
 /// Which poses to export.
@@ -81,6 +84,16 @@ pub fn run(args: Args) -> Result<(), CliError> {
         ExportFormat::Step => {
             let name = susp.name.clone().unwrap_or_else(|| "corner".into());
             step::write(&sets, opts.unit, &name, &timestamp())
+        }
+        ExportFormat::Xlsx => {
+            let Some(out) = &args.output else {
+                return Err(CliError::input(
+                    "--format xlsx writes a file: give -o FILE.xlsx",
+                ));
+            };
+            let bytes = hardpoint_cad::xlsx::write(&susp, &sets, &opts)
+                .map_err(|e| CliError::input(format!("{file}: {e}")))?;
+            return output::write_file(out, &bytes);
         }
     };
     output::emit(args.output.as_deref(), &text)

@@ -10,8 +10,12 @@ use std::path::PathBuf;
 /// Arguments of `hardpoint import`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// The point table: CSV or text, `name, x, y, z` rows, any delimiter, a header or none.
+    /// The point table: CSV or text (`name, x, y, z` rows, any delimiter, a header or none),
+    /// or a spreadsheet (.xlsx, .xls, .xlsb, .ods) laid out the same way.
     pub points: PathBuf,
+    /// The spreadsheet's sheet to read (default: the first).
+    #[arg(long)]
+    pub sheet: Option<String>,
     /// The suspension file to write (atomically).
     #[arg(short, long, visible_alias = "out")]
     pub output: PathBuf,
@@ -74,16 +78,19 @@ fn parse_name(s: &str) -> Result<(String, PointId), String> {
 
 pub fn run(args: Args) -> Result<(), CliError> {
     let file = args.points.display().to_string();
-    if args
-        .points
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("xlsx") || e.eq_ignore_ascii_case("xls"))
-    {
-        return Err(CliError::input(format!(
-            "{file}: spreadsheets are read as CSV or text: save the sheet as CSV first"
-        )));
+    let spreadsheet = args.points.extension().is_some_and(|e| {
+        ["xlsx", "xls", "xlsb", "ods"]
+            .iter()
+            .any(|x| e.eq_ignore_ascii_case(x))
+    });
+    let table = if spreadsheet {
+        let bytes = std::fs::read(&args.points)
+            .map_err(|e| CliError::input(format!("{file}: cannot read the file: {e}")))?;
+        hardpoint_cad::xlsx::read(&bytes, args.sheet.as_deref())
+    } else {
+        hardpoint_cad::table::parse(&FileError::read(&args.points)?)
     }
-    let text = FileError::read(&args.points)?;
+    .map_err(|e| CliError::input(format!("{file}: {e}")))?;
     let base = args.base.as_ref().map(Suspension::load).transpose()?;
     let opts = ImportOptions {
         map: args.map,
@@ -94,7 +101,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         axle: args.axle,
         name: None,
     };
-    let out = hardpoint_cad::import(&text, base.as_ref(), &opts)
+    let out = hardpoint_cad::import_table(table, base.as_ref(), &opts)
         .map_err(|e| CliError::input(format!("{file}: {e}")))?;
     eprint!(
         "{}",

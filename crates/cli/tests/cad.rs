@@ -178,3 +178,34 @@ fn step_export_is_written_atomically_and_reproducibly() {
     let leftovers: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
     assert_eq!(leftovers.len(), 1, "no temporary files left");
 }
+
+#[test]
+fn an_exported_workbook_imports_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let x = dir.path().join("corner.xlsx");
+    let t = dir.path().join("corner.toml");
+    let ex = example();
+    let ex = ex.to_str().unwrap();
+    let o = hardpoint(&["export", ex, "--format", "xlsx", "-o", x.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let o = hardpoint(&[
+        "import",
+        x.to_str().unwrap(),
+        "--sheet",
+        "points",
+        "--base",
+        ex,
+        "-o",
+        t.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let a = hardpoint(&["analyze", ex, "--format", "csv"]);
+    let b = hardpoint(&["analyze", t.to_str().unwrap(), "--format", "csv"]);
+    assert_eq!(text(&a.stdout), text(&b.stdout), "mm in the sheet: exact");
+    let o = hardpoint(&["export", ex, "--format", "xlsx"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        text(&o.stderr),
+        "hardpoint: --format xlsx writes a file: give -o FILE.xlsx\n"
+    );
+}
