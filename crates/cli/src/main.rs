@@ -13,6 +13,7 @@ mod loads;
 mod optimize;
 mod output;
 mod plot;
+mod report;
 mod sweep;
 
 use clap::{Parser, Subcommand};
@@ -57,6 +58,9 @@ enum Command {
     /// Read a CAD or spreadsheet point table into a suspension file (what matched what on
     /// stderr).
     Import(import::Args),
+    /// One self-contained HTML page for reviews: hardpoints, characteristics, curves, and a
+    /// baseline beside them.
+    Report(report::Args),
     /// Curves over travel, steer or the roll+steer grid, their gradients, and plots.
     Sweep(sweep::Args),
 }
@@ -66,6 +70,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Analyze(a) => analyze::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Report(a) => report::run(a),
         Command::Loads(a) => loads::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Compare(a) => optimize::compare(a),

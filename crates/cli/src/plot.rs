@@ -107,6 +107,20 @@ fn register_fonts() {
     });
 }
 
+/// Renders the plot as an SVG document (for pages that inline it).
+pub fn svg(plot: &Plot) -> Result<String, CliError> {
+    register_fonts();
+    let size = plot.size.unwrap_or_else(|| default_size(plot.keys.len()));
+    let fail = |e: String| CliError::Internal(format!("drawing a plot: {e}"));
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        draw(&root, plot).map_err(fail)?;
+        root.present().map_err(|e| fail(e.to_string()))?;
+    }
+    Ok(svg)
+}
+
 /// Renders the plot to `path` (atomically), as SVG or PNG by its extension.
 pub fn render(plot: &Plot, path: &Path) -> Result<(), CliError> {
     let format = format_of(path)?;

@@ -1,0 +1,106 @@
+//! `hardpoint report`: a self-contained page with the file's values, checked in a headless
+//! browser where one is installed.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn example(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/vulpes-r")
+        .join(name)
+}
+
+fn report(dir: &Path, baseline: bool) -> String {
+    let out = dir.join("report.html");
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_hardpoint"));
+    cmd.arg("report")
+        .arg(example("suspension.toml"))
+        .arg("-o")
+        .arg(&out);
+    if baseline {
+        cmd.arg("--baseline").arg(example("front.toml"));
+    }
+    let o = cmd.output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    std::fs::read_to_string(out).unwrap()
+}
+
+#[test]
+fn the_page_holds_the_hardpoints_characteristics_and_curves_and_nothing_external() {
+    let dir = tempfile::tempdir().unwrap();
+    let html = report(dir.path(), false);
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    assert!(html.trim_end().ends_with("</body></html>"));
+    assert_eq!(
+        html.matches("<table>").count(),
+        html.matches("</table>").count()
+    );
+    assert_eq!(
+        html.matches("<svg").count(),
+        1,
+        "one inline SVG with the curves"
+    );
+    assert!(!html.contains("<?xml"), "the SVG is inlined as an element");
+    for external in ["src=", "href=", "<script", "@import", "url("] {
+        assert!(!html.contains(external), "self-contained: no {external}");
+    }
+    assert!(html.contains("<tr><td>LCA3</td><td class=\"l\">lower ball joint</td><td>-2135.00</td><td>-600.00</td><td>-140.00</td></tr>"));
+    // The thesis values (crates/characteristics/tests/vulpes_known_answers.rs): camber
+    // -2.6529, -1.6726, -0.9786 deg at -30, 0, +30 mm.
+    assert!(
+        html.contains(
+            "<tr><td>camber</td><td>deg</td><td>-2.653</td><td>-1.673</td><td>-0.979</td></tr>"
+        ),
+        "{html}"
+    );
+    assert!(html.contains("<td>anti-squat</td>"));
+}
+
+#[test]
+fn a_baseline_is_set_beside_the_design() {
+    let dir = tempfile::tempdir().unwrap();
+    let html = report(dir.path(), true);
+    assert!(html.contains("Baseline: VulpesR front (example)"));
+    // The front corner is the rear one moved forward by the wheelbase, 1530 mm.
+    assert!(html.contains("<tr><td>LCA1</td><td class=\"l\">lower control arm, front inner pivot</td><td>-2038.67</td><td>-411.71</td><td>-132.32</td><td class=\"delta\">1530.00</td></tr>"), "{html}");
+    assert!(html.contains("<th>baseline reference</th><th>change</th>"));
+}
+
+#[test]
+fn the_page_renders_in_headless_chromium() {
+    let Some(browser) = ["chromium", "chromium-browser"].into_iter().find(|b| {
+        Command::new(b)
+            .arg("--version")
+            .output()
+            .is_ok_and(|o| o.status.success())
+    }) else {
+        println!("note: no chromium: the headless rendering check is skipped");
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    report(dir.path(), true);
+    let png = dir.path().join("page.png");
+    let o = Command::new(browser)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--hide-scrollbars",
+            "--window-size=1200,3000",
+        ])
+        .arg(format!("--screenshot={}", png.display()))
+        .arg(format!(
+            "file://{}",
+            dir.path().join("report.html").display()
+        ))
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let bytes = std::fs::read(&png).unwrap();
+    assert!(bytes.starts_with(b"\x89PNG"), "a PNG screenshot");
+    assert!(
+        bytes.len() > 50_000,
+        "the page draws tables and curves ({} bytes)",
+        bytes.len()
+    );
+}
