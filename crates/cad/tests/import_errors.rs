@@ -229,3 +229,19 @@ fn a_solidworks_inch_table_without_header_units_is_guessed_and_converted() {
         );
     }
 }
+
+#[test]
+fn negative_caster_is_a_warning() {
+    // Lean the kingpin forward at the top: UCA3 40 mm ahead of LCA3.
+    let t = TABLE.replace("-2153.0, -578.0, -315.0", "-2095.0, -578.0, -315.0");
+    let out = import(&t, Some(&base()), &sae()).unwrap();
+    assert_eq!(out.warnings.len(), 1, "{:?}", out.warnings);
+    assert!(
+        out.warnings[0].starts_with("the caster is -")
+            && out.warnings[0].ends_with(
+                " deg: negative caster usually means a reversed forward axis (check --map, --frame)"
+            ),
+        "{}",
+        out.warnings[0]
+    );
+}
