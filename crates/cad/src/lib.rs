@@ -4,7 +4,8 @@
 //! read a named point table as CAD tools and spreadsheets export it ([`import()`]), write a
 //! corner's named points and members in its poses as CSV ([`export::csv`]), as a STEP
 //! AP214 wireframe ([`step::write`]) or in a workbook with its characteristics
-//! ([`xlsx::write`]); spreadsheets are read by [`xlsx::read`].
+//! ([`xlsx::write`]), and its tubes and tyre as STL solids ([`stl`]); spreadsheets are read
+//! by [`xlsx::read`].
 //!
 //! The functions take text and return values; the `hardpoint` command line reads and writes
 //! the files.
@@ -76,6 +77,7 @@ pub mod export;
 mod import;
 pub mod names;
 pub mod step;
+pub mod stl;
 pub mod table;
 pub mod units;
 pub mod xlsx;

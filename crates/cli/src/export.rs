@@ -18,6 +18,9 @@ pub enum ExportFormat {
     /// An Excel workbook: the points, the characteristics at −T, 0, +T and a travel sweep
     /// (needs -o).
     Xlsx,
+    /// Binary STL of the tubes (hardpoint-loads' sizes) and the tyre, for clearance checks
+    /// (needs -o).
+    Stl,
 }
 
 /// Which poses to export.
@@ -85,14 +88,24 @@ pub fn run(args: Args) -> Result<(), CliError> {
             let name = susp.name.clone().unwrap_or_else(|| "corner".into());
             step::write(&sets, opts.unit, &name, &timestamp())
         }
-        ExportFormat::Xlsx => {
-            let Some(out) = &args.output else {
-                return Err(CliError::input(
-                    "--format xlsx writes a file: give -o FILE.xlsx",
-                ));
+        ExportFormat::Xlsx | ExportFormat::Stl => {
+            let ext = if args.format == ExportFormat::Xlsx {
+                "xlsx"
+            } else {
+                "stl"
             };
-            let bytes = hardpoint_cad::xlsx::write(&susp, &sets, &opts)
-                .map_err(|e| CliError::input(format!("{file}: {e}")))?;
+            let Some(out) = &args.output else {
+                return Err(CliError::input(format!(
+                    "--format {ext} writes a file: give -o FILE.{ext}"
+                )));
+            };
+            let bytes = match args.format {
+                ExportFormat::Xlsx => hardpoint_cad::xlsx::write(&susp, &sets, &opts),
+                _ => hardpoint_cad::stl::solids(&susp, &sets, opts.unit.mm()).map(|t| {
+                    hardpoint_cad::stl::binary(&t, susp.name.as_deref().unwrap_or("corner"))
+                }),
+            }
+            .map_err(|e| CliError::input(format!("{file}: {e}")))?;
             return output::write_file(out, &bytes);
         }
     };

@@ -202,10 +202,29 @@ fn an_exported_workbook_imports_back() {
     let a = hardpoint(&["analyze", ex, "--format", "csv"]);
     let b = hardpoint(&["analyze", t.to_str().unwrap(), "--format", "csv"]);
     assert_eq!(text(&a.stdout), text(&b.stdout), "mm in the sheet: exact");
-    let o = hardpoint(&["export", ex, "--format", "xlsx"]);
-    assert_eq!(o.status.code(), Some(2));
+    for f in ["xlsx", "stl"] {
+        let o = hardpoint(&["export", ex, "--format", f]);
+        assert_eq!(o.status.code(), Some(2));
+        assert_eq!(
+            text(&o.stderr),
+            format!("hardpoint: --format {f} writes a file: give -o FILE.{f}\n")
+        );
+    }
+    let stl = dir.path().join("corner.stl");
+    let o = hardpoint(&[
+        "export",
+        ex,
+        "--format",
+        "stl",
+        "--pose",
+        "all",
+        "-o",
+        stl.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    // 5 poses × (7 tubes × 96 + the tyre's 192 triangles), 50 bytes each after 84.
     assert_eq!(
-        text(&o.stderr),
-        "hardpoint: --format xlsx writes a file: give -o FILE.xlsx\n"
+        std::fs::metadata(&stl).unwrap().len(),
+        84 + 50 * 5 * (7 * 96 + 192)
     );
 }
