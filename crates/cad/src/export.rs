@@ -95,6 +95,9 @@ pub struct Member {
 /// The points and members of one pose.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PoseSet {
+    /// The corner's prefix of every name (`FL_` for a car's front left corner; empty for
+    /// one corner).
+    pub prefix: String,
     /// The pose.
     pub pose: PoseKind,
     /// The points.
@@ -175,6 +178,16 @@ pub fn geometry(
     poses: &[PoseKind],
     opts: &ExportOptions,
 ) -> Result<Vec<PoseSet>, ExportError> {
+    geometry_named(s, "", poses, opts)
+}
+
+/// [`geometry`] with every name prefixed by `prefix` (a car's `FL_`, `RR_`).
+pub fn geometry_named(
+    s: &Suspension,
+    prefix: &str,
+    poses: &[PoseKind],
+    opts: &ExportOptions,
+) -> Result<Vec<PoseSet>, ExportError> {
     let corner = s
         .corner()
         .map_err(|e| ExportError::Geometry(e.to_string()))?;
@@ -191,7 +204,7 @@ pub fn geometry(
             let mut points: Vec<NamedPoint> = Vec::new();
             let mut add = |name: &str, file_frame: Point| {
                 points.push(NamedPoint {
-                    name: format!("{name}{sfx}"),
+                    name: format!("{prefix}{name}{sfx}"),
                     at: to_cad(&file_frame),
                 });
             };
@@ -225,8 +238,9 @@ pub fn geometry(
                 }
             }
             let bar_on_rocker = s.anti_roll_bar.is_some_and(|b| b.link_on == LinkOn::Rocker);
-            let members = members(&points, &sfx, bar_on_rocker);
+            let members = members(&points, prefix, &sfx, bar_on_rocker);
             Ok(PoseSet {
+                prefix: prefix.to_string(),
                 pose: kind,
                 points,
                 members,
@@ -236,7 +250,7 @@ pub fn geometry(
 }
 
 /// The members whose points are all in `points`.
-fn members(points: &[NamedPoint], sfx: &str, bar_on_rocker: bool) -> Vec<Member> {
+fn members(points: &[NamedPoint], prefix: &str, sfx: &str, bar_on_rocker: bool) -> Vec<Member> {
     let mut list: Vec<(&str, Vec<&str>)> = vec![
         ("LCA_front", vec!["LCA1", "LCA3"]),
         ("LCA_rear", vec!["LCA2", "LCA3"]),
@@ -257,30 +271,69 @@ fn members(points: &[NamedPoint], sfx: &str, bar_on_rocker: bool) -> Vec<Member>
         list.push(("rocker_arb_arm", vec!["RKP", "AR1"]));
     }
     let index = |n: &str| {
-        let full = format!("{n}{sfx}");
+        let full = format!("{prefix}{n}{sfx}");
         points.iter().position(|p| p.name == full)
     };
     list.into_iter()
         .filter_map(|(name, ends)| {
             let idx: Option<Vec<usize>> = ends.iter().map(|n| index(n)).collect();
             idx.map(|points| Member {
-                name: format!("{name}{sfx}"),
+                name: format!("{prefix}{name}{sfx}"),
                 points,
             })
         })
         .collect()
 }
 
-/// The points of `sets` as CSV: a comment line naming the corner, frame and unit, a header
+/// The same corner on the other side of the car: the lateral coordinate of every point
+/// (hardpoints, actuation, bar) negated in the file's frame.
+pub fn mirrored(s: &Suspension) -> Suspension {
+    let flip = |p: &Point| Point::new(p.x, -p.y, p.z);
+    Suspension {
+        actuation: s.actuation.map(|a| a.map(flip)),
+        anti_roll_bar: s.anti_roll_bar.map(|b| b.map(flip)),
+        ..s.with_hardpoints(s.hardpoints.map(flip))
+    }
+}
+
+/// The four corners of a car (`front` and `rear` corner files, each with its mirror image),
+/// named `FL_`, `FR_`, `RL_`, `RR_` by their side; the rear corners are not steered (their
+/// `rack_left`/`rack_right` poses are left out).
+pub fn car_geometry(
+    front: &Suspension,
+    rear: &Suspension,
+    poses: &[PoseKind],
+    opts: &ExportOptions,
+) -> Result<Vec<PoseSet>, ExportError> {
+    let mut out = Vec::new();
+    let unsteered: Vec<PoseKind> = poses
+        .iter()
+        .copied()
+        .filter(|p| !matches!(p, PoseKind::RackLeft | PoseKind::RackRight))
+        .collect();
+    for (axle, s, poses) in [("F", front, poses), ("R", rear, &unsteered[..])] {
+        for c in [s.clone(), mirrored(s)] {
+            let side = c.side().map_err(|e| ExportError::Geometry(e.to_string()))?;
+            let prefix = match side {
+                hardpoint_kinematics::Side::Left => format!("{axle}L_"),
+                hardpoint_kinematics::Side::Right => format!("{axle}R_"),
+            };
+            out.extend(geometry_named(&c, &prefix, poses, opts)?);
+        }
+    }
+    Ok(out)
+}
+
+/// The points of `sets` as CSV: a comment line naming the design (`title`), frame and unit, a header
 /// `name,x (UNIT),y (UNIT),z (UNIT)` and one row per point, numbers in the shortest form that
 /// reads back exactly. [`crate::import()`] reads it back.
-pub fn csv(s: &Suspension, sets: &[PoseSet], opts: &ExportOptions) -> String {
+pub fn csv(title: &str, sets: &[PoseSet], opts: &ExportOptions) -> String {
     let mut out = String::new();
-    let poses: Vec<&str> = sets.iter().map(|p| p.pose.name()).collect();
+    let mut poses: Vec<&str> = sets.iter().map(|p| p.pose.name()).collect();
+    poses.dedup();
     let _ = writeln!(
         out,
-        "# hardpoint export: {}; frame {}; unit {}; poses {}",
-        s.name.as_deref().unwrap_or("corner"),
+        "# hardpoint export: {title}; frame {}; unit {}; poses {}",
         opts.frame,
         opts.unit,
         poses.join(", ")

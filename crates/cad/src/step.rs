@@ -2,7 +2,8 @@
 //! ISO 10303-21 clear-text encoding.
 //!
 //! One product whose shape is a `GEOMETRICALLY_BOUNDED_WIREFRAME_SHAPE_REPRESENTATION`
-//! holding one `GEOMETRIC_CURVE_SET` per pose (named after the pose); each set holds a
+//! holding one `GEOMETRIC_CURVE_SET` per pose (named after the pose, with a car's corner
+//! prefix: `FL_ride`); each set holds a
 //! `CARTESIAN_POINT` per point, named as the point (`LCA1`, `LCA1_bump`), and a `POLYLINE`
 //! per member through those same point instances, named as the member (`tie_rod`). The length
 //! unit is the millimetre or the inch (a `CONVERSION_BASED_UNIT` of 25.4 mm).
@@ -159,7 +160,7 @@ pub fn write(sets: &[PoseSet], unit: Unit, name: &str, timestamp: &str) -> Strin
         let elements: Vec<usize> = points.iter().chain(&lines).copied().collect();
         curve_sets.push(d.add(format!(
             "GEOMETRIC_CURVE_SET({},{})",
-            string(set.pose.name()),
+            string(&format!("{}{}", set.prefix, set.pose.name())),
             refs(&elements)
         )));
     }

@@ -63,15 +63,15 @@ pub fn solids(
         hardpoint_loads::strength::tubes(s).map_err(|e| ExportError::Geometry(e.to_string()))?;
     let mut out = Vec::new();
     for set in sets {
-        let sfx = set.pose.suffix();
+        let (pre, sfx) = (&set.prefix, set.pose.suffix());
         let at = |n: &str| {
-            let full = format!("{n}{sfx}");
+            let full = format!("{pre}{n}{sfx}");
             set.points.iter().find(|p| p.name == full).map(|p| p.at)
         };
         for m in &set.members {
             let Some((_, tube)) = tubes
                 .iter()
-                .find(|(k, _)| format!("{}{sfx}", k.key()) == m.name)
+                .find(|(k, _)| format!("{pre}{}{sfx}", k.key()) == m.name)
             else {
                 continue;
             };

@@ -65,7 +65,11 @@ fn csv_round_trip_gives_the_same_analysis_in_every_frame_and_unit() {
                     unit,
                     steer: 20.0,
                 };
-                let text = csv(&s, &geometry(&s, &[PoseKind::Ride], &opts).unwrap(), &opts);
+                let text = csv(
+                    "corner",
+                    &geometry(&s, &[PoseKind::Ride], &opts).unwrap(),
+                    &opts,
+                );
                 let io = ImportOptions {
                     frame: Some(frame),
                     ..Default::default()
@@ -177,4 +181,60 @@ fn every_pose_keeps_the_links_rigid_and_moves_the_wheel_as_asked() {
     // The damper shortens in bump (the example's motion ratio is positive).
     let damper = |set| dist(at(set, "DM1"), at(set, "DM2"));
     assert!(damper(bump) < damper(ride));
+}
+
+#[test]
+fn a_car_exports_four_corners_each_named_by_its_side() {
+    use hardpoint_cad::export::car_geometry;
+    let (front, rear) = (load("front.toml"), load("suspension.toml"));
+    let opts = ExportOptions {
+        frame: CadFrame::Sae,
+        unit: Unit::Mm,
+        steer: 20.0,
+    };
+    let sets = car_geometry(&front, &rear, &PoseKind::ALL, &opts).unwrap();
+    let labels: Vec<String> = sets
+        .iter()
+        .map(|s| format!("{}{}", s.prefix, s.pose.name()))
+        .collect();
+    assert_eq!(labels.len(), 2 * 5 + 2 * 3, "{labels:?}");
+    assert!(
+        labels.contains(&"FR_rack_left".to_string())
+            && !labels.iter().any(|l| l.starts_with("RL_rack"))
+    );
+    let at = |label: &str, n: &str| {
+        let set = sets
+            .iter()
+            .find(|s| format!("{}{}", s.prefix, s.pose.name()) == label)
+            .unwrap();
+        let full = format!("{}{n}{}", set.prefix, set.pose.suffix());
+        set.points
+            .iter()
+            .find(|p| p.name == full)
+            .unwrap_or_else(|| panic!("{full}"))
+            .at
+    };
+    // The example files are left corners (SAE y < 0); the right ones are their mirror images.
+    for (l, r) in [("FL_ride", "FR_ride"), ("RL_bump", "RR_bump")] {
+        for n in ["LCA1", "UCA3", "WCN", "PR2", "DM2"] {
+            let (a, b) = (at(l, n), at(r, n));
+            assert!(a.y < 0.0, "{l} {n}");
+            assert_eq!(
+                (a.x, -a.y, a.z),
+                (b.x, b.y, b.z),
+                "{n}: {l} and {r} mirror each other"
+            );
+        }
+    }
+    // One rack: moved to the car's left (SAE −y) by 20 mm on both sides.
+    for side in ["FL", "FR"] {
+        let dy = at(&format!("{side}_rack_left"), "TR1").y - at(&format!("{side}_ride"), "TR1").y;
+        assert!((dy + 20.0).abs() < 1e-9, "{side}: {dy}");
+    }
+    // Member names carry the prefix and pose.
+    let fr_bump = sets
+        .iter()
+        .find(|s| s.prefix == "FR_" && s.pose == PoseKind::Bump)
+        .unwrap();
+    assert!(fr_bump.members.iter().any(|m| m.name == "FR_tie_rod_bump"));
 }

@@ -3,7 +3,7 @@
 use crate::error::CliError;
 use crate::import::parse_unit;
 use crate::output;
-use hardpoint_cad::export::{ExportOptions, PoseKind, csv, geometry};
+use hardpoint_cad::export::{ExportOptions, PoseKind, car_geometry, csv, geometry};
 use hardpoint_cad::{CadFrame, Unit, step};
 use hardpoint_kinematics::Suspension;
 use std::path::PathBuf;
@@ -41,7 +41,8 @@ pub enum PoseArg {
 /// Arguments of `hardpoint export`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Suspension file (TOML).
+    /// Suspension file (TOML), or a car file: its four corners, names prefixed FL_, FR_, RL_,
+    /// RR_ (csv and step).
     pub file: PathBuf,
     /// Output format.
     #[arg(long, value_enum)]
@@ -66,8 +67,15 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> Result<(), CliError> {
-    let susp = Suspension::load(&args.file)?;
     let file = args.file.display().to_string();
+    let car = std::fs::read_to_string(&args.file)
+        .is_ok_and(|t| hardpoint_car::is_car_file(&t))
+        .then(|| hardpoint_car::CarFile::load(&args.file))
+        .transpose()?;
+    let susp = match &car {
+        Some(c) => c.front.clone(),
+        None => Suspension::load(&args.file)?,
+    };
     let poses: &[PoseKind] = match args.pose {
         PoseArg::Ride => &[PoseKind::Ride],
         PoseArg::Bump => &[PoseKind::Bump],
@@ -80,14 +88,24 @@ pub fn run(args: Args) -> Result<(), CliError> {
         unit: args.units,
         steer: args.steer,
     };
-    let sets =
-        geometry(&susp, poses, &opts).map_err(|e| CliError::input(format!("{file}: {e}")))?;
+    let input = |e: &dyn std::fmt::Display| CliError::input(format!("{file}: {e}"));
+    let sets = match &car {
+        Some(c) => car_geometry(&c.front, &c.rear, poses, &opts),
+        None => geometry(&susp, poses, &opts),
+    }
+    .map_err(|e| input(&e))?;
+    let title = car
+        .as_ref()
+        .map_or(susp.name.clone(), |c| c.name.clone())
+        .unwrap_or_else(|| "corner".into());
+    if car.is_some() && matches!(args.format, ExportFormat::Xlsx | ExportFormat::Stl) {
+        return Err(input(
+            &"xlsx and stl take a corner file; a car exports as csv or step",
+        ));
+    }
     let text = match args.format {
-        ExportFormat::Csv => csv(&susp, &sets, &opts),
-        ExportFormat::Step => {
-            let name = susp.name.clone().unwrap_or_else(|| "corner".into());
-            step::write(&sets, opts.unit, &name, &timestamp())
-        }
+        ExportFormat::Csv => csv(&title, &sets, &opts),
+        ExportFormat::Step => step::write(&sets, opts.unit, &title, &timestamp()),
         ExportFormat::Xlsx | ExportFormat::Stl => {
             let ext = if args.format == ExportFormat::Xlsx {
                 "xlsx"

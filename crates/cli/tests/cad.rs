@@ -228,3 +228,29 @@ fn an_exported_workbook_imports_back() {
         84 + 50 * 5 * (7 * 96 + 192)
     );
 }
+
+#[test]
+fn a_car_file_exports_its_four_corners() {
+    let car = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/car.toml");
+    let o = hardpoint(&["export", car.to_str().unwrap(), "--format", "csv"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(out.starts_with("# hardpoint export: VulpesR; frame sae; unit mm; poses ride\n"));
+    for p in [
+        "FL_LCA1,-508.67,-411.71,-132.32",
+        "FR_LCA1,-508.67,411.71,-132.32",
+        "RL_WCN,",
+        "RR_WCN,",
+    ] {
+        assert!(out.lines().any(|l| l.starts_with(p)), "{p}");
+    }
+    let o = hardpoint(&[
+        "export",
+        car.to_str().unwrap(),
+        "--format",
+        "stl",
+        "-o",
+        "x.stl",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}
