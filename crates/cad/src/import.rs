@@ -18,8 +18,9 @@ use std::fmt::Write as _;
 pub struct ImportOptions {
     /// Reorders and negates the table's columns first (`--map`); `None` keeps them.
     pub map: Option<AxisMap>,
-    /// The frame the table's points are in after `map` (`--frame`); default: the base file's
-    /// frame, else ISO 8855.
+    /// The frame the table's points are in after `map` (`--frame`); default: the frame the
+    /// table states (the comment `hardpoint export` writes), else the base file's frame, else
+    /// ISO 8855.
     pub frame: Option<CadFrame>,
     /// The table's unit (`--units`); default: the unit the table states, else a guess.
     pub units: Option<Unit>,
@@ -364,14 +365,25 @@ pub fn import_table(
             (g.unit, g.to_string())
         }
     };
+    let stated = table.frame.filter(|_| opts.map.is_none());
+    if let (Some(f), Some((s, line))) = (opts.frame, stated)
+        && f != s
+    {
+        warnings.push(format!(
+            "--frame {f} overrides the {s} that line {line} states"
+        ));
+    }
     let table_frame = opts
         .frame
+        .or(stated.map(|(f, _)| f))
         .or(base.map(|b| b.frame.into()))
         .unwrap_or(CadFrame::Iso);
-    if opts.frame.is_none() && base.is_none() {
-        notes.push(
+    match (opts.frame, stated) {
+        (None, Some((f, line))) => notes.push(format!("frame: {f}, stated on line {line}")),
+        (None, None) if base.is_none() => notes.push(
             "frame: the table is read as iso (x forward, y left, z up); --frame chooses".into(),
-        );
+        ),
+        _ => {}
     }
     let frame = base
         .map(|b| b.frame)

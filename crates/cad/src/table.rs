@@ -12,9 +12,12 @@
 //! * **Numbers**: decimal point, or a decimal comma when the delimiter is not `,`; a cell may
 //!   carry a unit (`-411.7 mm`, `16.2in`, `0.41 m`, `16.2"`); so may the header (`x (mm)`).
 //!   All units given must agree.
+//! * A comment `# hardpoint export: …; frame NAME; …` (as `hardpoint export` writes) states
+//!   the table's frame.
 //! * Blank lines and lines starting with `#` or `//` are skipped; a UTF-8 byte-order mark is
 //!   removed; double quotes around a cell are removed (`""` inside is a quote).
 
+use crate::axes::CadFrame;
 use crate::names::words;
 use crate::units::Unit;
 
@@ -47,6 +50,9 @@ pub struct Table {
     pub unit: Option<StatedUnit>,
     /// The line of the header row, if there is one.
     pub header: Option<usize>,
+    /// The frame a `# hardpoint export: …; frame NAME; …` comment states (what
+    /// [`crate::export::csv`] writes), with its line.
+    pub frame: Option<(CadFrame, usize)>,
 }
 
 /// A table that cannot be read; every variant names the line.
@@ -264,7 +270,15 @@ pub fn parse(text: &str) -> Result<Table, TableError> {
         .collect();
     let d = delimiter(&lines);
     let rows = lines.iter().map(|&(line, l)| (line, split(l, d))).collect();
-    parse_cells(rows, d != Delimiter::Char(','))
+    let mut table = parse_cells(rows, d != Delimiter::Char(','))?;
+    table.frame = text.lines().enumerate().find_map(|(i, l)| {
+        let rest = l.trim().strip_prefix("# hardpoint export:")?;
+        let name = rest
+            .split(';')
+            .find_map(|f| f.trim().strip_prefix("frame "))?;
+        Some((CadFrame::parse(name).ok()?, i + 1))
+    });
+    Ok(table)
 }
 
 /// Reads rows of cells, each with its 1-based line (or sheet row), by the rules of the
@@ -356,7 +370,12 @@ pub fn parse_cells(
     if rows.is_empty() {
         return Err(TableError::Empty);
     }
-    Ok(Table { rows, unit, header })
+    Ok(Table {
+        rows,
+        unit,
+        header,
+        frame: None,
+    })
 }
 
 #[cfg(test)]

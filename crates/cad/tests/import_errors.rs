@@ -245,3 +245,27 @@ fn negative_caster_is_a_warning() {
         out.warnings[0]
     );
 }
+
+#[test]
+fn an_exported_table_states_its_frame() {
+    use hardpoint_cad::export::{ExportOptions, PoseKind, csv, geometry};
+    let b = base();
+    let opts = ExportOptions {
+        frame: CadFrame::Solidworks,
+        unit: Unit::In,
+        steer: 20.0,
+    };
+    let text = csv("x", &geometry(&b, &[PoseKind::Ride], &opts).unwrap(), &opts);
+    // No --frame: the comment's frame, not the base's.
+    let out = import(&text, Some(&b), &ImportOptions::default()).unwrap();
+    assert_eq!(out.frames.0, CadFrame::Solidworks);
+    assert!(
+        out.notes
+            .contains(&"frame: solidworks, stated on line 1".to_string()),
+        "{:?}",
+        out.notes
+    );
+    for h in Hardpoint::ALL {
+        assert!((out.suspension.hardpoints[h] - b.hardpoints[h]).norm() < 1e-9);
+    }
+}

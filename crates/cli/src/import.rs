@@ -24,7 +24,8 @@ pub struct Args {
     #[arg(long, value_parser = AxisMap::parse)]
     pub map: Option<AxisMap>,
     /// The frame of the table's points (after --map): sae, iso, lotus or solidworks (x
-    /// forward, y up, z right). Default: the --base file's frame, else iso.
+    /// forward, y up, z right). Default: the frame the table states (a `hardpoint export`
+    /// CSV), else the --base file's frame, else iso.
     #[arg(long, value_parser = CadFrame::parse)]
     pub frame: Option<CadFrame>,
     /// The table's unit: mm, m or in. Default: the unit the table states, else guessed from
