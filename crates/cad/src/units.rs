@@ -1,6 +1,6 @@
 //! Length units of point tables, and the guess of a table's unit from its sizes.
 
-use hardpoint_characteristics::display::shortest;
+use hardpoint_characteristics::display::fixed;
 use std::fmt;
 
 /// A length unit a point table may be written in.
@@ -75,7 +75,7 @@ impl fmt::Display for UnitGuess {
             "guessed {}: the links' median length is {} in the table's numbers ({:.0} mm if mm, \
              {:.0} mm if in, {:.0} mm if m; FS links are 100-600 mm); --units chooses",
             self.unit,
-            shortest(Some(l)),
+            fixed(l, 3),
             l,
             l * Unit::In.mm(),
             l * Unit::M.mm()
