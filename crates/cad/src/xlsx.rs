@@ -5,11 +5,12 @@
 //! in the sheet (1-based, as Excel numbers them). Numbers are taken as the sheet stores them
 //! (IEEE doubles), text cells as text (`16.2 in` is read with its unit).
 //!
-//! The export workbook has three sheets: `points` (`name`, `x`, `y`, `z` in the export frame
+//! The export workbook has these sheets: `points` (`name`, `x`, `y`, `z` in the export frame
 //! and unit, every pose: what [`read`] and [`crate::import()`] read back), `characteristics`
 //! (every characteristic at −T, 0 and +T of the file's analysis travel, with its unit), and
-//! `sweep` (every characteristic from −T to +T in 21 steps). Undefined values are empty
-//! cells.
+//! `sweep` (every characteristic from −T to +T in 21 steps) and, when `hardpoint-loads` can
+//! solve the file's load cases (an actuation and a sprung mass), `loads`: each case's axial
+//! member forces (N, tension positive). Undefined values are empty cells.
 
 use crate::export::{ExportError, ExportOptions, PoseSet};
 use crate::table::{self, Table, TableError};
@@ -152,6 +153,27 @@ pub fn write(
         for (c, ch) in Characteristic::ALL.iter().enumerate() {
             if let Some(v) = p.characteristics.get(*ch).filter(|v| v.is_finite()) {
                 ws.write_number(r, c as u16 + 1, v).map_err(xlsx_error)?;
+            }
+        }
+    }
+    if let Ok(loads) = hardpoint_loads::Loads::new(s)
+        && let Ok(results) = loads.solve_all(loads.cases())
+    {
+        let ws = wb.add_worksheet().set_name("loads").map_err(xlsx_error)?;
+        ws.write_string(0, 0, "case").map_err(xlsx_error)?;
+        let members = hardpoint_loads::Member::ALL;
+        for (c, m) in members.iter().enumerate() {
+            ws.write_string(0, c as u16 + 1, format!("{} (N)", m.key()))
+                .map_err(xlsx_error)?;
+        }
+        for (r, (case, res)) in loads.cases().iter().zip(&results).enumerate() {
+            let r = r as u32 + 1;
+            ws.write_string(r, 0, &case.name).map_err(xlsx_error)?;
+            for (c, m) in members.iter().enumerate() {
+                if let Some(f) = res.forces.get(*m) {
+                    ws.write_number(r, c as u16 + 1, f.axial)
+                        .map_err(xlsx_error)?;
+                }
             }
         }
     }

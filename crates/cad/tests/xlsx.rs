@@ -96,6 +96,25 @@ fn the_workbook_holds_the_points_characteristics_and_sweep() {
     }
     assert_eq!(num(&rows[1][0]), Some(-t));
     assert_eq!(num(&rows[21][0]), Some(t));
+
+    // The loads sheet: each case's member forces as hardpoint-loads gives them.
+    let loads = hardpoint_loads::Loads::new(&s).unwrap();
+    let results = loads.solve_all(loads.cases()).unwrap();
+    let ls = sheet(&bytes, "loads");
+    let rows: Vec<&[Data]> = ls.rows().collect();
+    assert_eq!(rows.len(), 1 + loads.cases().len());
+    assert_eq!(rows[0][1], Data::String("LCA_front (N)".into()));
+    for ((row, case), res) in rows[1..].iter().zip(loads.cases()).zip(&results) {
+        assert_eq!(row[0], Data::String(case.name.clone()));
+        for (c, m) in hardpoint_loads::Member::ALL.iter().enumerate() {
+            assert_eq!(
+                num(&row[c + 1]),
+                res.forces.get(*m).map(|f| f.axial),
+                "{} {m:?}",
+                case.name
+            );
+        }
+    }
 }
 
 #[test]
@@ -131,7 +150,7 @@ fn the_points_sheet_imports_back_to_the_same_corner() {
     let e = xlsx::read(&workbook(&s, &opts, &[PoseKind::Ride]), Some("Hardpoints")).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "no sheet named `Hardpoints` (the sheets: points, characteristics, sweep)"
+        "no sheet named `Hardpoints` (the sheets: points, characteristics, sweep, loads)"
     );
     assert!(
         xlsx::read(b"not a workbook", None)
