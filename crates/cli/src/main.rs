@@ -9,12 +9,15 @@ mod bench;
 mod car;
 mod check;
 mod error;
+mod export;
 mod fix;
+mod import;
 mod loads;
 mod optimize;
 mod optimize_car;
 mod output;
 mod plot;
+mod report;
 mod sens;
 mod sweep;
 mod tolerance;
@@ -71,6 +74,14 @@ enum Command {
     /// kept) that brings its violated limits into range, and the single or paired moves that
     /// would do it alone.
     Fix(fix::Args),
+    /// Write a corner's named points and members, per pose, as CSV or STEP for CAD.
+    Export(export::Args),
+    /// Read a CAD or spreadsheet point table into a suspension file (what matched what on
+    /// stderr).
+    Import(import::Args),
+    /// One self-contained HTML page for reviews: hardpoints, characteristics, curves, and a
+    /// baseline beside them.
+    Report(report::Args),
     /// Curves over travel, steer or the roll+steer grid, their gradients, and plots.
     Sweep(sweep::Args),
 }
@@ -81,12 +92,15 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Bench(a) => bench::run(a),
         Command::Check(a) => check::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Report(a) => report::run(a),
         Command::Loads(a) => loads::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Compare(a) => optimize::compare(a),
         Command::Sens(a) => sens::run(a),
         Command::Tolerance(a) => tolerance::run(a),
         Command::Fix(a) => fix::run(a),
+        Command::Export(a) => export::run(a),
+        Command::Import(a) => import::run(a),
     }
 }
 
