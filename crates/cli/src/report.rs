@@ -1,6 +1,8 @@
 //! `hardpoint report`: one self-contained HTML page for design reviews — the hardpoints,
-//! the characteristics at −T, 0 and +T, the curves as inline SVG and, with `--baseline`, the
-//! other design beside it. No scripts, no external files; prints to PDF from a browser.
+//! the characteristics at −T, 0 and +T, the curves as inline SVG, the design check (as
+//! `hardpoint check`) and the member loads (as `hardpoint loads`, where the file gives what
+//! they need) and, with `--baseline`, the other design beside it. No scripts, no external
+//! files; prints to PDF from a browser.
 
 use crate::error::CliError;
 use crate::output::{self, fixed};
@@ -220,8 +222,118 @@ fn page(d: &Design, base: Option<&Design>) -> Result<String, CliError> {
         fixed(t, 1),
         strip_xml_declaration(&svg)
     );
+    design_check(&mut h, s);
+    loads(&mut h, s);
     h.push_str("</body></html>\n");
     Ok(h)
+}
+
+/// The packaging check's items, failing ones first, as `hardpoint check` gives them.
+fn design_check(h: &mut String, s: &Suspension) {
+    let _ = writeln!(h, "<h2>Design check</h2>");
+    let report = match hardpoint_packaging::Packaging::new(s).and_then(|p| p.check()) {
+        Ok(r) => r,
+        Err(e) => {
+            let _ = writeln!(
+                h,
+                "<p>The check cannot be made: {}</p>",
+                esc(&e.to_string())
+            );
+            return;
+        }
+    };
+    let failing = report.items.iter().filter(|i| !i.pass).count();
+    let _ = writeln!(
+        h,
+        "<p class=\"meta\">{} items over the travel × rack grid, {failing} failing (deg for misalignment, mm otherwise; clearances pass at or above their limit, the rest at or below).</p>",
+        report.items.len()
+    );
+    let _ = writeln!(
+        h,
+        "<table><tr><th>check</th><th class=\"l\">parts</th><th>worst</th><th>limit</th><th>result</th><th>travel (mm)</th><th>steer (mm)</th></tr>"
+    );
+    let mut items: Vec<_> = report.items.iter().collect();
+    items.sort_by_key(|i| i.pass);
+    for i in items {
+        let _ = writeln!(
+            h,
+            "<tr><td>{}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td><td{}>{}</td><td>{}</td><td>{}</td></tr>",
+            i.check.key(),
+            esc(&i.parts.join(" – ")),
+            fixed(i.worst, 2),
+            fixed(i.limit, 1),
+            if i.pass { "" } else { " class=\"delta\"" },
+            if i.pass { "pass" } else { "FAIL" },
+            fixed(i.at.travel, 1),
+            fixed(i.at.steer, 1)
+        );
+    }
+    h.push_str("</table>\n");
+}
+
+/// The member forces of every load case and the smallest safety factor per member, where the
+/// file gives the load cases or the sprung mass the default cases need.
+fn loads(h: &mut String, s: &Suspension) {
+    use hardpoint_loads::{Loads, Member, TARGET_FACTOR};
+    let _ = writeln!(h, "<h2>Loads</h2>");
+    let solved = Loads::new(s).and_then(|l| {
+        let cases = l.cases().to_vec();
+        l.solve_all(&cases).map(|r| (cases, r))
+    });
+    let (cases, results) = match solved {
+        Ok(c) => c,
+        Err(e) => {
+            let _ = writeln!(h, "<p>No loads: {}</p>", esc(&e.to_string()));
+            return;
+        }
+    };
+    let _ = writeln!(
+        h,
+        "<p class=\"meta\">Axial force of each member (N, + tension) per load case, and the smallest safety factor (yield or Euler buckling; target {}).</p>",
+        fixed(TARGET_FACTOR, 1)
+    );
+    let _ = write!(h, "<table><tr><th>member</th>");
+    for c in &cases {
+        let _ = write!(h, "<th>{}</th>", esc(&c.name));
+    }
+    let _ = writeln!(h, "<th>least factor</th><th class=\"l\">in</th></tr>");
+    for m in Member::ALL {
+        if results.iter().all(|r| r.forces.get(m).is_none()) {
+            continue;
+        }
+        let _ = write!(h, "<tr><td>{}</td>", m.key());
+        for r in &results {
+            let f = r.forces.get(m).map_or("—".into(), |f| fixed(f.axial, 0));
+            let _ = write!(h, "<td>{f}</td>");
+        }
+        let worst = cases
+            .iter()
+            .zip(&results)
+            .filter_map(|(c, r)| {
+                let f = r.safety.iter().find(|(k, _)| *k == m)?.1.min()?;
+                Some((f, c.name.as_str()))
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        match worst {
+            Some((f, name)) => {
+                let class = if f < TARGET_FACTOR {
+                    " class=\"delta\""
+                } else {
+                    ""
+                };
+                let _ = writeln!(
+                    h,
+                    "<td{class}>{}</td><td class=\"l\">{}</td></tr>",
+                    fixed(f, 2),
+                    esc(name)
+                );
+            }
+            None => {
+                let _ = writeln!(h, "<td>—</td><td></td></tr>");
+            }
+        }
+    }
+    h.push_str("</table>\n");
 }
 
 /// An SVG document as an element to inline in HTML (without an `<?xml …?>` line).

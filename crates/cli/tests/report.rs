@@ -104,3 +104,43 @@ fn the_page_renders_in_headless_chromium() {
         bytes.len()
     );
 }
+
+#[test]
+fn the_page_holds_the_design_check_and_the_loads_of_the_library() {
+    let dir = tempfile::tempdir().unwrap();
+    let html = report(dir.path(), false);
+    let susp = hardpoint_kinematics::Suspension::load(example("suspension.toml")).unwrap();
+    // The design check: every item, the failing ones first, with the library's worst values.
+    let check = hardpoint_packaging::Packaging::new(&susp)
+        .unwrap()
+        .check()
+        .unwrap();
+    let section = &html[html.find("<h2>Design check</h2>").unwrap()..];
+    let first_pass = section.find(">pass<").unwrap();
+    assert!(section.find(">FAIL<").unwrap() < first_pass);
+    for i in &check.items {
+        let row = format!(
+            "<td>{}</td><td class=\"l\">{}</td><td>{:.2}</td>",
+            i.check.key(),
+            i.parts.join(" – "),
+            i.worst
+        );
+        assert!(section.contains(&row), "{row} missing");
+    }
+    // The loads: the bump case's rod force and the rod's least safety factor.
+    let loads = hardpoint_loads::Loads::new(&susp).unwrap();
+    let cases = loads.cases().to_vec();
+    let results = loads.solve_all(&cases).unwrap();
+    let section = &html[html.find("<h2>Loads</h2>").unwrap()..];
+    let rod = hardpoint_loads::Member::ALL
+        .into_iter()
+        .find(|m| m.key() == "rod")
+        .unwrap();
+    let bump = results[0].forces.get(rod).unwrap().axial;
+    assert!(section.contains(&format!("<tr><td>rod</td><td>{bump:.0}</td>")));
+    let least = results
+        .iter()
+        .filter_map(|r| r.safety.iter().find(|(m, _)| *m == rod)?.1.min())
+        .fold(f64::INFINITY, f64::min);
+    assert!(section.contains(&format!("<td>{least:.2}</td>")), "{least}");
+}
