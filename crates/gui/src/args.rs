@@ -21,8 +21,8 @@ pub const SIZE_PIXELS: RangeInclusive<u32> = 200..=8192;
     after_help = "Exit codes: 0 success; 2 bad input or usage (the message names the file or argument); 1 no window could be opened or the picture could not be rendered."
 )]
 pub struct Args {
-    /// A suspension file (TOML, as read by `hardpoint analyze`); without it the bundled
-    /// VulpesR example is shown.
+    /// A suspension file or a car file (TOML, as read by `hardpoint analyze`); without it the
+    /// bundled VulpesR example is shown.
     #[arg(value_name = "FILE")]
     pub file: Option<PathBuf>,
 
@@ -30,9 +30,10 @@ pub struct Args {
     #[arg(long, value_name = "OUT.png")]
     pub screenshot: Option<PathBuf>,
 
-    /// The view to show first: analysis, curves, optimise or loads.
-    #[arg(long, value_name = "VIEW", default_value = "analysis", value_parser = parse_view)]
-    pub view: View,
+    /// The view to show first: analysis, curves, optimise, loads or car [default: car for a
+    /// car file, else analysis].
+    #[arg(long, value_name = "VIEW", value_parser = parse_view)]
+    pub view: Option<View>,
 
     /// Window or picture size in pixels, WIDTHxHEIGHT, 200 to 8192 each.
     #[arg(long, value_name = "WxH", default_value = "1600x1000", value_parser = parse_size)]
@@ -60,10 +61,11 @@ impl Size {
     }
 }
 
-/// Parses `--view`: `analysis`, `curves`, `optimise` (also `optimize`) or `loads`, any case.
+/// Parses `--view`: `analysis`, `curves`, `optimise` (also `optimize`), `loads` or `car`, any
+/// case.
 pub fn parse_view(s: &str) -> Result<View, String> {
     View::from_key(s.trim())
-        .ok_or_else(|| "expected analysis, curves, optimise or loads".to_string())
+        .ok_or_else(|| "expected analysis, curves, optimise, loads or car".to_string())
 }
 
 /// Parses `--size WIDTHxHEIGHT` (`x`, `X` or `×` between the numbers).

@@ -24,19 +24,21 @@ pub enum PendingAction {
 }
 
 impl PendingAction {
-    /// Whether doing it drops the open document (so unsaved changes need the prompt).
+    /// Whether doing it drops the open document (so unsaved changes need the prompt): a car
+    /// file opens in the Car view and keeps it.
     pub(crate) fn discards_document(&self) -> bool {
-        !matches!(
-            self,
-            PendingAction::OpenDialog | PendingAction::OpenBaselineDialog
-        )
+        match self {
+            PendingAction::OpenDialog | PendingAction::OpenBaselineDialog => false,
+            PendingAction::OpenPath(p) => !crate::car::is_car_path(p),
+            PendingAction::Example | PendingAction::Quit => true,
+        }
     }
 }
 
 /// What the file dialog is for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Purpose {
-    /// Open a suspension.
+    /// Open a suspension or a car.
     Open,
     /// Load a baseline.
     Baseline,
@@ -177,7 +179,7 @@ pub(crate) fn file_dialog(
     confirm_overwrite: &mut bool,
 ) -> FileChoice {
     let (title, verb) = match purpose {
-        Purpose::Open => ("Open a suspension file", "Open"),
+        Purpose::Open => ("Open a suspension or car file", "Open"),
         Purpose::Baseline => ("Load a baseline suspension file", "Load"),
         Purpose::SaveAs => ("Save the suspension as", "Save"),
         Purpose::Problem => ("Open an optimisation problem", "Open"),

@@ -16,6 +16,8 @@
 //!   * [`computed`] — the current pose, the cached table and sweeps, the 3D scene;
 //!   * [`jobs`] — background work off the UI thread (the camber grid, the optimiser);
 //!   * [`chrome`] — status messages, dialogs, closing, the title, [`frame_stats`].
+//! * [`car`] — the Car view: a car file's four corners, its motion, table and Ackermann
+//!   curve ([`hardpoint_car`]).
 //! * [`optimise`] — the Optimise view: problem tables, background multi-start, results.
 //! * [`files`] — the open and save dialogs and the unsaved-changes prompt.
 //! * [`args`] — the command line of `hardpoint-gui`.
@@ -27,6 +29,7 @@
 pub mod analysis;
 pub mod app;
 pub mod args;
+pub mod car;
 pub mod chrome;
 pub mod computed;
 pub mod document;

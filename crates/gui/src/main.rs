@@ -1,10 +1,12 @@
-//! `hardpoint-gui [FILE] [--screenshot OUT.png] [--view analysis|curves|optimise|loads]
+//! `hardpoint-gui [FILE] [--screenshot OUT.png] [--view analysis|curves|optimise|loads|car]
 //! [--size WxH] [--optimise SECONDS]`: the desktop app, or with `--screenshot` a headless picture
-//! of it. The arguments are [`hardpoint_gui::args::Args`].
+//! of it. The arguments are [`hardpoint_gui::args::Args`]. A car file opens in the Car view,
+//! with the bundled example in the corner views.
 
 use clap::Parser;
 use eframe::egui;
 use hardpoint_gui::args::Args;
+use hardpoint_gui::car::is_car_path;
 use hardpoint_gui::chrome::Level;
 use hardpoint_gui::document::{Document, RecentFiles};
 use hardpoint_gui::{HardpointApp, View};
@@ -27,8 +29,10 @@ fn main() -> ExitCode {
         RecentFiles::load_default()
     };
     let mut startup_error = None;
+    let car = args.file.as_deref().filter(|f| is_car_path(f));
     let doc = match &args.file {
         None => Document::example(),
+        Some(_) if car.is_some() => Document::example(),
         Some(f) => match Document::open(f) {
             Ok(d) => d,
             Err(e) if headless => {
@@ -42,7 +46,22 @@ fn main() -> ExitCode {
         },
     };
     let mut app = HardpointApp::new(doc, recent);
-    app.view_state_mut().set_view(args.view);
+    if let Some(f) = car {
+        match app.open_car(f) {
+            Ok(()) => {}
+            Err(e) if headless => {
+                eprintln!("hardpoint-gui: {e}");
+                return ExitCode::from(2);
+            }
+            Err(e) => startup_error = Some(e),
+        }
+    }
+    let first = if car.is_some() {
+        View::Car
+    } else {
+        View::Analysis
+    };
+    app.view_state_mut().set_view(args.view.unwrap_or(first));
     if let Some(t) = args.optimise {
         let o = app.jobs_mut().optimise_mut();
         o.time_s = t;

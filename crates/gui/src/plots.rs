@@ -308,11 +308,11 @@ fn plots(ui: &mut Ui, workspace: &Workspace, view: &ViewState, computed: &mut Co
 
 /// The least distance in points between labelled ticks of the x and y axes; a little more than
 /// egui_plot's own minimum (60 and 20 points), at which it starts fading labels in.
-const X_GAP: f64 = 70.0;
-const Y_GAP: f64 = 30.0;
+pub(crate) const X_GAP: f64 = 70.0;
+pub(crate) const Y_GAP: f64 = 30.0;
 
 /// The grid of an axis `length` points long: [`nice_steps`] of the visible span.
-fn grid_spacer(length: f32, gap: f64) -> impl Fn(GridInput) -> Vec<GridMark> {
+pub(crate) fn grid_spacer(length: f32, gap: f64) -> impl Fn(GridInput) -> Vec<GridMark> {
     egui_plot::uniform_grid_spacer(move |input| {
         nice_steps(input.bounds.1 - input.bounds.0, length, gap)
     })

@@ -178,7 +178,7 @@ impl ToDisplay {
     }
 }
 
-fn seg(prims: &mut Vec<Prim>, a: P3, b: P3, color: Color32, width: f32) {
+pub(crate) fn seg(prims: &mut Vec<Prim>, a: P3, b: P3, color: Color32, width: f32) {
     prims.push(Prim::Segment {
         a,
         b,
@@ -188,7 +188,7 @@ fn seg(prims: &mut Vec<Prim>, a: P3, b: P3, color: Color32, width: f32) {
     });
 }
 
-fn dashed(prims: &mut Vec<Prim>, a: P3, b: P3, color: Color32, width: f32) {
+pub(crate) fn dashed(prims: &mut Vec<Prim>, a: P3, b: P3, color: Color32, width: f32) {
     prims.push(Prim::Segment {
         a,
         b,
@@ -198,7 +198,7 @@ fn dashed(prims: &mut Vec<Prim>, a: P3, b: P3, color: Color32, width: f32) {
     });
 }
 
-fn fade(c: Color32, alpha: f32) -> Color32 {
+pub(crate) fn fade(c: Color32, alpha: f32) -> Color32 {
     c.gamma_multiply(alpha)
 }
 
@@ -259,6 +259,27 @@ fn ground(pose: &Pose, other: &Pose, mode: Mode) -> (Point, Point) {
         }
         Mode::Bump => (pose.cp, Point::new(0.0, 0.0, 1.0)),
     }
+}
+
+/// Draws one corner's members — wishbones, tie rod, upright and wheel — at `pose` (its own
+/// corner frame, mapped to the display frame by `map`) with opacity `alpha`: the chassis
+/// pivots `[LCA1, LCA2, UCA1, UCA2]` and the wheel's radius, width and rim radius. The Car
+/// view draws its four wheels with it.
+pub(crate) fn draw_corner(
+    pose: &Pose,
+    pivots: [Point; 4],
+    wheel: (f64, Option<f64>, Option<f64>),
+    alpha: f32,
+    map: &dyn Fn(&Point) -> P3,
+    prims: &mut Vec<Prim>,
+) {
+    CornerDraw {
+        pose,
+        pivots,
+        wheel,
+        alpha,
+    }
+    .draw(map, prims);
 }
 
 /// One corner's members, in the corner frame of that corner, mapped by `map`.

@@ -172,11 +172,17 @@ impl Camera {
     }
 }
 
+/// The markers other than hardpoints that are named in the view: the roll centre, the contact
+/// patch, the car's CG and its wheels.
+const LABELLED: [&str; 7] = ["RC", "CP", "CG", "FL", "FR", "RL", "RR"];
+
 /// What happened in the view this frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ViewResponse {
     /// A hardpoint was clicked.
     pub clicked: Option<Hardpoint>,
+    /// The marker that was clicked (a hardpoint or any other point).
+    pub clicked_marker: Option<Marker>,
     /// The marker under the pointer.
     pub hovered: Option<Marker>,
     /// Where the view is on screen.
@@ -271,7 +277,7 @@ pub fn show(
             if m.opposite || !rect.contains(*p) {
                 continue;
             }
-            if m.hardpoint.is_some() || m.name == "RC" || m.name == "CP" {
+            if m.hardpoint.is_some() || LABELLED.contains(&m.name.as_str()) {
                 painter.text(
                     *p + vec2(6.0, -6.0),
                     Align2::LEFT_BOTTOM,
@@ -304,6 +310,7 @@ pub fn show(
 
     let mut out = ViewResponse {
         clicked: None,
+        clicked_marker: None,
         hovered: None,
         rect,
     };
@@ -326,6 +333,7 @@ pub fn show(
         painter.galley(at, galley, Color32::WHITE);
         if response.clicked() {
             out.clicked = m.hardpoint;
+            out.clicked_marker = Some(m.clone());
         }
         out.hovered = Some(m.clone());
     }

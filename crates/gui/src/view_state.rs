@@ -11,7 +11,7 @@ use hardpoint_characteristics::Characteristic;
 use hardpoint_characteristics::curves::Key;
 use hardpoint_kinematics::{Hardpoint, Side};
 
-/// The four views of the central area.
+/// The views of the central area.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
 pub enum View {
     /// 3D view, motion and the characteristics table.
@@ -23,11 +23,20 @@ pub enum View {
     Optimise,
     /// Member forces and safety factors under the load cases, drawn over the 3D view.
     Loads,
+    /// A car file: its four corners in 3D, the body motion, the car table and the Ackermann
+    /// curve.
+    Car,
 }
 
 impl View {
     /// All views, in tab order.
-    pub const ALL: [View; 4] = [View::Analysis, View::Curves, View::Optimise, View::Loads];
+    pub const ALL: [View; 5] = [
+        View::Analysis,
+        View::Curves,
+        View::Optimise,
+        View::Loads,
+        View::Car,
+    ];
 
     /// Tab label.
     pub fn label(self) -> &'static str {
@@ -36,16 +45,18 @@ impl View {
             View::Curves => "Curves",
             View::Optimise => "Optimise",
             View::Loads => "Loads",
+            View::Car => "Car",
         }
     }
 
-    /// The name used on the command line (`analysis`, `curves`, `optimise`, `loads`).
+    /// The name used on the command line (`analysis`, `curves`, `optimise`, `loads`, `car`).
     pub fn key(self) -> &'static str {
         match self {
             View::Analysis => "analysis",
             View::Curves => "curves",
             View::Optimise => "optimise",
             View::Loads => "loads",
+            View::Car => "car",
         }
     }
 
@@ -56,6 +67,7 @@ impl View {
             "curves" => Some(View::Curves),
             "optimise" | "optimize" => Some(View::Optimise),
             "loads" => Some(View::Loads),
+            "car" => Some(View::Car),
             _ => None,
         }
     }

@@ -17,7 +17,7 @@ fn equals_and_space_forms_give_the_same_arguments() {
     let expected = Args {
         file: Some(PathBuf::from("car.toml")),
         screenshot: Some(PathBuf::from("OUT.png")),
-        view: View::Curves,
+        view: Some(View::Curves),
         size: Size {
             width: 1600,
             height: 1000,
@@ -53,7 +53,7 @@ fn defaults_without_arguments() {
     let a = parse(&[]).unwrap();
     assert_eq!(a.file, None);
     assert_eq!(a.screenshot, None);
-    assert_eq!(a.view, View::Analysis);
+    assert_eq!(a.view, None);
     assert_eq!(a.size.points(), [1600.0, 1000.0]);
     assert_eq!(a.optimise, None);
 }
@@ -66,8 +66,9 @@ fn views_and_sizes_in_the_accepted_spellings() {
         ("optimise", View::Optimise),
         ("optimize", View::Optimise),
         ("Loads", View::Loads),
+        ("car", View::Car),
     ] {
-        assert_eq!(parse(&["--view", s]).unwrap().view, v, "{s}");
+        assert_eq!(parse(&["--view", s]).unwrap().view, Some(v), "{s}");
     }
     for s in ["800x600", "800X600", "800×600", " 800 x 600 "] {
         let size = parse(&["--size", s]).unwrap().size;
@@ -108,7 +109,7 @@ fn bad_values_are_refused_with_a_message_naming_the_argument() {
         ),
         (
             &["--view=nowhere"],
-            "expected analysis, curves, optimise or loads",
+            "expected analysis, curves, optimise, loads or car",
         ),
         (
             &["--optimise=0"],
@@ -199,7 +200,7 @@ fn the_binary_exits_0_for_help_and_2_for_usage_errors_in_either_form() {
         ),
         (
             &["--view=nowhere"],
-            "expected analysis, curves, optimise or loads",
+            "expected analysis, curves, optimise, loads or car",
         ),
         (
             &["--optimise=0"],
@@ -228,4 +229,31 @@ fn the_binary_exits_0_for_help_and_2_for_usage_errors_in_either_form() {
         "{err}"
     );
     assert!(!out.exists(), "{} was written", out.display());
+}
+
+/// A car file on the command line is read as a car: headless, a broken one exits 2 with the
+/// library's message naming the key (a corner file's reader would name `front` instead).
+#[test]
+fn a_car_file_on_the_command_line_is_read_as_a_car() {
+    let examples = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r");
+    let dir = std::env::temp_dir().join(format!("hardpoint-gui-args-car-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for f in ["front.toml", "suspension.toml"] {
+        std::fs::copy(examples.join(f), dir.join(f)).unwrap();
+    }
+    let car = dir.join("car.toml");
+    let broken = std::fs::read_to_string(examples.join("car.toml"))
+        .unwrap()
+        .replace("rack_ratio = 90.0", "rack_ratio = 0.0");
+    std::fs::write(&car, broken).unwrap();
+    let out = dir.join("car.png");
+    let o = gui(&[
+        car.to_str().unwrap(),
+        &format!("--screenshot={}", out.display()),
+    ]);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("steering.rack_ratio"), "{err}");
+    assert!(!out.exists(), "{} was written", out.display());
+    std::fs::remove_dir_all(&dir).ok();
 }

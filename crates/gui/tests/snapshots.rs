@@ -1,4 +1,4 @@
-//! Rendered snapshots of the four views (wgpu; a software adapter such as Mesa's llvmpipe or
+//! Rendered snapshots of the five views (wgpu; a software adapter such as Mesa's llvmpipe or
 //! lavapipe is enough). On a machine with no adapter at all they are skipped with a message,
 //! unless the environment variable `CI` is set (to anything but `0` or `false`): CI installs
 //! Mesa, so there a missing adapter fails them.
@@ -97,6 +97,28 @@ fn curves_ride() {
         |app| {
             let keys = [MotionRatio, WheelRate, DamperLength, ArbWheelRate].map(Key::Ride);
             app.view_state_mut().set_plotted(keys.to_vec());
+        },
+        |_| {},
+    );
+}
+
+/// The example car turning left with the body rolled right: its four corners, rack, roll axis
+/// and CG, the car table and the Ackermann curve.
+#[test]
+fn car_view() {
+    snapshot_of(
+        View::Car,
+        "car",
+        |app| {
+            // Relative to the crate (the tests' working directory), so the status bar's
+            // message is the same on every machine.
+            app.open_car(std::path::Path::new("../../examples/vulpes-r/car.toml"))
+                .expect("the example car opens");
+            app.car_mut().set_motion(hardpoint_car::CarMotion {
+                steering_wheel: 60.0,
+                roll: 1.5,
+                ..Default::default()
+            });
         },
         |_| {},
     );

@@ -6,6 +6,7 @@ use super::HardpointApp;
 use crate::chrome::Level;
 use crate::document::Document;
 use crate::files::{self, Dialog, FileChoice, PendingAction, Purpose, UnsavedChoice};
+use crate::view_state::View;
 use eframe::egui;
 use std::path::Path;
 
@@ -48,11 +49,22 @@ impl HardpointApp {
         }
     }
 
-    /// Opens a suspension file; the error names the file, line and key.
+    /// Opens a suspension file (in the Analysis view when the Car view is showing) or a car
+    /// file (in the Car view); the error names the file, line and key.
     pub(crate) fn open_path(&mut self, path: &Path) -> Result<(), String> {
+        if crate::car::is_car_path(path) {
+            self.open_car(path)?;
+            if let Err(e) = self.workspace.remember(path) {
+                self.chrome.message(Level::Warning, e);
+            }
+            return Ok(());
+        }
         match Document::open(path) {
             Ok(doc) => {
                 self.set_document(doc);
+                if self.view_state.view == View::Car {
+                    self.view_state.view = View::Analysis;
+                }
                 if let Err(e) = self.workspace.remember(path) {
                     self.chrome.message(Level::Warning, e);
                 }
@@ -67,6 +79,16 @@ impl HardpointApp {
                 Err(e.to_string())
             }
         }
+    }
+
+    /// Opens the car file at `path` in the Car view (the corner views keep their document);
+    /// the error is the library's, naming the file and key.
+    pub fn open_car(&mut self, path: &Path) -> Result<(), String> {
+        self.car.open(path)?;
+        self.view_state.view = View::Car;
+        self.chrome
+            .message(Level::Info, format!("opened the car {}", path.display()));
+        Ok(())
     }
 
     /// A new document replaces the current one (after any unsaved-changes prompt): the view
@@ -114,9 +136,22 @@ impl HardpointApp {
     }
 
     /// Says the document was saved to `path`, remembers the file, then does `then`.
+    /// A saved corner of the open car is read into the car again.
     fn saved(&mut self, path: &Path, then: Option<PendingAction>) {
         self.chrome
             .message(Level::Info, format!("saved {}", path.display()));
+        if self.car.loaded().is_some_and(|c| c.uses(path)) {
+            match self.car.reload() {
+                Ok(()) => self.chrome.message(
+                    Level::Info,
+                    format!("saved {}; the Car view shows it", path.display()),
+                ),
+                Err(e) => self.chrome.message(
+                    Level::Warning,
+                    format!("saved, but the car does not build with it: {e}"),
+                ),
+            }
+        }
         if let Err(e) = self.workspace.remember(path) {
             self.chrome.message(Level::Warning, e);
         }

@@ -49,8 +49,15 @@ impl HardpointApp {
             }
             ui.separator();
             let doc = self.workspace.doc();
-            ui.label(RichText::new(doc.title()).strong());
-            if doc.is_dirty() {
+            let car = self
+                .car
+                .loaded()
+                .filter(|_| self.view_state.view == View::Car);
+            match car {
+                Some(c) => ui.label(RichText::new(c.title()).strong()),
+                None => ui.label(RichText::new(doc.title()).strong()),
+            };
+            if doc.is_dirty() && car.is_none() {
                 ui.label(RichText::new("• unsaved changes").color(Color32::from_rgb(255, 200, 90)))
                     .on_hover_text("the editor differs from the file; Ctrl+S saves");
             }

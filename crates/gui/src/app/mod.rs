@@ -5,12 +5,15 @@
 //! * [`ViewState`] — what the user looks at and how (view, position, camera, choices);
 //! * [`Computed`] — what the views show, solved and cached from the two above;
 //! * [`Jobs`] — the background camber check and the optimisation;
-//! * [`Chrome`] — messages, dialogs, closing, the title and the frame-time counter.
+//! * [`Chrome`] — messages, dialogs, closing, the title and the frame-time counter;
+//! * [`CarView`] — the open car file, its motion and its solved position.
 
 mod actions;
 mod menu_bar;
 
 use crate::analysis::{CamberCheck, Ranges};
+use crate::car::CarView;
+use crate::car::view::CarAction;
 use crate::chrome::Chrome;
 use crate::computed::Computed;
 use crate::document::{Document, RecentFiles};
@@ -31,6 +34,7 @@ pub struct HardpointApp {
     computed: Computed,
     jobs: Jobs,
     chrome: Chrome,
+    car: CarView,
 }
 
 impl HardpointApp {
@@ -42,6 +46,7 @@ impl HardpointApp {
             computed: Computed::default(),
             jobs: Jobs::default(),
             chrome: Chrome::default(),
+            car: CarView::default(),
         }
     }
 
@@ -95,6 +100,16 @@ impl HardpointApp {
         &mut self.chrome
     }
 
+    /// The Car view: the open car, its motion and its solved position.
+    pub fn car(&self) -> &CarView {
+        &self.car
+    }
+
+    /// The Car view, to move the car.
+    pub fn car_mut(&mut self) -> &mut CarView {
+        &mut self.car
+    }
+
     /// The ranges of the sliders and the curves.
     pub fn ranges(&self) -> Ranges {
         self.view_state.ranges(self.workspace.doc())
@@ -129,20 +144,26 @@ impl HardpointApp {
         egui::Panel::bottom("status").show(ui, |ui| {
             status_bar::show(ui, &self.chrome, self.workspace.doc())
         });
-        egui::Panel::left("editor")
-            .resizable(true)
-            .default_size(440.0)
-            .min_size(300.0)
-            .show(ui, |ui| {
-                editor::show(
-                    ui,
-                    self.workspace.doc_mut(),
-                    &mut self.view_state.selected,
-                    &mut self.chrome,
-                )
-            });
-        // The Loads view draws each case at its own pose.
-        if !matches!(self.view_state.view, View::Optimise | View::Loads) {
+        // The Car view edits no corner: its corners open in the corner views.
+        if self.view_state.view != View::Car {
+            egui::Panel::left("editor")
+                .resizable(true)
+                .default_size(440.0)
+                .min_size(300.0)
+                .show(ui, |ui| {
+                    editor::show(
+                        ui,
+                        self.workspace.doc_mut(),
+                        &mut self.view_state.selected,
+                        &mut self.chrome,
+                    )
+                });
+        }
+        // The Loads view draws each case at its own pose; the Car view has its own sliders.
+        if !matches!(
+            self.view_state.view,
+            View::Optimise | View::Loads | View::Car
+        ) {
             egui::Panel::bottom("motion").show(ui, |ui| {
                 motion_bar::show(
                     ui,
@@ -220,6 +241,11 @@ impl HardpointApp {
                     )
                 });
             }
+            View::Car => match crate::car::view::show(ui, &mut self.car) {
+                Some(CarAction::Open) => self.request(PendingAction::OpenDialog),
+                Some(CarAction::Edit(path)) => self.request(PendingAction::OpenPath(path)),
+                None => {}
+            },
         }
         self.dialogs(&ctx);
         if self.chrome.take_quit_request() {
