@@ -54,7 +54,7 @@ pub mod colors {
     pub const BAR: Color32 = Color32::from_rgb(160, 200, 90);
 }
 
-mod linkage;
+pub(crate) mod linkage;
 
 /// A 3D point in the display frame (mm).
 pub type P3 = Point;

@@ -406,3 +406,35 @@ fn saving_a_corner_of_the_car_rebuilds_the_car() {
     assert_eq!(loaded.car.front.suspension.wheel.radius, 212.0);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_car_tab_without_a_car_says_how_to_open_one() {
+    let mut h = harness(HardpointApp::example());
+    h.run();
+    h.get_by_label("Car").click();
+    h.run();
+    assert_eq!(h.state().view_state().view(), View::Car);
+    h.get_by_label("No car open");
+    h.get_by_label("Open a car file…").click();
+    h.run();
+    h.get_by_label("Open a suspension or car file");
+}
+
+#[test]
+fn each_wheel_draws_its_actuation_and_bar() {
+    use hardpoint_gui::scene::{Prim, colors};
+    let h = car_view();
+    let scene = h.state().car().scene();
+    let count = |c| {
+        scene
+            .prims
+            .iter()
+            .filter(|p| matches!(p, Prim::Segment { color, .. } if *color == c))
+            .count()
+    };
+    // A spring-damper per wheel, a rod per wheel; the bar: a drop link and lever per wheel
+    // and one tube per axle.
+    assert_eq!(count(colors::DAMPER), 4);
+    assert_eq!(count(colors::ROD), 4);
+    assert_eq!(count(colors::BAR), 4 * 2 + 2);
+}

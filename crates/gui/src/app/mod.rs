@@ -141,8 +141,12 @@ impl HardpointApp {
             .solve_current(self.workspace.doc(), self.view_state.motion);
 
         egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
+        let car = self
+            .car
+            .loaded()
+            .filter(|_| self.view_state.view == View::Car);
         egui::Panel::bottom("status").show(ui, |ui| {
-            status_bar::show(ui, &self.chrome, self.workspace.doc())
+            status_bar::show(ui, &self.chrome, self.workspace.doc(), car)
         });
         // The Car view edits no corner: its corners open in the corner views.
         if self.view_state.view != View::Car {

@@ -79,6 +79,13 @@ const X_LABEL: &str = "steering wheel (deg, + left turn)";
 
 /// Draws the curve's two plots side by side, the steering wheel at `now` marked.
 pub(crate) fn show(ui: &mut Ui, curve: &AckermannCurve, now: f64) {
+    ui.label(
+        RichText::new(format!(
+            "Ackermann curve: the car at rest (no heave, roll or pitch), every {STEERING_STEP}° of steering wheel"
+        ))
+        .small()
+        .color(Color32::from_gray(170)),
+    );
     if let Some((first, count)) = &curve.missing {
         ui.label(
             RichText::new(format!(

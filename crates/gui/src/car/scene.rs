@@ -1,15 +1,16 @@
 //! The 3D scene of a car position, in the vehicle's ISO frame (x forward, y left, z up, mm) of
-//! the body: the four corners (each wheel's pose mapped by [`to_vehicle`]), the rack, the
-//! ground through the contact patches, the roll axis through both roll centres and the CG.
+//! the body: the four corners (each wheel's pose mapped by [`to_vehicle`]) with their
+//! actuation and bar, the rack, the ground through the contact patches, the roll axis through
+//! both roll centres and the CG.
 //!
 //! The body stays still: a roll, pitch or heave moves the wheels and the ground. The only
 //! geometry here is for drawing: where the library's roll-centre heights lie above each
 //! axle's ground line, the roll axis's point under the CG, the ground's outline.
 
-use crate::scene::{self, Marker, P3, Prim, Scene, colors, dashed, fade, seg};
+use crate::scene::{self, Marker, P3, Prim, Scene, colors, dashed, fade, linkage, seg};
 use hardpoint_car::{Car, CarPosition, WHEEL_SIDES, WHEELS, to_vehicle};
 use hardpoint_characteristics::Position;
-use hardpoint_kinematics::{Hardpoint, Point};
+use hardpoint_kinematics::{Hardpoint, Point, Side};
 
 /// The wheels' long names, in [`WHEELS`] order.
 const WHEEL_NAMES: [&str; 4] = ["front left", "front right", "rear left", "rear right"];
@@ -69,6 +70,17 @@ fn corner(s: &mut Scene, car: &Car, i: usize, wheel: &Position) {
         &map,
         &mut s.prims,
     );
+    // The actuation and the bar where the corner file has them and they can be placed.
+    if let Some(ride) = axle.ride()
+        && let Ok(parts) = ride.linkage.solve(axle.corner(), pose)
+    {
+        linkage::draw(&ride.linkage, &parts, &map, 1.0, &mut s.prims);
+        // The bar's tube across the car, drawn once per axle from its left wheel.
+        if side == Side::Left {
+            let other = |p: &Point| to_vehicle(p, Side::Right);
+            linkage::draw_bar_tube(&ride.linkage, &parts, &map, &other, &mut s.prims);
+        }
+    }
     let wcn = map(&pose.wcn);
     s.markers.push(Marker {
         pos: wcn,

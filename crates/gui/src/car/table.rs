@@ -162,17 +162,35 @@ pub fn wheel_rows(pos: &CarPosition) -> Vec<(&'static str, [String; 4], &'static
     ]
 }
 
+/// The widths of the name and value columns, the same in every section so they line up.
+const NAME_WIDTH: f32 = 180.0;
+const VALUE_WIDTH: f32 = 80.0;
+
 fn rows(ui: &mut Ui, id: &str, rows: &[Row]) {
     egui::Grid::new(id)
         .num_columns(3)
         .striped(true)
-        .spacing([14.0, 3.0])
+        .spacing([14.0, 2.0])
         .show(ui, |ui| {
             for (name, value, unit, help) in rows {
-                ui.label(*name).on_hover_text(*help);
-                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                    ui.label(RichText::new(value).monospace());
-                });
+                let size = egui::vec2(NAME_WIDTH, ui.spacing().interact_size.y);
+                ui.allocate_ui_with_layout(
+                    size,
+                    egui::Layout::left_to_right(egui::Align::Center),
+                    |ui| {
+                        ui.set_min_width(NAME_WIDTH);
+                        ui.label(*name).on_hover_text(*help);
+                    },
+                );
+                let size = egui::vec2(VALUE_WIDTH, size.y);
+                ui.allocate_ui_with_layout(
+                    size,
+                    egui::Layout::right_to_left(egui::Align::Center),
+                    |ui| {
+                        ui.set_min_width(VALUE_WIDTH);
+                        ui.label(RichText::new(value).monospace());
+                    },
+                );
                 ui.label(RichText::new(*unit).color(Color32::from_gray(160)));
                 ui.end_row();
             }
@@ -192,7 +210,7 @@ pub(crate) fn show(ui: &mut Ui, loaded: &LoadedCar, pos: &CarPosition) {
     egui::Grid::new("car-wheels")
         .num_columns(6)
         .striped(true)
-        .spacing([14.0, 3.0])
+        .spacing([14.0, 2.0])
         .show(ui, |ui| {
             ui.label("");
             for w in WHEELS {

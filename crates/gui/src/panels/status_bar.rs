@@ -1,11 +1,13 @@
-//! The status bar: the last message (or a hint) and where the document lives.
+//! The status bar: the last message (or a hint) and where the document (or, in the Car view,
+//! the car) lives.
 
+use crate::car::LoadedCar;
 use crate::chrome::{Chrome, Level};
 use crate::document::Document;
 use eframe::egui::{self, Color32, RichText, Ui};
 
-/// Draws the last message of `chrome` and `doc`'s file.
-pub(crate) fn show(ui: &mut Ui, chrome: &Chrome, doc: &Document) {
+/// Draws the last message of `chrome` and `doc`'s file, or `car`'s when the Car view shows it.
+pub(crate) fn show(ui: &mut Ui, chrome: &Chrome, doc: &Document, car: Option<&LoadedCar>) {
     ui.horizontal(|ui| {
         match chrome.last_message() {
             Some(m) => {
@@ -26,9 +28,10 @@ pub(crate) fn show(ui: &mut Ui, chrome: &Chrome, doc: &Document) {
             }
         }
         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-            let file = match &doc.path {
-                Some(p) => p.display().to_string(),
-                None => "bundled example (not saved)".into(),
+            let file = match (car, &doc.path) {
+                (Some(c), _) => c.path.display().to_string(),
+                (None, Some(p)) => p.display().to_string(),
+                (None, None) => "bundled example (not saved)".into(),
             };
             ui.label(RichText::new(file).small().color(Color32::from_gray(160)));
         });
