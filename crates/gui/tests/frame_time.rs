@@ -1,5 +1,6 @@
 //! Frame time with the travel slider moving: the whole UI pass (pose, characteristics, curves
-//! of the current range, 3D scene) plus tessellation, headless at 1600×1000.
+//! of the current range, 3D scene) plus tessellation, headless at 1600×1000; and in the Car
+//! view with the roll and steering-wheel sliders moving (the car solved every frame).
 //!
 //! `cargo test --release -p hardpoint-gui --test frame_time -- --nocapture` prints the numbers
 //! for this machine; the assertion only guards against gross regressions (debug builds are
@@ -23,20 +24,43 @@ fn measure(view: View, x_axis: XAxis, frames: usize) -> Stats {
     app.view_state_mut().set_view(view);
     app.view_state_mut().set_x_axis(x_axis);
     app.view_state_mut().scene_options_mut().instant_centres = true;
+    let travel = app.ranges().travel;
+    measure_app(app, frames, |app, phase| {
+        let motion = Motion {
+            travel: phase * travel,
+            ..app.view_state().motion()
+        };
+        app.view_state_mut().set_motion(motion);
+    })
+}
+
+/// The Car view of the example car with the roll and steering-wheel sliders sweeping.
+fn measure_car(frames: usize) -> Stats {
+    let mut app = HardpointApp::example();
+    let car =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/car.toml");
+    app.open_car(&car).expect("the example car opens");
+    measure_app(app, frames, |app, phase| {
+        app.car_mut().set_motion(hardpoint_car::CarMotion {
+            roll: 3.0 * phase,
+            steering_wheel: 120.0 * phase,
+            ..Default::default()
+        });
+    })
+}
+
+/// Steps `app` for `frames` frames, moving it by `set(app, phase)` with the phase sweeping
+/// back and forth through −1..1 twice.
+fn measure_app(app: HardpointApp, frames: usize, set: impl Fn(&mut HardpointApp, f64)) -> Stats {
     let mut h = Harness::builder()
         .with_size(Vec2::new(1600.0, 1000.0))
         .build_ui_state(|ui, app: &mut HardpointApp| app.show(ui), app);
     h.run_steps(5);
-    let travel = h.state().ranges().travel;
     let (mut ui_sum, mut ui_max, mut f_sum, mut f_max) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for i in 0..frames {
         // The slider sweeps back and forth through the whole range.
         let phase = (i as f64 / frames as f64 * std::f64::consts::TAU * 2.0).sin();
-        let motion = Motion {
-            travel: phase * travel,
-            ..h.state().view_state().motion()
-        };
-        h.state_mut().view_state_mut().set_motion(motion);
+        set(h.state_mut(), phase);
         let t = Instant::now();
         h.step();
         let ui_ms = h.state().chrome().stats().last_ms;
@@ -71,14 +95,20 @@ fn frame_time_with_the_travel_slider_moving() {
         ),
     ] {
         let s = measure(view, axis, frames);
-        println!(
-            "{name}: app ui {:.2} ms avg / {:.2} max; whole pass + tessellation {:.2} ms avg / {:.2} max",
-            s.ui_avg, s.ui_max, s.frame_avg, s.frame_max
-        );
-        assert!(
-            s.frame_avg < limit,
-            "{name}: {:.1} ms per frame on average (limit {limit} ms)",
-            s.frame_avg
-        );
+        report(name, &s, limit);
     }
+    report("car (roll and steering wheel)", &measure_car(frames), limit);
+}
+
+/// Prints the numbers of `name` and checks its average against `limit` (ms).
+fn report(name: &str, s: &Stats, limit: f64) {
+    println!(
+        "{name}: app ui {:.2} ms avg / {:.2} max; whole pass + tessellation {:.2} ms avg / {:.2} max",
+        s.ui_avg, s.ui_max, s.frame_avg, s.frame_max
+    );
+    assert!(
+        s.frame_avg < limit,
+        "{name}: {:.1} ms per frame on average (limit {limit} ms)",
+        s.frame_avg
+    );
 }
