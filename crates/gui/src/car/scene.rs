@@ -219,3 +219,28 @@ fn roll_axis_and_cg(s: &mut Scene, car: &Car, pos: &CarPosition, cp: &[P3; 4]) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The roll centre lies at the library's lateral position and, measured another way (the
+    /// 2D cross product with the ground line), at its height above that line.
+    #[test]
+    fn a_roll_centre_is_its_height_above_a_tilted_ground_line() {
+        let (left, right) = (P3::new(10.0, 600.0, 12.0), P3::new(-10.0, -640.0, -9.0));
+        for (lateral, height) in [(0.0, 50.0), (35.0, -20.0), (-300.0, 120.0)] {
+            let rc = roll_centre(&left, &right, Some(lateral), Some(height)).unwrap();
+            assert_eq!(rc.y, lateral);
+            assert_eq!(rc.x, 0.0);
+            // Signed distance in the y–z plane: (b − a) × (p − a) / |b − a|, positive above
+            // the line from the right contact patch to the left one.
+            let (ay, az, by, bz) = (right.y, right.z, left.y, left.z);
+            let cross = (by - ay) * (rc.z - az) - (bz - az) * (rc.y - ay);
+            let distance = cross / (by - ay).hypot(bz - az);
+            assert!((distance - height).abs() < 1e-9, "{distance} vs {height}");
+        }
+        assert_eq!(roll_centre(&left, &right, None, Some(50.0)), None);
+        assert_eq!(roll_centre(&left, &right, Some(0.0), None), None);
+    }
+}
