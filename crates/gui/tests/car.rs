@@ -438,3 +438,25 @@ fn each_wheel_draws_its_actuation_and_bar() {
     assert_eq!(count(colors::ROD), 4);
     assert_eq!(count(colors::BAR), 4 * 2 + 2);
 }
+
+#[test]
+fn editing_the_corner_already_open_keeps_its_edits() {
+    let mut h = car_view();
+    h.get_by_label("Edit front corner").click();
+    h.run();
+    h.get_by_label("wheel radius").set_value_accesskit(213.0);
+    h.run();
+    assert!(h.state().workspace().doc().is_dirty());
+    h.get_by_label("Car").click();
+    h.run();
+    h.get_by_label("Edit front corner").click();
+    h.run();
+    // No unsaved-changes prompt: the same file is already open.
+    assert!(
+        h.state().chrome().dialog().is_none(),
+        "{:?}",
+        h.state().chrome().dialog()
+    );
+    assert_eq!(h.state().view_state().view(), View::Analysis);
+    assert_eq!(h.state().workspace().doc().draft.wheel.radius, 213.0);
+}

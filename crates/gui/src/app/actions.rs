@@ -8,7 +8,7 @@ use crate::document::Document;
 use crate::files::{self, Dialog, FileChoice, PendingAction, Purpose, UnsavedChoice};
 use crate::view_state::View;
 use eframe::egui;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 impl HardpointApp {
     /// Asks for `action`, prompting first if it would drop unsaved changes.
@@ -89,6 +89,25 @@ impl HardpointApp {
         self.chrome
             .message(Level::Info, format!("opened the car {}", path.display()));
         Ok(())
+    }
+
+    /// Shows the car's corner file `path` in the Analysis view: the open document if it is
+    /// that file (keeping its edits), else the file opened in its place.
+    pub(crate) fn edit_corner(&mut self, path: PathBuf) {
+        let same = |a: &Path, b: &Path| {
+            a == b || matches!((a.canonicalize(), b.canonicalize()), (Ok(x), Ok(y)) if x == y)
+        };
+        if self
+            .workspace
+            .doc()
+            .path
+            .as_deref()
+            .is_some_and(|p| same(p, &path))
+        {
+            self.view_state.view = View::Analysis;
+        } else {
+            self.request(PendingAction::OpenPath(path));
+        }
     }
 
     /// A new document replaces the current one (after any unsaved-changes prompt): the view

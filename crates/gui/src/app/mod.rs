@@ -247,7 +247,7 @@ impl HardpointApp {
             }
             View::Car => match crate::car::view::show(ui, &mut self.car) {
                 Some(CarAction::Open) => self.request(PendingAction::OpenDialog),
-                Some(CarAction::Edit(path)) => self.request(PendingAction::OpenPath(path)),
+                Some(CarAction::Edit(path)) => self.edit_corner(path),
                 None => {}
             },
         }
