@@ -86,8 +86,10 @@ impl CarView {
         };
         let loaded = LoadedCar::load(&path)?;
         self.loaded = Some(loaded);
+        // Nothing of the old car stays drawn: a motion the new one cannot take shows why.
         self.solved = None;
         self.last_good = None;
+        self.scene = Scene::default();
         self.solve();
         Ok(())
     }
