@@ -241,10 +241,7 @@ fn a_position_that_does_not_assemble_keeps_the_last_one_drawn() {
     };
     assert_eq!(drawn(&h), good);
     h.get_by_label_contains(&format!("this position does not assemble: {err}"));
-    // Back in range, the car moves again (the pointer comes to the button first, as a
-    // user's does).
-    h.get_by_label("⟲ Reference").hover();
-    h.run();
+    // Back in range, the car moves again.
     h.get_by_label("⟲ Reference").click();
     h.run();
     assert!(

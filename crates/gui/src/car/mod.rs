@@ -44,6 +44,8 @@ pub struct CarView {
     camera: Camera,
     hovered: Option<Marker>,
     view_rect: Option<egui::Rect>,
+    /// Whether the sliders' panel showed why the position does not assemble last frame.
+    error_shown: bool,
 }
 
 impl Default for CarView {
@@ -60,6 +62,7 @@ impl Default for CarView {
             camera,
             hovered: None,
             view_rect: None,
+            error_shown: false,
         }
     }
 }

@@ -165,15 +165,18 @@ pub fn wheel_rows(pos: &CarPosition) -> Vec<(&'static str, [String; 4], &'static
 /// The widths of the name and value columns, the same in every section so they line up.
 const NAME_WIDTH: f32 = 180.0;
 const VALUE_WIDTH: f32 = 80.0;
+/// A row as tall as its text (no widgets to click in it), so the table fits at 1280×800.
+const ROW_HEIGHT: f32 = 16.0;
 
 fn rows(ui: &mut Ui, id: &str, rows: &[Row]) {
     egui::Grid::new(id)
         .num_columns(3)
         .striped(true)
+        .min_row_height(ROW_HEIGHT)
         .spacing([14.0, 2.0])
         .show(ui, |ui| {
             for (name, value, unit, help) in rows {
-                let size = egui::vec2(NAME_WIDTH, ui.spacing().interact_size.y);
+                let size = egui::vec2(NAME_WIDTH, ROW_HEIGHT);
                 ui.allocate_ui_with_layout(
                     size,
                     egui::Layout::left_to_right(egui::Align::Center),
@@ -210,6 +213,7 @@ pub(crate) fn show(ui: &mut Ui, loaded: &LoadedCar, pos: &CarPosition) {
     egui::Grid::new("car-wheels")
         .num_columns(6)
         .striped(true)
+        .min_row_height(ROW_HEIGHT)
         .spacing([14.0, 2.0])
         .show(ui, |ui| {
             ui.label("");

@@ -178,13 +178,24 @@ fn sliders(ui: &mut Ui, car: &mut CarView) {
     // Solved before anything below reads it, so the table and the 3D view show this frame's
     // motion.
     car.solve();
-    if let Some(Err(e)) = car.current() {
-        ui.label(
-            RichText::new(format!(
-                "✖ this position does not assemble: {e} — showing the last one that does"
-            ))
-            .color(Color32::from_rgb(255, 110, 100)),
-        );
+    let error = match car.current() {
+        Some(Err(e)) => Some(format!(
+            "✖ this position does not assemble: {e} — showing the last one that does"
+        )),
+        _ => None,
+    };
+    // The message changes the panel's height, which moves its widgets only on the next
+    // frame: draw that frame now.
+    if error.is_some() != car.error_shown {
+        car.error_shown = error.is_some();
+        ui.ctx().request_repaint();
+    }
+    if let Some(text) = error {
+        ui.add(
+            egui::Label::new(RichText::new(&text).color(Color32::from_rgb(255, 110, 100)))
+                .truncate(),
+        )
+        .on_hover_text(text);
     }
     ui.add_space(2.0);
 }
