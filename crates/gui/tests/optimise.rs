@@ -282,7 +282,12 @@ fn open_problem_loads_a_problem_file_through_the_file_dialog() {
         .unwrap();
     h.get_by_label("path")
         .set_text_value_accesskit(&file.display().to_string());
-    h.run();
+    // Half a second of frames (1/60 s each) for the dialog to settle after its path, and so
+    // its file list, changed, as a user's typing would take: clicked three frames after
+    // `run` returns, the harness's click on Open is lost (egui 0.37, kittest).
+    for _ in 0..30 {
+        h.step();
+    }
     h.get_by_label("Open").click();
     h.run();
     let app = h.state();
