@@ -29,12 +29,26 @@
 //! flatness = 1
 //!
 //! [[term]]
+//! characteristic = "camber"        # or on both wheels of an axle: "front" or "rear"
+//! axle = "front"
+//! heave = 20.0
+//! max = -0.5
+//! significance = 20
+//! width = 0.5
+//! flatness = 1
+//!
+//! [[term]]
 //! characteristic = "lltd_front"    # a balance key (hardpoint_car::BalanceKey): no motion
 //! min = 45.0
 //! significance = 0
 //! width = 1
 //! flatness = 1
 //! ```
+//!
+//! An `axle` term stands for two wheel terms, one per wheel of the axle (FL and FR, or RL and
+//! RR), each with the term's target, limits, width and flatness and half its significance: the
+//! limits hold on both wheels, and the axle weighs in the objective as one term of its
+//! significance, shared by its wheels.
 //!
 //! The objective and the limits are the corner problem's (thesis eq. 164–169, computed by the
 //! same code): each term's bell weighted by its significance, each limit a constraint. The
@@ -210,6 +224,7 @@ struct RawBounds {
 struct RawCarTerm {
     characteristic: String,
     wheel: Option<String>,
+    axle: Option<String>,
     heave: Option<f64>,
     roll: Option<f64>,
     pitch: Option<f64>,
@@ -289,8 +304,8 @@ impl CarProblem {
         }
         let mut terms = Vec::new();
         for (i, t) in raw.terms.iter().enumerate() {
-            terms.push(
-                car_term(t).map_err(|(field, m)| err(format!("term[{}].{field}", i + 1), m))?,
+            terms.extend(
+                car_terms(t).map_err(|(field, m)| err(format!("term[{}].{field}", i + 1), m))?,
             );
         }
         let significances: Vec<f64> = terms.iter().map(|t| t.significance).collect();
@@ -494,8 +509,40 @@ impl CarProblem {
     }
 }
 
-/// A term of the file, or the field that is wrong and why.
-fn car_term(t: &RawCarTerm) -> Result<CarTerm, (&'static str, String)> {
+/// The terms a term of the file stands for (two for an `axle` term: see the module docs), or
+/// the field that is wrong and why.
+fn car_terms(t: &RawCarTerm) -> Result<Vec<CarTerm>, (&'static str, String)> {
+    let Some(axle) = t.axle.as_deref() else {
+        return car_term(t, t.wheel.as_deref()).map(|term| vec![term]);
+    };
+    if t.wheel.is_some() {
+        return Err(("axle", "give either `wheel` or `axle`, not both".into()));
+    }
+    let wheels = match axle.to_ascii_lowercase().as_str() {
+        "front" => [WHEELS[0], WHEELS[1]],
+        "rear" => [WHEELS[2], WHEELS[3]],
+        _ => {
+            return Err((
+                "axle",
+                format!("unknown axle `{axle}`: \"front\" or \"rear\""),
+            ));
+        }
+    };
+    wheels
+        .into_iter()
+        .map(|w| {
+            let term = car_term(t, Some(w))?;
+            Ok(CarTerm {
+                significance: term.significance / 2.0,
+                ..term
+            })
+        })
+        .collect()
+}
+
+/// A term of the file read on `wheel` (the file's `wheel`, or one wheel of its `axle`), or the
+/// field that is wrong and why.
+fn car_term(t: &RawCarTerm, wheel: Option<&str>) -> Result<CarTerm, (&'static str, String)> {
     let motion = CarMotion {
         heave: t.heave.unwrap_or(0.0),
         roll: t.roll.unwrap_or(0.0),
@@ -543,9 +590,9 @@ fn car_term(t: &RawCarTerm) -> Result<CarTerm, (&'static str, String)> {
                 ),
             )
         })?;
-        let wheel = t.wheel.as_deref().ok_or((
+        let wheel = wheel.ok_or((
             "wheel",
-            format!("{name} is a characteristic of one wheel: give wheel = \"FL\", \"FR\", \"RL\" or \"RR\""),
+            format!("{name} is a characteristic of a wheel: give wheel = \"FL\", \"FR\", \"RL\" or \"RR\", or axle = \"front\" or \"rear\""),
         ))?;
         let wheel = WHEELS
             .iter()
@@ -556,9 +603,9 @@ fn car_term(t: &RawCarTerm) -> Result<CarTerm, (&'static str, String)> {
             ))?;
         CarRead::Wheel { wheel, key }
     };
-    if t.wheel.is_some() && !matches!(read, CarRead::Wheel { .. }) {
+    if wheel.is_some() && !matches!(read, CarRead::Wheel { .. }) {
         return Err((
-            "wheel",
+            if t.axle.is_some() { "axle" } else { "wheel" },
             format!("{name} is a value of the car, not of a wheel"),
         ));
     }

@@ -135,6 +135,98 @@ fn a_short_optimisation_meets_every_limit_and_improves_the_start() {
     }
 }
 
+/// The example with `edit` applied, in a folder with the car's files.
+fn edited(edit: impl Fn(&str) -> String) -> (tempfile::TempDir, Result<CarProblem, String>) {
+    let text = edit(&std::fs::read_to_string(example("car-problem.toml")).unwrap());
+    let dir = tempfile::tempdir().unwrap();
+    for f in ["car.toml", "front.toml", "suspension.toml"] {
+        std::fs::copy(example(f), dir.path().join(f)).unwrap();
+    }
+    let path = dir.path().join("p.toml");
+    std::fs::write(&path, text).unwrap();
+    let p = CarProblem::load(&path).map_err(|e| e.to_string());
+    (dir, p)
+}
+
+#[test]
+fn an_axle_term_is_a_term_on_each_of_its_wheels_with_half_the_significance() {
+    let (_dir, p) = edited(|t| t.replacen("wheel = \"FL\"", "axle = \"front\"", 1));
+    let p = p.unwrap();
+    let labels: Vec<String> = p.terms().iter().map(|t| t.label()).collect();
+    assert_eq!(
+        labels[2..4],
+        ["toe FL at heave 20 mm", "toe FR at heave 20 mm"],
+        "{labels:?}"
+    );
+    let original = problem();
+    assert_eq!(p.terms().len(), original.terms().len() + 1);
+    let one = &original.terms()[2];
+    for t in &p.terms()[2..4] {
+        assert_eq!(t.significance, one.significance / 2.0);
+        assert_eq!((t.target, t.min, t.max), (one.target, one.min, one.max));
+        assert_eq!(
+            (t.width, t.flatness, t.motion),
+            (one.width, one.flatness, one.motion)
+        );
+    }
+    let car = Car::new(CarFile::load(example("car.toml")).unwrap()).unwrap();
+    let heave = car
+        .position(&CarMotion {
+            heave: 20.0,
+            ..CarMotion::default()
+        })
+        .unwrap();
+    let values = p.values(&p.start_point()).unwrap();
+    assert_eq!(
+        values[2..4],
+        [
+            heave.wheels[0].characteristics.toe,
+            heave.wheels[1].characteristics.toe
+        ]
+    );
+    // The axle shares one term's weight: the other terms weigh as in the original problem.
+    let weights = |p: &CarProblem| {
+        let sum: f64 = p.terms().iter().map(|t| t.significance).sum();
+        p.terms()
+            .iter()
+            .map(|t| t.significance / sum)
+            .collect::<Vec<_>>()
+    };
+    let (w, w0) = (weights(&p), weights(&original));
+    assert_eq!(w[2] + w[3], w0[2]);
+    assert_eq!([w[0], w[1], w[4], w[5]], [w0[0], w0[1], w0[3], w0[4]]);
+
+    let (_d, rear) = edited(|t| t.replacen("wheel = \"FL\"", "axle = \"REAR\"", 1));
+    let rear: Vec<String> = rear.unwrap().terms().iter().map(|t| t.label()).collect();
+    assert_eq!(
+        rear[2..4],
+        ["toe RL at heave 20 mm", "toe RR at heave 20 mm"]
+    );
+}
+
+#[test]
+fn bad_axle_terms_name_the_field() {
+    let err = |edit: &dyn Fn(&str) -> String| edited(edit).1.unwrap_err();
+    let e = err(&|t| t.replacen("wheel = \"FL\"", "axle = \"middle\"", 1));
+    assert!(
+        e.contains("term[3].axle") && e.contains("unknown axle `middle`"),
+        "{e}"
+    );
+    let e = err(&|t| t.replacen("wheel = \"FL\"", "wheel = \"FL\"\naxle = \"front\"", 1));
+    assert!(e.contains("term[3].axle") && e.contains("not both"), "{e}");
+    let e = err(&|t| {
+        t.replacen(
+            "characteristic = \"ackermann\"",
+            "characteristic = \"ackermann\"\naxle = \"front\"",
+            1,
+        )
+    });
+    assert!(
+        e.contains("term[1].axle") && e.contains("not of a wheel"),
+        "{e}"
+    );
+}
+
 fn load_error(edit: impl Fn(&str) -> String) -> String {
     let text = edit(&std::fs::read_to_string(example("car-problem.toml")).unwrap());
     let dir = tempfile::tempdir().unwrap();
