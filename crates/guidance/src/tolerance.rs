@@ -99,6 +99,9 @@ pub struct TermSpread {
     /// into the model's coordinates, share of the variance, the samples' slope of the term
     /// against that coordinate's error, the Jacobian's derivative)`.
     pub contributions: Vec<Contribution>,
+    /// The term's value in each sample that evaluates, in sample order (what the statistics
+    /// are of; [`histogram`] counts them).
+    pub values: Vec<f64>,
 }
 
 /// One coordinate's contribution to a term's scatter.
@@ -225,10 +228,11 @@ pub fn spread(model: &Model, tol: &Tolerances) -> Result<Spread, GuidanceError> 
         .iter()
         .map(|v| tol.variance(v.hardpoint))
         .collect();
-    let terms = (0..m)
+    let terms = value_columns
         .into_par_iter()
-        .map(|i| {
-            let mut v = value_columns[i].clone();
+        .enumerate()
+        .map(|(i, values)| {
+            let v = &values;
             let count = v.len() as f64;
             let mean = v.iter().sum::<f64>() / count;
             let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (count - 1.0);
@@ -250,7 +254,7 @@ pub fn spread(model: &Model, tol: &Tolerances) -> Result<Spread, GuidanceError> 
                 .take(CONTRIBUTIONS)
                 .map(|j| {
                     let (mut cov, mut ee) = (0.0, 0.0);
-                    for (&e, &x) in error_columns[j].iter().zip(&v) {
+                    for (&e, &x) in error_columns[j].iter().zip(v) {
                         cov += (x - mean) * e;
                         ee += e * e;
                     }
@@ -262,7 +266,8 @@ pub fn spread(model: &Model, tol: &Tolerances) -> Result<Spread, GuidanceError> 
                     }
                 })
                 .collect();
-            let (p01, p99) = (percentile(&mut v, 0.01), percentile(&mut v, 0.99));
+            let mut sorted = values.clone();
+            let (p01, p99) = (percentile(&mut sorted, 0.01), percentile(&mut sorted, 0.99));
             TermSpread {
                 nominal: jac.values[i],
                 mean,
@@ -272,6 +277,7 @@ pub fn spread(model: &Model, tol: &Tolerances) -> Result<Spread, GuidanceError> 
                 outside,
                 predicted_std: total.sqrt(),
                 contributions,
+                values,
             }
         })
         .collect();
@@ -280,6 +286,68 @@ pub fn spread(model: &Model, tol: &Tolerances) -> Result<Spread, GuidanceError> 
         samples: tol.samples,
         failed: tol.samples - kept.len(),
     })
+}
+
+/// Counts of values in equal-width bins: bin `k` is `[start + k·width, start + (k+1)·width)`,
+/// the last one closed at the largest value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Histogram {
+    /// Lower edge of the first bin (the smallest value).
+    pub start: f64,
+    /// Width of each bin (0 when every value is the same: then one bin holds them all).
+    pub width: f64,
+    /// How many values fall in each bin.
+    pub counts: Vec<usize>,
+}
+
+impl Histogram {
+    /// Each bin as `(lower edge, upper edge, count)`.
+    pub fn bins(&self) -> impl Iterator<Item = (f64, f64, usize)> + '_ {
+        self.counts.iter().enumerate().map(|(k, &c)| {
+            let lo = self.start + k as f64 * self.width;
+            (lo, lo + self.width, c)
+        })
+    }
+}
+
+/// The histogram of the finite `values` in `bins` (≥ 1) equal bins from the smallest to the
+/// largest value; values that are not finite are not counted.
+///
+/// ```
+/// use hardpoint_guidance::tolerance::histogram;
+/// let h = histogram(&[0.0, 0.5, 1.0, 2.0], 2);
+/// assert_eq!((h.start, h.width, h.counts), (0.0, 1.0, vec![2, 2]));
+/// ```
+pub fn histogram(values: &[f64], bins: usize) -> Histogram {
+    let finite = || values.iter().copied().filter(|v| v.is_finite());
+    let lo = finite().fold(f64::INFINITY, f64::min);
+    let hi = finite().fold(f64::NEG_INFINITY, f64::max);
+    if lo > hi {
+        return Histogram {
+            start: 0.0,
+            width: 0.0,
+            counts: Vec::new(),
+        };
+    }
+    if lo == hi {
+        return Histogram {
+            start: lo,
+            width: 0.0,
+            counts: vec![finite().count()],
+        };
+    }
+    let bins = bins.max(1);
+    let width = (hi - lo) / bins as f64;
+    let mut counts = vec![0; bins];
+    for v in finite() {
+        let k = (((v - lo) / width) as usize).min(bins - 1);
+        counts[k] += 1;
+    }
+    Histogram {
+        start: lo,
+        width,
+        counts,
+    }
 }
 
 /// The columns of a row-major matrix `data` with `width` columns, of the rows `rows` only:

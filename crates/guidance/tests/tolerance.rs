@@ -272,3 +272,39 @@ fn bad_settings_are_errors() {
         assert!(spread(&model, &bad).is_err(), "{bad:?}");
     }
 }
+
+/// Each term keeps the values its statistics are of: one per sample that evaluates, with the
+/// mean and percentiles of the spread; their histogram counts every one of them.
+#[test]
+fn the_sample_values_are_kept_and_their_histogram_counts_them_all() {
+    use hardpoint_guidance::tolerance::histogram;
+    let susp = Suspension::load(SUSPENSION).unwrap();
+    let m = model(&susp, &TERMS);
+    let s = spread(
+        &m,
+        &settings(0.5, Distribution::Uniform, Shape::PerCoordinate, 3000, 7),
+    )
+    .unwrap();
+    for t in &s.terms {
+        assert_eq!(t.values.len(), s.samples - s.failed);
+        let mean = t.values.iter().sum::<f64>() / t.values.len() as f64;
+        assert!((mean - t.mean).abs() <= 1e-12 * t.mean.abs().max(1.0));
+        let h = histogram(&t.values, 40);
+        assert_eq!(h.counts.len(), 40);
+        assert_eq!(h.counts.iter().sum::<usize>(), t.values.len());
+        let (lo, hi) = t
+            .values
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        assert_eq!(h.start, lo);
+        let last = h.bins().last().unwrap();
+        assert!((last.1 - hi).abs() <= 1e-12 * hi.abs().max(1.0));
+        assert!(h.start <= t.p01 && t.p99 <= last.1);
+    }
+    // Degenerate inputs: nothing finite, and every value equal.
+    assert!(histogram(&[f64::NAN], 10).counts.is_empty());
+    let one = histogram(&[2.0, 2.0, f64::INFINITY], 10);
+    assert_eq!((one.start, one.width, one.counts), (2.0, 0.0, vec![2]));
+}
