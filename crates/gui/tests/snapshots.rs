@@ -67,6 +67,38 @@ fn optimise_view() {
     snapshot(View::Optimise);
 }
 
+/// The least-change fix of the wide problem's start: the move, the limits before and after.
+#[test]
+fn optimise_fix() {
+    snapshot_of(
+        View::Optimise,
+        "optimise_fix",
+        |_| {},
+        |h| {
+            h.get_by_label("Fix").click();
+            h.run_steps(4);
+            h.get_by_label("▶ Fix").click();
+            h.step();
+        },
+    );
+}
+
+/// The tolerance histograms of the wide problem's start (±0.5 mm, 2000 samples, seed 1).
+#[test]
+fn optimise_tolerance() {
+    snapshot_of(
+        View::Optimise,
+        "optimise_tolerance",
+        |_| {},
+        |h| {
+            h.get_by_label("Tolerance").click();
+            h.run_steps(4);
+            h.get_by_label("▶ Run tolerance").click();
+            h.step();
+        },
+    );
+}
+
 /// The bump case's member forces over the 3D view, its table and the worst case per member.
 #[test]
 fn loads() {

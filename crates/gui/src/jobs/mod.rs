@@ -1,5 +1,6 @@
-//! Work off the UI thread: the generic [`Worker`] and the app's two jobs, the roll+steer
-//! camber check of the curves view and the optimisation of the Optimise view.
+//! Work off the UI thread: the generic [`Worker`] and the app's jobs, the roll+steer camber
+//! check of the curves view and the Optimise view's optimisation and guidance (what moves a
+//! term, the fix, the tolerance study).
 
 mod worker;
 
@@ -23,8 +24,8 @@ fn camber_key(doc: &Document, ranges: Ranges) -> CamberKey {
     )
 }
 
-/// The background jobs: the camber check and the optimisation (with the Optimise view's
-/// problem, settings and results).
+/// The background jobs: the camber check, and the optimisation and guidance (with the
+/// Optimise view's problem, settings and results).
 #[derive(Default)]
 pub struct Jobs {
     camber: Worker<CamberKey, CamberCheck>,
@@ -39,9 +40,12 @@ impl Jobs {
     }
 
     /// Whether background work is running or about to start: a camber check, an
-    /// optimisation, or the optimisation asked for on start-up.
+    /// optimisation, the optimisation asked for on start-up, or a guidance computation.
     pub fn is_busy(&self) -> bool {
-        self.camber.is_busy() || self.optimise.is_running() || self.optimise.run_on_start
+        self.camber.is_busy()
+            || self.optimise.is_running()
+            || self.optimise.run_on_start
+            || self.optimise.is_guiding()
     }
 
     /// Asks for the roll+steer camber check of `doc` over `ranges` (roll mode only).

@@ -11,14 +11,26 @@
 //! * `tables` — the problem's terms and bounds as editable tables;
 //! * `results` — the results table, what an infeasible result misses, Apply and Export;
 //! * `preview` — the selected design's characteristics, curves and 3D view;
-//! * `chart` — the best objective over time and a term's bell.
+//! * `chart` — the best objective over time and a term's bell;
+//! * [`sensitivity`] and `what_moves` — "What moves this?" under the selected term's bell;
+//! * [`fix`] and `fix_panel` — the Fix tab: the least-change fix of the start design;
+//! * [`tolerance`] and `tolerance_panel` — the Tolerance tab: the Monte Carlo's histograms.
+//!
+//! The guidance ([`hardpoint_guidance`]) works on the problem's start design, its free
+//! coordinates and bounds, on background workers like the optimiser.
 
 mod chart;
 mod export;
+pub mod fix;
+mod fix_panel;
 mod preview;
 mod results;
+pub mod sensitivity;
 mod tables;
+pub mod tolerance;
+mod tolerance_panel;
 mod view;
+pub mod what_moves;
 mod worker;
 
 pub use chart::best_steps;
@@ -32,10 +44,10 @@ use crate::view3d::Camera;
 use crate::workspace::Workspace;
 use hardpoint_characteristics::curves::Curve;
 use hardpoint_characteristics::display;
-use hardpoint_kinematics::Suspension;
+use hardpoint_kinematics::{Axle, Suspension};
 use hardpoint_optim::{
     Evaluation, MultiStart, Outcome, Problem, ProblemSpec, Registry, SettingError,
-    SuspensionProblem,
+    SuspensionProblem, Term,
 };
 use std::path::Path;
 use std::sync::Arc;
@@ -88,6 +100,17 @@ pub enum SortBy {
     Violation,
 }
 
+/// What the results panel on the right shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tab {
+    /// The optimiser's results.
+    Results,
+    /// The least-change fix of the start design.
+    Fix,
+    /// The tolerance study of the start design.
+    Tolerance,
+}
+
 /// State of the Optimise view.
 pub struct OptimiseState {
     /// The problem being edited (its suspension is the document's when loaded).
@@ -127,6 +150,14 @@ pub struct OptimiseState {
     pub export_path: String,
     /// Start the optimiser as soon as a problem is loaded (`--optimise`).
     pub run_on_start: bool,
+    /// What the results panel shows.
+    pub tab: Tab,
+    /// "What moves this?" of the selected term.
+    pub sensitivity: sensitivity::Sensitivity,
+    /// The least-change fix.
+    pub fix: fix::FixJob,
+    /// The tolerance study and its settings.
+    pub tolerance: tolerance::ToleranceJob,
     worker: Worker<u64, Finished>,
     runs_started: u64,
     stop: Arc<AtomicBool>,
@@ -166,6 +197,10 @@ impl Default for OptimiseState {
                 .display()
                 .to_string(),
             run_on_start: false,
+            tab: Tab::Results,
+            sensitivity: sensitivity::Sensitivity::default(),
+            fix: fix::FixJob::default(),
+            tolerance: tolerance::ToleranceJob::default(),
             worker: Worker::default(),
             runs_started: 0,
             stop: Arc::new(AtomicBool::new(false)),
@@ -181,6 +216,12 @@ impl OptimiseState {
     /// Whether an optimisation is running.
     pub fn is_running(&self) -> bool {
         self.worker.is_busy()
+    }
+
+    /// Whether a guidance computation (what moves a term, a fix, a tolerance study) is
+    /// running.
+    pub fn is_guiding(&self) -> bool {
+        self.sensitivity.is_busy() || self.fix.is_busy() || self.tolerance.is_busy()
     }
 
     /// The multi-start settings of the run bar, by the rule of the command line
@@ -244,6 +285,12 @@ pub fn problem_with_suspension(
     let spec = ProblemSpec::parse(text, file).map_err(|e| e.to_string())?;
     let path = spec.suspension.clone();
     Ok(spec.resolve(name, path, susp.clone()))
+}
+
+/// A term as the terms table names it, `mechanical trail reference` (the anti-features
+/// named for `axle`).
+pub fn term_name(t: &Term, axle: Axle) -> String {
+    format!("{} {}", t.characteristic.label(axle), t.position)
 }
 
 /// A value of the run bar or the results table: four decimals by [`display::fixed`], `—`

@@ -1,9 +1,10 @@
 //! The problem as editable tables: the terms (target, limits, significance, the weight the
-//! library computes, width, flatness) with the selected term's bell, and the bounds of every
-//! coordinate with its free/fixed toggle.
+//! library computes, width, flatness) with the selected term's bell and what moves it, and the
+//! bounds of every coordinate with its free/fixed toggle.
 
-use super::OptimiseState;
 use super::chart::bell_plot;
+use super::what_moves::what_moves;
+use super::{OptimiseState, term_name};
 use eframe::egui::{self, Color32, RichText, Ui};
 use hardpoint_characteristics::display;
 use hardpoint_kinematics::Hardpoint;
@@ -43,7 +44,7 @@ impl OptimiseState {
                 }
                 ui.end_row();
                 for (k, t) in p.terms.iter_mut().enumerate() {
-                    let label = format!("{} {}", t.characteristic.label(axle), t.position);
+                    let label = term_name(t, axle);
                     if ui
                         .selectable_label(self.selected_term == k, &label)
                         .on_hover_text(t.label())
@@ -88,6 +89,8 @@ impl OptimiseState {
         if let Some(t) = p.terms.get(self.selected_term) {
             ui.add_space(6.0);
             bell_plot(ui, t);
+            ui.add_space(6.0);
+            what_moves(ui, &mut self.sensitivity, p, self.selected_term);
         }
         ui.add_space(8.0);
         ui.label(RichText::new("Bounds (mm, the suspension's frame)").strong());

@@ -1,8 +1,8 @@
 //! The Optimise page: problem choice, the run bar (backend, time or starts, restore, threads,
-//! seed, Run / Stop and live progress), the results on the right and the problem's tables in
-//! the middle.
+//! seed, Run / Stop and live progress), the results, the fix or the tolerance study on the
+//! right and the problem's tables in the middle.
 
-use super::{OptimiseState, fmt_opt};
+use super::{OptimiseState, Tab, fmt_opt};
 use crate::chrome::Chrome;
 use crate::files::{Dialog, Purpose};
 use crate::workspace::Workspace;
@@ -70,7 +70,23 @@ impl OptimiseState {
         egui::Panel::right("optimise-right")
             .resizable(true)
             .default_size(480.0)
-            .show(ui, |ui| self.results_panel(ui, workspace, chrome));
+            .show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    for (tab, name) in [
+                        (Tab::Results, "Results"),
+                        (Tab::Fix, "Fix"),
+                        (Tab::Tolerance, "Tolerance"),
+                    ] {
+                        ui.selectable_value(&mut self.tab, tab, RichText::new(name).strong());
+                    }
+                });
+                ui.separator();
+                match self.tab {
+                    Tab::Results => self.results_panel(ui, workspace, chrome),
+                    Tab::Fix => self.fix_panel(ui, workspace, chrome),
+                    Tab::Tolerance => self.tolerance_panel(ui),
+                }
+            });
         egui::CentralPanel::default().show(ui, |ui| {
             // Both ways: the terms table (nine columns) is wider than the panel on a laptop
             // screen, and its limits, weights and bell shapes must stay reachable.

@@ -94,7 +94,8 @@ impl OptimiseState {
         self.stop.store(true, Ordering::Relaxed);
     }
 
-    /// Collects progress and results of the background optimisation. Call once a frame.
+    /// Collects progress and results of the background optimisation and the guidance. Call
+    /// once a frame.
     pub(crate) fn poll(&mut self, ctx: &egui::Context, chrome: &mut Chrome) {
         if let Some(rx) = &self.progress {
             self.ticks.extend(rx.try_iter());
@@ -132,5 +133,8 @@ impl OptimiseState {
         if self.worker.is_busy() {
             ctx.request_repaint_after(Duration::from_millis(100));
         }
+        self.sensitivity.poll(ctx);
+        self.fix.poll(ctx);
+        self.tolerance.poll(ctx);
     }
 }
