@@ -86,6 +86,9 @@ pub(crate) fn derivatives(
     let h = STEP;
     let steps = [h, -h, 0.5 * h, -0.5 * h];
     let n = x.len();
+    if directions.is_empty() {
+        return Ok(Vec::new());
+    }
     if directions.iter().any(|d| d.len() != n) {
         return Err(GuidanceError::setting(
             "direction",

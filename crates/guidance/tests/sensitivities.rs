@@ -254,3 +254,25 @@ fn bad_input_is_an_error() {
     assert!(directions(&j, &[0.0; 21], &[1.0; 20]).is_err());
     assert!(directions(&j, &[1.0; 21], &[1.0; 19]).is_err());
 }
+
+/// A problem with no free coordinate: the Jacobian has a row per term and no column, nothing
+/// ranks, and the fix cannot move (it says the start is the least-violating design).
+#[test]
+fn no_free_coordinate_is_an_empty_jacobian_not_a_panic() {
+    let mut problem = Problem::load("../../examples/vulpes-r/wide.toml").unwrap();
+    problem.variables.clear();
+    let model = Model::of_problem(&problem).unwrap();
+    let j = jacobian(&model, &[]).unwrap();
+    assert_eq!(j.values.len(), problem.terms.len());
+    assert!(j.d.iter().all(|row| row.is_empty()));
+    assert!(rank::coordinates(&model, &j, 0).is_empty());
+    let settings = hardpoint_guidance::fix::FixSettings::default();
+    let f = hardpoint_guidance::fix::fix(&model, &[], &settings).unwrap();
+    assert_eq!(f.status, hardpoint_guidance::fix::FixStatus::LeastViolating);
+    assert!(f.moved.is_empty() && f.violation == f.violation_before);
+    assert!(
+        hardpoint_guidance::fix::alone(&model, &[], &settings)
+            .unwrap()
+            .is_empty()
+    );
+}
