@@ -300,3 +300,66 @@ fn tolerance_histograms_count_every_sample_with_the_library_statistics() {
     });
     h.get_by_label_contains("✖ samples: 5000000 (at most 1000000)");
 }
+
+/// A problem the guidance cannot work on says why in the view: no free coordinate (nothing
+/// moves the term, no move fixes it) and bounds the start cannot meet (lower above upper).
+#[test]
+fn bad_problems_give_messages_not_panics() {
+    let mut h = harness();
+    let mut p = problem(&h);
+    p.variables.clear();
+    h.state_mut().jobs_mut().optimise_mut().problem = Some(p.clone());
+    step_until(&mut h, |h| {
+        let o = optimise(h);
+        o.sensitivity
+            .result(o.problem.as_ref().unwrap(), 0)
+            .is_some()
+    });
+    let s = optimise(&h)
+        .sensitivity
+        .result(&p, 0)
+        .unwrap()
+        .clone()
+        .unwrap();
+    assert!(s.coordinates.is_empty() && s.single.is_empty());
+    h.get_by_label_contains("No single free coordinate or pair brings it");
+    h.get_by_label("Fix").click();
+    h.run_steps(8);
+    h.get_by_label("▶ Fix").click();
+    step_until(&mut h, |h| optimise(h).fix.result().is_some());
+    match optimise(&h).fix.result().unwrap() {
+        Ok(r) => assert_eq!(r.fix.status, FixStatus::LeastViolating),
+        Err(e) => {
+            h.get_by_label(&format!("✖ cannot fix: {e}"));
+        }
+    }
+
+    let mut p = problem(&h);
+    p.variables = Model::of_problem(
+        &hardpoint_optim::Problem::load(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/vulpes-r/wide.toml"
+        ))
+        .unwrap(),
+    )
+    .unwrap()
+    .coordinates()
+    .to_vec();
+    for v in &mut p.variables {
+        (v.lower, v.upper) = (v.upper, v.lower - 1.0);
+    }
+    h.state_mut().jobs_mut().optimise_mut().problem = Some(p);
+    h.run_steps(4);
+    h.get_by_label("▶ Fix").click();
+    step_until(&mut h, |h| optimise(h).fix.result().is_some());
+    match optimise(&h).fix.result().unwrap() {
+        Ok(r) => assert_ne!(
+            r.fix.status,
+            FixStatus::Fixed,
+            "no design meets these bounds"
+        ),
+        Err(e) => {
+            h.get_by_label(&format!("✖ cannot fix: {e}"));
+        }
+    }
+}

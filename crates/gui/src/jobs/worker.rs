@@ -45,6 +45,8 @@ pub struct Worker<K, T> {
     pending: Option<(K, JobFn<T>)>,
     result: Option<(K, T)>,
     failed: Option<String>,
+    /// The key of a job that stopped without a result (it panicked): not run again.
+    failed_key: Option<K>,
 }
 
 impl<K, T> Default for Worker<K, T> {
@@ -54,20 +56,24 @@ impl<K, T> Default for Worker<K, T> {
             pending: None,
             result: None,
             failed: None,
+            failed_key: None,
         }
     }
 }
 
 impl<K: Clone + PartialEq + Send + 'static, T: Send + 'static> Worker<K, T> {
-    /// Asks for the result of `key`; does nothing if it is already there or on its way.
-    /// A newer request replaces a pending one and cancels a running one.
+    /// Asks for the result of `key`; does nothing if it is already there or on its way, or
+    /// if its job stopped without a result before. A newer request replaces a pending one
+    /// and cancels a running one.
     pub fn request(
         &mut self,
         key: K,
         ctx: &egui::Context,
         job: impl FnOnce(&Cancel) -> T + Send + 'static,
     ) {
-        if self.result.as_ref().is_some_and(|(k, _)| *k == key) {
+        if self.result.as_ref().is_some_and(|(k, _)| *k == key)
+            || self.failed_key.as_ref() == Some(&key)
+        {
             return;
         }
         if let Some(r) = &self.running {
@@ -107,12 +113,14 @@ impl<K: Clone + PartialEq + Send + 'static, T: Send + 'static> Worker<K, T> {
                     let key = r.key.clone();
                     let cancelled = r.cancel.is_cancelled();
                     self.running = None;
+                    self.failed = None;
                     if !cancelled {
                         self.result = Some((key, out));
                     }
                 }
                 Err(TryRecvError::Empty) => {}
                 Err(TryRecvError::Disconnected) => {
+                    self.failed_key = Some(r.key.clone());
                     self.running = None;
                     self.failed = Some("a background job stopped without a result".into());
                 }
@@ -174,5 +182,30 @@ mod tests {
         }
         assert_eq!(w.result_for(&3), Some(&3));
         assert!(!w.is_busy());
+    }
+
+    #[test]
+    fn a_job_that_panics_is_reported_and_not_run_again() {
+        let ctx = egui::Context::default();
+        let mut w: Worker<u32, u32> = Worker::default();
+        let wait = |w: &mut Worker<u32, u32>| {
+            let t = Instant::now();
+            while w.is_busy() && t.elapsed() < Duration::from_secs(10) {
+                w.poll(&ctx);
+                std::thread::sleep(Duration::from_millis(1));
+            }
+        };
+        w.request(1, &ctx, |_| panic!("a bug in a job"));
+        wait(&mut w);
+        assert_eq!(
+            w.failure(),
+            Some("a background job stopped without a result")
+        );
+        w.request(1, &ctx, |_| 1);
+        assert!(!w.is_busy(), "the same request is not run again");
+        w.request(2, &ctx, |_| 2);
+        wait(&mut w);
+        assert_eq!(w.result_for(&2), Some(&2));
+        assert_eq!(w.failure(), None, "the last job ran");
     }
 }
