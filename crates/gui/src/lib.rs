@@ -2,8 +2,8 @@
 //!
 //! A desktop app (eframe/egui + egui_plot) to edit, see, move and optimise a
 //! double-wishbone suspension corner. Every number comes from
-//! [`hardpoint_kinematics`], [`hardpoint_characteristics`] and [`hardpoint_loads`]; the GUI
-//! has no kinematics or statics of its own.
+//! [`hardpoint_kinematics`], [`hardpoint_characteristics`], [`hardpoint_loads`] and
+//! [`hardpoint_guidance`]; the GUI has no kinematics, statics or guidance maths of its own.
 //!
 //! * [`document`] — the edited suspension, the library's validation, saving, recent files.
 //! * [`analysis`] — current position, table, curves and the camber check (library calls).
@@ -14,11 +14,14 @@
 //!   * [`workspace`] — the open document, the pinned baseline, the recent files;
 //!   * [`view_state`] — the view, the current position, the camera and the user's choices;
 //!   * [`computed`] — the current pose, the cached table and sweeps, the 3D scene;
-//!   * [`jobs`] — background work off the UI thread (the camber grid, the optimiser);
+//!   * [`jobs`] — background work off the UI thread (the camber grid, the optimiser, the
+//!     design guidance);
 //!   * [`chrome`] — status messages, dialogs, closing, the title, [`frame_stats`].
 //! * [`car`] — the Car view: a car file's four corners, its motion, table and Ackermann
 //!   curve ([`hardpoint_car`]).
-//! * [`optimise`] — the Optimise view: problem tables, background multi-start, results.
+//! * [`optimise`] — the Optimise view: problem tables, background multi-start, results, and
+//!   the design guidance of [`hardpoint_guidance`] (what moves a term, the least-change fix,
+//!   tolerance histograms).
 //! * [`files`] — the open and save dialogs and the unsaved-changes prompt.
 //! * [`args`] — the command line of `hardpoint-gui`.
 //!

@@ -79,6 +79,7 @@ fn optimise_fix() {
             h.run_steps(4);
             h.get_by_label("▶ Fix").click();
             h.step();
+            h.remove_cursor();
         },
     );
 }
@@ -95,6 +96,7 @@ fn optimise_tolerance() {
             h.run_steps(4);
             h.get_by_label("▶ Run tolerance").click();
             h.step();
+            h.remove_cursor();
         },
     );
 }
