@@ -270,6 +270,12 @@ fn tolerance_histograms_count_every_sample_with_the_library_statistics() {
         hardpoint_characteristics::display::fixed(first.spread.std, 4)
     ));
     h.get_by_label_contains("500 samples");
+    // The coordinates that contribute most, as the library ranks them.
+    let c = &first.spread.contributions[0];
+    assert_eq!(c.coordinate, want.terms[0].contributions[0].coordinate);
+    let line = hardpoint_gui::optimise::tolerance_panel::contributors(first, &r);
+    assert!(line.starts_with(&format!("most from {} ", r.coordinates[c.coordinate])));
+    h.get_by_label(&line);
 
     // A negative tolerance: the library's rule, no result, no panic.
     h.state_mut()

@@ -28,7 +28,7 @@ mod results;
 pub mod sensitivity;
 mod tables;
 pub mod tolerance;
-mod tolerance_panel;
+pub mod tolerance_panel;
 mod view;
 pub mod what_moves;
 mod worker;

@@ -90,6 +90,9 @@ pub struct ToleranceResult {
     pub samples: usize,
     /// Samples that did not evaluate (left out of every statistic and histogram).
     pub failed: usize,
+    /// The labels of the coordinates that scatter (`LCA1.x`, …), which
+    /// [`TermSpread::contributions`] index.
+    pub coordinates: Vec<String>,
     /// Per term, in the problem's order.
     pub terms: Vec<TermScatter>,
 }
@@ -125,6 +128,7 @@ pub fn run_tolerance(
         settings,
         samples: s.samples,
         failed: s.failed,
+        coordinates: model.coordinates().iter().map(|v| v.label()).collect(),
         terms,
     })
 }

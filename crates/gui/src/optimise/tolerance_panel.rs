@@ -1,6 +1,7 @@
 //! The Tolerance tab of the results panel: the settings (± mm, samples, seed, distribution,
 //! box or ball), Run, and per term a histogram of its samples with its limits, mean, standard
-//! deviation, 1st/99th percentiles and share outside the limits.
+//! deviation, 1st/99th percentiles, share outside the limits and the coordinates that
+//! contribute most to its first-order variance.
 
 use super::tolerance::{MAX_SAMPLES, TermScatter, ToleranceResult};
 use super::{OptimiseState, term_name};
@@ -8,7 +9,6 @@ use eframe::egui::{self, Color32, RichText, Ui};
 use egui_plot::{Bar, BarChart, Plot, VLine};
 use hardpoint_characteristics::display;
 use hardpoint_guidance::tolerance::{Distribution, Shape};
-use hardpoint_kinematics::Axle;
 
 const RED: Color32 = Color32::from_rgb(255, 110, 100);
 const AMBER: Color32 = Color32::from_rgb(255, 200, 90);
@@ -128,7 +128,7 @@ fn histograms(ui: &mut Ui, r: &ToleranceResult) {
                     for (i, t) in r.terms.iter().enumerate() {
                         ui.vertical(|ui| {
                             ui.set_width(width);
-                            term_histogram(ui, i, t, r.problem.suspension.axle, width);
+                            term_histogram(ui, i, t, r, width);
                         });
                         if i % 2 == 1 {
                             ui.end_row();
@@ -139,8 +139,9 @@ fn histograms(ui: &mut Ui, r: &ToleranceResult) {
 }
 
 /// One term's histogram with its limits (red) and its statistics.
-fn term_histogram(ui: &mut Ui, i: usize, t: &TermScatter, axle: Axle, width: f32) {
+fn term_histogram(ui: &mut Ui, i: usize, t: &TermScatter, r: &ToleranceResult, width: f32) {
     let s = &t.spread;
+    let axle = r.problem.suspension.axle;
     let unit = t.term.characteristic.unit();
     ui.label(
         RichText::new(format!("{} ({unit})", term_name(&t.term, axle)))
@@ -198,4 +199,28 @@ fn term_histogram(ui: &mut Ui, i: usize, t: &TermScatter, axle: Axle, width: f32
         .monospace()
         .small(),
     );
+    ui.label(RichText::new(contributors(t, r)).small().weak());
+}
+
+/// `most from UCA3.z 41%, LCA3.z 22%, TR1.z 9%`: the coordinates with the largest shares of
+/// the term's first-order variance.
+pub fn contributors(t: &TermScatter, r: &ToleranceResult) -> String {
+    let parts: Vec<String> = t
+        .spread
+        .contributions
+        .iter()
+        .take(3)
+        .map(|c| {
+            format!(
+                "{} {}%",
+                r.coordinates[c.coordinate],
+                display::fixed(100.0 * c.share, 0)
+            )
+        })
+        .collect();
+    if parts.is_empty() {
+        "no coordinate moves it (to first order)".into()
+    } else {
+        format!("most from {}", parts.join(", "))
+    }
 }
