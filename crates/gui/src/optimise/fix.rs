@@ -1,5 +1,6 @@
 //! "Fix" on the current design: [`hardpoint_guidance::fix::fix`] — the least-change move of
-//! the problem's free coordinates that brings its violated limits into range — and the single
+//! the problem's free coordinates (every coordinate weighing 1, so the least change is the
+//! shortest move) that brings its violated limits into range — and the single
 //! coordinates and pairs that would do it alone ([`fix::alone`]), as `hardpoint fix` reports
 //! them, on a background [`Worker`]; Apply writes the fixed design into the editor, Save writes
 //! it as a suspension file.

@@ -107,7 +107,7 @@ fn summary(ui: &mut Ui, r: &FixResult) {
         ),
         FixStatus::Fixed => (
             format!(
-                "✔ fixed in {} steps: every limit met with a move of {} mm (weighted norm)",
+                "✔ fixed in {} steps: every limit met with a move of {} mm (its length)",
                 f.steps,
                 display::fixed(f.norm, 4)
             ),
