@@ -177,6 +177,21 @@ fn fix_applies_the_library_move_to_the_document() {
     assert!(r.limits.iter().all(|l| !l.missed_after));
     assert!(h.query_all_by_label("✔ fixed").count() >= 1);
 
+    // A violated limit's term, clicked, shows what moves it.
+    let violated = r.limits.iter().find(|l| l.missed_before).unwrap();
+    let name = hardpoint_gui::optimise::term_name(&violated.term, p.suspension.axle);
+    // (The terms table has the name too: click the one in the Fix tab, on the right.)
+    let in_fix_tab = h
+        .query_all_by_label(&name)
+        .max_by(|a, b| a.rect().left().total_cmp(&b.rect().left()))
+        .unwrap();
+    assert!(in_fix_tab.rect().left() > 1000.0, "{:?}", in_fix_tab.rect());
+    in_fix_tab.click();
+    h.run_steps(8);
+    let k = p.terms.iter().position(|t| *t == violated.term).unwrap();
+    assert_eq!(optimise(&h).selected_term, k);
+    h.get_by_label(&format!("What moves {name}?"));
+
     let sp = SuspensionProblem::new(&p).unwrap();
     let fixed = sp.hardpoints(&want.x);
     let before = h.state().workspace().doc().model.susp.hardpoints;

@@ -10,6 +10,7 @@ use eframe::egui::{self, Color32, RichText, Ui};
 use hardpoint_characteristics::display;
 use hardpoint_guidance::fix::FixStatus;
 use hardpoint_kinematics::Hardpoint;
+use hardpoint_optim::Term;
 
 const RED: Color32 = Color32::from_rgb(255, 110, 100);
 const AMBER: Color32 = Color32::from_rgb(255, 200, 90);
@@ -65,7 +66,15 @@ impl OptimiseState {
         if self.problem.as_ref() != Some(&r.problem) {
             ui.colored_label(AMBER, "⚠ the problem has changed since this fix");
         }
-        summary(ui, r);
+        // A click on a violated limit's term shows what moves it under the terms table.
+        if let Some(term) = summary(ui, r)
+            && let Some(k) = self
+                .problem
+                .as_ref()
+                .and_then(|p| p.terms.iter().position(|t| *t == term))
+        {
+            self.selected_term = k;
+        }
         let mut apply = false;
         let mut save = false;
         ui.horizontal(|ui| {
@@ -97,9 +106,10 @@ impl OptimiseState {
     }
 }
 
-/// The fix's headline, move, terms and single moves.
-fn summary(ui: &mut Ui, r: &FixResult) {
+/// The fix's headline, move, terms and single moves; the term whose name was clicked.
+fn summary(ui: &mut Ui, r: &FixResult) -> Option<Term> {
     let f = &r.fix;
+    let mut clicked = None;
     let (headline, color) = match f.status {
         FixStatus::AlreadyFeasible => (
             "✔ the start design meets every limit: nothing to fix".to_string(),
@@ -166,7 +176,16 @@ fn summary(ui: &mut Ui, r: &FixResult) {
                         .iter()
                         .filter(|l| l.missed_before || l.missed_after)
                     {
-                        ui.label(term_name(&row.term, r.problem.suspension.axle));
+                        if ui
+                            .selectable_label(
+                                false,
+                                term_name(&row.term, r.problem.suspension.axle),
+                            )
+                            .on_hover_text("show what moves it, under the terms table")
+                            .clicked()
+                        {
+                            clicked = Some(row.term.clone());
+                        }
                         ui.label(cell(row.before, row.missed_before));
                         ui.label(cell(row.after, row.missed_after));
                         ui.label(RichText::new(limit(row.term.min)).monospace());
@@ -202,6 +221,7 @@ fn summary(ui: &mut Ui, r: &FixResult) {
                 }
             });
         });
+    clicked
 }
 
 /// The moves per point, x, y and z in columns (a coordinate the fix does not move is blank).
