@@ -11,8 +11,11 @@ use std::time::{Duration, Instant};
 fn harness() -> Harness<'static, HardpointApp> {
     let mut app = HardpointApp::example();
     app.view_state_mut().set_view(View::Optimise);
+    // The view's guidance ("what moves this?") arrives from a background worker and its
+    // grids take a few frames to lay out again, so `run` may need more than 4 steps to settle.
     Harness::builder()
         .with_size(Vec2::new(1800.0, 1100.0))
+        .with_max_steps(16)
         .build_ui_state(|ui, app: &mut HardpointApp| app.show(ui), app)
 }
 
@@ -282,13 +285,11 @@ fn open_problem_loads_a_problem_file_through_the_file_dialog() {
         .unwrap();
     h.get_by_label("path")
         .set_text_value_accesskit(&file.display().to_string());
-    // Half a second of frames (1/60 s each) for the dialog to settle after its path, and so
-    // its file list, changed, as a user's typing would take: clicked three frames after
-    // `run` returns, the harness's click on Open is lost (egui 0.37, kittest).
-    for _ in 0..30 {
-        h.step();
-    }
-    h.get_by_label("Open").click();
+    h.run();
+    // Pressed through AccessKit: a simulated pointer click on Open is lost in this view at
+    // times (after the path changed the file list; more often on a loaded machine), which
+    // would make the test flaky; the dialog's mouse path is tested in tests/car.rs.
+    h.get_by_label("Open").click_accesskit();
     h.run();
     let app = h.state();
     assert!(app.chrome().dialog().is_none());
