@@ -2,6 +2,7 @@
 //!
 //! ```toml
 //! name = "VulpesR"
+//! frame = "sae"             # optional: the frame of the car's reported points (default iso)
 //! front = "front.toml"      # a corner file (either side: the other is its mirror image)
 //! rear = "suspension.toml"
 //!
@@ -20,8 +21,11 @@
 //! The wheelbase and the tracks follow from the corners' contact patches; a corner file whose
 //! own `[vehicle] wheelbase` disagrees by more than 0.5 mm is an error naming both values.
 //! The car's `cg_height` and biases override the corners' for their anti-features.
+//! Each corner file gives its points in its own frame; the car's `frame` is the frame the car's
+//! moved points are reported in (the vehicle frame: the corner files' origin, axes as the
+//! frame says).
 
-use hardpoint_kinematics::{FileError, Suspension};
+use hardpoint_kinematics::{FileError, Frame, Suspension};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
@@ -32,6 +36,7 @@ pub const WHEELBASE_TOL: f64 = 0.5;
 #[serde(deny_unknown_fields)]
 struct RawCar {
     name: Option<String>,
+    frame: Option<Frame>,
     front: PathBuf,
     rear: PathBuf,
     vehicle: RawVehicle,
@@ -78,6 +83,8 @@ pub struct CarVehicle {
 pub struct CarFile {
     /// Display name.
     pub name: Option<String>,
+    /// The frame the car's moved points are reported in (`frame`, default ISO 8855).
+    pub frame: Frame,
     /// The front corner.
     pub front: Suspension,
     /// The rear corner.
@@ -152,6 +159,7 @@ impl CarFile {
         };
         Ok(CarFile {
             name: raw.name,
+            frame: raw.frame.unwrap_or(Frame::Iso),
             front: corner(&raw.front, "front")?,
             rear: corner(&raw.rear, "rear")?,
             vehicle,

@@ -9,6 +9,7 @@ use hardpoint_car::{
     WHEEL_SIDES, WHEELS, to_vehicle,
 };
 use hardpoint_characteristics::{Characteristic, RideCharacteristic};
+use hardpoint_kinematics::{Frame, Point};
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -246,10 +247,15 @@ fn table(car: &Car, positions: &[CarPosition], roll: &RollBalance, pitch: &Pitch
     out
 }
 
-/// A wheel's moved points in the vehicle's ISO frame.
-fn wheel_points(p: &CarPosition, i: usize) -> Map<String, Value> {
+/// A wheel's moved points in the vehicle frame, axes as `frame` says (the corner files'
+/// origin).
+fn wheel_points(p: &CarPosition, i: usize, frame: Frame) -> Map<String, Value> {
     let pose = &p.wheels[i].pose;
-    let v = |q| point(&to_vehicle(q, WHEEL_SIDES[i]));
+    let [sx, sy, sz] = frame.iso_signs();
+    let v = |q| {
+        let iso = to_vehicle(q, WHEEL_SIDES[i]);
+        point(&Point::new(sx * iso.x, sy * iso.y, sz * iso.z))
+    };
     [
         ("LCA3", &pose.lca3),
         ("UCA3", &pose.uca3),
@@ -287,7 +293,7 @@ fn to_json(
                     json!({
                         "travel": num(p.wheels[i].travel),
                         "characteristics": ch,
-                        "hardpoints": wheel_points(p, i),
+                        "hardpoints": wheel_points(p, i, car.file.frame),
                     }),
                 );
             }
@@ -312,7 +318,7 @@ fn to_json(
     };
     json!({
         "name": car.file.name,
-        "frame": "iso",
+        "frame": car.file.frame.name(),
         "wheelbase": num(car.wheelbase()),
         "tracks": [num(car.front.track()), num(car.rear.track())],
         "positions": ps,

@@ -94,6 +94,68 @@ fn json_positions_are_every_combination_with_four_wheels() {
     assert!(v["roll_balance"]["roll_gradient"].as_f64().unwrap() > 0.0);
 }
 
+/// A car file's `frame` sets the axes of the reported points: SAE is ISO with y and z negated.
+#[test]
+fn the_car_files_frame_sets_the_axes_of_its_points() {
+    let dir = tempfile::tempdir().unwrap();
+    for f in ["car.toml", "front.toml", "suspension.toml"] {
+        std::fs::copy(example(f), dir.path().join(f)).unwrap();
+    }
+    let car_text = std::fs::read_to_string(example("car.toml")).unwrap();
+    let sae = dir.path().join("car-sae.toml");
+    std::fs::write(
+        &sae,
+        car_text.replacen("name = ", "frame = \"sae\"\nname = ", 1),
+    )
+    .unwrap();
+    let json = |path: &Path| -> Value {
+        let o = hardpoint(&[
+            "analyze",
+            path.to_str().unwrap(),
+            "--roll=1.5",
+            "--format=json",
+        ]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        serde_json::from_slice(&o.stdout).unwrap()
+    };
+    let (iso, sae) = (json(&dir.path().join("car.toml")), json(&sae));
+    assert_eq!(
+        (iso["frame"].as_str(), sae["frame"].as_str()),
+        (Some("iso"), Some("sae"))
+    );
+    let mut compared = 0;
+    for w in ["FL", "FR", "RL", "RR"] {
+        let (a, b) = (
+            iso["positions"][0]["wheels"][w]["hardpoints"]
+                .as_object()
+                .unwrap(),
+            sae["positions"][0]["wheels"][w]["hardpoints"]
+                .as_object()
+                .unwrap(),
+        );
+        for (name, p) in a {
+            let (p, q) = (p.as_array().unwrap(), b[name].as_array().unwrap());
+            let c = |v: &Value| v.as_f64().unwrap();
+            assert_eq!(
+                [c(&q[0]), c(&q[1]), c(&q[2])],
+                [c(&p[0]), -c(&p[1]), -c(&p[2])],
+                "{w} {name}"
+            );
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, 24);
+    let bad = dir.path().join("car-bad.toml");
+    std::fs::write(
+        &bad,
+        car_text.replacen("name = ", "frame = \"nasa\"\nname = ", 1),
+    )
+    .unwrap();
+    let o = hardpoint(&["analyze", bad.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(text(&o.stderr).contains("frame"), "{}", text(&o.stderr));
+}
+
 #[test]
 fn table_and_csv() {
     let car = example("car.toml");
