@@ -3,7 +3,7 @@
 use crate::error::CliError;
 use crate::output::{self, Format, csv_num, fixed, fixed_opt, num, opt, point};
 use hardpoint_kinematics::Suspension;
-use hardpoint_loads::{CaseResult, LoadCase, Loads, Member, TARGET_FACTOR};
+use hardpoint_loads::{CaseResult, LoadCase, Loads, TARGET_FACTOR, worst};
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -67,7 +67,7 @@ fn table(susp: &Suspension, cases: &[&LoadCase], results: &[CaseResult]) -> Stri
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "{} — member forces (N, + tension) and safety factors (yield / buckling, target {})",
+        "{} — member forces (N, + tension) and safety factors (yield / buckling / rated load, target {})",
         susp.name.as_deref().unwrap_or("suspension"),
         fixed(TARGET_FACTOR, 1)
     );
@@ -84,8 +84,8 @@ fn table(susp: &Suspension, cases: &[&LoadCase], results: &[CaseResult]) -> Stri
         );
         let _ = writeln!(
             out,
-            "  {:<11}{:>10}{:>9}{:>10}",
-            "member", "axial", "yield", "buckling"
+            "  {:<11}{:>10}{:>9}{:>10}{:>8}",
+            "member", "axial", "yield", "buckling", "rated"
         );
         for f in &r.forces.members {
             let s = r
@@ -105,29 +105,27 @@ fn table(susp: &Suspension, cases: &[&LoadCase], results: &[CaseResult]) -> Stri
             };
             let _ = writeln!(
                 out,
-                "  {:<11}{:>10}{:>9}{:>10}{flag}{bends}",
+                "  {:<11}{:>10}{:>9}{:>10}{:>8}{flag}{bends}",
                 f.member.key(),
                 fixed(f.axial, 0),
                 fixed_opt(s.and_then(|s| s.yield_factor), 1, "—"),
                 fixed_opt(s.and_then(|s| s.buckling_factor), 1, "—"),
+                fixed_opt(s.and_then(|s| s.rated_factor), 1, "—"),
             );
         }
     }
     // The worst case per member.
     let _ = writeln!(out, "\nworst case per member (smallest safety factor):");
-    for m in Member::ALL {
-        let worst = cases
-            .iter()
-            .zip(results)
-            .filter_map(|(c, r)| {
-                let s = r.safety.iter().find(|(k, _)| *k == m)?.1.min()?;
-                Some((s, c.name.as_str()))
-            })
-            .min_by(|a, b| a.0.total_cmp(&b.0));
-        if let Some((s, name)) = worst {
-            let pass = if s >= TARGET_FACTOR { "pass" } else { "FAIL" };
-            let _ = writeln!(out, "  {:<11}{:>8}  {pass}  ({name})", m.key(), fixed(s, 2));
-        }
+    for w in worst(results.iter().map(Some)) {
+        let pass = if w.passes() { "pass" } else { "FAIL" };
+        let _ = writeln!(
+            out,
+            "  {:<11}{:>8}  {pass}  {:<8}  ({})",
+            w.member.key(),
+            fixed(w.factor, 2),
+            w.kind.key(),
+            cases[w.case].name
+        );
     }
     out
 }
@@ -157,7 +155,11 @@ fn to_json(susp: &Suspension, loads: &Loads, cases: &[&LoadCase], results: &[Cas
             for (m, s) in &r.safety {
                 safety.insert(
                     m.key().into(),
-                    json!({ "yield": opt(s.yield_factor), "buckling": opt(s.buckling_factor) }),
+                    json!({
+                        "yield": opt(s.yield_factor),
+                        "buckling": opt(s.buckling_factor),
+                        "rated": opt(s.rated_factor),
+                    }),
                 );
             }
             json!({
@@ -189,6 +191,7 @@ fn csv(cases: &[&LoadCase], results: &[CaseResult]) -> Result<String, CliError> 
         "yield_factor",
         "buckling_factor",
         "bends",
+        "rated_factor",
     ])
     .map_err(internal)?;
     for (c, r) in cases.iter().zip(results) {
@@ -205,6 +208,7 @@ fn csv(cases: &[&LoadCase], results: &[CaseResult]) -> Result<String, CliError> 
                 csv_num(s.and_then(|s| s.yield_factor)),
                 csv_num(s.and_then(|s| s.buckling_factor)),
                 f.bends.to_string(),
+                csv_num(s.and_then(|s| s.rated_factor)),
             ])
             .map_err(internal)?;
         }

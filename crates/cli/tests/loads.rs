@@ -123,3 +123,48 @@ fn file_load_cases_are_read_and_written_back() {
     assert_eq!(again, susp);
     assert!(again.load_tables.contains_key("load_case"));
 }
+
+#[test]
+fn a_rated_load_is_in_the_table_json_and_csv_and_can_govern() {
+    // The example's rod is a two-force link: its rated factor is the rating over |axial|,
+    // computed here from the reported axial force. 2000 N is below the bump case's rod force
+    // times the target (the rod carries several kN in bump), so it fails and governs there.
+    let dir = tempfile::tempdir().unwrap();
+    let base = std::fs::read_to_string(example()).unwrap();
+    let path = dir.path().join("rated.toml");
+    std::fs::write(&path, format!("{base}\n[members.rod]\nrated_load = 2000\n")).unwrap();
+    let f = path.to_str().unwrap();
+    let o = hardpoint(&["loads", f, "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let bump = &v["cases"][0];
+    let axial = bump["members"]["rod"]["axial"].as_f64().unwrap();
+    let rated = bump["safety"]["rod"]["rated"].as_f64().unwrap();
+    assert!(
+        ((rated - 2000.0 / axial.abs()) / rated).abs() < 1e-12,
+        "{rated}"
+    );
+    assert!(rated < 2.0, "{rated}: the rod carries {axial} N");
+    // Members without a rating have a null one.
+    assert!(bump["safety"]["tie_rod"]["rated"].is_null());
+
+    let o = hardpoint(&["loads", f, "--format", "csv"]);
+    let out = text(&o.stdout);
+    let header: Vec<&str> = out.lines().next().unwrap().split(',').collect();
+    let col = header.iter().position(|h| *h == "rated_factor").unwrap();
+    let row = out
+        .lines()
+        .find(|l| l.starts_with("bump 3 g,rod,"))
+        .unwrap();
+    let x: f64 = row.split(',').nth(col).unwrap().parse().unwrap();
+    assert!(((x - rated) / rated).abs() < 1e-9, "{row}");
+
+    let o = hardpoint(&["loads", f]);
+    let out = text(&o.stdout);
+    let rod = out
+        .lines()
+        .skip_while(|l| !l.starts_with("worst case per member"))
+        .find(|l| l.trim_start().starts_with("rod "))
+        .unwrap();
+    assert!(rod.contains("FAIL") && rod.contains("rated"), "{rod}");
+}

@@ -9,7 +9,7 @@ use crate::document::Model;
 use crate::scene::{Prim, ToDisplay};
 use eframe::egui::Color32;
 use hardpoint_characteristics::display::fixed;
-use hardpoint_loads::{CaseResult, LoadCase, Loads, Member, Safety, TARGET_FACTOR};
+use hardpoint_loads::{CaseResult, Factor, LoadCase, Loads, Member, Safety, TARGET_FACTOR};
 
 /// Colour of a member in tension (table and 3D view).
 pub const TENSION: Color32 = Color32::from_rgb(70, 185, 255);
@@ -32,8 +32,10 @@ pub struct LoadTable {
 pub struct Worst {
     /// The member.
     pub member: Member,
-    /// Its smallest factor (yield or buckling).
+    /// Its smallest factor (yield, buckling or rated load).
     pub factor: f64,
+    /// Which factor it is.
+    pub kind: Factor,
     /// The case it occurs in.
     pub case: String,
 }
@@ -66,29 +68,19 @@ impl LoadTable {
     /// Each member's smallest safety factor over the cases that solve, in [`Member::ALL`]
     /// order (members without a factor in any case are left out).
     pub fn worst(&self) -> Vec<Worst> {
-        Member::ALL
+        hardpoint_loads::worst(self.results.iter().map(|r| r.as_ref().ok()))
             .into_iter()
-            .filter_map(|m| {
-                self.cases
-                    .iter()
-                    .zip(&self.results)
-                    .filter_map(|(c, r)| {
-                        let r = r.as_ref().ok()?;
-                        let s = r.safety.iter().find(|(k, _)| *k == m)?.1.min()?;
-                        Some((s, c.name.as_str()))
-                    })
-                    .min_by(|a, b| a.0.total_cmp(&b.0))
-                    .map(|(factor, case)| Worst {
-                        member: m,
-                        factor,
-                        case: case.to_string(),
-                    })
+            .map(|w| Worst {
+                member: w.member,
+                factor: w.factor,
+                kind: w.kind,
+                case: self.cases[w.case].name.clone(),
             })
             .collect()
     }
 }
 
-/// The safety factors of `member` in `result`, if it is a tube.
+/// The safety factors of `member` in `result`, if it has a tube or a rated load.
 pub fn safety(result: &CaseResult, member: Member) -> Option<Safety> {
     result
         .safety

@@ -22,12 +22,15 @@
 #![warn(missing_docs)]
 
 pub mod case;
+pub mod rating;
 pub mod statics;
 pub mod strength;
+pub mod worst;
 
 pub use case::{CaseError, LoadCase};
 pub use statics::{Forces, Member, MemberForce, StaticsError};
-pub use strength::{Safety, TARGET_FACTOR, Tube};
+pub use strength::{Factor, Safety, TARGET_FACTOR, Tube};
+pub use worst::{Worst, worst};
 
 use hardpoint_kinematics::{
     Corner, GeometryError, Linkage, Mode, Point, PoseError, Suspension, TravelAt,
@@ -58,6 +61,8 @@ pub struct Loads {
     linkage: Option<Linkage>,
     cases: Vec<LoadCase>,
     tubes: Vec<(Member, Tube)>,
+    /// Rated loads of the members' end bearings (N).
+    ratings: Vec<(Member, f64)>,
     /// Torsional rate of the bar (N·mm/rad).
     bar_rate: f64,
 }
@@ -67,7 +72,8 @@ pub struct Loads {
 pub struct CaseResult {
     /// The forces.
     pub forces: Forces,
-    /// Each tube member's safety factors, in [`Member::ALL`] order.
+    /// The safety factors of each member with a tube or a rated load, in [`Member::ALL`]
+    /// order.
     pub safety: Vec<(Member, Safety)>,
 }
 
@@ -79,6 +85,7 @@ impl Loads {
         Ok(Loads {
             cases: case::cases(susp)?,
             tubes: strength::tubes(susp)?,
+            ratings: rating::ratings(susp)?,
             bar_rate: susp
                 .anti_roll_bar
                 .map_or(0.0, |b| b.rate * 1000.0 * 180.0 / std::f64::consts::PI),
@@ -96,6 +103,11 @@ impl Loads {
     /// The tubes of the members.
     pub fn tubes(&self) -> &[(Member, Tube)] {
         &self.tubes
+    }
+
+    /// The rated loads of the members' end bearings (N; only the members the file rates).
+    pub fn ratings(&self) -> &[(Member, f64)] {
+        &self.ratings
     }
 
     /// Solves one case: the pose at its travel and steer (the file's travel measure and mode:
@@ -165,14 +177,29 @@ impl Loads {
         Ok(forces
             .into_iter()
             .map(|forces| {
-                let safety = self
-                    .tubes
-                    .iter()
-                    .filter_map(|(m, tube)| forces.get(*m).map(|f| (*m, Safety::of(tube, f))))
+                let safety = Member::ALL
+                    .into_iter()
+                    .filter_map(|m| self.safety(&forces, m).map(|s| (m, s)))
                     .collect();
                 CaseResult { forces, safety }
             })
             .collect())
+    }
+
+    /// The factors of member `m` in `forces`: its tube's and its rating's (`None` when it has
+    /// neither, or the corner has no such member).
+    fn safety(&self, forces: &Forces, m: Member) -> Option<Safety> {
+        let f = forces.get(m)?;
+        let tube = self.tubes.iter().find(|(k, _)| *k == m).map(|(_, t)| t);
+        let rated = self.ratings.iter().find(|(k, _)| *k == m).map(|(_, r)| *r);
+        if tube.is_none() && rated.is_none() {
+            return None;
+        }
+        let s = tube.map_or_else(Safety::default, |t| Safety::of(t, f));
+        Some(match (rated, rating::bearing_load(forces, m)) {
+            (Some(r), Some(load)) => s.with_rating(r, load),
+            _ => s,
+        })
     }
 
     /// A corner-frame point in the file's frame.

@@ -13,7 +13,10 @@
 //! wall = 1.25              # mm
 //! youngs_modulus = 205000  # MPa (N/mm²)
 //! yield_strength = 460     # MPa
+//! rated_load = 12000       # N, optional: the end bearing's rated load (see `rating`)
 //! ```
+//!
+//! The spring-damper's table takes only `rated_load`.
 
 use crate::case::CaseError;
 use crate::statics::{Member, MemberForce};
@@ -89,6 +92,9 @@ struct RawTube {
     wall: Option<f64>,
     youngs_modulus: Option<f64>,
     yield_strength: Option<f64>,
+    /// Read and checked by [`crate::rating::ratings`].
+    #[serde(rename = "rated_load")]
+    _rated_load: Option<toml::Value>,
 }
 
 /// The tube of every member: the defaults with the file's `[members]` overrides.
@@ -110,6 +116,28 @@ pub fn tubes(susp: &Suspension) -> Result<Vec<(Member, Tube)>, CaseError> {
     let mut out = vec![];
     for m in Member::ALL {
         let Some(mut tube) = Tube::default_for(m) else {
+            // Not a tube: a key other than the rated load would be silently ignored.
+            if let Some(v) = table.and_then(|t| t.get(m.key()))
+                && !v.is_table()
+            {
+                return Err(CaseError {
+                    key: format!("members.{m}"),
+                    message: format!("expected a table, got a {}", v.type_str()),
+                });
+            }
+            if let Some(k) = table
+                .and_then(|t| t.get(m.key()))
+                .and_then(|v| v.as_table())
+                .and_then(|t| t.keys().find(|k| k.as_str() != crate::rating::KEY))
+            {
+                return Err(CaseError {
+                    key: format!("members.{m}.{k}"),
+                    message: format!(
+                        "the {m} is not a tube: its table takes only {}",
+                        crate::rating::KEY
+                    ),
+                });
+            }
             continue;
         };
         if let Some(v) = table.and_then(|t| t.get(m.key())) {
@@ -163,14 +191,39 @@ pub fn tubes(susp: &Suspension) -> Result<Vec<(Member, Tube)>, CaseError> {
     Ok(out)
 }
 
-/// A member's safety factors in one case: `None` where the load does not threaten it (no
-/// force; no buckling in tension).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Which of a member's safety factors.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Factor {
+    /// [`Safety::yield_factor`].
+    Yield,
+    /// [`Safety::buckling_factor`].
+    Buckling,
+    /// [`Safety::rated_factor`].
+    Rated,
+}
+
+impl Factor {
+    /// Its name in tables and JSON: `yield`, `buckling`, `rated`.
+    pub const fn key(self) -> &'static str {
+        match self {
+            Factor::Yield => "yield",
+            Factor::Buckling => "buckling",
+            Factor::Rated => "rated",
+        }
+    }
+}
+
+/// A member's safety factors in one case (dimensionless): `None` where the load does not
+/// threaten it (no force; no buckling in tension; no tube; no rated load given).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Safety {
-    /// Yield: σ_y A / |F|.
+    /// Yield of the tube: σ_y A / |F|.
     pub yield_factor: Option<f64>,
-    /// Euler buckling (compression only): π² E I / (L² |F|).
+    /// Euler buckling of the tube (compression only): π² E I / (L² |F|).
     pub buckling_factor: Option<f64>,
+    /// The end bearing's rated load over the load it carries (the `[members.NAME]
+    /// rated_load`; the bearing load is defined in [`crate::rating`]).
+    pub rated_factor: Option<f64>,
 }
 
 impl Safety {
@@ -186,14 +239,35 @@ impl Safety {
                     PI * PI * tube.youngs_modulus * tube.second_moment() / (length * length * f)
                 })
                 .and_then(positive),
+            rated_factor: None,
         }
     }
 
-    /// The smaller factor.
-    pub fn min(&self) -> Option<f64> {
-        match (self.yield_factor, self.buckling_factor) {
-            (Some(a), Some(b)) => Some(a.min(b)),
-            (a, b) => a.or(b),
+    /// These factors with the rated one: `rated_load` (N) over `bearing_load` (N; `None`
+    /// when it is zero).
+    pub fn with_rating(self, rated_load: f64, bearing_load: f64) -> Safety {
+        let x = rated_load / bearing_load;
+        Safety {
+            rated_factor: (x.is_finite() && bearing_load > 0.0).then_some(x),
+            ..self
         }
+    }
+
+    /// The smallest factor (yield, buckling or rated) and which it is; on a tie the first of
+    /// yield, buckling, rated.
+    pub fn governing(&self) -> Option<(Factor, f64)> {
+        [
+            (Factor::Yield, self.yield_factor),
+            (Factor::Buckling, self.buckling_factor),
+            (Factor::Rated, self.rated_factor),
+        ]
+        .into_iter()
+        .filter_map(|(k, x)| Some((k, x?)))
+        .reduce(|a, b| if b.1 < a.1 { b } else { a })
+    }
+
+    /// The smallest factor (yield, buckling or rated).
+    pub fn min(&self) -> Option<f64> {
+        self.governing().map(|(_, x)| x)
     }
 }

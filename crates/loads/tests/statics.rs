@@ -679,44 +679,7 @@ fn damper_force_is_the_virtual_work_of_any_load() {
 /// A left corner in the ISO frame (the corner frame itself: x forward, y outboard, z up).
 /// Everything lies in the plane x = 0 except the arms' pivots, at x = ±100 (so each arm is a
 /// symmetric A-arm about that plane), and the tie rod, 80 mm behind it.
-const PLANAR: &str = r#"
-name = "planar"
-frame = "iso"
-axle = "rear"
-
-[wheel]
-radius = 250.0
-
-[vehicle]
-wheelbase = 1500.0
-cg_height = 300.0
-drive_bias = 0.0
-drive_inboard = true
-brake_bias = 0.5
-brake_inboard = false
-
-[hardpoints]
-LCA1 = [100.0, 0.0, 100.0]
-LCA2 = [-100.0, 0.0, 100.0]
-LCA3 = [0.0, 300.0, 100.0]
-UCA1 = [100.0, 50.0, 350.0]
-UCA2 = [-100.0, 50.0, 350.0]
-UCA3 = [0.0, 270.0, 350.0]
-TR1 = [-80.0, 40.0, 220.0]
-TR2 = [-80.0, 290.0, 220.0]
-WCN = [0.0, 320.0, 250.0]
-SPN = [0.0, 295.0, 250.0]
-
-[actuation]
-damper_on = "lca"
-DM1 = [0.0, 200.0, 100.0]
-DM2 = [0.0, 150.0, 400.0]
-spring_rate = 30.0
-
-[[load_case]]
-name = "vertical 1000 N"
-fz = 1000.0
-"#;
+const PLANAR: &str = include_str!("planar.toml");
 
 #[test]
 fn planar_corner_by_hand() {

@@ -9,7 +9,7 @@ use crate::loads::{self, COMPRESSION, LoadTable, TENSION};
 use crate::view_state::ViewState;
 use eframe::egui::{self, Align, Align2, Color32, FontId, Layout, RichText, Stroke, Ui, vec2};
 use hardpoint_characteristics::display::fixed;
-use hardpoint_loads::TARGET_FACTOR;
+use hardpoint_loads::{Factor, TARGET_FACTOR};
 
 const FAIL: Color32 = Color32::from_rgb(255, 110, 100);
 const PASS: Color32 = Color32::from_rgb(139, 226, 139);
@@ -26,7 +26,7 @@ pub(crate) fn show_cases(
     ui.heading("Load cases");
     ui.label(
         RichText::new(format!(
-            "member forces (N, + tension) · safety factors yield / buckling, target {}",
+            "member forces (N, + tension) · safety factors yield / buckling / rated load, target {}",
             fixed(TARGET_FACTOR, 1)
         ))
         .small()
@@ -82,13 +82,14 @@ fn case_list(ui: &mut Ui, table: &LoadTable, selected: &mut usize) {
 }
 
 /// A right-aligned monospace cell `width` wide.
-fn number(ui: &mut Ui, width: f32, text: RichText) {
+fn number(ui: &mut Ui, width: f32, text: RichText) -> egui::Response {
     let h = ui.spacing().interact_size.y;
     ui.allocate_ui_with_layout(vec2(width, h), Layout::right_to_left(Align::Center), |ui| {
         // The whole width, not only the text's, so the grid's next column starts after it.
         ui.set_min_width(width);
-        ui.label(text.monospace());
-    });
+        ui.label(text.monospace())
+    })
+    .inner
 }
 
 /// The selected case: its force, pose and each member's force and factors.
@@ -116,13 +117,17 @@ fn case_table(ui: &mut Ui, table: &LoadTable, i: usize) {
     };
     egui::Grid::new("loads-grid")
         .striped(true)
-        .num_columns(5)
+        .num_columns(6)
         .spacing([12.0, 3.0])
         .show(ui, |ui| {
             ui.label(RichText::new("member").strong());
             number(ui, 64.0, RichText::new("axial N").strong());
             number(ui, 44.0, RichText::new("yield").strong());
             number(ui, 64.0, RichText::new("buckling").strong());
+            number(ui, 44.0, RichText::new("rated").strong()).on_hover_text(
+                "the end bearing's rated_load over the load it carries: |axial| on a link, \
+                 the pivot reaction on a wishbone leg",
+            );
             ui.label("");
             ui.end_row();
             for f in &r.forces.members {
@@ -142,6 +147,11 @@ fn case_table(ui: &mut Ui, table: &LoadTable, i: usize) {
                     ui,
                     64.0,
                     RichText::new(loads::factor_text(s.and_then(|s| s.buckling_factor))),
+                );
+                number(
+                    ui,
+                    44.0,
+                    RichText::new(loads::factor_text(s.and_then(|s| s.rated_factor))),
                 );
                 ui.horizontal(|ui| {
                     if loads::below_target(s) {
@@ -165,12 +175,19 @@ fn worst_table(ui: &mut Ui, table: &LoadTable) {
     ui.label(RichText::new("worst case per member (smallest safety factor)").strong());
     egui::Grid::new("loads-worst-grid")
         .striped(true)
-        .num_columns(4)
+        .num_columns(5)
         .spacing([12.0, 3.0])
         .show(ui, |ui| {
             for w in table.worst() {
                 ui.label(w.member.key());
                 number(ui, 52.0, RichText::new(fixed(w.factor, 2)));
+                let kind = RichText::new(w.kind.key());
+                // A buckling factor is the one to watch on a compressed member.
+                ui.label(if w.kind == Factor::Buckling {
+                    kind.strong()
+                } else {
+                    kind.color(MUTED)
+                });
                 if w.passes() {
                     ui.label(RichText::new("pass").color(PASS));
                 } else {
