@@ -8,6 +8,7 @@
 //! * [`document`] — the edited suspension, the library's validation, saving, recent files.
 //! * [`analysis`] — current position, table, curves and the camber check (library calls).
 //! * [`loads`] — the load cases' member forces and safety factors ([`hardpoint_loads`]).
+//! * [`load_cases`] — the file's `[[load_case]]` entries as the Loads view's case editor edits them.
 //! * [`scene`] and [`view3d`] — the 3D picture (nalgebra projection, egui painter).
 //! * [`app`] — the application: its parts, drawn and orchestrated each frame;
 //!   [`screenshot`] renders it headless. The parts:
@@ -37,6 +38,7 @@ mod editor;
 pub mod files;
 pub mod frame_stats;
 pub mod jobs;
+pub mod load_cases;
 pub mod loads;
 pub mod optimise;
 mod panels;

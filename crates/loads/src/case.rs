@@ -188,6 +188,21 @@ pub fn default_cases(susp: &Suspension) -> Result<Vec<LoadCase>, CaseError> {
         key: "vehicle.sprung_mass".into(),
         message: "the default load cases are in g of the corner's static load: give [vehicle] sprung_mass (and unsprung_mass), or [[load_case]] entries in N".into(),
     })?;
+    Ok(default_cases_g(susp)
+        .into_iter()
+        .map(|(name, g)| LoadCase {
+            name: name.into(),
+            force: Point::from(g) * w,
+            moment: Point::zeros(),
+            travel: 0.0,
+            steer: 0.0,
+        })
+        .collect())
+}
+
+/// The names and forces of [`default_cases`], in g of the corner's static load (corner
+/// frame, as `fx_g`, `fy_g`, `fz_g` of a `[[load_case]]`), all at the reference pose.
+pub fn default_cases_g(susp: &Suspension) -> Vec<(&'static str, [f64; 3])> {
     let mut list = vec![
         ("bump 3 g", [0.0, 0.0, 3.0]),
         ("cornering 1.5 g, outer wheel", [0.0, -1.5, 1.0]),
@@ -199,14 +214,5 @@ pub fn default_cases(susp: &Suspension) -> Result<Vec<LoadCase>, CaseError> {
     }
     list.push(("braking 1 g in a 1 g turn, outer wheel", [-1.0, -1.0, 1.0]));
     list.push(("kerb strike", [0.0, -2.0, 2.0]));
-    Ok(list
-        .into_iter()
-        .map(|(name, g)| LoadCase {
-            name: name.into(),
-            force: Point::from(g) * w,
-            moment: Point::zeros(),
-            travel: 0.0,
-            steer: 0.0,
-        })
-        .collect())
+    list
 }

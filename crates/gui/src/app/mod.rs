@@ -231,7 +231,7 @@ impl HardpointApp {
                     .show(ui, |ui| {
                         loads::show_cases(
                             ui,
-                            self.workspace.doc(),
+                            self.workspace.doc_mut(),
                             &mut self.view_state,
                             &mut self.computed,
                         )

@@ -2,7 +2,7 @@
 //! safety factors and the worst case of each member (as `hardpoint loads` prints them), and
 //! the 3D view at the case's pose with each member drawn by its force.
 
-use super::scene_view;
+use super::{load_case_editor, scene_view};
 use crate::computed::Computed;
 use crate::document::Document;
 use crate::loads::{self, COMPRESSION, LoadTable, TENSION};
@@ -15,11 +15,12 @@ const FAIL: Color32 = Color32::from_rgb(255, 110, 100);
 const PASS: Color32 = Color32::from_rgb(139, 226, 139);
 const MUTED: Color32 = Color32::from_gray(160);
 
-/// Draws the list of `doc`'s load cases (one selected), the selected case's table and the
-/// worst case per member; or the library's message why there are no loads.
+/// Draws the list of `doc`'s load cases (one selected), the case editor, the selected case's
+/// table and the worst case per member; or the library's message why there are no loads
+/// (with the editor, to fix a case).
 pub(crate) fn show_cases(
     ui: &mut Ui,
-    doc: &Document,
+    doc: &mut Document,
     view: &mut ViewState,
     computed: &mut Computed,
 ) {
@@ -32,26 +33,34 @@ pub(crate) fn show_cases(
         .small()
         .color(Color32::from_gray(170)),
     );
-    let table = match computed.loads(doc) {
-        Ok(t) => t,
-        Err(e) => {
-            ui.add_space(6.0);
-            ui.label(RichText::new(format!("✖ no member forces: {e}")).color(FAIL));
-            return;
-        }
-    };
-    if table.cases.is_empty() {
-        ui.label("the file has no load cases");
-        return;
-    }
-    view.load_case = view.load_case.min(table.cases.len() - 1);
     egui::ScrollArea::vertical()
         .id_salt("loads-scroll")
         .show(ui, |ui| {
             ui.add_space(4.0);
+            let table = match computed.loads(doc) {
+                Ok(t) => t,
+                Err(e) => {
+                    ui.label(RichText::new(format!("✖ no member forces: {e}")).color(FAIL));
+                    ui.separator();
+                    load_case_editor::show(ui, doc, &mut view.load_case);
+                    return;
+                }
+            };
+            if table.cases.is_empty() {
+                ui.label("the file has no load cases");
+                return;
+            }
+            view.load_case = view.load_case.min(table.cases.len() - 1);
             case_list(ui, table, &mut view.load_case);
+            egui::CollapsingHeader::new(RichText::new("Edit the cases").strong())
+                .id_salt("load-case-editor")
+                .default_open(true)
+                .show(ui, |ui| {
+                    load_case_editor::show(ui, doc, &mut view.load_case);
+                });
             ui.separator();
-            case_table(ui, table, view.load_case);
+            // The editor may have selected a case the table gets only next frame.
+            case_table(ui, table, view.load_case.min(table.cases.len() - 1));
             ui.separator();
             worst_table(ui, table);
         });
