@@ -18,10 +18,11 @@ fi
 command -v valgrind >/dev/null || { echo "valgrind is needed (apt-get install valgrind)" >&2; exit 2; }
 
 cargo build --release -q -p hardpoint-cli
-cargo build --release -q -p hardpoint-benches --example sweep_count
+cargo build --release -q -p hardpoint-benches --example sweep_count --example loads_count
 target="${CARGO_TARGET_DIR:-target}"
 bin=$target/release/hardpoint
 sweep=$target/release/examples/sweep_count
+loads=$target/release/examples/loads_count
 
 # Instructions of one run of the command.
 ir() {
@@ -47,7 +48,7 @@ echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -n 1), $(nproc) cor
 echo
 echo "| what | instructions (AVX2 where the processor has it) | SSE2 (HARDPOINT_SIMD=baseline) |"
 echo "|---|---:|---:|"
-declare -A eval_one eval_ride eval_four eval_car objective sweep61
+declare -A eval_one eval_ride eval_four eval_car objective sweep61 loads7 loads1
 for isa in dispatch baseline; do
     if [ $isa = baseline ]; then export HARDPOINT_SIMD=baseline; else unset HARDPOINT_SIMD; fi
     eval_one[$isa]=$(per_call 20000 $bin bench examples/vulpes-r/suspension.toml --evals @N@)
@@ -56,6 +57,8 @@ for isa in dispatch baseline; do
     eval_car[$isa]=$(per_call 200 $bin bench examples/vulpes-r/car.toml --evals @N@)
     objective[$isa]=$(per_call 20000 $bin bench examples/vulpes-r/wide.toml --evals @N@)
     sweep61[$isa]=$(per_call 2000 $sweep @N@)
+    loads7[$isa]=$(per_call 2000 $loads all @N@)
+    loads1[$isa]=$(per_call 2000 $loads one @N@)
 done
 unset HARDPOINT_SIMD
 row "corner evaluation: prepare + down/reference/up in roll + every characteristic (\`hardpoint bench suspension.toml\`)" "${eval_one[dispatch]}" "${eval_one[baseline]}"
@@ -64,6 +67,8 @@ row "the same, per design, four designs per call (\`--batch\`)" "${eval_four[dis
 row "car evaluation: prepare both axles + 3 positions (roll -2°, 0, +2°) of all four wheels with ride characteristics + roll and pitch balance (\`hardpoint bench car.toml\`)" "${eval_car[dispatch]}" "${eval_car[baseline]}"
 row "wide objective and constraints at the start point (\`hardpoint bench wide.toml\`)" "${objective[dispatch]}" "${objective[baseline]}"
 row "61-position roll sweep, every characteristic (\`sweep_count\`)" "${sweep61[dispatch]}" "${sweep61[baseline]}"
+row "member forces and safety factors of the 7 default load cases at the reference (\`loads_count all\`)" "${loads7[dispatch]}" "${loads7[baseline]}"
+row "the same, one case (\`loads_count one\`)" "${loads1[dispatch]}" "${loads1[baseline]}"
 
 if [ -n "$compare_seconds" ]; then
     for problem in wide narrow; do

@@ -63,6 +63,8 @@ pub struct Loads {
     tubes: Vec<(Member, Tube)>,
     /// Rated loads of the members' end bearings (N).
     ratings: Vec<(Member, f64)>,
+    /// The members with a tube or a rating, in [`Member::ALL`] order, with both.
+    strength: Vec<(Member, Option<Tube>, Option<f64>)>,
     /// Torsional rate of the bar (N·mm/rad).
     bar_rate: f64,
 }
@@ -82,10 +84,21 @@ impl Loads {
     pub fn new(susp: &Suspension) -> Result<Loads, LoadError> {
         let corner = susp.corner()?;
         let linkage = susp.linkage(&corner).map_err(GeometryError::from)?;
+        let tubes = strength::tubes(susp)?;
+        let ratings = rating::ratings(susp)?;
+        let strength = Member::ALL
+            .into_iter()
+            .filter_map(|m| {
+                let tube = tubes.iter().find(|(k, _)| *k == m).map(|(_, t)| *t);
+                let rated = ratings.iter().find(|(k, _)| *k == m).map(|(_, r)| *r);
+                (tube.is_some() || rated.is_some()).then_some((m, tube, rated))
+            })
+            .collect();
         Ok(Loads {
             cases: case::cases(susp)?,
-            tubes: strength::tubes(susp)?,
-            ratings: rating::ratings(susp)?,
+            tubes,
+            ratings,
+            strength,
             bar_rate: susp
                 .anti_roll_bar
                 .map_or(0.0, |b| b.rate * 1000.0 * 180.0 / std::f64::consts::PI),
@@ -120,13 +133,21 @@ impl Loads {
     /// Solves every case; the cases at one pose share its solve and one factorisation of the
     /// equilibrium. The results in the order of `cases`; the first error stops.
     pub fn solve_all(&self, cases: &[LoadCase]) -> Result<Vec<CaseResult>, LoadError> {
+        let Some(first) = cases.first() else {
+            return Ok(vec![]);
+        };
+        let same_pose = |a: &LoadCase, b: &LoadCase| a.travel == b.travel && a.steer == b.steer;
+        if cases.iter().all(|c| same_pose(c, first)) {
+            // One pose (the defaults' case): no regrouping of the results.
+            return self.solve_at(&cases.iter().collect::<Vec<_>>());
+        }
         let mut out: Vec<Option<CaseResult>> = vec![None; cases.len()];
         for i in 0..cases.len() {
             if out[i].is_some() {
                 continue;
             }
             let same: Vec<usize> = (i..cases.len())
-                .filter(|&j| cases[j].travel == cases[i].travel && cases[j].steer == cases[i].steer)
+                .filter(|&j| same_pose(&cases[j], &cases[i]))
                 .collect();
             let group: Vec<&LoadCase> = same.iter().map(|&j| &cases[j]).collect();
             for (j, r) in same.iter().zip(self.solve_at(&group)?) {
@@ -164,42 +185,37 @@ impl Loads {
                 (Some(this), twist)
             }
         };
-        let forces = statics::solve(
+        Ok(statics::solve_each(
             &self.corner,
             &self.susp.vehicle,
             self.linkage.as_ref(),
             &pose,
             parts.as_ref(),
-            twist,
-            self.bar_rate,
+            (twist, self.bar_rate),
             cases,
-        )?;
-        Ok(forces
-            .into_iter()
-            .map(|forces| {
-                let safety = Member::ALL
-                    .into_iter()
-                    .filter_map(|m| self.safety(&forces, m).map(|s| (m, s)))
-                    .collect();
-                CaseResult { forces, safety }
-            })
-            .collect())
+            |forces| CaseResult {
+                safety: self.safety(&forces),
+                forces,
+            },
+        )?)
     }
 
-    /// The factors of member `m` in `forces`: its tube's and its rating's (`None` when it has
-    /// neither, or the corner has no such member).
-    fn safety(&self, forces: &Forces, m: Member) -> Option<Safety> {
-        let f = forces.get(m)?;
-        let tube = self.tubes.iter().find(|(k, _)| *k == m).map(|(_, t)| t);
-        let rated = self.ratings.iter().find(|(k, _)| *k == m).map(|(_, r)| *r);
-        if tube.is_none() && rated.is_none() {
-            return None;
+    /// The factors of each member of `forces` with a tube or a rating, in [`Member::ALL`]
+    /// order.
+    fn safety(&self, forces: &Forces) -> Vec<(Member, Safety)> {
+        let mut out = Vec::with_capacity(self.strength.len());
+        for (m, tube, rated) in &self.strength {
+            let Some(f) = forces.get(*m) else {
+                continue;
+            };
+            let s = tube.map_or_else(Safety::default, |t| Safety::of(&t, f));
+            let s = match rated.and_then(|r| Some((r, rating::bearing_load(forces, *m)?))) {
+                Some((r, load)) => s.with_rating(r, load),
+                None => s,
+            };
+            out.push((*m, s));
         }
-        let s = tube.map_or_else(Safety::default, |t| Safety::of(t, f));
-        Some(match (rated, rating::bearing_load(forces, m)) {
-            (Some(r), Some(load)) => s.with_rating(r, load),
-            _ => s,
-        })
+        out
     }
 
     /// A corner-frame point in the file's frame.

@@ -183,6 +183,31 @@ pub fn solve(
     bar_rate: f64,
     cases: &[&LoadCase],
 ) -> Result<Vec<Forces>, StaticsError> {
+    solve_each(
+        corner,
+        vehicle,
+        linkage,
+        pose,
+        parts,
+        (bar_twist, bar_rate),
+        cases,
+        |f| f,
+    )
+}
+
+/// [`solve`], each case's forces handed to `each` as they are found (`bar`: the twist and the
+/// rate), its results in the order of `cases`: no list of [`Forces`] in between.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn solve_each<T>(
+    corner: &Corner,
+    vehicle: &Vehicle,
+    linkage: Option<&Linkage>,
+    pose: &Pose,
+    parts: Option<&LinkagePose>,
+    (bar_twist, bar_rate): (f64, f64),
+    cases: &[&LoadCase],
+    mut each: impl FnMut(Forces) -> T,
+) -> Result<Vec<T>, StaticsError> {
     use Hardpoint::*;
     let r = corner.reference();
     let (Some(linkage), Some(parts)) = (linkage, parts) else {
@@ -415,7 +440,7 @@ pub fn solve(
             let (uca_pivots, uca_legs) =
                 arm_legs(&r[Uca1], &r[Uca2], &pose.uca3, &mount_forces[1], mounted[1]);
 
-            let mut members = vec![];
+            let mut members = Vec::with_capacity(Member::ALL.len());
             for (m, pivot, joint, axial, bends) in [
                 (
                     Member::LcaFront,
@@ -462,7 +487,7 @@ pub fn solve(
             if let (Some(bar), Some(t)) = (&parts.bar, drop) {
                 members.push(two_force(Member::DropLink, t, bar.ar2, bar.ar1));
             }
-            Ok(Forces {
+            Ok(each(Forces {
                 members,
                 lca3: f_l,
                 uca3: f_u,
@@ -470,7 +495,7 @@ pub fn solve(
                 uca_pivots,
                 bar_torque,
                 point,
-            })
+            }))
         })
         .collect()
 }
