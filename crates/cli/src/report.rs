@@ -289,7 +289,7 @@ fn loads(h: &mut String, s: &Suspension) {
     };
     let _ = writeln!(
         h,
-        "<p class=\"meta\">Axial force of each member (N, + tension) per load case, and the smallest safety factor (yield or Euler buckling; target {}).</p>",
+        "<p class=\"meta\">Axial force of each member (N, + tension) per load case, and the smallest safety factor (yield, Euler buckling or a given rated load of the end bearing; target {}).</p>",
         fixed(TARGET_FACTOR, 1)
     );
     let _ = write!(h, "<table><tr><th>member</th>");

@@ -1,8 +1,9 @@
 //! # hardpoint-loads
 //!
 //! Member forces of a double-wishbone corner with its actuation under tyre loads (the static
-//! equilibrium of [`statics`]), and the safety factors of its tubes ([`strength`]), for the
-//! load cases of a suspension file ([`case`]).
+//! equilibrium of [`statics`]), the safety factors of its tubes ([`strength`]) and of its rod
+//! ends' and bearings' rated loads ([`rating`]), and each member's worst case ([`worst()`]), for
+//! the load cases of a suspension file ([`case`]).
 //!
 //! ```
 //! use hardpoint_kinematics::Suspension;
