@@ -162,6 +162,17 @@ fn to_json(susp: &Suspension, loads: &Loads, cases: &[&LoadCase], results: &[Cas
                     }),
                 );
             }
+            // Joint forces (N, file frame): the arms' forces on the upright at the ball joints,
+            // the chassis's reactions on the arms at their pivots.
+            let f = &r.forces;
+            let joints = json!({
+                "LCA3": force_in_file(&f.lca3),
+                "UCA3": force_in_file(&f.uca3),
+                "LCA1": force_in_file(&f.lca_pivots[0]),
+                "LCA2": force_in_file(&f.lca_pivots[1]),
+                "UCA1": force_in_file(&f.uca_pivots[0]),
+                "UCA2": force_in_file(&f.uca_pivots[1]),
+            });
             json!({
                 "name": c.name,
                 "travel": num(c.travel),
@@ -169,6 +180,7 @@ fn to_json(susp: &Suspension, loads: &Loads, cases: &[&LoadCase], results: &[Cas
                 "force": force_in_file(&c.force),
                 "point": file(&r.forces.point),
                 "members": members,
+                "joints": joints,
                 "safety": safety,
             })
         })

@@ -168,3 +168,36 @@ fn a_rated_load_is_in_the_table_json_and_csv_and_can_govern() {
         .unwrap();
     assert!(rod.contains("FAIL") && rod.contains("rated"), "{rod}");
 }
+
+#[test]
+fn joint_forces_are_in_the_json_in_the_file_frame_and_balance_the_upper_arm() {
+    // The example's upper arm carries nothing but its ball joint (its legs do not bend), so
+    // its pivots' reactions balance the upright's push on it: UCA1 + UCA2 = UCA3 (the arm's
+    // force on the upright), in any frame.
+    let file = example();
+    let o = hardpoint(&["loads", file.to_str().unwrap(), "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let susp = Suspension::load(&file).unwrap();
+    let signs = susp.signs().unwrap().0;
+    let loads = Loads::new(&susp).unwrap();
+    for (c, case) in v["cases"].as_array().unwrap().iter().zip(loads.cases()) {
+        assert_eq!(c["members"]["UCA_front"]["bends"], false);
+        let j = |k: &str, i: usize| c["joints"][k][i].as_f64().unwrap();
+        let scale = case.force.norm();
+        for i in 0..3 {
+            let sum = j("UCA1", i) + j("UCA2", i);
+            assert!(
+                (sum - j("UCA3", i)).abs() < 1e-9 * scale,
+                "{}: {i}",
+                case.name
+            );
+        }
+        // The library's corner-frame values, flipped into the (SAE) file frame.
+        let lib = loads.solve(case).unwrap().forces;
+        for (i, s) in signs.iter().enumerate() {
+            assert_eq!(j("LCA3", i), lib.lca3[i] * s);
+            assert_eq!(j("LCA2", i), lib.lca_pivots[1][i] * s);
+        }
+    }
+}
