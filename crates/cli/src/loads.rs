@@ -98,10 +98,9 @@ fn table(susp: &Suspension, cases: &[&LoadCase], results: &[CaseResult]) -> Stri
             } else {
                 ""
             };
-            let bends = if f.bends {
-                "  (leg of an arm with a mount: also bends)"
-            } else {
-                ""
+            let bends = match f.bending {
+                Some(m) => format!("  (also bends: up to {} N·m)", fixed(m, 1)),
+                None => String::new(),
             };
             let _ = writeln!(
                 out,
@@ -149,7 +148,13 @@ fn to_json(susp: &Suspension, loads: &Loads, cases: &[&LoadCase], results: &[Cas
             for f in &r.forces.members {
                 members.insert(
                     f.member.key().into(),
-                    json!({ "axial": num(f.axial), "a": file(&f.a), "b": file(&f.b), "bends": f.bends }),
+                    json!({
+                        "axial": num(f.axial),
+                        "a": file(&f.a),
+                        "b": file(&f.b),
+                        "bends": f.bends,
+                        "bending": opt(f.bending),
+                    }),
                 );
             }
             for (m, s) in &r.safety {
@@ -204,6 +209,7 @@ fn csv(cases: &[&LoadCase], results: &[CaseResult]) -> Result<String, CliError> 
         "buckling_factor",
         "bends",
         "rated_factor",
+        "bending",
     ])
     .map_err(internal)?;
     for (c, r) in cases.iter().zip(results) {
@@ -221,6 +227,7 @@ fn csv(cases: &[&LoadCase], results: &[CaseResult]) -> Result<String, CliError> 
                 csv_num(s.and_then(|s| s.buckling_factor)),
                 f.bends.to_string(),
                 csv_num(s.and_then(|s| s.rated_factor)),
+                csv_num(f.bending),
             ])
             .map_err(internal)?;
         }

@@ -29,9 +29,19 @@
 //! bearings at the pivots): the ball joint's load splits along them, exactly, and each
 //! pivot's reaction lies along its leg. On an arm that also carries a mount (the rod, a
 //! damper, a drop link) the legs bend as well: the pivot reactions then follow from the arm's
-//! equilibrium with their split along the pivot axis, statically indeterminate, taken equal
-//! (the least-squares split), and a leg's reported axial force is its pivot reaction's
-//! component along it.
+//! equilibrium with their split along the pivot axis, statically indeterminate, taken as the
+//! split closest to a truss (least squares of the reactions' components across their legs:
+//! the legs carry what they can axially and bend only for the rest, and an arm loaded at its
+//! ball joint alone gets the truss forces exactly), and a leg's reported axial force is its
+//! pivot reaction's component along it.
+//!
+//! The bending moment of such a leg ([`MemberForce::bending`]) is that of a beam from its
+//! pivot to the ball joint: at a section, the moment about it of the forces on the pivot side
+//! — the pivot's reaction (a pinned pivot carries no moment) and each mount attached to the
+//! leg before the section (at its point; a mount belongs to the leg nearest it and attaches at
+//! its foot on the leg) — less its component along the leg (torsion). It is linear between
+//! mounts, so its largest value is at a mount's foot or at the ball joint, where it is
+//! reported.
 
 use crate::case::LoadCase;
 use hardpoint_kinematics::{
@@ -113,6 +123,9 @@ pub struct MemberForce {
     /// The leg is on an arm that carries a mount (rod, damper or drop link): it also bends, and
     /// `axial` is the pivot reaction's component along it.
     pub bends: bool,
+    /// The largest bending moment along a leg that bends (N·m, magnitude; see the module
+    /// docs); `None` for a member that only carries its axial force.
+    pub bending: Option<f64>,
 }
 
 /// The forces of one load case, in the corner frame.
@@ -439,32 +452,50 @@ pub(crate) fn solve_each<T>(
                 arm_legs(&r[Lca1], &r[Lca2], &pose.lca3, &mount_forces[0], mounted[0]);
             let (uca_pivots, uca_legs) =
                 arm_legs(&r[Uca1], &r[Uca2], &pose.uca3, &mount_forces[1], mounted[1]);
+            let bending = |arm: usize, p1: &Point, p2: &Point, joint: &Point, r: &[Point; 2]| {
+                mounted[arm].then(|| leg_bending(p1, p2, joint, r, &mount_forces[arm]))
+            };
+            let lca_bending = bending(0, &r[Lca1], &r[Lca2], &pose.lca3, &lca_pivots);
+            let uca_bending = bending(1, &r[Uca1], &r[Uca2], &pose.uca3, &uca_pivots);
 
             let mut members = Vec::with_capacity(Member::ALL.len());
-            for (m, pivot, joint, axial, bends) in [
+            for (m, pivot, joint, axial, bending) in [
                 (
                     Member::LcaFront,
                     r[Lca1],
                     pose.lca3,
                     lca_legs[0],
-                    mounted[0],
+                    lca_bending.map(|b| b[0]),
                 ),
-                (Member::LcaRear, r[Lca2], pose.lca3, lca_legs[1], mounted[0]),
+                (
+                    Member::LcaRear,
+                    r[Lca2],
+                    pose.lca3,
+                    lca_legs[1],
+                    lca_bending.map(|b| b[1]),
+                ),
                 (
                     Member::UcaFront,
                     r[Uca1],
                     pose.uca3,
                     uca_legs[0],
-                    mounted[1],
+                    uca_bending.map(|b| b[0]),
                 ),
-                (Member::UcaRear, r[Uca2], pose.uca3, uca_legs[1], mounted[1]),
+                (
+                    Member::UcaRear,
+                    r[Uca2],
+                    pose.uca3,
+                    uca_legs[1],
+                    uca_bending.map(|b| b[1]),
+                ),
             ] {
                 members.push(MemberForce {
                     member: m,
                     axial,
                     a: pivot,
                     b: joint,
-                    bends,
+                    bends: bending.is_some(),
+                    bending,
                 });
             }
             let two_force = |m: Member, axial: f64, a: Point, b: Point| MemberForce {
@@ -473,6 +504,7 @@ pub(crate) fn solve_each<T>(
                 a,
                 b,
                 bends: false,
+                bending: None,
             };
             members.push(two_force(Member::TieRod, x[T_TIE], pose.tr1, pose.tr2));
             if let Some((rod, _)) = rocker {
@@ -504,7 +536,8 @@ pub(crate) fn solve_each<T>(
 /// positive), the arm loaded by `loads` (force, point; the first at the ball joint `joint`).
 /// With nothing mounted (`mounted` false) the legs are two-force members: the ball joint's
 /// load splits along them, exactly. Otherwise the reactions balance the arm with their split
-/// along the pivot axis taken equal, and a leg's force is its reaction's component along it.
+/// along the pivot axis closest to a truss, and a leg's force is its reaction's component
+/// along it.
 fn arm_legs(
     p1: &Point,
     p2: &Point,
@@ -523,13 +556,59 @@ fn arm_legs(
         let t = [(c * u - b * v) / det, (a * v - b * u) / det];
         return ([e[0] * t[0], e[1] * t[1]], t);
     }
-    let r = pivot_reactions(p1, p2, loads);
+    let r = pivot_reactions(p1, p2, joint, loads);
     (r, [r[0].dot(&e[0]), r[1].dot(&e[1])])
 }
 
+/// The largest bending moment (N·m) along each leg (pivot `p1` or `p2` to `joint`) of an arm
+/// whose pivots react `r` to the loads `loads[1..]` of its mounts (force, point; zero where
+/// there is none) besides its ball joint's `loads[0]`; each mount on the leg nearest it (see
+/// the module docs).
+fn leg_bending(
+    p1: &Point,
+    p2: &Point,
+    joint: &Point,
+    r: &[Point; 2],
+    loads: &[(Point, Point)],
+) -> [f64; 2] {
+    let pivots = [p1, p2];
+    // Each mount (force, point) with its leg and its foot's distance from that leg's pivot.
+    let mounts = [loads[1], loads[2]].map(|(f, at)| {
+        let on = |k: usize| {
+            let d = joint - pivots[k];
+            let s = ((at - pivots[k]).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+            ((pivots[k] + d * s - at).norm(), s * d.norm())
+        };
+        let (a, b) = (on(0), on(1));
+        let (leg, foot) = if a.0 <= b.0 { (0, a.1) } else { (1, b.1) };
+        (f != Point::zeros()).then_some((leg, foot, f, at))
+    });
+    [0, 1].map(|k| {
+        let p = pivots[k];
+        let e = unit(joint - p);
+        let length = (joint - p).norm();
+        let on_leg = || mounts.iter().flatten().filter(|m| m.0 == k);
+        // At `s`, with the mounts whose foot is before it (or at it, when `at_foot`).
+        let at = |s: f64, at_foot: bool| {
+            let x = p + e * s;
+            let mut m = (p - x).cross(&r[k]);
+            for (_, _, f, point) in on_leg().filter(|m| m.1 < s || (at_foot && m.1 <= s)) {
+                m += (point - x).cross(f);
+            }
+            (m - e * m.dot(&e)).norm() / 1000.0
+        };
+        // The moment's size is convex between feet (the norm of an affine function), so its
+        // largest value is at an end: a foot, just before or after the mount, or the joint.
+        on_leg()
+            .flat_map(|m| [at(m.1, false), at(m.1, true)])
+            .fold(at(length, true), f64::max)
+    })
+}
+
 /// The chassis's reactions at the pivots `p1`, `p2` of an arm loaded by `loads` (force, point):
-/// force and moment balance, the split along the pivot axis equal (least squares).
-fn pivot_reactions(p1: &Point, p2: &Point, loads: &[(Point, Point)]) -> [Point; 2] {
+/// force and moment balance, the split along the pivot axis the one closest to a truss with
+/// legs to `joint` (see the module docs).
+fn pivot_reactions(p1: &Point, p2: &Point, joint: &Point, loads: &[(Point, Point)]) -> [Point; 2] {
     let f: Point = loads.iter().map(|(f, _)| f).sum();
     let m: Point = loads.iter().map(|(f, at)| (at - p1).cross(f)).sum();
     // R1 + R2 = −f; d × R2 = −m (moments about p1), d = p2 − p1.
@@ -539,7 +618,16 @@ fn pivot_reactions(p1: &Point, p2: &Point, loads: &[(Point, Point)]) -> [Point; 
     let r2_perp = r2_perp - d * (r2_perp.dot(&d) / d2);
     let axial = -f.dot(&d) / d2; // total axial share, along d (per |d|²)
     let r2 = r2_perp + d * (0.5 * axial);
-    [-f - r2, r2]
+    let r1 = -f - r2;
+    // Move t·d̂ of the axial share from pivot 2 to pivot 1 so that the reactions' components
+    // across their legs (e1, e2) are least: minimise |P1(r1 + t d̂)|² + |P2(r2 − t d̂)|², with
+    // P the projection off a leg.
+    let across = |v: Point, e: Point| v - e * v.dot(&e);
+    let (e1, e2) = (unit(joint - p1), unit(joint - p2));
+    let axis = d / d2.sqrt();
+    let (a1, a2) = (across(axis, e1), across(axis, e2));
+    let t = -(across(r1, e1).dot(&a1) - across(r2, e2).dot(&a2)) / (a1.dot(&a1) + a2.dot(&a2));
+    [r1 + axis * t, r2 - axis * t]
 }
 
 /// The LU factorisation of the equations, or an error naming what cannot carry a load (the
@@ -584,4 +672,36 @@ fn factorise(
             members.join(", ")
         },
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// With a load at the ball joint alone the arm is a truss: the split closest to one gives
+    /// reactions along the legs, the two-force solution, to rounding.
+    #[test]
+    fn the_mounted_split_of_a_joint_load_is_the_truss() {
+        let (p1, p2) = (Point::new(100.0, 20.0, 5.0), Point::new(-110.0, 25.0, -8.0));
+        let joint = Point::new(-5.0, 230.0, 12.0);
+        for load in [
+            Point::new(300.0, -1200.0, 40.0),
+            Point::new(-800.0, 150.0, -60.0),
+        ] {
+            // In the legs' plane, as the arm's moment balance about its axis makes it.
+            let n = unit((p1 - joint).cross(&(p2 - joint)));
+            let load = load - n * load.dot(&n);
+            let none = (Point::zeros(), Point::zeros());
+            let loads = [(load, joint), none, none];
+            let (truss, _) = arm_legs(&p1, &p2, &joint, &loads, false);
+            let split = pivot_reactions(&p1, &p2, &joint, &loads);
+            for k in 0..2 {
+                assert!((split[k] - truss[k]).norm() < 1e-9 * load.norm(), "{k}");
+            }
+            // N·m against the load times a leg's length (about 0.25 m).
+            for m in leg_bending(&p1, &p2, &joint, &split, &loads) {
+                assert!(m < 1e-12 * load.norm() * 250.0, "{m}");
+            }
+        }
+    }
 }

@@ -3,7 +3,8 @@
 //! governs, and bad values as errors naming the member and key.
 //!
 //! The planar corner's forces, worked in `tests/statics.rs` (`planar_corner_by_hand`), under
-//! Fz = 1000 N at the contact patch: each lower pivot's reaction (0, −165, 250) N, each upper
+//! Fz = 1000 N at the contact patch: the lower pivots' reactions (±55, −165, 250) N
+//! (|R| = √92750; LCA_front's axial force 55000/√100000 = 173.9 N), each upper
 //! leg −80·√58400/440 N (a two-force leg: its pivot reaction lies along it), the damper
 //! −5·√92500 N.
 //!
@@ -15,9 +16,11 @@
 //! * the lower arm about its axis (y = 0, z = 100): its joint load (0, 1.4·Fy, 0) at
 //!   r = (0, 300, 0) has no moment, so the damper (at r = (0, 200, 0), along (0, −50, 300))
 //!   carries 0;
-//! * each lower pivot then carries half the joint load back: (0, −0.7·Fy, 0) = (0, −280, 0) N,
-//!   |R| = 280 N, and the front leg's axial force (along (100, −300, 0)/√100000) is
-//!   280·300/√100000 = 265.63 N.
+//! * the lower pivots then carry the joint load back, (±a, −0.7·Fy, 0) = (±a, −280, 0) N, with
+//!   a the split closest to a truss (as in `planar_corner_by_hand`): the part across the
+//!   front leg (along (−100, 300, 0)/√100000 to the joint), a² + 280² − (a + 840)²/10, is least
+//!   at a = 840/9, where it is 0: the arm is loaded in its plane, a truss, and the front
+//!   leg's axial force is |R| = √((840/9)² + 280²) = 280·√10/3 = 295.15 N.
 
 use hardpoint_kinematics::Suspension;
 use hardpoint_loads::{CaseError, Factor, LoadError, Loads, Member, Safety, worst};
@@ -54,11 +57,12 @@ fn rated_factors_by_hand() {
 
     // A leg of the lower arm, which carries the damper: the bearing at LCA1 carries the whole
     // pivot reaction, not only its component along the leg.
-    let want = 3000.0 / (165.0_f64.powi(2) + 250.0_f64.powi(2)).sqrt();
+    let want = 3000.0 / 92750.0_f64.sqrt();
     let got = safety(vertical, Member::LcaFront).rated_factor.unwrap();
     assert!(rel(got, want) < 1e-9, "LCA_front vertical: {got} vs {want}");
     let got = safety(lateral, Member::LcaFront).rated_factor.unwrap();
-    assert!(rel(got, 3000.0 / 280.0) < 1e-9, "LCA_front lateral: {got}");
+    let want = 3000.0 / (280.0 * 10.0_f64.sqrt() / 3.0);
+    assert!(rel(got, want) < 1e-9, "LCA_front lateral: {got} vs {want}");
     // Not rated: no rated factor.
     assert_eq!(safety(vertical, Member::LcaRear).rated_factor, None);
 
@@ -84,11 +88,12 @@ fn rated_factors_by_hand() {
 
 #[test]
 fn the_worst_case_is_the_one_the_rating_picks_when_it_governs() {
-    // LCA_front: its axial force is larger in the lateral case (265.6 N) than in the vertical
-    // (165·300/√100000 = 156.5 N), so its tube's factors (yield σA/|F|, buckling π²EI/(L²|F|),
+    // LCA_front: its axial force is larger in the lateral case (295.15 N) than in the vertical
+    // (55000/√100000 = 173.9 N), so its tube's factors (yield σA/|F|, buckling π²EI/(L²|F|),
     // the same tube and length in both cases) are smaller there: without a rating the lateral
-    // case is its worst. The bearing load is larger in the vertical case (299.5 N against
-    // 280 N), so with a rating small enough to govern the vertical case is the worst.
+    // case is its worst. The bearing load is larger in the vertical case (√92750 = 304.55 N
+    // against 295.15 N), so with a rating small enough to govern the vertical case is the
+    // worst.
     let unrated = Loads::new(&load(&format!("{PLANAR}{LATERAL}"))).unwrap();
     let r = unrated.solve_all(unrated.cases()).unwrap();
     let w = worst(r.iter().map(Some));
@@ -102,9 +107,9 @@ fn the_worst_case_is_the_one_the_rating_picks_when_it_governs() {
     let w = worst(r.iter().map(Some));
     let lca = w.iter().find(|w| w.member == Member::LcaFront).unwrap();
     assert_eq!((lca.case, lca.kind), (0, Factor::Rated), "{lca:?}");
-    let want = 3000.0 / 89725.0_f64.sqrt();
+    let want = 3000.0 / 92750.0_f64.sqrt();
     assert!(rel(lca.factor, want) < 1e-9, "{} vs {want}", lca.factor);
-    assert!(lca.passes(), "10.0 ≥ 2");
+    assert!(lca.passes(), "9.85 ≥ 2");
     // The other members are as they were without the rating.
     let w0 = worst(
         unrated

@@ -707,7 +707,10 @@ fn planar_corner_by_hand() {
     //   ⇒ T = −3e5·√92500/(200·300) = −5·√92500 = −1520.69 N (compression).
     // The damper's force on the arm: T·(0, −50, 300)/√92500 = (0, 250, −1500) N.
     // Pivot reactions: the loads on the lower arm sum to (0, 330, −500) N and lie in x = 0, so
-    // by symmetry each pivot carries half: (0, −165, 250) N. The upper arm's legs are two-force
+    // each pivot carries (±a, −165, 250) N (+a at LCA1, x = +100), a the split along the pivot
+    // axis closest to a truss: LCA1's leg runs along e = (−100, 300, 0)/√100000 to the joint,
+    // and the reaction's part across it, |R|² − (R·e)² = a² + 165² + 250² − (a + 495)²/10, is
+    // least at a = 55 (LCA2's the mirror image). The upper arm's legs are two-force
     // members, so each pivot's reaction lies along its leg: t·e_i with e_1,2 =
     // (±100, −220, 0)/√58400 and t = −43.938 N: (∓80·100/440, 80·220/440, 0) =
     // (∓18.1818, 40, 0) N at UCA1 (x = +100) and UCA2.
@@ -723,8 +726,13 @@ fn planar_corner_by_hand() {
     check("CP", &f.point, Point::new(0.0, 320.0, 0.0));
     check("F_U", &f.uca3, Point::new(0.0, 80.0, 0.0));
     check("F_L", &f.lca3, Point::new(0.0, -80.0, -1000.0));
-    for p in &f.lca_pivots {
-        check("LCA pivot", p, Point::new(0.0, -165.0, 250.0));
+    check("LCA1", &f.lca_pivots[0], Point::new(55.0, -165.0, 250.0));
+    check("LCA2", &f.lca_pivots[1], Point::new(-55.0, -165.0, 250.0));
+    // A leg's axial force is its reaction's component along it, towards its pivot:
+    // (55·100 + 165·300)/√100000 = 55000/√100000 N, tension.
+    let lca_leg = 55000.0 / 100000.0_f64.sqrt();
+    for m in [Member::LcaFront, Member::LcaRear] {
+        assert!((member(&f, m).axial - lca_leg).abs() < tol, "{m}");
     }
     check(
         "UCA1",

@@ -166,12 +166,16 @@ fn case_table(ui: &mut Ui, table: &LoadTable, i: usize) {
                     if loads::below_target(s) {
                         ui.label(RichText::new("✖ below target").color(FAIL));
                     }
-                    if f.bends {
-                        ui.label(RichText::new("also bends").small().color(MUTED))
-                            .on_hover_text(
-                                "leg of an arm with a mount: it also bends, and the axial force is \
-                                 the pivot reaction's component along it",
-                            );
+                    if let Some(m) = f.bending {
+                        ui.label(
+                            RichText::new(format!("also bends: {} N·m", fixed(m, 1)))
+                                .small()
+                                .color(MUTED),
+                        )
+                        .on_hover_text(
+                            "leg of an arm with a mount: it also bends (the largest moment along \
+                             it), and the axial force is the pivot reaction's component along it",
+                        );
                     }
                 });
                 ui.end_row();
