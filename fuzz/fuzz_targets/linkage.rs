@@ -334,25 +334,31 @@ fn line_text(l: &Line) -> String {
     }
 }
 
-/// Applies the edits to the lines from the first `[actuation]` or `[anti_roll_bar]` header on
-/// (or, without either, at the end).
+/// Applies the edits to the lines of the `[actuation]` and `[anti_roll_bar]` tables: from the
+/// first of their headers to the next other table (such as `[packaging]`, whose raw TOML the
+/// suspension keeps as it is) or the end; without either, at the end.
 fn edit(text: &str, edits: &[Edit]) -> String {
     let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
-    let start = lines
+    let ours = |l: &str| l == "[actuation]" || l == "[anti_roll_bar]";
+    let start = lines.iter().position(|l| ours(l)).unwrap_or(lines.len());
+    let mut end = lines[start..]
         .iter()
-        .position(|l| l == "[actuation]" || l == "[anti_roll_bar]")
-        .unwrap_or(lines.len());
+        .skip(1)
+        .position(|l| l.starts_with('[') && !ours(l))
+        .map_or(lines.len(), |i| start + 1 + i);
     for e in edits.iter().take(8) {
-        let region = lines.len() - start;
+        let region = end - start;
         match e {
             Edit::Drop(i) => {
                 if region > 0 {
                     lines.remove(start + usize::from(*i) % region);
+                    end -= 1;
                 }
             }
             Edit::Add(i, l) => {
                 let at = start + usize::from(*i) % (region + 1);
                 lines.insert(at, line_text(l));
+                end += 1;
             }
         }
     }
