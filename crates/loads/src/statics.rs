@@ -588,20 +588,22 @@ fn leg_bending(
         let e = unit(joint - p);
         let length = (joint - p).norm();
         let on_leg = || mounts.iter().flatten().filter(|m| m.0 == k);
-        // At `s`, with the mounts whose foot is before it (or at it, when `at_foot`).
+        // The squared moment (N·mm)² at `s`, with the mounts whose foot is before it (or at
+        // it, when `at_foot`).
         let at = |s: f64, at_foot: bool| {
             let x = p + e * s;
             let mut m = (p - x).cross(&r[k]);
             for (_, _, f, point) in on_leg().filter(|m| m.1 < s || (at_foot && m.1 <= s)) {
                 m += (point - x).cross(f);
             }
-            (m - e * m.dot(&e)).norm() / 1000.0
+            (m - e * m.dot(&e)).norm_squared()
         };
         // The moment's size is convex between feet (the norm of an affine function), so its
         // largest value is at an end: a foot, just before or after the mount, or the joint.
-        on_leg()
+        let largest = on_leg()
             .flat_map(|m| [at(m.1, false), at(m.1, true)])
-            .fold(at(length, true), f64::max)
+            .fold(at(length, true), f64::max);
+        largest.sqrt() / 1000.0
     })
 }
 
