@@ -335,17 +335,24 @@ fn line_text(l: &Line) -> String {
 }
 
 /// Applies the edits to the lines of the `[actuation]` and `[anti_roll_bar]` tables: from the
-/// first of their headers to the next other table (such as `[packaging]`, whose raw TOML the
-/// suspension keeps as it is) or the end; without either, at the end.
+/// first of their headers to the next other table or the end. Without either, lines are added
+/// where they would start, before any `[packaging…]` table (whose raw TOML the suspension
+/// keeps as it is: a NaN there would make the read-back comparison fail without a defect).
 fn edit(text: &str, edits: &[Edit]) -> String {
     let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
     let ours = |l: &str| l == "[actuation]" || l == "[anti_roll_bar]";
-    let start = lines.iter().position(|l| ours(l)).unwrap_or(lines.len());
-    let mut end = lines[start..]
-        .iter()
-        .skip(1)
-        .position(|l| l.starts_with('[') && !ours(l))
-        .map_or(lines.len(), |i| start + 1 + i);
+    let raw = |l: &str| l.starts_with("[packaging") || l.starts_with("[[packaging");
+    let first_raw = lines.iter().position(|l| raw(l)).unwrap_or(lines.len());
+    let start = lines.iter().position(|l| ours(l)).unwrap_or(first_raw);
+    let mut end = if start < lines.len() && ours(&lines[start]) {
+        lines[start..]
+            .iter()
+            .skip(1)
+            .position(|l| l.starts_with('[') && !ours(l))
+            .map_or(lines.len(), |i| start + 1 + i)
+    } else {
+        start
+    };
     for e in edits.iter().take(8) {
         let region = end - start;
         match e {
