@@ -228,14 +228,7 @@ fn bad_axle_terms_name_the_field() {
 }
 
 fn load_error(edit: impl Fn(&str) -> String) -> String {
-    let text = edit(&std::fs::read_to_string(example("car-problem.toml")).unwrap());
-    let dir = tempfile::tempdir().unwrap();
-    for f in ["car.toml", "front.toml", "suspension.toml"] {
-        std::fs::copy(example(f), dir.path().join(f)).unwrap();
-    }
-    let path = dir.path().join("p.toml");
-    std::fs::write(&path, text).unwrap();
-    CarProblem::load(&path).unwrap_err().to_string()
+    edited(edit).1.unwrap_err()
 }
 
 #[test]
