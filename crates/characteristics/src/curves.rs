@@ -812,11 +812,7 @@ impl Basis {
     fn roll_angle(&self, p: &Position, mode: Mode) -> f64 {
         match mode {
             Mode::Bump => 0.0,
-            Mode::Roll => {
-                let dz = p.pose.cp.z - p.other.cp.z;
-                let dy = p.pose.cp.y + p.other.cp.y;
-                dz.atan2(dy).to_degrees()
-            }
+            Mode::Roll => hardpoint_kinematics::roll_angle(&p.pose.cp, &p.other.cp),
         }
     }
 

@@ -120,4 +120,27 @@ impl AxisSigns {
     pub fn apply(&self, p: &Point) -> Point {
         Point::new(self.0[0] * p.x, self.0[1] * p.y, self.0[2] * p.z)
     }
+
+    /// The product of the three signs: −1 where the map mirrors (a right-handed frame to a
+    /// left-handed one), +1 where it keeps the handedness.
+    #[inline]
+    pub fn determinant(&self) -> f64 {
+        self.0[0] * self.0[1] * self.0[2]
+    }
+
+    /// Maps an axial vector (a moment or an angular velocity) through the signs: each
+    /// component takes the product of the other two axes' signs, which is
+    /// [`AxisSigns::apply`] times the [`AxisSigns::determinant`], so that a moment stays
+    /// right-handed about its axis in both frames.
+    ///
+    /// ```
+    /// # use hardpoint_kinematics::{AxisSigns, Point};
+    /// let mirror_y = AxisSigns([1.0, -1.0, 1.0]);
+    /// // A moment about z (counter-clockwise seen from above) turns clockwise in the mirror.
+    /// assert_eq!(mirror_y.apply_axial(&Point::new(0.0, 0.0, 1.0)), Point::new(0.0, 0.0, -1.0));
+    /// ```
+    #[inline]
+    pub fn apply_axial(&self, m: &Point) -> Point {
+        self.apply(m) * self.determinant()
+    }
 }

@@ -40,6 +40,7 @@ pub mod frame;
 pub mod hardpoints;
 mod io;
 pub mod motion;
+pub mod roll;
 pub mod solver;
 pub mod suspension;
 
@@ -51,6 +52,7 @@ pub use frame::{AxisSigns, Frame, Side};
 pub use hardpoints::{Hardpoint, Hardpoints, Point, UnknownHardpoint};
 pub use io::write_atomic;
 pub use motion::{Body, BodyMotion, DeadPoint};
+pub use roll::{RollPose, roll_angle};
 pub use solver::{Corner, GeometryError, Joint, Pose, PoseError, TravelAt};
 // Several corners or poses in the lanes of one register: internal to the hardpoint crates
 // (`hardpoint-characteristics`' `DesignBatch` and fast paths are the public way to them).

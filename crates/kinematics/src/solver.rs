@@ -178,6 +178,16 @@ pub enum PoseError {
         /// Requested steer.
         steer: f64,
     },
+    /// No roll-mode pose has the requested body roll angle ([`Corner::solve_roll`]).
+    #[error(
+        "no roll-mode pose has a body roll of {roll} deg at steer {steer} mm: the wheels cannot travel that far"
+    )]
+    RollAngle {
+        /// Requested body roll angle (deg).
+        roll: f64,
+        /// Requested steer.
+        steer: f64,
+    },
 }
 
 impl PoseError {
@@ -194,6 +204,7 @@ impl PoseError {
             PoseError::WheelCentreTravel { travel, .. } => {
                 PoseError::WheelCentreTravel { travel, steer }
             }
+            PoseError::RollAngle { roll, .. } => PoseError::RollAngle { roll, steer },
             PoseError::OppositeWheel { joint, travel, .. } => PoseError::OppositeWheel {
                 joint,
                 travel,

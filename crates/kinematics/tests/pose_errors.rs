@@ -22,7 +22,8 @@ fn steer_of(e: PoseError) -> f64 {
         | PoseError::Degenerate { steer, .. }
         | PoseError::Undefined { steer, .. }
         | PoseError::Linkage { steer, .. }
-        | PoseError::WheelCentreTravel { steer, .. } => steer,
+        | PoseError::WheelCentreTravel { steer, .. }
+        | PoseError::RollAngle { steer, .. } => steer,
     }
 }
 
