@@ -2,8 +2,8 @@
 
 use crate::error::CliError;
 use crate::output::{self, Format, csv_num, fixed, fixed_opt, num, opt, point};
-use hardpoint_kinematics::Suspension;
-use hardpoint_loads::{CaseResult, LoadCase, Loads, TARGET_FACTOR, worst};
+use hardpoint_kinematics::{AxisSigns, Point, Suspension};
+use hardpoint_loads::{CaseResult, LoadCase, Loads, Member, TARGET_FACTOR, worst};
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -72,14 +72,18 @@ fn table(susp: &Suspension, cases: &[&LoadCase], results: &[CaseResult]) -> Stri
         fixed(TARGET_FACTOR, 1)
     );
     for (c, r) in cases.iter().zip(results) {
+        let roll = match c.roll {
+            Some(roll) => format!(", roll {} deg", fixed(roll, 2)),
+            None => String::new(),
+        };
         let _ = writeln!(
             out,
-            "\n{} — force at the contact patch [{}, {}, {}] N (x forward, y outboard, z up), travel {} mm, steer {} mm",
+            "\n{} — force at the contact patch [{}, {}, {}] N (x forward, y outboard, z up), travel {} mm, steer {} mm{roll}",
             c.name,
             fixed(c.force.x, 0),
             fixed(c.force.y, 0),
             fixed(c.force.z, 0),
-            fixed(c.travel, 1),
+            fixed(r.travel, 1),
             fixed(c.steer, 1)
         );
         let _ = writeln!(
@@ -112,6 +116,27 @@ fn table(susp: &Suspension, cases: &[&LoadCase], results: &[CaseResult]) -> Stri
                 fixed_opt(s.and_then(|s| s.rated_factor), 1, "—"),
             );
         }
+        if let Some(p) = &r.forces.rocker {
+            let _ = writeln!(
+                out,
+                "  rocker pivot: force [{}, {}, {}] N, bearing moment {} N·m",
+                fixed(p.force.x, 0),
+                fixed(p.force.y, 0),
+                fixed(p.force.z, 0),
+                fixed(p.moment.norm() / 1000.0, 1)
+            );
+        }
+        if r.forces
+            .members
+            .iter()
+            .any(|f| f.member == Member::DropLink)
+        {
+            let _ = writeln!(
+                out,
+                "  anti-roll bar: torque {} N·m on this side's lever (right-handed about ARP → ARA)",
+                fixed(r.forces.bar_torque / 1000.0, 1)
+            );
+        }
     }
     // The worst case per member.
     let _ = writeln!(out, "\nworst case per member (smallest safety factor):");
@@ -130,15 +155,11 @@ fn table(susp: &Suspension, cases: &[&LoadCase], results: &[CaseResult]) -> Stri
 }
 
 fn to_json(susp: &Suspension, loads: &Loads, cases: &[&LoadCase], results: &[CaseResult]) -> Value {
-    let file = |p| point(&loads.to_file_frame(p));
-    let signs = susp.signs().map(|s| s.0).unwrap_or([1.0; 3]);
-    let force_in_file = |v: &hardpoint_kinematics::Point| {
-        json!([
-            num(v.x * signs[0]),
-            num(v.y * signs[1]),
-            num(v.z * signs[2])
-        ])
-    };
+    let file = |p: &Point| point(&loads.to_file_frame(p));
+    let signs = susp.signs().unwrap_or(AxisSigns([1.0; 3]));
+    let force_in_file = |v: &Point| point(&signs.apply(v));
+    // N·mm in the corner frame to N·m in the file's frame.
+    let moment_in_file = |m: &Point| point(&(signs.apply_axial(m) / 1000.0));
     let cases: Vec<Value> = cases
         .iter()
         .zip(results)
@@ -178,14 +199,36 @@ fn to_json(susp: &Suspension, loads: &Loads, cases: &[&LoadCase], results: &[Cas
                 "UCA1": force_in_file(&f.uca_pivots[0]),
                 "UCA2": force_in_file(&f.uca_pivots[1]),
             });
+            let rocker = r.forces.rocker.map(|p| {
+                json!({
+                    "at": file(&p.at),
+                    "force": force_in_file(&p.force),
+                    "moment": moment_in_file(&p.moment),
+                })
+            });
+            // The bar's torque on this side's lever (N·m), right-handed about `axis` in the
+            // file's frame (a mirrored frame turns the sense of a rotation).
+            let bar = loads
+                .linkage()
+                .and_then(|l| l.bar_axis())
+                .map(|(at, axis)| {
+                    json!({
+                        "torque": num(r.forces.bar_torque * signs.determinant() / 1000.0),
+                        "at": file(&at),
+                        "axis": point(&signs.apply(&axis)),
+                    })
+                });
             json!({
                 "name": c.name,
-                "travel": num(c.travel),
+                "travel": num(r.travel),
                 "steer": num(c.steer),
+                "roll": c.roll.map(num),
                 "force": force_in_file(&c.force),
                 "point": file(&r.forces.point),
                 "members": members,
                 "joints": joints,
+                "rocker": rocker,
+                "bar": bar,
                 "safety": safety,
             })
         })

@@ -201,3 +201,127 @@ fn joint_forces_are_in_the_json_in_the_file_frame_and_balance_the_upper_arm() {
         }
     }
 }
+
+/// The front example (a rocker and an anti-roll bar on it) with a rolled case, and its mirror
+/// image (a right corner: every point's y negated, so its corner frame is mirrored from the
+/// file's; the case mirrored too), written into `dir`.
+fn rolled_front_files(dir: &Path) -> Vec<PathBuf> {
+    let front = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/front.toml");
+    let case = "\n[[load_case]]\nname = \"rolled\"\nfx = -400.0\nfy = 1300.0\nfz = -1700.0\nroll = 1.5\nsteer = 6.0\n";
+    let text = std::fs::read_to_string(front).unwrap() + case;
+    let mut mirrored: toml::Table = toml::from_str(&text).unwrap();
+    for table in ["hardpoints", "actuation", "anti_roll_bar"] {
+        for (_, v) in mirrored[table].as_table_mut().unwrap().iter_mut() {
+            if let Some(a) = v.as_array_mut()
+                && a.len() == 3
+            {
+                a[1] = toml::Value::Float(-a[1].as_float().unwrap());
+            }
+        }
+    }
+    // The mirrored case: the lateral force and the rack's travel to the right change sign.
+    let case = &mut mirrored["load_case"].as_array_mut().unwrap()[0];
+    for key in ["fy", "steer"] {
+        let x = case[key].as_float().unwrap();
+        case[key] = toml::Value::Float(-x);
+    }
+    let files = [dir.join("left.toml"), dir.join("right.toml")];
+    std::fs::write(&files[0], &text).unwrap();
+    std::fs::write(&files[1], toml::to_string(&mirrored).unwrap()).unwrap();
+    files.to_vec()
+}
+
+fn vec3(v: &Value) -> [f64; 3] {
+    [0, 1, 2].map(|i| v[i].as_f64().unwrap())
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// A two-force member's force on the body at its end `end` ("a" or "b"), and that end.
+fn member_on(m: &Value, end: &str) -> ([f64; 3], [f64; 3]) {
+    let (here, there) = if end == "a" { ("a", "b") } else { ("b", "a") };
+    let (p, q) = (vec3(&m[here]), vec3(&m[there]));
+    let d = sub(q, p);
+    let n = dot(d, d).sqrt();
+    let t = m["axial"].as_f64().unwrap();
+    (d.map(|x| x / n * t), p)
+}
+
+#[test]
+fn the_rocker_and_the_bar_balance_in_the_file_frame_from_the_json_alone() {
+    // Everything below is read from the JSON (file frame): the rocker's loads (the rod at its
+    // inner end, the damper and the drop link at their rocker ends) with the chassis's
+    // reaction sum to zero, and the drop link's moment about the bar's axis balances the bar's
+    // torque — for a left corner and its mirror image, whose corner frame is mirrored.
+    let dir = tempfile::tempdir().unwrap();
+    let mut torques = vec![];
+    for file in rolled_front_files(dir.path()) {
+        let o = hardpoint(&["loads", file.to_str().unwrap(), "--format", "json"]);
+        assert!(o.status.success(), "{}", text(&o.stderr));
+        let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+        let c = &v["cases"][0];
+        assert_eq!(c["roll"], 1.5);
+        assert!(
+            c["travel"].as_f64().unwrap() > 5.0,
+            "rolled towards this wheel: bump"
+        );
+        let m = &c["members"];
+        let rocker = &c["rocker"];
+        let at = vec3(&rocker["at"]);
+        let mut f = vec3(&rocker["force"]);
+        let mut mo = vec3(&rocker["moment"]).map(|x| x * 1000.0);
+        for (load, p) in [
+            member_on(&m["rod"], "a"),
+            member_on(&m["damper"], "b"),
+            member_on(&m["drop_link"], "b"),
+        ] {
+            let r = cross(sub(p, at), load);
+            for i in 0..3 {
+                f[i] += load[i];
+                mo[i] += r[i];
+            }
+        }
+        let scale = 2000.0;
+        assert!(
+            dot(f, f).sqrt() < 1e-9 * scale,
+            "{}: rocker force {f:?}",
+            file.display()
+        );
+        assert!(
+            dot(mo, mo).sqrt() < 1e-9 * scale * 300.0,
+            "{}: rocker moment {mo:?}",
+            file.display()
+        );
+        // The bar's lever: the drop link at its lower end and the bar's torque.
+        let bar = &c["bar"];
+        let (load, p) = member_on(&m["drop_link"], "a");
+        let about = dot(cross(sub(p, vec3(&bar["at"])), load), vec3(&bar["axis"]));
+        let torque = bar["torque"].as_f64().unwrap() * 1000.0;
+        assert!(torque.abs() > 1000.0, "the bar is twisted");
+        assert!(
+            (about + torque).abs() < 1e-9 * scale * 300.0,
+            "{}: bar {about} + {torque}",
+            file.display()
+        );
+        torques.push(torque);
+    }
+    // The mirror image twists its bar the same amount the other way about the mirrored axis.
+    assert!(
+        (torques[0] + torques[1]).abs() < 1e-6 * torques[0].abs(),
+        "{torques:?}"
+    );
+}

@@ -32,6 +32,7 @@ fn rod_text(susp: &Suspension, force: Point, travel: f64) -> String {
         moment: Point::zeros(),
         travel,
         steer: 0.0,
+        roll: None,
     };
     axial_text(
         loads

@@ -7,8 +7,15 @@
 //! fz_g = 3.0        # or fx, fy, fz in N (file frame); fx_g, fy_g, fz_g in g of the corner's
 //!                   # static load (corner frame: x forward, y outboard, z up)
 //! travel = 25.0     # optional pose (default: the reference); steer likewise (mm of rack)
+//! # roll = 2.0      # or, instead of travel, the body roll angle (deg) of a roll-mode pose
 //! # mx, my, mz: optional moment at the contact patch (N·m, file frame)
 //! ```
+//!
+//! A case with `roll` is at the roll-mode pose of that body roll angle (the opposite wheel at
+//! the opposite travel, [`hardpoint_kinematics::Corner::solve_roll`]) whatever the file's
+//! `[analysis] mode`: positive rolls the body towards this wheel, which is then in bump (the
+//! outer wheel of a turn). Its travel is found from the angle, so `travel` and `roll` are not
+//! given together.
 //!
 //! Components in g are in the corner frame so that a case means the same on either side of
 //! the car and in every file frame: `fz_g = 3` pushes the tyre up, `fy_g = -1.5` pushes it
@@ -32,10 +39,14 @@ pub struct LoadCase {
     pub force: Point,
     /// Moment about the contact patch (N·mm, corner frame).
     pub moment: Point,
-    /// Wheel-centre or LCA3 travel of the pose (mm, as the file's `travel_at` says).
+    /// Wheel-centre or LCA3 travel of the pose (mm, as the file's `travel_at` says); with
+    /// [`LoadCase::roll`] set it is not read (the travel follows from the roll angle).
     pub travel: f64,
     /// Rack displacement of the pose (mm, positive towards the vehicle's right).
     pub steer: f64,
+    /// Body roll angle of a roll-mode pose (deg, positive = body rolled towards this wheel),
+    /// or `None` for the pose at [`LoadCase::travel`] in the file's mode.
+    pub roll: Option<f64>,
 }
 
 /// A load case or `[members]` entry that cannot be used: the key and what is wrong.
@@ -63,6 +74,7 @@ struct RawCase {
     mz: Option<f64>,
     travel: Option<f64>,
     steer: Option<f64>,
+    roll: Option<f64>,
 }
 
 /// The corner's static vertical load (N): sprung plus unsprung mass times g, or `None` when
@@ -123,6 +135,7 @@ pub fn cases(susp: &Suspension) -> Result<Vec<LoadCase>, CaseError> {
                 ("mz", raw.mz),
                 ("travel", raw.travel),
                 ("steer", raw.steer),
+                ("roll", raw.roll),
             ] {
                 if let Some(x) = x
                     && !x.is_finite()
@@ -136,6 +149,12 @@ pub fn cases(susp: &Suspension) -> Result<Vec<LoadCase>, CaseError> {
             pick(raw.fx, raw.fx_g, "fx")?;
             pick(raw.fy, raw.fy_g, "fy")?;
             pick(raw.fz, raw.fz_g, "fz")?;
+            if raw.travel.is_some() && raw.roll.is_some() {
+                return Err(CaseError {
+                    key: key(".roll"),
+                    message: "give travel or roll, not both: a roll-mode pose's travel follows from its roll angle".into(),
+                });
+            }
             let n = Point::new(
                 raw.fx.unwrap_or(0.0),
                 raw.fy.unwrap_or(0.0),
@@ -163,19 +182,13 @@ pub fn cases(susp: &Suspension) -> Result<Vec<LoadCase>, CaseError> {
             Ok(LoadCase {
                 name: raw.name,
                 force: signs.apply(&n) + in_g * w,
-                moment: axial(&signs.apply(&m), &signs.0),
+                moment: signs.apply_axial(&m),
                 travel: raw.travel.unwrap_or(0.0),
                 steer: raw.steer.unwrap_or(0.0),
+                roll: raw.roll,
             })
         })
         .collect()
-}
-
-/// A moment (an axial vector) under the axis sign flips `signs`: each component takes the
-/// product of the other two axes' signs, which is its own sign times the determinant.
-fn axial(m_flipped_as_polar: &Point, signs: &[f64; 3]) -> Point {
-    let det = signs[0] * signs[1] * signs[2];
-    m_flipped_as_polar * det
 }
 
 /// The FS load cases used when a file gives none, in g of the corner's static load (corner
@@ -196,6 +209,7 @@ pub fn default_cases(susp: &Suspension) -> Result<Vec<LoadCase>, CaseError> {
             moment: Point::zeros(),
             travel: 0.0,
             steer: 0.0,
+            roll: None,
         })
         .collect())
 }

@@ -29,7 +29,7 @@ pub mod strength;
 pub mod worst;
 
 pub use case::{CaseError, LoadCase};
-pub use statics::{Forces, Member, MemberForce, StaticsError};
+pub use statics::{Forces, Member, MemberForce, PivotReaction, StaticsError};
 pub use strength::{Factor, Safety, TARGET_FACTOR, Tube};
 pub use worst::{Worst, worst};
 
@@ -73,6 +73,9 @@ pub struct Loads {
 /// One case's result.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CaseResult {
+    /// The travel of the case's pose (mm, as the file's `travel_at` says): the case's own, or
+    /// the one found from its roll angle.
+    pub travel: f64,
     /// The forces.
     pub forces: Forces,
     /// The safety factors of each member with a tube or a rated load, in [`Member::ALL`]
@@ -109,6 +112,12 @@ impl Loads {
         })
     }
 
+    /// The actuation and anti-roll bar the forces act through, if the file has them (corner
+    /// frame): e.g. [`Linkage::bar_axis`], the axis [`Forces::bar_torque`] is about.
+    pub fn linkage(&self) -> Option<&Linkage> {
+        self.linkage.as_ref()
+    }
+
     /// The load cases (the file's, or the defaults).
     pub fn cases(&self) -> &[LoadCase] {
         &self.cases
@@ -125,8 +134,8 @@ impl Loads {
     }
 
     /// Solves one case: the pose at its travel and steer (the file's travel measure and mode:
-    /// in roll mode the opposite wheel at the opposite travel twists the bar), then the
-    /// equilibrium.
+    /// in roll mode the opposite wheel at the opposite travel twists the bar) or the roll-mode
+    /// pose at its roll angle, then the equilibrium.
     pub fn solve(&self, case: &LoadCase) -> Result<CaseResult, LoadError> {
         self.solve_at(&[case]).map(|mut r| r.remove(0))
     }
@@ -137,7 +146,14 @@ impl Loads {
         let Some(first) = cases.first() else {
             return Ok(vec![]);
         };
-        let same_pose = |a: &LoadCase, b: &LoadCase| a.travel == b.travel && a.steer == b.steer;
+        let same_pose = |a: &LoadCase, b: &LoadCase| {
+            a.steer == b.steer
+                && match (a.roll, b.roll) {
+                    (None, None) => a.travel == b.travel,
+                    (Some(x), Some(y)) => x == y,
+                    _ => false,
+                }
+        };
         if cases.iter().all(|c| same_pose(c, first)) {
             // One pose (the defaults' case): no regrouping of the results.
             return self.solve_at(&cases.iter().collect::<Vec<_>>());
@@ -160,9 +176,19 @@ impl Loads {
 
     /// The cases `cases`, all at the pose of the first.
     fn solve_at(&self, cases: &[&LoadCase]) -> Result<Vec<CaseResult>, LoadError> {
-        let (travel, steer) = (cases[0].travel, cases[0].steer);
+        let steer = cases[0].steer;
         let at: TravelAt = self.susp.analysis.travel_at;
-        let pose = self.corner.solve(travel, steer, at)?;
+        // A roll case brings its opposite wheel; otherwise it is solved when the bar needs it.
+        let (travel, pose, rolled) = match cases[0].roll {
+            Some(roll) => {
+                let p = self.corner.solve_roll(roll, steer, at)?;
+                (p.travel, p.pose, Some(p.other))
+            }
+            None => {
+                let travel = cases[0].travel;
+                (travel, self.corner.solve(travel, steer, at)?, None)
+            }
+        };
         let other_travel = match self.susp.analysis.mode {
             Mode::Roll => -travel,
             Mode::Bump => travel,
@@ -178,7 +204,10 @@ impl Loads {
                     None => 0.0,
                     Some(_) if travel == 0.0 && steer == 0.0 => 0.0,
                     Some(b) => {
-                        let other = self.corner.solve_rack(other_travel, rack, at)?;
+                        let other = match rolled {
+                            Some(o) => o,
+                            None => self.corner.solve_rack(other_travel, rack, at)?,
+                        };
                         let o = l.solve(&self.corner, &other).map_err(linkage_error)?;
                         o.bar.map_or(0.0, |ob| b.lever_angle - ob.lever_angle)
                     }
@@ -195,6 +224,7 @@ impl Loads {
             (twist, self.bar_rate),
             cases,
             |forces| CaseResult {
+                travel,
                 safety: self.safety(&forces),
                 forces,
             },

@@ -7,7 +7,8 @@
 //! * each **arm** turns about its pivot axis: only the moment about that axis must vanish
 //!   (the pivots' reactions do no work about it); it carries its ball joint and whatever is
 //!   mounted on it (the rod, a direct-acting damper, the bar's drop link);
-//! * the **rocker** likewise about its axis (rod, damper, drop link);
+//! * the **rocker** likewise about its axis (rod, damper, drop link); the chassis's reaction
+//!   at its pivot ([`PivotReaction`]) is what balances the links' forces on it;
 //! * the tie rod, the rod, the spring-damper and the drop link are **two-force members**
 //!   (pin-ended): one unknown axial force each, positive in tension;
 //! * the **spring-damper** carries whatever balances the rest (its force is an unknown);
@@ -128,6 +129,22 @@ pub struct MemberForce {
     pub bending: Option<f64>,
 }
 
+/// The reaction of the chassis on a body that turns about a fixed axis (the rocker): the
+/// force at the pivot and the moment its bearings carry, which together balance the links'
+/// forces on the body. The moment has no component along the axis (the body turns freely
+/// about it); its split between two bearings depends on where they sit along the axis and is
+/// not modelled.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PivotReaction {
+    /// Where the reaction is taken: the pivot point (RKP, corner frame).
+    pub at: Point,
+    /// The force of the chassis on the body (N, corner frame).
+    pub force: Point,
+    /// The moment of the chassis on the body about [`PivotReaction::at`] (N·mm, corner
+    /// frame), perpendicular to the axis.
+    pub moment: Point,
+}
+
 /// The forces of one load case, in the corner frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Forces {
@@ -141,8 +158,12 @@ pub struct Forces {
     pub lca_pivots: [Point; 2],
     /// Reactions of the chassis on the upper arm at UCA1 and UCA2 (N).
     pub uca_pivots: [Point; 2],
-    /// Torque of the anti-roll bar on this side's lever about its axis (N·mm).
+    /// Torque of the anti-roll bar on this side's lever (N·mm), right-handed about the bar's
+    /// axis ARP → ARA in the corner frame; 0 without a bar. The drop link's force balances it
+    /// about that axis.
     pub bar_torque: f64,
+    /// The chassis's reaction on the rocker at its pivot, if the corner has one.
+    pub rocker: Option<PivotReaction>,
     /// The contact patch, where the case's force acts on the upright (its longitudinal part
     /// acts at the wheel centre instead when its torque goes inboard: see the module docs).
     pub point: Point,
@@ -519,6 +540,27 @@ pub(crate) fn solve_each<T>(
             if let (Some(bar), Some(t)) = (&parts.bar, drop) {
                 members.push(two_force(Member::DropLink, t, bar.ar2, bar.ar1));
             }
+            // The rocker's loads: the rod at PR2, the damper at DM1, a drop link at AR1; the
+            // chassis balances their sum at the pivot.
+            let rocker_reaction = rocker.map(|(rod, (pivot, _))| {
+                let mut loads = [
+                    (unit(rod.pr1 - rod.pr2) * x[T_ROD], rod.pr2),
+                    (d_dir * x[T_DAMPER], spring.dm1),
+                    (Point::zeros(), pivot),
+                ];
+                if let (Some(bar), Some(t), Some(LinkOn::Rocker)) =
+                    (&parts.bar, drop, linkage.bar_link_on())
+                {
+                    loads[2] = (unit(bar.ar2 - bar.ar1) * t, bar.ar1);
+                }
+                let force: Point = loads.iter().map(|(f, _)| f).sum();
+                let moment: Point = loads.iter().map(|(f, at)| (at - pivot).cross(f)).sum();
+                PivotReaction {
+                    at: pivot,
+                    force: -force,
+                    moment: -moment,
+                }
+            });
             Ok(each(Forces {
                 members,
                 lca3: f_l,
@@ -526,6 +568,7 @@ pub(crate) fn solve_each<T>(
                 lca_pivots,
                 uca_pivots,
                 bar_torque,
+                rocker: rocker_reaction,
                 point,
             }))
         })

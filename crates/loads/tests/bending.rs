@@ -41,6 +41,7 @@ fn cases(loads: &Loads) -> Vec<LoadCase> {
             moment: Point::new(3.0e4, -2.0e4, 5.0e4),
             travel,
             steer,
+            roll: None,
         });
     }
     out

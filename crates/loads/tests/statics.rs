@@ -232,10 +232,13 @@ fn setup(text: &str) -> Setup {
 }
 
 impl Setup {
+    /// The case's pose: at its travel, or the roll-mode pose at its roll angle.
     fn pose(&self, case: &LoadCase) -> Pose {
-        self.corner
-            .solve(case.travel, case.steer, self.susp.analysis.travel_at)
-            .unwrap()
+        let at = self.susp.analysis.travel_at;
+        match case.roll {
+            None => self.corner.solve(case.travel, case.steer, at).unwrap(),
+            Some(roll) => self.corner.solve_roll(roll, case.steer, at).unwrap().pose,
+        }
     }
 
     fn solve(&self, case: &LoadCase) -> Forces {
@@ -320,8 +323,20 @@ fn general_cases() -> Vec<LoadCase> {
                 moment: Point::from(m),
                 travel,
                 steer,
+                roll: None,
             });
         }
+    }
+    // Roll-mode poses given by their body roll angle, the bar twisted.
+    for (roll, steer) in [(1.5, 0.0), (-2.0, 6.0)] {
+        out.push(LoadCase {
+            name: format!("cornering at roll {roll}, steer {steer}"),
+            force: Point::new(-400.0, -1500.0, 1900.0),
+            moment: Point::new(1.0e4, 0.0, -2.0e4),
+            travel: 0.0,
+            steer,
+            roll: Some(roll),
+        });
     }
     out
 }
@@ -443,12 +458,22 @@ fn residuals(s: &Setup, v: &Variant, case: &LoadCase) -> (f64, f64) {
         worst_f = worst_f.max(rf.norm() / load);
         worst_m = worst_m.max(rm.norm() / (load * len));
     }
-    // The rocker: the rod at PR2, the damper at DM1, the drop link at AR1 when on it.
-    if let Some((pivot, axis)) = s.linkage.rocker_axis() {
-        let mut l = vec![at_a(rod.unwrap())];
+    // The rocker: the rod at PR2, the damper at DM1, the drop link at AR1 when on it, and
+    // the chassis's reaction at the pivot, whose moment has no part along the axis.
+    assert_eq!(
+        f.rocker.is_some(),
+        s.linkage.rocker_axis().is_some(),
+        "{}: the rocker's reaction",
+        v.name
+    );
+    if let (Some((pivot, axis)), Some(reaction)) = (s.linkage.rocker_axis(), f.rocker) {
+        exact(&reaction.at, &pivot, "the rocker's pivot");
+        let mut l = vec![at_a(rod.unwrap()), (reaction.force, pivot)];
         l.extend(on_body(On::Rocker));
-        let (_, m) = resultant(&l, &pivot, Point::zeros());
-        worst_m = worst_m.max(m.dot(&axis).abs() / (load * len));
+        let (rf, rm) = resultant(&l, &pivot, reaction.moment);
+        worst_f = worst_f.max(rf.norm() / load);
+        worst_m = worst_m.max(rm.norm() / (load * len));
+        worst_m = worst_m.max(reaction.moment.dot(&axis).abs() / (load * len));
     }
     // The bar's lever: the drop link at AR2 and the bar's torque.
     let (pivot, axis) = s.linkage.bar_axis().unwrap();
@@ -586,6 +611,7 @@ fn vertical_load_damper_force_is_fz_times_cp_velocity_over_motion_ratio() {
                 moment: Point::zeros(),
                 travel,
                 steer: 0.0,
+                roll: None,
             };
             let f = s.solve(&case);
             let pose = s.pose(&case);
@@ -643,19 +669,24 @@ fn damper_force_is_the_virtual_work_of_any_load() {
                 format!("{}: {case}: {got} N vs {want} N", v.name)
             });
             // The bar's torque: −k (θ − θ_other), the other side (this corner's mirror image)
-            // at the opposite travel in roll mode, the same in bump mode; the rack moves it
-            // the other way in its own frame (towards the vehicle's right is outboard there).
-            let other_travel = if roll { -case.travel } else { case.travel };
-            let other = s
-                .corner
-                .solve_rack(other_travel, -s.corner.rack_outboard(case.steer), at)
-                .unwrap();
+            // at the opposite travel in roll mode (and in a case given by its roll angle), the
+            // same in bump mode; the rack moves it the other way in its own frame (towards the
+            // vehicle's right is outboard there).
+            let other = match case.roll {
+                Some(r) => s.corner.solve_roll(r, case.steer, at).unwrap().other,
+                None => {
+                    let other_travel = if roll { -case.travel } else { case.travel };
+                    s.corner
+                        .solve_rack(other_travel, -s.corner.rack_outboard(case.steer), at)
+                        .unwrap()
+                }
+            };
             let ob = s.linkage.solve(&s.corner, &other).unwrap().bar.unwrap();
             let want = -bar_rate(&s) * (bar.lever_angle - ob.lever_angle);
             worst_bar.see((f.bar_torque - want).abs() / (1.0 + want.abs()), || {
                 format!("{}: {case}: {} vs {want} N·mm", v.name, f.bar_torque)
             });
-            if roll && case.travel != 0.0 {
+            if (roll && case.travel != 0.0) || case.roll.is_some() {
                 assert!(want.abs() > 1e3, "the bar is twisted at {case}");
             }
         }
@@ -797,6 +828,7 @@ fn case_of(force: [f64; 3], moment: [f64; 3], travel: f64, steer: f64) -> LoadCa
         moment: Point::from(moment),
         travel,
         steer,
+        roll: None,
     }
 }
 
