@@ -22,6 +22,7 @@
 //! points and forces back to the file's frame.
 #![warn(missing_docs)]
 
+mod arm;
 pub mod case;
 pub mod rating;
 pub mod statics;
@@ -30,6 +31,7 @@ pub mod worst;
 
 pub use case::{CaseError, LoadCase};
 pub use statics::{Forces, Member, MemberForce, PivotReaction, StaticsError};
+use strength::Section;
 pub use strength::{Factor, Safety, TARGET_FACTOR, Tube};
 pub use worst::{Worst, worst};
 
@@ -65,7 +67,7 @@ pub struct Loads {
     /// Rated loads of the members' end bearings (N).
     ratings: Vec<(Member, f64)>,
     /// The members with a tube or a rating, in [`Member::ALL`] order, with both.
-    strength: Vec<(Member, Option<Tube>, Option<f64>)>,
+    strength: Vec<(Member, Option<Section>, Option<f64>)>,
     /// Torsional rate of the bar (N·mm/rad).
     bar_rate: f64,
 }
@@ -93,7 +95,10 @@ impl Loads {
         let strength = Member::ALL
             .into_iter()
             .filter_map(|m| {
-                let tube = tubes.iter().find(|(k, _)| *k == m).map(|(_, t)| *t);
+                let tube = tubes
+                    .iter()
+                    .find(|(k, _)| *k == m)
+                    .map(|(_, t)| Section::of(t));
                 let rated = ratings.iter().find(|(k, _)| *k == m).map(|(_, r)| *r);
                 (tube.is_some() || rated.is_some()).then_some((m, tube, rated))
             })
@@ -235,11 +240,15 @@ impl Loads {
     /// order.
     fn safety(&self, forces: &Forces) -> Vec<(Member, Safety)> {
         let mut out = Vec::with_capacity(self.strength.len());
-        for (m, tube, rated) in &self.strength {
-            let Some(f) = forces.get(*m) else {
+        // Both lists are in `Member::ALL` order (the order of `Member`): one walk through the
+        // forces.
+        let mut members = forces.members.iter().peekable();
+        for (m, section, rated) in &self.strength {
+            while members.next_if(|f| f.member < *m).is_some() {}
+            let Some(f) = members.next_if(|f| f.member == *m) else {
                 continue;
             };
-            let s = tube.map_or_else(Safety::default, |t| Safety::of(&t, f));
+            let s = section.map_or_else(Safety::default, |t| t.safety(f));
             let s = match rated.and_then(|r| Some((r, rating::bearing_load(forces, *m)?))) {
                 Some((r, load)) => s.with_rating(r, load),
                 None => s,

@@ -44,6 +44,7 @@
 //! mounts, so its largest value is at a mount's foot or at the ball joint, where it is
 //! reported.
 
+use crate::arm::{ArmPose, MAX_MOUNTS};
 use crate::case::LoadCase;
 use hardpoint_kinematics::{
     Body, Corner, Hardpoint, LinkOn, Linkage, LinkagePose, Point, Pose, Vehicle,
@@ -330,16 +331,9 @@ pub(crate) fn solve_each<T>(
     // Spring-damper: compression pushes DM1 away from DM2 with force C (unknown T_DAMPER is
     // the tension, −C).
     let d_dir = unit(spring.dm2 - spring.dm1); // tension pulls DM1 towards DM2
-    let mut mounted = [false; 2]; // something other than the ball joint on the LCA, UCA
-    let mark = |m: &mut [bool; 2], body: Body| match body {
-        Body::Lca => m[0] = true,
-        Body::Uca => m[1] = true,
-        Body::Upright => {}
-    };
     match rocker {
         Some((rod, (pivot, axis))) => {
             let body = linkage.rod_body().unwrap_or(Body::Upright);
-            mark(&mut mounted, body);
             // Rod tension pulls PR1 towards PR2 and PR2 towards PR1.
             on_body(
                 &mut a,
@@ -354,7 +348,6 @@ pub(crate) fn solve_each<T>(
         }
         None => {
             let body = linkage.damper_body().unwrap_or(Body::Upright);
-            mark(&mut mounted, body);
             on_body(&mut a, &mut b, body, Some(T_DAMPER), d_dir, spring.dm1);
         }
     }
@@ -386,11 +379,9 @@ pub(crate) fn solve_each<T>(
                 }
             }
             Some(LinkOn::Lca) => {
-                mark(&mut mounted, Body::Lca);
                 on_body(&mut a, &mut b, Body::Lca, None, f, bar.ar1);
             }
             Some(LinkOn::Uca) => {
-                mark(&mut mounted, Body::Uca);
                 on_body(&mut a, &mut b, Body::Uca, None, f, bar.ar1);
             }
             None => {}
@@ -405,274 +396,182 @@ pub(crate) fn solve_each<T>(
             b[3 + k] -= m[k];
         }
     };
+    // Each arm's mounts: the point, the unit direction of the mount's force on the arm per
+    // unit of its tension, and where that tension is in `[rod, damper, drop link]`.
+    let mut arm_mounts = [[(Point::zeros(), Point::zeros(), 0); MAX_MOUNTS]; 2];
+    let mut counts = [0; 2];
+    let mut add_mount = |body: Body, at: Point, dir: Point, source: usize| {
+        let k = match body {
+            Body::Lca => 0,
+            Body::Uca => 1,
+            Body::Upright => return,
+        };
+        arm_mounts[k][counts[k]] = (at, dir, source);
+        counts[k] += 1;
+    };
+    match rocker {
+        Some((rod, _)) => {
+            let body = linkage.rod_body().unwrap_or(Body::Upright);
+            add_mount(body, rod.pr1, unit(rod.pr2 - rod.pr1), 0);
+        }
+        None => {
+            let body = linkage.damper_body().unwrap_or(Body::Upright);
+            add_mount(body, spring.dm1, d_dir, 1);
+        }
+    }
+    if let (Some(bar), Some(_)) = (&parts.bar, drop) {
+        let dir = unit(bar.ar2 - bar.ar1);
+        match linkage.bar_link_on() {
+            Some(LinkOn::Lca) => add_mount(Body::Lca, bar.ar1, dir, 2),
+            Some(LinkOn::Uca) => add_mount(Body::Uca, bar.ar1, dir, 2),
+            _ => {}
+        }
+    }
+    let arm = |k: usize, p1: &Point, p2: &Point, joint: &Point| {
+        let points = arm_mounts[k].map(|(at, _, _)| at);
+        ArmPose::new(p1, p2, joint, &points[..counts[k]])
+    };
+    let arms = [
+        arm(0, &r[Lca1], &r[Lca2], &pose.lca3),
+        arm(1, &r[Uca1], &r[Uca2], &pose.uca3),
+    ];
+
     let lu = factorise(a, n)?;
-    cases
-        .iter()
-        .map(|case| {
-            let mut b = b;
-            // The case's force: longitudinal part at the wheel centre where its torque goes inboard
-            // (braking or drive, by its sign).
-            let inboard = if case.force.x < 0.0 {
-                vehicle.brake_inboard
-            } else {
-                vehicle.drive_inboard
-            };
-            let (fx, rest) = (
-                Point::new(case.force.x, 0.0, 0.0),
-                Point::new(0.0, case.force.y, case.force.z),
-            );
-            let point = pose.cp;
-            known_on_upright(&mut b, rest, pose.cp);
-            known_on_upright(&mut b, fx, if inboard { pose.wcn } else { pose.cp });
-            for k in 0..3 {
-                b[3 + k] -= case.moment[k] / scale;
-            }
+    let mut out = Vec::with_capacity(cases.len());
+    for case in cases {
+        let mut b = b;
+        // The case's force: longitudinal part at the wheel centre where its torque goes inboard
+        // (braking or drive, by its sign).
+        let inboard = if case.force.x < 0.0 {
+            vehicle.brake_inboard
+        } else {
+            vehicle.drive_inboard
+        };
+        let (fx, rest) = (
+            Point::new(case.force.x, 0.0, 0.0),
+            Point::new(0.0, case.force.y, case.force.z),
+        );
+        let point = pose.cp;
+        known_on_upright(&mut b, rest, pose.cp);
+        known_on_upright(&mut b, fx, if inboard { pose.wcn } else { pose.cp });
+        for k in 0..3 {
+            b[3 + k] -= case.moment[k] / scale;
+        }
 
-            let x = lu.solve(&b).ok_or_else(|| StaticsError::Singular {
+        if !lu.solve_mut(&mut b) {
+            return Err(StaticsError::Singular {
                 members: "every member".into(),
-            })?;
-            let f_l = Point::new(x[F_L], x[F_L + 1], x[F_L + 2]);
-            let f_u = Point::new(x[F_U], x[F_U + 1], x[F_U + 2]);
+            });
+        }
+        let x = b;
+        let f_l = Point::new(x[F_L], x[F_L + 1], x[F_L + 2]);
+        let f_u = Point::new(x[F_U], x[F_U + 1], x[F_U + 2]);
 
-            // The arms' pivot reactions from their equilibrium.
-            // Each arm's loads (force, point): its ball joint, then up to two mounts.
-            let none = (Point::zeros(), Point::zeros());
-            let mut mount_forces = [
-                [(-f_l, pose.lca3), none, none],
-                [(-f_u, pose.uca3), none, none],
-            ];
-            let mut counts = [1, 1];
-            let mut add_mount = |body: Body, f: Point, at: Point| {
-                let k = match body {
-                    Body::Lca => 0,
-                    Body::Uca => 1,
-                    Body::Upright => return,
-                };
-                mount_forces[k][counts[k]] = (f, at);
-                counts[k] += 1;
-            };
-            match rocker {
-                Some((rod, _)) => {
-                    let body = linkage.rod_body().unwrap_or(Body::Upright);
-                    add_mount(body, unit(rod.pr2 - rod.pr1) * x[T_ROD], rod.pr1);
-                }
-                None => {
-                    let body = linkage.damper_body().unwrap_or(Body::Upright);
-                    add_mount(body, d_dir * x[T_DAMPER], spring.dm1);
-                }
+        // The arms' statics, with their mounts' forces in this case.
+        let values = [x[T_ROD], x[T_DAMPER], drop.unwrap_or(0.0)];
+        let [lca, uca] = [(0, -f_l), (1, -f_u)].map(|(k, joint_load)| {
+            let mut forces = [Point::zeros(); MAX_MOUNTS];
+            for (f, (_, dir, source)) in forces.iter_mut().zip(&arm_mounts[k]) {
+                *f = dir * values[*source];
             }
-            if let (Some(bar), Some(t)) = (&parts.bar, drop) {
-                let f = unit(bar.ar2 - bar.ar1) * t;
-                match linkage.bar_link_on() {
-                    Some(LinkOn::Lca) => add_mount(Body::Lca, f, bar.ar1),
-                    Some(LinkOn::Uca) => add_mount(Body::Uca, f, bar.ar1),
-                    _ => {}
-                }
-            }
-            let (lca_pivots, lca_legs) =
-                arm_legs(&r[Lca1], &r[Lca2], &pose.lca3, &mount_forces[0], mounted[0]);
-            let (uca_pivots, uca_legs) =
-                arm_legs(&r[Uca1], &r[Uca2], &pose.uca3, &mount_forces[1], mounted[1]);
-            let bending = |arm: usize, p1: &Point, p2: &Point, joint: &Point, r: &[Point; 2]| {
-                mounted[arm].then(|| leg_bending(p1, p2, joint, r, &mount_forces[arm]))
-            };
-            let lca_bending = bending(0, &r[Lca1], &r[Lca2], &pose.lca3, &lca_pivots);
-            let uca_bending = bending(1, &r[Uca1], &r[Uca2], &pose.uca3, &uca_pivots);
+            arms[k].solve(joint_load, &forces[..counts[k]])
+        });
+        let (lca_pivots, uca_pivots) = (lca.pivots, uca.pivots);
 
-            let mut members = Vec::with_capacity(Member::ALL.len());
-            for (m, pivot, joint, axial, bending) in [
-                (
-                    Member::LcaFront,
-                    r[Lca1],
-                    pose.lca3,
-                    lca_legs[0],
-                    lca_bending.map(|b| b[0]),
-                ),
-                (
-                    Member::LcaRear,
-                    r[Lca2],
-                    pose.lca3,
-                    lca_legs[1],
-                    lca_bending.map(|b| b[1]),
-                ),
-                (
-                    Member::UcaFront,
-                    r[Uca1],
-                    pose.uca3,
-                    uca_legs[0],
-                    uca_bending.map(|b| b[0]),
-                ),
-                (
-                    Member::UcaRear,
-                    r[Uca2],
-                    pose.uca3,
-                    uca_legs[1],
-                    uca_bending.map(|b| b[1]),
-                ),
-            ] {
-                members.push(MemberForce {
-                    member: m,
-                    axial,
-                    a: pivot,
-                    b: joint,
-                    bends: bending.is_some(),
-                    bending,
-                });
-            }
-            let two_force = |m: Member, axial: f64, a: Point, b: Point| MemberForce {
+        let mut members = Vec::with_capacity(Member::ALL.len());
+        for (m, pivot, joint, axial, bending) in [
+            (
+                Member::LcaFront,
+                r[Lca1],
+                pose.lca3,
+                lca.axial[0],
+                lca.bending.map(|b| b[0]),
+            ),
+            (
+                Member::LcaRear,
+                r[Lca2],
+                pose.lca3,
+                lca.axial[1],
+                lca.bending.map(|b| b[1]),
+            ),
+            (
+                Member::UcaFront,
+                r[Uca1],
+                pose.uca3,
+                uca.axial[0],
+                uca.bending.map(|b| b[0]),
+            ),
+            (
+                Member::UcaRear,
+                r[Uca2],
+                pose.uca3,
+                uca.axial[1],
+                uca.bending.map(|b| b[1]),
+            ),
+        ] {
+            members.push(MemberForce {
                 member: m,
                 axial,
-                a,
-                b,
-                bends: false,
-                bending: None,
-            };
-            members.push(two_force(Member::TieRod, x[T_TIE], pose.tr1, pose.tr2));
-            if let Some((rod, _)) = rocker {
-                members.push(two_force(Member::Rod, x[T_ROD], rod.pr2, rod.pr1));
-            }
-            members.push(two_force(
-                Member::Damper,
-                x[T_DAMPER],
-                spring.dm2,
-                spring.dm1,
-            ));
-            if let (Some(bar), Some(t)) = (&parts.bar, drop) {
-                members.push(two_force(Member::DropLink, t, bar.ar2, bar.ar1));
-            }
-            // The rocker's loads: the rod at PR2, the damper at DM1, a drop link at AR1; the
-            // chassis balances their sum at the pivot.
-            let rocker_reaction = rocker.map(|(rod, (pivot, _))| {
-                let mut loads = [
-                    (unit(rod.pr1 - rod.pr2) * x[T_ROD], rod.pr2),
-                    (d_dir * x[T_DAMPER], spring.dm1),
-                    (Point::zeros(), pivot),
-                ];
-                if let (Some(bar), Some(t), Some(LinkOn::Rocker)) =
-                    (&parts.bar, drop, linkage.bar_link_on())
-                {
-                    loads[2] = (unit(bar.ar2 - bar.ar1) * t, bar.ar1);
-                }
-                let force: Point = loads.iter().map(|(f, _)| f).sum();
-                let moment: Point = loads.iter().map(|(f, at)| (at - pivot).cross(f)).sum();
-                PivotReaction {
-                    at: pivot,
-                    force: -force,
-                    moment: -moment,
-                }
+                a: pivot,
+                b: joint,
+                bends: bending.is_some(),
+                bending,
             });
-            Ok(each(Forces {
-                members,
-                lca3: f_l,
-                uca3: f_u,
-                lca_pivots,
-                uca_pivots,
-                bar_torque,
-                rocker: rocker_reaction,
-                point,
-            }))
-        })
-        .collect()
-}
-
-/// The chassis's reactions at an arm's pivots `p1`, `p2` and its legs' axial forces (tension
-/// positive), the arm loaded by `loads` (force, point; the first at the ball joint `joint`).
-/// With nothing mounted (`mounted` false) the legs are two-force members: the ball joint's
-/// load splits along them, exactly. Otherwise the reactions balance the arm with their split
-/// along the pivot axis closest to a truss, and a leg's force is its reaction's component
-/// along it.
-fn arm_legs(
-    p1: &Point,
-    p2: &Point,
-    joint: &Point,
-    loads: &[(Point, Point)],
-    mounted: bool,
-) -> ([Point; 2], [f64; 2]) {
-    let e = [unit(p1 - joint), unit(p2 - joint)];
-    if !mounted {
-        // t1 e1 + t2 e2 = −(load on the joint): the normal equations of the 3 × 2 system
-        // (consistent: the arm's moment balance put the load in the plane of its legs).
-        let f = -loads[0].0;
-        let (a, b, c) = (e[0].dot(&e[0]), e[0].dot(&e[1]), e[1].dot(&e[1]));
-        let (u, v) = (e[0].dot(&f), e[1].dot(&f));
-        let det = a * c - b * b;
-        let t = [(c * u - b * v) / det, (a * v - b * u) / det];
-        return ([e[0] * t[0], e[1] * t[1]], t);
-    }
-    let r = pivot_reactions(p1, p2, joint, loads);
-    (r, [r[0].dot(&e[0]), r[1].dot(&e[1])])
-}
-
-/// The largest bending moment (N·m) along each leg (pivot `p1` or `p2` to `joint`) of an arm
-/// whose pivots react `r` to the loads `loads[1..]` of its mounts (force, point; zero where
-/// there is none) besides its ball joint's `loads[0]`; each mount on the leg nearest it (see
-/// the module docs).
-fn leg_bending(
-    p1: &Point,
-    p2: &Point,
-    joint: &Point,
-    r: &[Point; 2],
-    loads: &[(Point, Point)],
-) -> [f64; 2] {
-    let pivots = [p1, p2];
-    // Each mount (force, point) with its leg and its foot's distance from that leg's pivot.
-    let mounts = [loads[1], loads[2]].map(|(f, at)| {
-        let on = |k: usize| {
-            let d = joint - pivots[k];
-            let s = ((at - pivots[k]).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
-            ((pivots[k] + d * s - at).norm(), s * d.norm())
+        }
+        let two_force = |m: Member, axial: f64, a: Point, b: Point| MemberForce {
+            member: m,
+            axial,
+            a,
+            b,
+            bends: false,
+            bending: None,
         };
-        let (a, b) = (on(0), on(1));
-        let (leg, foot) = if a.0 <= b.0 { (0, a.1) } else { (1, b.1) };
-        (f != Point::zeros()).then_some((leg, foot, f, at))
-    });
-    [0, 1].map(|k| {
-        let p = pivots[k];
-        let e = unit(joint - p);
-        let length = (joint - p).norm();
-        let on_leg = || mounts.iter().flatten().filter(|m| m.0 == k);
-        // The squared moment (N·mm)² at `s`, with the mounts whose foot is before it (or at
-        // it, when `at_foot`).
-        let at = |s: f64, at_foot: bool| {
-            let x = p + e * s;
-            let mut m = (p - x).cross(&r[k]);
-            for (_, _, f, point) in on_leg().filter(|m| m.1 < s || (at_foot && m.1 <= s)) {
-                m += (point - x).cross(f);
+        members.push(two_force(Member::TieRod, x[T_TIE], pose.tr1, pose.tr2));
+        if let Some((rod, _)) = rocker {
+            members.push(two_force(Member::Rod, x[T_ROD], rod.pr2, rod.pr1));
+        }
+        members.push(two_force(
+            Member::Damper,
+            x[T_DAMPER],
+            spring.dm2,
+            spring.dm1,
+        ));
+        if let (Some(bar), Some(t)) = (&parts.bar, drop) {
+            members.push(two_force(Member::DropLink, t, bar.ar2, bar.ar1));
+        }
+        // The rocker's loads: the rod at PR2, the damper at DM1, a drop link at AR1; the
+        // chassis balances their sum at the pivot.
+        let rocker_reaction = rocker.map(|(rod, (pivot, _))| {
+            let mut loads = [
+                (unit(rod.pr1 - rod.pr2) * x[T_ROD], rod.pr2),
+                (d_dir * x[T_DAMPER], spring.dm1),
+                (Point::zeros(), pivot),
+            ];
+            if let (Some(bar), Some(t), Some(LinkOn::Rocker)) =
+                (&parts.bar, drop, linkage.bar_link_on())
+            {
+                loads[2] = (unit(bar.ar2 - bar.ar1) * t, bar.ar1);
             }
-            (m - e * m.dot(&e)).norm_squared()
-        };
-        // The moment's size is convex between feet (the norm of an affine function), so its
-        // largest value is at an end: a foot, just before or after the mount, or the joint.
-        let largest = on_leg()
-            .flat_map(|m| [at(m.1, false), at(m.1, true)])
-            .fold(at(length, true), f64::max);
-        largest.sqrt() / 1000.0
-    })
-}
-
-/// The chassis's reactions at the pivots `p1`, `p2` of an arm loaded by `loads` (force, point):
-/// force and moment balance, the split along the pivot axis the one closest to a truss with
-/// legs to `joint` (see the module docs).
-fn pivot_reactions(p1: &Point, p2: &Point, joint: &Point, loads: &[(Point, Point)]) -> [Point; 2] {
-    let f: Point = loads.iter().map(|(f, _)| f).sum();
-    let m: Point = loads.iter().map(|(f, at)| (at - p1).cross(f)).sum();
-    // R1 + R2 = −f; d × R2 = −m (moments about p1), d = p2 − p1.
-    let d = p2 - p1;
-    let d2 = d.norm_squared();
-    let r2_perp = (d.cross(&-m)) * (-1.0 / d2);
-    let r2_perp = r2_perp - d * (r2_perp.dot(&d) / d2);
-    let axial = -f.dot(&d) / d2; // total axial share, along d (per |d|²)
-    let r2 = r2_perp + d * (0.5 * axial);
-    let r1 = -f - r2;
-    // Move t·d̂ of the axial share from pivot 2 to pivot 1 so that the reactions' components
-    // across their legs (e1, e2) are least: minimise |P1(r1 + t d̂)|² + |P2(r2 − t d̂)|², with
-    // P the projection off a leg.
-    let across = |v: Point, e: Point| v - e * v.dot(&e);
-    let (e1, e2) = (unit(joint - p1), unit(joint - p2));
-    let axis = d / d2.sqrt();
-    let (a1, a2) = (across(axis, e1), across(axis, e2));
-    let t = -(across(r1, e1).dot(&a1) - across(r2, e2).dot(&a2)) / (a1.dot(&a1) + a2.dot(&a2));
-    [r1 + axis * t, r2 - axis * t]
+            let force: Point = loads.iter().map(|(f, _)| f).sum();
+            let moment: Point = loads.iter().map(|(f, at)| (at - pivot).cross(f)).sum();
+            PivotReaction {
+                at: pivot,
+                force: -force,
+                moment: -moment,
+            }
+        });
+        out.push(each(Forces {
+            members,
+            lca3: f_l,
+            uca3: f_u,
+            lca_pivots,
+            uca_pivots,
+            bar_torque,
+            rocker: rocker_reaction,
+            point,
+        }));
+    }
+    Ok(out)
 }
 
 /// The LU factorisation of the equations, or an error naming what cannot carry a load (the
@@ -681,7 +580,7 @@ fn factorise(
     a: Matrix,
     n: usize,
 ) -> Result<nalgebra::LU<f64, nalgebra::U9, nalgebra::U9>, StaticsError> {
-    let max = a.amax();
+    let max = a.as_slice().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     let lu = a.lu();
     let u = lu.u();
     let min_pivot = (0..n)
@@ -721,32 +620,12 @@ fn factorise(
 
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use super::Member;
 
-    /// With a load at the ball joint alone the arm is a truss: the split closest to one gives
-    /// reactions along the legs, the two-force solution, to rounding.
+    /// `Loads` walks a case's members and its strength list together, both in `Member::ALL`
+    /// order, comparing members by `Ord`: the two orders must agree.
     #[test]
-    fn the_mounted_split_of_a_joint_load_is_the_truss() {
-        let (p1, p2) = (Point::new(100.0, 20.0, 5.0), Point::new(-110.0, 25.0, -8.0));
-        let joint = Point::new(-5.0, 230.0, 12.0);
-        for load in [
-            Point::new(300.0, -1200.0, 40.0),
-            Point::new(-800.0, 150.0, -60.0),
-        ] {
-            // In the legs' plane, as the arm's moment balance about its axis makes it.
-            let n = unit((p1 - joint).cross(&(p2 - joint)));
-            let load = load - n * load.dot(&n);
-            let none = (Point::zeros(), Point::zeros());
-            let loads = [(load, joint), none, none];
-            let (truss, _) = arm_legs(&p1, &p2, &joint, &loads, false);
-            let split = pivot_reactions(&p1, &p2, &joint, &loads);
-            for k in 0..2 {
-                assert!((split[k] - truss[k]).norm() < 1e-9 * load.norm(), "{k}");
-            }
-            // N·m against the load times a leg's length (about 0.25 m).
-            for m in leg_bending(&p1, &p2, &joint, &split, &loads) {
-                assert!(m < 1e-12 * load.norm() * 250.0, "{m}");
-            }
-        }
+    fn member_all_is_in_the_order_of_member() {
+        assert!(Member::ALL.is_sorted());
     }
 }

@@ -191,6 +191,36 @@ pub fn tubes(susp: &Suspension) -> Result<Vec<(Member, Tube)>, CaseError> {
     Ok(out)
 }
 
+/// What a tube's factors need of it, computed once per tube: its yield force `σ_y · A` (N)
+/// and its bending stiffness times π², `π² E I` (N·mm²).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Section {
+    yield_force: f64,
+    euler: f64,
+}
+
+impl Section {
+    pub(crate) fn of(tube: &Tube) -> Section {
+        Section {
+            yield_force: tube.yield_strength * tube.area(),
+            euler: PI * PI * tube.youngs_modulus * tube.second_moment(),
+        }
+    }
+
+    /// The yield and (in compression) buckling factors under `force` (see the module docs).
+    pub(crate) fn safety(&self, force: &MemberForce) -> Safety {
+        let f = force.axial.abs();
+        let positive = |x: f64| (x.is_finite() && f > 0.0).then_some(x);
+        Safety {
+            yield_factor: positive(self.yield_force / f),
+            buckling_factor: (force.axial < 0.0)
+                .then(|| self.euler / ((force.b - force.a).norm_squared() * f))
+                .and_then(positive),
+            rated_factor: None,
+        }
+    }
+}
+
 /// Which of a member's safety factors.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Factor {
@@ -229,18 +259,7 @@ pub struct Safety {
 impl Safety {
     /// The factors of `tube` under `force`.
     pub fn of(tube: &Tube, force: &MemberForce) -> Safety {
-        let f = force.axial.abs();
-        let length = (force.b - force.a).norm();
-        let positive = |x: f64| (x.is_finite() && f > 0.0).then_some(x);
-        Safety {
-            yield_factor: positive(tube.yield_strength * tube.area() / f),
-            buckling_factor: (force.axial < 0.0)
-                .then(|| {
-                    PI * PI * tube.youngs_modulus * tube.second_moment() / (length * length * f)
-                })
-                .and_then(positive),
-            rated_factor: None,
-        }
+        Section::of(tube).safety(force)
     }
 
     /// These factors with the rated one: `rated_load` (N) over `bearing_load` (N; `None`
