@@ -191,8 +191,9 @@ impl Computed {
             Ok(None) => (None, None),
             Ok(Some((c, Err(e)))) => (None, Some(format!("{}: {e}", c.name))),
             Ok(Some((c, Ok(r)))) => {
+                // The case's travel, or the one its roll angle gives.
                 let motion = Motion {
-                    travel: c.travel,
+                    travel: r.travel,
                     steer: c.steer,
                 };
                 match analysis::current(&doc.model, motion) {

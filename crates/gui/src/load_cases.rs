@@ -6,7 +6,7 @@
 //! every key is the library's ([`hardpoint_loads::case`]): `fx`, `fy`, `fz` in N in the file's
 //! frame, or `fx_g`, `fy_g`, `fz_g` in g of the corner's static load in the corner frame
 //! (x forward, y outboard, z up); `mx`, `my`, `mz` in N·m in the file's frame; `travel` (mm)
-//! and `steer` (mm of rack).
+//! or `roll` (deg, a roll-mode pose of that body roll) and `steer` (mm of rack).
 
 use hardpoint_kinematics::Suspension;
 use hardpoint_loads::case;
@@ -42,6 +42,8 @@ pub struct Entry {
     pub travel: f64,
     /// Rack displacement of the pose (mm).
     pub steer: f64,
+    /// Body roll angle of a roll-mode pose (deg), given instead of the travel.
+    pub roll: Option<f64>,
 }
 
 /// The file's entries, `None` when it has none (the library then uses its defaults), or why
@@ -103,6 +105,8 @@ fn entry(i: usize, v: &toml::Value) -> Result<Entry, String> {
             e.travel = x;
         } else if k == "steer" {
             e.steer = x;
+        } else if k == "roll" {
+            e.roll = Some(x);
         } else {
             return Err(format!("{}: not a load case key", at(k)));
         }
@@ -135,10 +139,18 @@ pub fn set_entries(susp: &mut Suspension, list: &[Entry]) {
                     t.insert((*k).into(), (*m).into());
                 }
             }
-            for (k, x) in [("travel", e.travel), ("steer", e.steer)] {
-                if x != 0.0 {
-                    t.insert(k.into(), x.into());
+            match e.roll {
+                // A roll case's travel follows from its angle: the two are not written together.
+                Some(roll) => {
+                    t.insert("roll".into(), roll.into());
                 }
+                None if e.travel != 0.0 => {
+                    t.insert("travel".into(), e.travel.into());
+                }
+                None => {}
+            }
+            if e.steer != 0.0 {
+                t.insert("steer".into(), e.steer.into());
             }
             toml::Value::Table(t)
         })
@@ -213,6 +225,7 @@ mod tests {
             moment: [0.0, 2.0, 0.0],
             travel: 12.5,
             steer: -3.0,
+            roll: None,
         };
         set_entries(&mut susp, std::slice::from_ref(&e));
         let text = susp.to_toml_string();
@@ -230,6 +243,29 @@ mod tests {
             text.contains("fx_g = -1.0") && text.contains("fz = -5000.0"),
             "{text}"
         );
+    }
+
+    #[test]
+    fn a_case_by_its_roll_angle_round_trips_without_a_travel() {
+        let mut susp = example();
+        let e = Entry {
+            name: "rolled".into(),
+            force: [Component::default(); 3],
+            moment: [0.0; 3],
+            travel: 0.0,
+            steer: 4.0,
+            roll: Some(1.5),
+        };
+        set_entries(&mut susp, std::slice::from_ref(&e));
+        let text = susp.to_toml_string();
+        assert!(
+            text.contains("roll = 1.5") && !text.contains("travel = 0"),
+            "{text}"
+        );
+        let back = Suspension::from_toml_str(&text, "e.toml").unwrap();
+        assert_eq!(entries(&back), Ok(Some(vec![e])));
+        let loads = Loads::new(&back).unwrap();
+        assert_eq!(loads.cases()[0].roll, Some(1.5));
     }
 
     #[test]

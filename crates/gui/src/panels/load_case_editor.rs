@@ -92,7 +92,7 @@ fn edit(
     ui.label(
         RichText::new(format!(
             "force in N: file frame ({frame}); in g: of the corner's static load, corner frame \
-             (x forward, y outboard, z up) · moment N·m, file frame · travel mm · steer mm of rack"
+             (x forward, y outboard, z up) · moment N·m, file frame · travel mm, or roll deg (roll-mode pose, + towards this wheel) · steer mm of rack"
         ))
         .small()
         .color(MUTED),
@@ -124,8 +124,20 @@ fn edit(
                 );
                 ui.end_row();
             }
-            ui.label("travel");
-            value(ui, &mut e.travel, 0.5, "case travel");
+            // The pose by its travel, or (in roll mode) by the body's roll angle.
+            let mut by_roll = e.roll.is_some();
+            ui.horizontal(|ui| {
+                ui.selectable_value(&mut by_roll, false, "travel");
+                ui.selectable_value(&mut by_roll, true, "roll");
+            });
+            if by_roll != e.roll.is_some() {
+                e.roll = by_roll.then_some(0.0);
+                e.travel = 0.0;
+            }
+            match &mut e.roll {
+                Some(roll) => value(ui, roll, 0.05, "case roll"),
+                None => value(ui, &mut e.travel, 0.5, "case travel"),
+            }
             ui.end_row();
             ui.label("steer");
             value(ui, &mut e.steer, 0.5, "case steer");

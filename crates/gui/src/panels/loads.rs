@@ -105,13 +105,18 @@ fn number(ui: &mut Ui, width: f32, text: RichText) -> egui::Response {
 fn case_table(ui: &mut Ui, table: &LoadTable, i: usize) {
     let c = &table.cases[i];
     ui.label(RichText::new(&c.name).strong());
+    // A case by its roll angle has the travel its solve found.
+    let travel = table.results[i].as_ref().map_or(c.travel, |r| r.travel);
+    let roll = c
+        .roll
+        .map_or(String::new(), |r| format!(" · roll {} deg", fixed(r, 2)));
     ui.label(
         RichText::new(format!(
-            "force at the contact patch [{}, {}, {}] N (x forward, y outboard, z up) · travel {} mm · steer {} mm",
+            "force at the contact patch [{}, {}, {}] N (x forward, y outboard, z up) · travel {} mm · steer {} mm{roll}",
             fixed(c.force.x, 0),
             fixed(c.force.y, 0),
             fixed(c.force.z, 0),
-            fixed(c.travel, 1),
+            fixed(travel, 1),
             fixed(c.steer, 1)
         ))
         .small()
