@@ -3,7 +3,7 @@
 use crate::error::CliError;
 use crate::output::{self, fixed, num};
 use hardpoint_optim::{
-    MultiStart, Outcome, Problem, Progress, Registry, Run, SettingError, StopReason,
+    LocalProblem, MultiStart, Outcome, Problem, Progress, Registry, Run, SettingError, StopReason,
     SuspensionProblem, multistart, report,
 };
 use serde_json::{Value, json};
@@ -143,18 +143,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         return crate::optimize_car::run(&args);
     }
     let sp = load(&args.problem)?;
-    let registry = Registry::builtin();
-    let backend = registry.create(&args.backend).map_err(CliError::input)?;
-    let cfg = args.run.config(args.target)?;
-    let stop = stop_flag();
-    let bar = progress_bar(&cfg);
-    let observe = |p: &Progress, _r: &Run| {
-        bar.set_position(p.runs as u64);
-        bar.set_message(describe_progress(p));
-    };
-    let outcome = multistart(&sp, backend.as_ref(), &cfg, &stop, &observe);
-    bar.finish_and_clear();
-
+    let (outcome, cfg) = solve(&sp, &args)?;
     let file = args.problem.display().to_string();
     if let Some(p) = &args.out {
         output::write_file(p, report::csv(&sp, &outcome, &args.backend).as_bytes())?;
@@ -176,6 +165,58 @@ pub fn run(args: Args) -> Result<(), CliError> {
     )
 }
 
+/// Runs the multi-start of `args` (backend, settings, target) on `problem` with a progress
+/// bar; Ctrl-C stops it with the runs so far. Returns the outcome and the settings it ran with.
+pub(crate) fn solve(
+    problem: &dyn LocalProblem,
+    args: &Args,
+) -> Result<(Outcome, MultiStart), CliError> {
+    let registry = Registry::builtin();
+    let backend = registry.create(&args.backend).map_err(CliError::input)?;
+    let cfg = args.run.config(args.target)?;
+    let stop = stop_flag();
+    let bar = progress_bar(&cfg);
+    let observe = |p: &Progress, _r: &Run| {
+        bar.set_position(p.runs as u64);
+        bar.set_message(describe_progress(p));
+    };
+    let outcome = multistart(problem, backend.as_ref(), &cfg, &stop, &observe);
+    bar.finish_and_clear();
+    Ok((outcome, cfg))
+}
+
+/// The first lines of a run's summary: how many local runs in how long on how many threads,
+/// their speed, why the multi-start stopped, and how many runs meet every limit.
+pub(crate) fn run_lines(file: &str, backend: &str, out: &Outcome) -> String {
+    let reason = match out.stop_reason {
+        StopReason::Starts => "all starts done",
+        StopReason::Time => "time limit",
+        StopReason::Target => "target reached",
+        StopReason::User => "stopped by the user",
+    };
+    let feasible = out.runs.iter().filter(|r| r.feasible).count();
+    format!(
+        "{file}: {backend}, {} local runs in {:.2} s on {} threads ({:.0} runs/s, {:.0} evaluations/s; {reason})\n\
+         {feasible} of {} runs meet every limit\n",
+        out.runs.len(),
+        out.elapsed_s,
+        out.threads,
+        out.runs.len() as f64 / out.elapsed_s.max(1e-9),
+        out.evaluations as f64 / out.elapsed_s.max(1e-9),
+        out.runs.len(),
+    )
+}
+
+/// A term's limits as the summaries write them: `[a, b]`, `≥ a`, `≤ b`, or `—` for none.
+pub(crate) fn limits_text(min: Option<f64>, max: Option<f64>) -> String {
+    match (min, max) {
+        (Some(a), Some(b)) => format!("[{a}, {b}]"),
+        (Some(a), None) => format!("≥ {a}"),
+        (None, Some(b)) => format!("≤ {b}"),
+        (None, None) => "—".into(),
+    }
+}
+
 /// The summary table printed at the end.
 fn summary(
     file: &str,
@@ -184,24 +225,8 @@ fn summary(
     backend: &str,
     show: usize,
 ) -> String {
-    let mut s = String::new();
+    let mut s = run_lines(file, backend, out);
     let feasible = out.runs.iter().filter(|r| r.feasible).count();
-    let reason = match out.stop_reason {
-        StopReason::Starts => "all starts done",
-        StopReason::Time => "time limit",
-        StopReason::Target => "target reached",
-        StopReason::User => "stopped by the user",
-    };
-    let _ = writeln!(
-        s,
-        "{file}: {backend}, {} local runs in {:.2} s on {} threads ({:.0} runs/s, {:.0} evaluations/s; {reason})",
-        out.runs.len(),
-        out.elapsed_s,
-        out.threads,
-        out.runs.len() as f64 / out.elapsed_s.max(1e-9),
-        out.evaluations as f64 / out.elapsed_s.max(1e-9),
-    );
-    let _ = writeln!(s, "{feasible} of {} runs meet every limit", out.runs.len());
     let Some(best) = out.best() else {
         let _ = writeln!(s, "no run finished");
         return s;
@@ -222,17 +247,12 @@ fn summary(
             );
         }
         for (t, v, bound) in missed {
-            let lim = match (t.min, t.max) {
-                (Some(a), Some(b)) => format!("limits [{a}, {b}]"),
-                (Some(a), None) => format!("min {a}"),
-                (None, Some(b)) => format!("max {b}"),
-                (None, None) => String::new(),
-            };
             let _ = writeln!(
                 s,
-                "  {}: {} ({lim}; misses {bound} by {})",
+                "  {}: {} (limits {}; misses {bound} by {})",
                 t.label(),
                 fixed(v, 4),
+                limits_text(t.min, t.max),
                 fixed((v - bound).abs(), 4)
             );
         }
@@ -267,19 +287,13 @@ fn summary(
         "term", "value", "target", "limits"
     );
     for (t, v) in sp.problem().terms.iter().zip(&e.values) {
-        let lim = match (t.min, t.max) {
-            (Some(a), Some(b)) => format!("[{a}, {b}]"),
-            (Some(a), None) => format!("≥ {a}"),
-            (None, Some(b)) => format!("≤ {b}"),
-            (None, None) => "—".into(),
-        };
         let _ = writeln!(
             s,
             "{:<32} {:>11} {:>11} {:>22}",
             t.label(),
             v.map_or("—".into(), |v| fixed(v, 4)),
             t.target.map_or("—".into(), |v| fixed(v, 4)),
-            lim
+            limits_text(t.min, t.max)
         );
     }
     if let Some(margins) = sp.packaging_margins_of(&best.result.x) {

@@ -1,9 +1,9 @@
 //! `hardpoint optimize CAR-PROBLEM.toml`: a problem on a whole car (both axles' hardpoints).
 
 use crate::error::CliError;
-use crate::optimize::{Args, describe_progress, progress_bar, stop_flag};
+use crate::optimize::{Args, limits_text, run_lines, solve};
 use crate::output::{self, fixed};
-use hardpoint_optim::{CarProblem, CarTerm, Outcome, Progress, Registry, Run, multistart};
+use hardpoint_optim::{CarProblem, Outcome};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -21,17 +21,7 @@ pub fn run(args: &Args) -> Result<(), CliError> {
         }
     }
     let cp = CarProblem::load(&args.problem)?;
-    let registry = Registry::builtin();
-    let backend = registry.create(&args.backend).map_err(CliError::input)?;
-    let cfg = args.run.config(args.target)?;
-    let stop = stop_flag();
-    let bar = progress_bar(&cfg);
-    let observe = |p: &Progress, _r: &Run| {
-        bar.set_position(p.runs as u64);
-        bar.set_message(describe_progress(p));
-    };
-    let outcome = multistart(&cp, backend.as_ref(), &cfg, &stop, &observe);
-    bar.finish_and_clear();
+    let (outcome, _) = solve(&cp, args)?;
     if let (Some(dir), Some(best)) = (&args.best, outcome.best()) {
         write_design(&cp, &best.result.x, dir)?;
     }
@@ -64,29 +54,9 @@ fn write_design(cp: &CarProblem, x: &[f64], dir: &Path) -> Result<(), CliError> 
     output::write_file(&dir.join("car.toml"), car_out.as_bytes())
 }
 
-fn limits(t: &CarTerm) -> String {
-    match (t.min, t.max) {
-        (Some(a), Some(b)) => format!("[{a}, {b}]"),
-        (Some(a), None) => format!("≥ {a}"),
-        (None, Some(b)) => format!("≤ {b}"),
-        (None, None) => "—".into(),
-    }
-}
-
 /// The summary printed at the end.
 fn summary(file: &str, cp: &CarProblem, out: &Outcome, backend: &str) -> String {
-    let mut s = String::new();
-    let feasible = out.runs.iter().filter(|r| r.feasible).count();
-    let _ = writeln!(
-        s,
-        "{file}: {backend}, {} local runs in {:.2} s on {} threads ({:.1} runs/s, {:.0} evaluations/s)",
-        out.runs.len(),
-        out.elapsed_s,
-        out.threads,
-        out.runs.len() as f64 / out.elapsed_s.max(1e-9),
-        out.evaluations as f64 / out.elapsed_s.max(1e-9),
-    );
-    let _ = writeln!(s, "{feasible} of {} runs meet every limit", out.runs.len());
+    let mut s = run_lines(file, backend, out);
     let Some(best) = out.best() else {
         let _ = writeln!(s, "no run finished");
         return s;
@@ -113,7 +83,7 @@ fn summary(file: &str, cp: &CarProblem, out: &Outcome, backend: &str) -> String 
             "  misses: {} = {} (limits {}; by {})",
             t.label(),
             fixed(v, 4),
-            limits(&t),
+            limits_text(t.min, t.max),
             fixed((v - bound).abs(), 4)
         );
     }
@@ -130,7 +100,7 @@ fn summary(file: &str, cp: &CarProblem, out: &Outcome, backend: &str) -> String 
             t.label(),
             v.map_or("—".into(), |v| fixed(v, 4)),
             t.target.map_or("—".into(), |v| fixed(v, 4)),
-            limits(t)
+            limits_text(t.min, t.max)
         );
     }
     let _ = writeln!(s, "\nfree coordinates (each corner file's frame, mm):");
