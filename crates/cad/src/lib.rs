@@ -88,3 +88,8 @@ pub use import::{
 };
 pub use names::PointId;
 pub use units::Unit;
+
+// The README's example is compiled as a doctest, so it keeps up with the API.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExample;

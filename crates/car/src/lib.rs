@@ -247,3 +247,8 @@ impl Car {
         steering_wheel / 360.0 * self.file.rack_ratio
     }
 }
+
+// The README's example is compiled as a doctest, so it keeps up with the API.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExample;

@@ -74,3 +74,8 @@ pub use compute::{
 };
 pub use curves::{Curve, Derived, Grid, Quantity, SweepSpec};
 pub use ride::{Ride, RideCharacteristic, RideModel, RidePose};
+
+// The README's example is compiled as a doctest, so it keeps up with the API.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExample;

@@ -42,3 +42,8 @@ pub use directions::{Direction, Directions, directions};
 pub use error::GuidanceError;
 pub use jacobian::{Jacobian, STEP, directional, jacobian};
 pub use model::Model;
+
+// The README's example is compiled as a doctest, so it keeps up with the API.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExample;

@@ -59,3 +59,8 @@ pub use solver::{Corner, GeometryError, Joint, Pose, PoseError, TravelAt};
 #[doc(hidden)]
 pub use solver::{CornerLanes, PoseLanes};
 pub use suspension::{Analysis, Axle, FileError, Mode, Suspension, Vehicle, Wheel};
+
+// The README's example is compiled as a doctest, so it keeps up with the API.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExample;

@@ -263,3 +263,8 @@ impl Loads {
         self.susp.to_file_frame(p)
     }
 }
+
+// The README's example is compiled as a doctest, so it keeps up with the API.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExample;

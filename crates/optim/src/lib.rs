@@ -47,3 +47,8 @@ pub use optimiser::{
 pub use problem::{
     Issue, PackagingSpec, PositionSpec, Problem, ProblemSpec, Term, TermKey, Variable,
 };
+
+// The README's example is compiled as a doctest, so it keeps up with the API.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExample;

@@ -415,3 +415,8 @@ impl Packaging {
         }
     }
 }
+
+// The README's example is compiled as a doctest, so it keeps up with the API.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExample;

@@ -39,3 +39,8 @@ mod dispatch;
 pub mod lanes;
 
 pub use dispatch::{Isa, dispatch, isa, with_isa};
+
+// The README's example is compiled as a doctest, so it keeps up with the API.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExample;
