@@ -61,7 +61,7 @@ pub use spec::{Grid, Spec, SpecError};
 
 use distance::RimCylinder;
 use hardpoint_kinematics::{
-    Corner, GeometryError, LayoutError, Linkage, LinkageError, Mode, PoseError, Suspension,
+    Corner, GeometryError, LayoutError, Linkage, LinkageError, Mode, Pose, PoseError, Suspension,
     TravelAt,
 };
 use layout::{Layout, Placed, SLOTS, slot_name};
@@ -244,19 +244,7 @@ impl Packaging {
             finite: true,
         };
         for &(travel, steer) in poses {
-            let pose = self.corner.solve(travel, steer, self.travel_at)?;
-            let at_pose = |e: LinkageError| PackagingError::Pose(e.at(travel, steer));
-            let parts = match &self.linkage {
-                Some(l) => Some(l.solve(&self.corner, &pose).map_err(at_pose)?),
-                None => None,
-            };
-            let placed = Placed::new(
-                &self.layout,
-                &self.corner,
-                &pose,
-                self.linkage.as_ref(),
-                parts.as_ref(),
-            );
+            let (pose, placed) = self.solve_at(travel, steer)?;
             let rim = self.spec.rim_radius.map(|radius| {
                 let mid = self.spec.rim_offset;
                 let half = self.spec.rim_width / 2.0;
@@ -279,6 +267,40 @@ impl Packaging {
             .filter_map(|(m, w)| w.map(|w| self.item(*m, w)))
             .collect();
         Ok(Report { items })
+    }
+
+    /// The parts of the corner: its tubes with their radii, its joints, the pairs of tubes
+    /// whose distance is checked, the reference positions of the points.
+    pub fn layout(&self) -> &Layout {
+        &self.layout
+    }
+
+    /// Where every part is in the pose `(travel, steer)` (mm, as [`Packaging::check_poses`]
+    /// takes them): the points the check measures, e.g. to draw the tubes of
+    /// [`Packaging::layout`] at an item's worst pose ([`At`]).
+    ///
+    /// A pose that does not assemble (or puts the actuation past a toggle point) is an error
+    /// naming it.
+    pub fn place(&self, travel: f64, steer: f64) -> Result<Placed, PackagingError> {
+        self.solve_at(travel, steer).map(|(_, placed)| placed)
+    }
+
+    /// The solved pose `(travel, steer)` and the parts placed in it.
+    fn solve_at(&self, travel: f64, steer: f64) -> Result<(Pose, Placed), PackagingError> {
+        let pose = self.corner.solve(travel, steer, self.travel_at)?;
+        let at_pose = |e: LinkageError| PackagingError::Pose(e.at(travel, steer));
+        let parts = match &self.linkage {
+            Some(l) => Some(l.solve(&self.corner, &pose).map_err(at_pose)?),
+            None => None,
+        };
+        let placed = Placed::new(
+            &self.layout,
+            &self.corner,
+            &pose,
+            self.linkage.as_ref(),
+            parts.as_ref(),
+        );
+        Ok((pose, placed))
     }
 
     /// Every measure of one pose into `scan`, in the order of [`Packaging::measures`].
@@ -413,5 +435,41 @@ impl Packaging {
                 mode: self.mode,
             },
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hardpoint_kinematics::Hardpoint;
+    use layout::hp;
+
+    fn example() -> Packaging {
+        let susp = Suspension::load("../../examples/vulpes-r/suspension.toml").unwrap();
+        Packaging::new(&susp).unwrap()
+    }
+
+    #[test]
+    fn place_puts_the_parts_where_the_solver_puts_the_pose() {
+        let p = example();
+        let at_ref = p.place(0.0, 0.0).unwrap();
+        for s in (0..SLOTS).filter(|&s| p.layout().present[s]) {
+            let d = (at_ref.at[s] - p.layout().reference[s]).norm();
+            assert!(d < 1e-6, "{} moved {d} mm at the reference", slot_name(s));
+        }
+        let pose = p.corner.solve(25.0, -12.0, p.travel_at).unwrap();
+        let placed = p.place(25.0, -12.0).unwrap();
+        assert_eq!(placed.at[hp(Hardpoint::Lca3)], pose.lca3);
+        assert_eq!(placed.at[hp(Hardpoint::Tr1)], pose.tr1);
+        // The example's tubes: four legs, tie rod, rod, spring-damper, drop link, each with
+        // its radius.
+        assert_eq!(p.layout().tubes.len(), 8);
+        assert!(p.layout().tubes.iter().all(|t| t.radius > 0.0));
+    }
+
+    #[test]
+    fn place_names_a_pose_that_does_not_assemble() {
+        let p = example();
+        assert!(matches!(p.place(1e4, 0.0), Err(PackagingError::Pose(_))));
     }
 }
