@@ -11,7 +11,8 @@ use crate::view_state::ViewState;
 use crate::workspace::Baseline;
 use eframe::egui;
 use hardpoint_characteristics::curves::Curve;
-use hardpoint_kinematics::PoseError;
+use hardpoint_kinematics::{Point, PoseError};
+use hardpoint_packaging::{Packaging, Report};
 
 /// What a sweep depends on: the design (revision or baseline id), the axis, the fixed
 /// coordinate, the range, whose design it is (0 current, 1 baseline) and the gradients.
@@ -64,6 +65,7 @@ pub struct Computed {
     baseline_sweep: Option<(SweepKey, Curve)>,
     loads: Option<(u64, Result<LoadTable, String>)>,
     loads_scene: Option<(LoadsSceneKey, Option<String>)>,
+    packaging: Option<(u64, Result<Packaging, String>)>,
     scene: Scene,
     hovered: Option<Marker>,
     view_rect: Option<egui::Rect>,
@@ -230,6 +232,48 @@ impl Computed {
         }
         // The Loads view's scene is built again when it is shown next.
         self.loads_scene = None;
+    }
+
+    /// `doc`'s corner prepared for its design check, or the library's message why it cannot
+    /// be (cached per revision).
+    pub fn packaging(&mut self, doc: &Document) -> &Result<Packaging, String> {
+        if self
+            .packaging
+            .as_ref()
+            .is_none_or(|(k, _)| *k != doc.revision)
+        {
+            self.packaging = Some((doc.revision, crate::packaging::prepare(&doc.model)));
+        }
+        &self.packaging.as_ref().expect("just filled").1
+    }
+
+    /// Adds the packaging parts of `doc` at the position `motion` to the scene (tubes at
+    /// their diameters, joints' housings, keep-out volumes and chassis-side planes, the
+    /// parts of `report`'s failing items red); returns why they cannot be drawn, if they
+    /// cannot.
+    pub(crate) fn add_packaging(
+        &mut self,
+        doc: &Document,
+        motion: Motion,
+        report: Option<&Report>,
+    ) -> Option<String> {
+        let side = doc.model.side;
+        let p = match self.packaging(doc) {
+            Ok(p) => p,
+            Err(e) => return Some(format!("no packaging parts: {e}")),
+        };
+        let placed = match p.place(motion.travel, motion.steer) {
+            Ok(placed) => placed,
+            Err(e) => return Some(format!("no packaging parts here: {e}")),
+        };
+        let present: Vec<Point> = (0..placed.at.len())
+            .filter(|&s| p.layout().present[s])
+            .map(|s| placed.at[s])
+            .collect();
+        let centre = present.iter().sum::<Point>() / present.len().max(1) as f64;
+        let prims = crate::packaging::prims(p, &placed, report, side, &centre);
+        self.scene.prims.extend(prims);
+        None
     }
 
     /// The 3D scene as last drawn.

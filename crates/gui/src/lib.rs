@@ -2,11 +2,13 @@
 //!
 //! A desktop app (eframe/egui + egui_plot) to edit, see, move and optimise a
 //! double-wishbone suspension corner. Every number comes from
-//! [`hardpoint_kinematics`], [`hardpoint_characteristics`], [`hardpoint_loads`] and
-//! [`hardpoint_guidance`]; the GUI has no kinematics, statics or guidance maths of its own.
+//! [`hardpoint_kinematics`], [`hardpoint_characteristics`], [`hardpoint_loads`],
+//! [`hardpoint_packaging`] and [`hardpoint_guidance`]; the GUI has no kinematics, statics,
+//! packaging or guidance maths of its own.
 //!
 //! * [`document`] — the edited suspension, the library's validation, saving, recent files.
 //! * [`analysis`] — current position, table, curves and the camber check (library calls).
+//! * [`packaging`] — the design check of [`hardpoint_packaging`] and the parts it draws in 3D.
 //! * [`loads`] — the load cases' member forces and safety factors ([`hardpoint_loads`]).
 //! * [`load_cases`] — the file's `[[load_case]]` entries as the Loads view's case editor edits them.
 //! * [`scene`] and [`view3d`] — the 3D picture (nalgebra projection, egui painter).
@@ -44,6 +46,7 @@ pub mod jobs;
 pub mod load_cases;
 pub mod loads;
 pub mod optimise;
+pub mod packaging;
 mod panels;
 mod plots;
 pub mod scene;

@@ -171,7 +171,7 @@ mod tests {
             .iter()
             .map(|p| match p {
                 Prim::Segment { width, .. } => *width,
-                Prim::Fill { .. } => 0.0,
+                _ => 0.0,
             })
             .fold(0.0, f32::max);
         assert_eq!(widest, 10.0);

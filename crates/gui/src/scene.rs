@@ -82,6 +82,30 @@ pub enum Prim {
         /// Colour (with alpha).
         color: Color32,
     },
+    /// A tube of a real diameter: seen from any side its axis drawn as wide as the diameter
+    /// at the camera's scale (an orthographic view of a cylinder).
+    Tube {
+        /// Ends of the axis.
+        a: P3,
+        /// Ends of the axis.
+        b: P3,
+        /// Outer radius (mm).
+        radius: f64,
+        /// Colour (with alpha).
+        color: Color32,
+    },
+    /// A ball of a real radius (a joint's housing): a disc of that radius at the camera's
+    /// scale.
+    Ball {
+        /// Centre.
+        centre: P3,
+        /// Radius (mm).
+        radius: f64,
+        /// Fill colour (with alpha).
+        fill: Color32,
+        /// Outline colour.
+        stroke: Color32,
+    },
 }
 
 /// A point the user can hover and select.
@@ -118,6 +142,9 @@ pub struct SceneOptions {
     pub wheel: bool,
     /// Names next to the hardpoints.
     pub labels: bool,
+    /// The packaging check's parts: tubes at their diameters, joints' housings, keep-out
+    /// volumes and chassis-side planes, failing items red (the Analysis view's Packaging tab).
+    pub packaging: bool,
 }
 
 impl Default for SceneOptions {
@@ -129,6 +156,7 @@ impl Default for SceneOptions {
             kingpin: true,
             wheel: true,
             labels: true,
+            packaging: false,
         }
     }
 }
@@ -208,8 +236,14 @@ impl Scene {
     pub fn dim(&mut self, alpha: f32) {
         for p in &mut self.prims {
             match p {
-                Prim::Segment { color, .. } | Prim::Fill { color, .. } => {
+                Prim::Segment { color, .. }
+                | Prim::Fill { color, .. }
+                | Prim::Tube { color, .. } => {
                     *color = fade(*color, alpha);
+                }
+                Prim::Ball { fill, stroke, .. } => {
+                    *fill = fade(*fill, alpha);
+                    *stroke = fade(*stroke, alpha);
                 }
             }
         }

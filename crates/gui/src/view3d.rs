@@ -377,6 +377,36 @@ fn depth_sorted(prims: &[Prim], camera: &Camera, rect: &Rect) -> Vec<Shape> {
                 depth /= pts.len().max(1) as f64;
                 shapes.push((depth, Shape::convex_polygon(screen, *color, Stroke::NONE)));
             }
+            Prim::Tube {
+                a,
+                b,
+                radius,
+                color,
+            } => {
+                let (pa, da) = camera.project(a, rect);
+                let (pb, db) = camera.project(b, rect);
+                let width = (2.0 * radius * camera.scale).max(1.0) as f32;
+                shapes.push((
+                    0.5 * (da + db),
+                    Shape::line_segment([pa, pb], Stroke::new(width, *color)),
+                ));
+            }
+            Prim::Ball {
+                centre,
+                radius,
+                fill,
+                stroke,
+            } => {
+                let (p, d) = camera.project(centre, rect);
+                let r = (radius * camera.scale).max(1.0) as f32;
+                let disc = egui::epaint::CircleShape {
+                    center: p,
+                    radius: r,
+                    fill: *fill,
+                    stroke: Stroke::new(1.5, *stroke),
+                };
+                shapes.push((d, Shape::Circle(disc)));
+            }
         }
     }
     shapes.sort_by(|a, b| a.0.total_cmp(&b.0));

@@ -73,6 +73,16 @@ impl View {
     }
 }
 
+/// What the Analysis view's right panel shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum AnalysisTab {
+    /// The characteristics table and the 3D view's options.
+    #[default]
+    Characteristics,
+    /// The design check: every packaging item over the grid.
+    Packaging,
+}
+
 /// Animation of the motion.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Play {
@@ -109,6 +119,10 @@ pub struct ViewState {
     pub(crate) all_characteristics: bool,
     /// The load case the Loads view shows (index into the document's cases).
     pub(crate) load_case: usize,
+    /// What the Analysis view's right panel shows.
+    pub(crate) analysis_tab: AnalysisTab,
+    /// The design check's item last clicked (index into the report's items).
+    pub(crate) packaging_item: Option<usize>,
 }
 
 impl ViewState {
@@ -134,6 +148,8 @@ impl ViewState {
             ],
             all_characteristics: false,
             load_case: 0,
+            analysis_tab: AnalysisTab::Characteristics,
+            packaging_item: None,
         }
     }
 
@@ -219,6 +235,35 @@ impl ViewState {
         self.load_case = i;
     }
 
+    /// What the Analysis view's right panel shows.
+    pub fn analysis_tab(&self) -> AnalysisTab {
+        self.analysis_tab
+    }
+
+    /// Shows `tab` in the Analysis view's right panel; the Packaging tab also draws the
+    /// packaging parts in the 3D view.
+    pub fn set_analysis_tab(&mut self, tab: AnalysisTab) {
+        if tab == AnalysisTab::Packaging && self.analysis_tab != tab {
+            self.scene_options.packaging = true;
+        }
+        self.analysis_tab = tab;
+    }
+
+    /// The design check's item last clicked (index into the report's items).
+    pub fn packaging_item(&self) -> Option<usize> {
+        self.packaging_item
+    }
+
+    /// Moves to the pose `(travel, steer)` of a design check's item (its worst value),
+    /// stopping any animation; widens the steer range to reach it.
+    pub(crate) fn go_to(&mut self, travel: f64, steer: f64) {
+        self.play = None;
+        self.motion = Motion { travel, steer };
+        if steer.abs() > self.steer_range {
+            self.steer_range = steer.abs();
+        }
+    }
+
     /// Moves the playing animation on to the time of `ctx`, within `ranges`.
     pub(crate) fn animate(&mut self, ctx: &egui::Context, ranges: Ranges) {
         let Some(play) = self.play else { return };
@@ -238,6 +283,7 @@ impl ViewState {
         self.play = None;
         self.selected = None;
         self.load_case = 0;
+        self.packaging_item = None;
         if side_changed {
             self.camera.preset(Preset::Iso, side);
         }

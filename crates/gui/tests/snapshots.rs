@@ -120,6 +120,26 @@ fn analysis_linkage() {
     );
 }
 
+/// The design check of the example on the Packaging tab, at the worst pose of the lower
+/// ball joint's misalignment (clicked in the table): the tubes at their diameters, the
+/// joints' housings, the keep-out and chassis-side planes, the failing parts red.
+#[test]
+fn analysis_packaging() {
+    snapshot_of(
+        View::Analysis,
+        "analysis_packaging",
+        |app| {
+            app.view_state_mut()
+                .set_analysis_tab(hardpoint_gui::view_state::AnalysisTab::Packaging);
+        },
+        |h| {
+            h.get_by_label("go to misalignment LCA3").click();
+            h.step();
+            h.remove_cursor();
+        },
+    );
+}
+
 /// Motion ratio, wheel rate and the damper length with its stroke limits.
 #[test]
 fn curves_ride() {

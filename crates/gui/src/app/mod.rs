@@ -19,8 +19,8 @@ use crate::computed::Computed;
 use crate::document::{Document, RecentFiles};
 use crate::files::PendingAction;
 use crate::jobs::Jobs;
-use crate::panels::{characteristics, loads, motion_bar, scene_view, status_bar};
-use crate::view_state::{View, ViewState};
+use crate::panels::{characteristics, loads, motion_bar, packaging, scene_view, status_bar};
+use crate::view_state::{AnalysisTab, View, ViewState};
 use crate::workspace::Workspace;
 use crate::{editor, plots};
 use eframe::egui::{self, Ui};
@@ -179,24 +179,51 @@ impl HardpointApp {
         }
         match self.view_state.view {
             View::Analysis => {
+                let tab = self.view_state.analysis_tab;
+                if tab == AnalysisTab::Packaging || self.view_state.scene_options.packaging {
+                    self.jobs.request_packaging(&ctx, self.workspace.doc());
+                }
+                let check = self.jobs.packaging_check(self.workspace.doc());
                 egui::Panel::right("characteristics")
                     .resizable(true)
                     .default_size(470.0)
                     .min_size(330.0)
                     .show(ui, |ui| {
-                        characteristics::show(
-                            ui,
-                            &self.workspace,
-                            &mut self.view_state,
-                            &mut self.computed,
-                        )
+                        ui.horizontal(|ui| {
+                            for (t, name) in [
+                                (AnalysisTab::Characteristics, "Characteristics"),
+                                (AnalysisTab::Packaging, "Packaging"),
+                            ] {
+                                if ui.selectable_label(tab == t, name).clicked() {
+                                    self.view_state.set_analysis_tab(t);
+                                }
+                            }
+                        });
+                        match tab {
+                            AnalysisTab::Characteristics => characteristics::show(
+                                ui,
+                                &self.workspace,
+                                &mut self.view_state,
+                                &mut self.computed,
+                            ),
+                            AnalysisTab::Packaging => packaging::show(
+                                ui,
+                                self.workspace.doc(),
+                                &mut self.view_state,
+                                &mut self.computed,
+                                check,
+                                self.jobs.packaging_failure(),
+                            ),
+                        }
                     });
+                let report = check.and_then(|(r, _)| r.as_ref().ok());
                 egui::CentralPanel::default().show(ui, |ui| {
                     scene_view::show(
                         ui,
                         self.workspace.doc(),
                         &mut self.view_state,
                         &mut self.computed,
+                        report,
                     )
                 });
             }

@@ -192,6 +192,10 @@ pub(crate) fn show(
         ui.checkbox(&mut o.ground, "ground");
         ui.checkbox(&mut o.wheel, "wheel");
         ui.checkbox(&mut o.labels, "labels");
+        ui.checkbox(&mut o.packaging, "packaging").on_hover_text(
+            "the tubes at their outer diameters, the joints' housings, the keep-out volumes and \
+             chassis-side planes; the parts of the design check's failing items red",
+        );
     });
     ui.horizontal_wrapped(|ui| {
         legend(ui, scene::colors::LOWER, "lower arm");

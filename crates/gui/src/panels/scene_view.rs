@@ -7,12 +7,20 @@ use crate::scene;
 use crate::view_state::ViewState;
 use crate::view3d::{self, Preset};
 use eframe::egui::{self, RichText, Ui};
+use hardpoint_packaging::Report;
 
 /// Draws the 3D view of `doc` at the current pose (or the last one that assembled), with its
-/// toolbar; a click selects a hardpoint.
-pub(crate) fn show(ui: &mut Ui, doc: &Document, view: &mut ViewState, computed: &mut Computed) {
+/// toolbar; a click selects a hardpoint. With the packaging parts on, they are drawn at the
+/// current pose, the parts of `packaging`'s failing items red.
+pub(crate) fn show(
+    ui: &mut Ui,
+    doc: &Document,
+    view: &mut ViewState,
+    computed: &mut Computed,
+    packaging: Option<&Report>,
+) {
     toolbar(ui, doc, view);
-    let overlay = match computed.current() {
+    let mut overlay = match computed.current() {
         Some(Err(e)) => Some(format!(
             "does not assemble here — showing the last pose\n{e}"
         )),
@@ -22,6 +30,9 @@ pub(crate) fn show(ui: &mut Ui, doc: &Document, view: &mut ViewState, computed: 
             .map(|_| "the editor's geometry is invalid — showing the last valid one".into()),
     };
     computed.build_scene(&doc.model, &view.scene_options);
+    if view.scene_options.packaging && overlay.is_none() {
+        overlay = computed.add_packaging(doc, view.motion, packaging);
+    }
     draw(ui, doc, view, computed, overlay.as_deref());
 }
 
