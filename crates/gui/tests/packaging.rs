@@ -204,3 +204,84 @@ fn the_scene_draws_the_layout_tubes_and_the_keep_out_volumes() {
             .any(|q| matches!(q, Prim::Tube { .. }))
     );
 }
+
+/// The bundled wide problem with packaging constraints on a 3 × 3 grid.
+fn packaged_problem(susp: &Suspension) -> hardpoint_optim::Problem {
+    let text = format!(
+        "{}\n[packaging]\nchecks = [\"misalignment\", \"rim_clearance\"]\ntravel_steps = 3\nrack_steps = 3\n",
+        hardpoint_gui::optimise::WIDE_TOML
+    );
+    hardpoint_gui::optimise::problem_with_suspension(&text, "wide-pk.toml", "wide-pk", susp)
+        .unwrap()
+}
+
+#[test]
+fn the_optimise_view_shows_the_library_packaging_margins_and_checks_a_result() {
+    use hardpoint_gui::View;
+    use hardpoint_gui::optimise::OptimiseState;
+    use hardpoint_gui::packaging::margin_text;
+    use hardpoint_optim::SuspensionProblem;
+    use std::time::{Duration, Instant};
+    fn optimise<'a>(h: &'a Harness<'static, HardpointApp>) -> &'a OptimiseState {
+        h.state().jobs().optimise()
+    }
+    let mut app = HardpointApp::example();
+    app.view_state_mut().set_view(View::Optimise);
+    let problem = packaged_problem(&app.workspace().doc().model.susp);
+    {
+        let o = app.jobs_mut().optimise_mut();
+        o.problem = Some(problem.clone());
+        o.max_starts = Some(2);
+        o.max_evals = Some(60);
+        o.threads = 2;
+    }
+    let mut h = Harness::builder()
+        .with_size(Vec2::new(1800.0, 1100.0))
+        .with_max_steps(16)
+        .build_ui_state(|ui, app: &mut HardpointApp| app.show(ui), app);
+    h.run();
+    h.get_by_label("▶ Run").click();
+    h.step();
+    let t = Instant::now();
+    while (optimise(&h).is_running() || optimise(&h).finished.is_none())
+        && t.elapsed() < Duration::from_secs(300)
+    {
+        std::thread::sleep(Duration::from_millis(20));
+        h.step();
+    }
+    h.run();
+    let f = optimise(&h).finished.clone().expect("finished");
+    assert!(f.error.is_none(), "{:?}", f.error);
+    assert_eq!(f.outcome.runs.len(), 2);
+    let sp = SuspensionProblem::new(&problem).unwrap();
+    h.get_by_label("misalignment margin");
+    h.get_by_label("rim_clearance margin");
+    let mut checked = 0;
+    for r in &f.outcome.runs {
+        // A design the check cannot be made for (a pose of the grid that does not assemble)
+        // shows a dash.
+        let want: Vec<String> = match sp.packaging_margins_of(&r.result.x) {
+            Some(m) => {
+                checked += 1;
+                m.iter().map(|(_, m)| margin_text(*m)).collect()
+            }
+            None => vec!["—".into(); 2],
+        };
+        let row = row_texts(&h, &format!("#{}", r.start));
+        // After the objective, feasibility and violation: the margins, in the problem's
+        // order of checks.
+        let shown = &row[3..5];
+        assert_eq!(shown, want.as_slice(), "start #{}: {row:?}", r.start);
+    }
+    assert!(checked > 0, "a run's design is checked");
+    // The design check of the selected (best) run: the library's report of its design.
+    h.get_by_label("Design check").click();
+    h.run();
+    let best = sp.suspension(&f.outcome.runs[0].result.x);
+    let want = library_report(&best);
+    let (i, got) = optimise(&h).design_check.clone().expect("checked");
+    assert_eq!(i, 0);
+    assert_eq!(got.unwrap(), want);
+    let failing = want.items.iter().filter(|i| !i.pass).count();
+    h.get_by_label(&format!("{} items, {failing} failing", want.items.len()));
+}

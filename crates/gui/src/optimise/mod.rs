@@ -9,7 +9,9 @@
 //! * `export` — the result as CSV, JSON and the best design's TOML;
 //! * `view` — the page and its run bar (backend, budget, Run / Stop, progress);
 //! * `tables` — the problem's terms and bounds as editable tables;
-//! * `results` — the results table, what an infeasible result misses, Apply and Export;
+//! * `results` — the results table (with the packaging margins of a problem that has a
+//!   `[packaging]` section), what an infeasible result misses, Apply, Export and the design
+//!   check of the selected run;
 //! * `preview` — the selected design's characteristics, curves and 3D view;
 //! * `chart` — the best objective over time and a term's bell;
 //! * [`sensitivity`] and `what_moves` — "What moves this?" under the selected term's bell;
@@ -49,6 +51,7 @@ use hardpoint_optim::{
     Evaluation, MultiStart, Outcome, Problem, ProblemSpec, Registry, SettingError,
     SuspensionProblem, Term,
 };
+use hardpoint_packaging::{Check, Report};
 use std::path::Path;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -85,6 +88,11 @@ pub struct Finished {
     pub outcome: Outcome,
     /// The full evaluation of each run's design (same order as `outcome.runs`).
     pub evaluations: Vec<Evaluation>,
+    /// Each run's worst margin per enforced packaging check (deg or mm, ≥ 0 passes), as the
+    /// optimiser's constraints see them ([`SuspensionProblem::packaging_margins_of`]; same
+    /// order as `outcome.runs`): `None` for a problem without a `[packaging]` section or a
+    /// design that cannot be checked.
+    pub packaging: Vec<Option<Vec<(Check, f64)>>>,
     /// Why it could not run, if it could not.
     pub error: Option<String>,
 }
@@ -158,6 +166,9 @@ pub struct OptimiseState {
     pub fix: fix::FixJob,
     /// The tolerance study and its settings.
     pub tolerance: tolerance::ToleranceJob,
+    /// The design check of the previewed run (index into the runs), once asked for: every
+    /// packaging item of `hardpoint check`, or the library's message why there is none.
+    pub design_check: Option<(usize, Result<Report, String>)>,
     worker: Worker<u64, Finished>,
     runs_started: u64,
     stop: Arc<AtomicBool>,
@@ -201,6 +212,7 @@ impl Default for OptimiseState {
             sensitivity: sensitivity::Sensitivity::default(),
             fix: fix::FixJob::default(),
             tolerance: tolerance::ToleranceJob::default(),
+            design_check: None,
             worker: Worker::default(),
             runs_started: 0,
             stop: Arc::new(AtomicBool::new(false)),
@@ -364,10 +376,21 @@ impl OptimiseState {
         let susp = sp.suspension(&run.result.x);
         match Model::new(susp) {
             Ok(m) => {
+                if self.design_check.as_ref().is_some_and(|(j, _)| *j != i) {
+                    self.design_check = None;
+                }
                 self.preview = Some((i, m));
                 self.camera.needs_fit = true;
             }
             Err(e) => chrome.message(Level::Error, format!("the design does not assemble: {e}")),
+        }
+    }
+
+    /// Runs the design check of the previewed design ([`crate::packaging::check`]: its
+    /// suspension's `[packaging]` section or the library's defaults, over its grid).
+    pub(crate) fn check_selected(&mut self) {
+        if let Some((i, m)) = &self.preview {
+            self.design_check = Some((*i, crate::packaging::check(m)));
         }
     }
 

@@ -1,5 +1,6 @@
 //! The results panel: the best objective over time, the runs as a sortable table with each
-//! term's value, what the least violating design misses when no run is feasible, Apply and
+//! term's value and each enforced packaging check's worst margin, the design check of the
+//! selected run, what the least violating design misses when no run is feasible, Apply and
 //! Export; the selected run's preview below.
 
 use super::OptimiseState;
@@ -7,10 +8,20 @@ use super::SortBy;
 use super::chart::best_over_time;
 use super::fmt_opt;
 use crate::chrome::Chrome;
+use crate::packaging;
+use crate::panels::packaging::item_table;
 use crate::workspace::Workspace;
 use eframe::egui::{self, Color32, RichText, Ui};
 use hardpoint_characteristics::display;
 use hardpoint_optim::SuspensionProblem;
+
+impl OptimiseState {
+    /// The design check of the previewed run, if it was asked for.
+    fn selected_check(&self) -> Option<&(usize, Result<hardpoint_packaging::Report, String>)> {
+        let (i, _) = self.preview.as_ref()?;
+        self.design_check.as_ref().filter(|(j, _)| j == i)
+    }
+}
 
 /// "no design meets camber up [−1.0, −0.9]; closest: −1.12" for each limit the least
 /// violating design misses.
@@ -73,13 +84,19 @@ impl OptimiseState {
         let mut click = None;
         let mut sort = None;
         let terms = f.problem.terms.clone();
+        let checks = f
+            .problem
+            .packaging
+            .as_ref()
+            .map(|p| p.checks.clone())
+            .unwrap_or_default();
         egui::ScrollArea::both()
             .id_salt("results-scroll")
             .max_height(260.0)
             .show(ui, |ui| {
                 egui::Grid::new("results-grid")
                     .striped(true)
-                    .num_columns(5 + terms.len())
+                    .num_columns(4 + terms.len() + checks.len())
                     .show(ui, |ui| {
                         ui.label(RichText::new("start").strong());
                         for (s, name) in [
@@ -95,6 +112,19 @@ impl OptimiseState {
                             if ui.button(format!("{name}{arrow}")).clicked() {
                                 sort = Some(s);
                             }
+                        }
+                        for c in &checks {
+                            ui.label(
+                                RichText::new(format!("{} margin", c.key()))
+                                    .strong()
+                                    .small(),
+                            )
+                            .on_hover_text(format!(
+                                "the design's worst packaging margin of the {} items over \
+                                     the grid ({}, ≥ 0 passes)",
+                                c.key(),
+                                c.unit()
+                            ));
                         }
                         for t in &terms {
                             ui.label(RichText::new(t.label()).strong().small());
@@ -113,6 +143,18 @@ impl OptimiseState {
                             ui.label(RichText::new(format!("{:.5}", r.result.f)).monospace());
                             ui.label(if r.feasible { "✔" } else { "✖" });
                             ui.label(RichText::new(format!("{:.3e}", r.max_violation)).monospace());
+                            let margins = f.packaging.get(i).and_then(|m| m.as_ref());
+                            for c in &checks {
+                                let m = margins
+                                    .and_then(|ms| ms.iter().find(|(k, _)| k == c))
+                                    .map(|(_, m)| *m);
+                                let text = m.map_or("—".into(), packaging::margin_text);
+                                let mut t = RichText::new(text).monospace().small();
+                                if m.is_none_or(|m| m < 0.0) {
+                                    t = t.color(packaging::FAIL);
+                                }
+                                ui.label(t);
+                            }
                             for v in &f.evaluations[i].values {
                                 ui.label(RichText::new(fmt_opt(*v)).monospace().small());
                             }
@@ -148,6 +190,43 @@ impl OptimiseState {
                 }
             }
         });
+        ui.horizontal(|ui| {
+            if ui
+                .add_enabled(self.preview.is_some(), egui::Button::new("Design check"))
+                .on_hover_text(
+                    "check the selected design's packaging over its grid (every item of \
+                     hardpoint check: misalignment, rim and link clearances, keep-out, chassis side)",
+                )
+                .clicked()
+            {
+                self.check_selected();
+            }
+            if let Some((_, Ok(r))) = self.selected_check() {
+                let failed = r.items.iter().filter(|i| !i.pass).count();
+                let color = if failed > 0 {
+                    packaging::FAIL
+                } else {
+                    packaging::PASS
+                };
+                ui.label(
+                    RichText::new(format!("{} items, {failed} failing", r.items.len()))
+                        .strong()
+                        .color(color),
+                );
+            }
+        });
+        match self.selected_check() {
+            Some((_, Ok(r))) => {
+                egui::ScrollArea::vertical()
+                    .id_salt("design-check-scroll")
+                    .max_height(120.0)
+                    .show(ui, |ui| item_table(ui, "design-check-grid", r, None));
+            }
+            Some((_, Err(e))) => {
+                ui.colored_label(packaging::FAIL, format!("✖ no design check: {e}"));
+            }
+            None => {}
+        }
         if let Some(i) = click {
             self.select_run(i, chrome);
         }

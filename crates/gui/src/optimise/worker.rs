@@ -33,6 +33,7 @@ impl OptimiseState {
         o.runs_started += 1;
         o.ticks.clear();
         o.preview = None;
+        o.design_check = None;
         o.stop = Arc::new(AtomicBool::new(false));
         let stop = o.stop.clone();
         let (tx, rx) = channel();
@@ -51,6 +52,7 @@ impl OptimiseState {
                     threads: 0,
                 },
                 evaluations: vec![],
+                packaging: vec![],
                 error: Some(e),
             };
             let sp = match SuspensionProblem::new(&problem) {
@@ -79,11 +81,17 @@ impl OptimiseState {
                 .iter()
                 .map(|r| sp.evaluate_design(&r.result.x))
                 .collect();
+            let packaging = outcome
+                .runs
+                .iter()
+                .map(|r| sp.packaging_margins_of(&r.result.x))
+                .collect();
             Finished {
                 problem: problem.clone(),
                 backend: backend.clone(),
                 outcome,
                 evaluations,
+                packaging,
                 error: None,
             }
         });

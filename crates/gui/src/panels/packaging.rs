@@ -104,59 +104,12 @@ pub(crate) fn show(
         .small()
         .color(MUTED),
     );
-    let mut go = None;
+    let selected = view.packaging_item.filter(|_| current);
     // Vertical only: the panel widens to the table's columns.
-    egui::ScrollArea::vertical()
+    let go = egui::ScrollArea::vertical()
         .id_salt("packaging-scroll")
-        .show(ui, |ui| {
-            egui::Grid::new("packaging-grid")
-                .striped(true)
-                .num_columns(8)
-                .spacing([8.0, 2.0])
-                .show(ui, |ui| {
-                    for h in [
-                        "check", "parts", "worst", "limit", "", "travel", "steer", "mode",
-                    ] {
-                        ui.label(RichText::new(h).small().strong());
-                    }
-                    ui.end_row();
-                    for i in packaging::table_order(report) {
-                        let item = &report.items[i];
-                        let selected = current && view.packaging_item == Some(i);
-                        let color = if item.pass { None } else { Some(FAIL) };
-                        let paint = |r: RichText| match color {
-                            Some(c) => r.color(c),
-                            None => r,
-                        };
-                        let text = |t: String| paint(RichText::new(t).monospace().small());
-                        let name = |t: String| paint(RichText::new(t).small());
-                        if ui
-                            .selectable_label(selected, name(item.check.key().to_string()))
-                            .accessible_name(format!("go to {}", packaging::item_label(item)))
-                            .on_hover_text(format!(
-                                "move to travel {} mm, steer {} mm",
-                                fixed(item.at.travel, 1),
-                                fixed(item.at.steer, 1)
-                            ))
-                            .clicked()
-                        {
-                            go = Some(i);
-                        }
-                        ui.label(name(item.parts.join(" / ")));
-                        ui.label(text(packaging::worst_text(item)));
-                        ui.label(text(packaging::limit_text(item)));
-                        if item.pass {
-                            ui.label(RichText::new("pass").small().color(PASS));
-                        } else {
-                            ui.label(RichText::new("FAIL").small().color(FAIL).strong());
-                        }
-                        ui.label(text(fixed(item.at.travel, 1)));
-                        ui.label(text(fixed(item.at.steer, 1)));
-                        ui.label(RichText::new(item.at.mode.name()).small().color(MUTED));
-                        ui.end_row();
-                    }
-                });
-        });
+        .show(ui, |ui| item_table(ui, "packaging-grid", report, selected))
+        .inner;
     if let Some(i) = go {
         let at = report.items[i].at;
         view.packaging_item = Some(i);
@@ -167,4 +120,62 @@ pub(crate) fn show(
 fn legend(ui: &mut Ui, color: Color32, text: &str) {
     ui.label(RichText::new("■").color(color));
     ui.label(RichText::new(text).small());
+}
+
+/// The items of `report` as a table (the failing ones first, red), `selected` highlighted;
+/// returns the item (index into the report) whose check was clicked.
+pub(crate) fn item_table(
+    ui: &mut Ui,
+    id: &str,
+    report: &Report,
+    selected: Option<usize>,
+) -> Option<usize> {
+    let mut go = None;
+    egui::Grid::new(id)
+        .striped(true)
+        .num_columns(8)
+        .spacing([8.0, 2.0])
+        .show(ui, |ui| {
+            for h in [
+                "check", "parts", "worst", "limit", "", "travel", "steer", "mode",
+            ] {
+                ui.label(RichText::new(h).small().strong());
+            }
+            ui.end_row();
+            for i in packaging::table_order(report) {
+                let item = &report.items[i];
+                let color = if item.pass { None } else { Some(FAIL) };
+                let paint = |r: RichText| match color {
+                    Some(c) => r.color(c),
+                    None => r,
+                };
+                let text = |t: String| paint(RichText::new(t).monospace().small());
+                let name = |t: String| paint(RichText::new(t).small());
+                if ui
+                    .selectable_label(selected == Some(i), name(item.check.key().to_string()))
+                    .accessible_name(format!("go to {}", packaging::item_label(item)))
+                    .on_hover_text(format!(
+                        "the worst value is at travel {} mm, steer {} mm",
+                        fixed(item.at.travel, 1),
+                        fixed(item.at.steer, 1)
+                    ))
+                    .clicked()
+                {
+                    go = Some(i);
+                }
+                ui.label(name(item.parts.join(" / ")));
+                ui.label(text(packaging::worst_text(item)));
+                ui.label(text(packaging::limit_text(item)));
+                if item.pass {
+                    ui.label(RichText::new("pass").small().color(PASS));
+                } else {
+                    ui.label(RichText::new("FAIL").small().color(FAIL).strong());
+                }
+                ui.label(text(fixed(item.at.travel, 1)));
+                ui.label(text(fixed(item.at.steer, 1)));
+                ui.label(RichText::new(item.at.mode.name()).small().color(MUTED));
+                ui.end_row();
+            }
+        });
+    go
 }
