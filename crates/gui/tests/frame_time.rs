@@ -1,6 +1,7 @@
 //! Frame time with the travel slider moving: the whole UI pass (pose, characteristics, curves
 //! of the current range, 3D scene) plus tessellation, headless at 1600×1000; and in the Car
-//! view with the roll and steering-wheel sliders moving (the car solved every frame).
+//! view with the roll and steering-wheel sliders moving (the car solved every frame); and the
+//! Analysis view's Packaging tab (its table, and the packaging parts placed every frame).
 //!
 //! `cargo test --release -p hardpoint-gui --test frame_time -- --nocapture` prints the numbers
 //! for this machine; the assertion only guards against gross regressions (debug builds are
@@ -24,6 +25,22 @@ fn measure(view: View, x_axis: XAxis, frames: usize) -> Stats {
     app.view_state_mut().set_view(view);
     app.view_state_mut().set_x_axis(x_axis);
     app.view_state_mut().scene_options_mut().instant_centres = true;
+    let travel = app.ranges().travel;
+    measure_app(app, frames, |app, phase| {
+        let motion = Motion {
+            travel: phase * travel,
+            ..app.view_state().motion()
+        };
+        app.view_state_mut().set_motion(motion);
+    })
+}
+
+/// The Analysis view on its Packaging tab (the design check's table, the tubes, housings and
+/// planes drawn at every pose) with the travel slider sweeping.
+fn measure_packaging(frames: usize) -> Stats {
+    let mut app = HardpointApp::example();
+    app.view_state_mut()
+        .set_analysis_tab(hardpoint_gui::view_state::AnalysisTab::Packaging);
     let travel = app.ranges().travel;
     measure_app(app, frames, |app, phase| {
         let motion = Motion {
@@ -98,6 +115,11 @@ fn frame_time_with_the_travel_slider_moving() {
         report(name, &s, limit);
     }
     report("car (roll and steering wheel)", &measure_car(frames), limit);
+    report(
+        "analysis, packaging tab (parts drawn at every pose)",
+        &measure_packaging(frames),
+        limit,
+    );
 }
 
 /// Prints the numbers of `name` and checks its average against `limit` (ms).

@@ -99,18 +99,48 @@ fn the_table_is_the_library_report_of_the_example() {
     h.run();
 }
 
-/// The example with a tighter rod-end limit (3°), written to a temporary folder.
-fn tight_example() -> (PathBuf, Document) {
-    let dir = std::env::temp_dir().join(format!("hardpoint-gui-packaging-{}", std::process::id()));
+/// The example with `line` added to its `[packaging]` section, written to a temporary
+/// folder (named `name`) and opened.
+fn edited_example(name: &str, line: &str) -> (PathBuf, Document) {
+    let dir = std::env::temp_dir().join(format!(
+        "hardpoint-gui-packaging-{name}-{}",
+        std::process::id()
+    ));
     std::fs::create_dir_all(&dir).unwrap();
     let example =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/suspension.toml");
     let text = std::fs::read_to_string(example).unwrap();
-    let text = text.replace("[packaging]\n", "[packaging]\nrod_end_limit = 3.0\n");
-    let path = dir.join("tight.toml");
+    assert!(text.contains("[packaging]\n"));
+    let text = text.replace("[packaging]\n", &format!("[packaging]\n{line}\n"));
+    let path = dir.join(format!("{name}.toml"));
     std::fs::write(&path, text).unwrap();
     let doc = Document::open(&path).unwrap();
     (dir, doc)
+}
+
+/// The example with a tighter rod-end limit (3°).
+fn tight_example() -> (PathBuf, Document) {
+    edited_example("tight", "rod_end_limit = 3.0")
+}
+
+#[test]
+fn a_wrong_packaging_entry_shows_the_library_message() {
+    let (dir, doc) = edited_example("wrong", "damper_diameter = -5.0");
+    let want = Packaging::new(&doc.model.susp).unwrap_err().to_string();
+    assert!(want.contains("damper_diameter"), "{want}");
+    let mut h = on_packaging_tab(doc);
+    h.get_by_label(&format!("✖ no design check: {want}"));
+    // The 3D view draws the corner without the packaging parts.
+    assert!(
+        !h.state()
+            .computed()
+            .scene()
+            .prims
+            .iter()
+            .any(|q| matches!(q, Prim::Tube { .. }))
+    );
+    h.run();
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
