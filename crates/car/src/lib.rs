@@ -42,9 +42,7 @@ pub use pitch::PitchBalance;
 pub use roll::RollBalance;
 
 use hardpoint_characteristics::{Analyser, Position, RideModel};
-use hardpoint_kinematics::{
-    Corner, GeometryError, Mode, Point, PoseError, Side, Suspension, Vehicle,
-};
+use hardpoint_kinematics::{Corner, GeometryError, Point, PoseError, Side, Suspension, Vehicle};
 
 /// Why a car cannot be built.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -85,34 +83,39 @@ pub enum CarError {
     },
 }
 
-/// One axle: its corner and what the car needs of it.
+/// One wheel of the car: its corner and what the car needs of it.
 #[derive(Clone, Debug)]
-pub struct AxleModel {
-    /// The corner file, with the car's vehicle values in its `[vehicle]` (see [`Car::new`]).
+pub struct WheelModel {
+    /// The wheel's corner file, with the car's vehicle values in its `[vehicle]` (see
+    /// [`Car::new`]): of a symmetric axle the axle's one file for both wheels.
     pub suspension: Suspension,
     /// Its analyser (with the ride model when the file has an actuation or bar).
     pub analyser: Analyser,
     /// The side of the file's corner.
     pub side: Side,
-    /// The reference contact patch of the file's corner, in the vehicle's ISO frame (mm).
+    /// The side of the car the wheel is on; the mirror image of the file's corner when it is
+    /// not [`WheelModel::side`].
+    pub wheel_side: Side,
+    /// The wheel's reference contact patch in the vehicle's ISO frame (mm).
     pub contact_patch: Point,
 }
 
-impl AxleModel {
-    fn new(susp: &Suspension, axle: &'static str) -> Result<AxleModel, CarError> {
+impl WheelModel {
+    fn new(susp: &Suspension, wheel_side: Side, axle: &'static str) -> Result<Self, CarError> {
         let geometry = |error| CarError::Geometry { axle, error };
         let analyser = Analyser::new(susp).map_err(geometry)?;
         let side = susp.side().map_err(geometry)?;
-        let contact_patch = to_vehicle(&analyser.corner().reference_pose().cp, side);
-        Ok(AxleModel {
+        let contact_patch = to_vehicle(&analyser.corner().reference_pose().cp, wheel_side);
+        Ok(WheelModel {
             suspension: susp.clone(),
             side,
+            wheel_side,
             contact_patch,
             analyser,
         })
     }
 
-    /// The corner solver.
+    /// The corner solver (in the corner frame: x forward, y outboard, z up).
     pub fn corner(&self) -> &Corner {
         self.analyser.corner()
     }
@@ -122,9 +125,46 @@ impl AxleModel {
         self.analyser.ride_model()
     }
 
-    /// Track: the distance between the two reference contact patches (mm).
+    /// The rack displacement in this wheel's corner frame (mm) for the car's rack at `rack`
+    /// (mm, positive towards the vehicle's right): the file's corner takes the rack as it is,
+    /// its mirror image the opposite displacement.
+    pub fn steer(&self, rack: f64) -> f64 {
+        if self.side == self.wheel_side {
+            rack
+        } else {
+            -rack
+        }
+    }
+}
+
+/// One axle: its two wheels.
+#[derive(Clone, Debug)]
+pub struct AxleModel {
+    /// The wheels `[left, right]`.
+    pub wheels: [WheelModel; 2],
+}
+
+impl AxleModel {
+    /// The left wheel.
+    pub fn left(&self) -> &WheelModel {
+        &self.wheels[0]
+    }
+
+    /// The right wheel.
+    pub fn right(&self) -> &WheelModel {
+        &self.wheels[1]
+    }
+
+    /// Track: the lateral distance between the two reference contact patches (mm).
     pub fn track(&self) -> f64 {
-        2.0 * self.contact_patch.y.abs()
+        self.wheels[0].contact_patch.y - self.wheels[1].contact_patch.y
+    }
+
+    /// The midpoint of the two reference contact patches in the vehicle's ISO frame (mm): on
+    /// the centreline for a symmetric axle.
+    pub fn centre(&self) -> Point {
+        let [l, r] = self.wheels.each_ref().map(|w| w.contact_patch);
+        Point::new(0.5 * (l.x + r.x), 0.5 * (l.y + r.y), 0.5 * (l.z + r.z))
     }
 }
 
@@ -136,6 +176,18 @@ fn reference_contact_patch(susp: &Suspension, axle: &'static str) -> Result<Poin
     Ok(to_vehicle(&corner.reference_pose().cp, side))
 }
 
+/// The corner files of an axle's wheels `[left, right]` with their keys in the car file.
+fn axle_files<'a>(
+    one: &'a Suspension,
+    right: Option<&'a Suspension>,
+    axle: &'static str,
+) -> [(&'a Suspension, String); 2] {
+    match right {
+        None => [(one, axle.to_string()), (one, axle.to_string())],
+        Some(r) => [(one, format!("{axle}_left")), (r, format!("{axle}_right"))],
+    }
+}
+
 /// A car ready for analysis.
 #[derive(Clone, Debug)]
 pub struct Car {
@@ -145,14 +197,16 @@ pub struct Car {
     pub front: AxleModel,
     /// The rear axle.
     pub rear: AxleModel,
-    /// Each axle's file corner at the reference `[front, rear]`.
-    reference: [Position; 2],
+    /// The wheels at the reference `[FL, FR, RL, RR]`.
+    reference: [Position; 4],
 }
 
 impl Car {
-    /// Builds both axles and checks that the corners fit the car: the front corner on the
-    /// front axle and the rear on the rear, and each corner file's wheelbase within
-    /// [`WHEELBASE_TOL`] of the one their contact patches give.
+    /// Builds both axles and checks that the corners fit the car: the front corners on the
+    /// front axle and the rear ones on the rear, each corner file's wheelbase within
+    /// [`WHEELBASE_TOL`] of the one the axles' contact patches give (the midpoints of each
+    /// axle's two), and on an asymmetric axle the two contact patches within [`WHEELBASE_TOL`]
+    /// of each other longitudinally and vertically.
     ///
     /// The car's vehicle values then replace the corners' (for their anti-features and ride
     /// frequencies): the wheelbase from the contact patches, the car's CG height, each axle's
@@ -160,33 +214,65 @@ impl Car {
     /// them on the rear) and each corner's sprung mass (the axle's share of the sprung mass, as
     /// in [`Car::roll_balance`], halved).
     pub fn new(file: CarFile) -> Result<Car, CarError> {
-        let front_cp = reference_contact_patch(&file.front, "front")?;
-        let rear_cp = reference_contact_patch(&file.rear, "rear")?;
         use hardpoint_kinematics::Axle;
-        if file.front.axle != Axle::Front || file.rear.axle != Axle::Rear {
-            return Err(CarError::Inconsistent(format!(
-                "the front corner file says axle = \"{}\" and the rear one axle = \"{}\"",
-                file.front.axle, file.rear.axle
-            )));
+        let files = [
+            axle_files(&file.front, file.front_right.as_ref(), "front"),
+            axle_files(&file.rear, file.rear_right.as_ref(), "rear"),
+        ];
+        let mut centres = [Point::zeros(); 2];
+        for (i, (axle, want, sides)) in [
+            ("front", Axle::Front, &files[0]),
+            ("rear", Axle::Rear, &files[1]),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            for (s, key) in sides {
+                if s.axle != want {
+                    return Err(CarError::Inconsistent(format!(
+                        "the {axle} corner file (`{key}`) says axle = \"{}\"",
+                        s.axle
+                    )));
+                }
+            }
+            let [(l, lk), (r, rk)] = sides;
+            let (a, b) = (
+                reference_contact_patch(l, axle)?,
+                reference_contact_patch(r, axle)?,
+            );
+            if !std::ptr::eq(*l, *r) {
+                for (what, u, v) in [("x", a.x, b.x), ("z", a.z, b.z)] {
+                    if (u - v).abs() > WHEELBASE_TOL || u.is_nan() || v.is_nan() {
+                        return Err(CarError::Inconsistent(format!(
+                            "the {axle} contact patches are not level: `{lk}`'s is at {what} = {u:.3} mm, `{rk}`'s at {what} = {v:.3} mm (vehicle ISO frame; they may differ by {WHEELBASE_TOL} mm)"
+                        )));
+                    }
+                }
+            }
+            centres[i] = Point::new(0.5 * (a.x + b.x), 0.0, 0.5 * (a.z + b.z));
         }
-        let l = front_cp.x - rear_cp.x;
+        let l = centres[0].x - centres[1].x;
         if l.is_nan() || l <= 0.0 {
             return Err(CarError::Inconsistent(format!(
                 "the front contact patch is {:.1} mm behind the rear one: front and rear corners swapped?",
                 -l
             )));
         }
-        for (axle, s) in [("front", &file.front), ("rear", &file.rear)] {
-            if (s.vehicle.wheelbase - l).abs() > WHEELBASE_TOL {
-                return Err(CarError::Inconsistent(format!(
-                    "the {axle} corner file's vehicle.wheelbase is {} mm, but the contact patches are {l:.3} mm apart",
-                    s.vehicle.wheelbase
-                )));
+        for (axle, sides) in [("front", &files[0]), ("rear", &files[1])] {
+            for (s, key) in sides {
+                if (s.vehicle.wheelbase - l).abs() > WHEELBASE_TOL {
+                    return Err(CarError::Inconsistent(format!(
+                        "the {axle} corner file's (`{key}`) vehicle.wheelbase is {} mm, but the contact patches are {l:.3} mm apart",
+                        s.vehicle.wheelbase
+                    )));
+                }
             }
         }
         let v = &file.vehicle;
-        let unsprung = |s: &Suspension| 2.0 * s.vehicle.unsprung_mass.unwrap_or(0.0);
-        let sprung = v.mass - unsprung(&file.front) - unsprung(&file.rear);
+        let unsprung = |s: &Suspension| s.vehicle.unsprung_mass.unwrap_or(0.0);
+        let axle_unsprung =
+            |[(l, _), (r, _)]: &[(&Suspension, String); 2]| unsprung(l) + unsprung(r);
+        let sprung = v.mass - axle_unsprung(&files[0]) - axle_unsprung(&files[1]);
         let car_vehicle = |s: &Suspension, share: fn(f64) -> f64| Vehicle {
             wheelbase: l,
             cg_height: v.cg_height,
@@ -199,46 +285,73 @@ impl Car {
             vehicle: car_vehicle(s, share),
             ..s.clone()
         };
-        let front = AxleModel::new(&with_car(&file.front, |x| x), "front")?;
-        let rear = AxleModel::new(&with_car(&file.rear, |x| 1.0 - x), "rear")?;
-        let at_rest = |axle: &AxleModel, [left, right]: [&'static str; 2]| {
-            let s = axle.suspension.analysis;
-            let name = if axle.side == Side::Left { left } else { right };
-            axle.analyser
-                .position(0.0, 0.0, Mode::Roll, s.travel_at)
-                .map_err(|error| CarError::Wheel { wheel: name, error })
+        let axle = |sides: &[(&Suspension, String); 2],
+                    share: fn(f64) -> f64,
+                    name: &'static str|
+         -> Result<AxleModel, CarError> {
+            let left = WheelModel::new(&with_car(sides[0].0, share), Side::Left, name)?;
+            let right = if std::ptr::eq(sides[0].0, sides[1].0) {
+                WheelModel {
+                    wheel_side: Side::Right,
+                    contact_patch: to_vehicle(&left.corner().reference_pose().cp, Side::Right),
+                    ..left.clone()
+                }
+            } else {
+                WheelModel::new(&with_car(sides[1].0, share), Side::Right, name)?
+            };
+            Ok(AxleModel {
+                wheels: [left, right],
+            })
         };
-        let reference = [
-            at_rest(&front, ["FL", "FR"])?,
-            at_rest(&rear, ["RL", "RR"])?,
-        ];
+        let front = axle(&files[0], |x| x, "front")?;
+        let rear = axle(&files[1], |x| 1.0 - x, "rear")?;
+        let [fl, fr] = motion::axle_wheels(&front, [0.0; 2], 0.0, ["FL", "FR"])?;
+        let [rl, rr] = motion::axle_wheels(&rear, [0.0; 2], 0.0, ["RL", "RR"])?;
         Ok(Car {
             file,
             front,
             rear,
-            reference,
+            reference: [fl, fr, rl, rr],
         })
     }
 
-    /// Each axle's file corner at the reference, `[front, rear]`.
-    pub fn reference(&self) -> &[Position; 2] {
+    /// The wheel `i` (`[FL, FR, RL, RR]`, as [`WHEELS`]).
+    ///
+    /// # Panics
+    /// If `i` is 4 or more.
+    pub fn wheel(&self, i: usize) -> &WheelModel {
+        let axle = if i < 2 { &self.front } else { &self.rear };
+        &axle.wheels[i % 2]
+    }
+
+    /// Whether both axles are symmetric (see [`CarFile::is_symmetric`]).
+    pub fn is_symmetric(&self) -> bool {
+        self.file.is_symmetric()
+    }
+
+    /// The wheels at the reference `[FL, FR, RL, RR]`: at travel 0 with the rack centred,
+    /// each with its characteristics against the other wheel of its axle (as
+    /// [`Car::position`] gives them).
+    pub fn reference(&self) -> &[Position; 4] {
         &self.reference
+    }
+
+    /// The reference roll-centre heights `[front, rear]` (mm; `None` at infinity): each
+    /// axle's left wheel's, against its right one.
+    pub fn reference_roll_centre_heights(&self) -> [Option<f64>; 2] {
+        [0, 2].map(|i| self.reference[i].characteristics.roll_centre_height)
     }
 
     /// The height of the reference roll axis under the CG (mm); `None` with a roll centre
     /// at infinity.
     pub fn reference_axis_height(&self) -> Option<f64> {
-        self.axis_at_cg(
-            self.reference
-                .each_ref()
-                .map(|p| p.characteristics.roll_centre_height),
-        )
+        self.axis_at_cg(self.reference_roll_centre_heights())
     }
 
-    /// Wheelbase: the longitudinal distance between the front and rear reference contact
-    /// patches (mm).
+    /// Wheelbase: the longitudinal distance between the front and rear axles' reference
+    /// contact patches (the midpoints of each axle's two; mm).
     pub fn wheelbase(&self) -> f64 {
-        self.front.contact_patch.x - self.rear.contact_patch.x
+        self.front.centre().x - self.rear.centre().x
     }
 
     /// The rack displacement (mm, positive towards the vehicle's right) of a steering-wheel

@@ -30,9 +30,14 @@
 //!
 //! Each wheel's characteristics are its corner's in roll mode ([`Mode::Roll`]): measured from
 //! the ground line through the contact patches of the two wheels of its axle, which is the
-//! other wheel's actual pose, not a mirror image.
+//! other wheel's actual pose, not a mirror image — on an asymmetric axle the other wheel's
+//! own corner (its instant centre through its own pivots).
+//!
+//! The reference ground plane runs through the midpoints of each axle's two reference contact
+//! patches, level across the car: an asymmetric axle whose two patches differ in height (by
+//! at most 0.5 mm, see [`Car::new`]) has its wheels at that travel from the plane at rest.
 
-use crate::{AxleModel, Car, CarError};
+use crate::{AxleModel, Car, CarError, WheelModel};
 use hardpoint_characteristics::Position;
 use hardpoint_kinematics::{Mode, Point, Pose, PoseError, Side};
 use nalgebra::{Rotation3, Vector3};
@@ -113,8 +118,8 @@ impl Car {
     /// The car in the body motion `motion` (see the [module docs](self)).
     pub fn position(&self, motion: &CarMotion) -> Result<CarPosition, CarError> {
         let ground = self.ground(motion);
-        let front = self.travels(&self.front, &ground, ["FL", "FR"])?;
-        let rear = self.travels(&self.rear, &ground, ["RL", "RR"])?;
+        let front = travels(&self.front, &ground, ["FL", "FR"])?;
+        let rear = travels(&self.rear, &ground, ["RL", "RR"])?;
         let rack = self.rack(motion.steering_wheel);
         let [fl, fr] = axle_wheels(&self.front, front, rack, ["FL", "FR"])?;
         let [rl, rr] = axle_wheels(&self.rear, rear, 0.0, ["RL", "RR"])?;
@@ -162,13 +167,13 @@ impl Car {
 
     /// The longitudinal position of the sprung CG (mm, vehicle x).
     pub fn x_cg(&self) -> f64 {
-        self.front.contact_patch.x - (1.0 - self.file.vehicle.weight_front) * self.wheelbase()
+        self.front.centre().x - (1.0 - self.file.vehicle.weight_front) * self.wheelbase()
     }
 
     /// The height under the CG of the line through the two roll centres (mm).
     pub(crate) fn axis_at_cg(&self, z: [Option<f64>; 2]) -> Option<f64> {
         let l = self.wheelbase();
-        let behind_front = self.front.contact_patch.x - self.x_cg();
+        let behind_front = self.front.centre().x - self.x_cg();
         match z {
             [Some(f), Some(r)] => Some(f + (r - f) * behind_front / l),
             _ => None,
@@ -177,7 +182,7 @@ impl Car {
 
     /// The ground plane of `motion` in the body frame.
     fn ground(&self, motion: &CarMotion) -> Ground {
-        let (f, r) = (self.front.contact_patch, self.rear.contact_patch);
+        let (f, r) = (self.front.centre(), self.rear.centre());
         let l = self.wheelbase();
         let normal0 = Vector3::new(r.z - f.z, 0.0, l).normalize();
         let x_cg = self.x_cg();
@@ -194,19 +199,18 @@ impl Car {
             offset: motion.heave - normal0.dot(&(pivot - under_cg)),
         }
     }
+}
 
-    /// The travels `[left, right]` of an axle's wheels that put their unsteered contact
-    /// patches on `ground`.
-    fn travels(
-        &self,
-        axle: &AxleModel,
-        ground: &Ground,
-        names: [&'static str; 2],
-    ) -> Result<[f64; 2], CarError> {
-        let left = wheel_travel(axle, Side::Left, ground, names[0])?;
-        let right = wheel_travel(axle, Side::Right, ground, names[1])?;
-        Ok([left, right])
-    }
+/// The travels `[left, right]` of an axle's wheels that put their unsteered contact patches
+/// on `ground`.
+fn travels(
+    axle: &AxleModel,
+    ground: &Ground,
+    names: [&'static str; 2],
+) -> Result<[f64; 2], CarError> {
+    let left = wheel_travel(axle.left(), ground, names[0])?;
+    let right = wheel_travel(axle.right(), ground, names[1])?;
+    Ok([left, right])
 }
 
 /// The sides of the wheels in [`CarPosition::wheels`] order.
@@ -221,26 +225,15 @@ pub fn to_vehicle(p: &Point, side: Side) -> Point {
     }
 }
 
-/// The rack displacement of the wheel on `side` of an axle in its corner's frame: the file's
-/// wheel takes the rack as it is, its mirror image the opposite displacement.
-fn steer_of(axle: &AxleModel, side: Side, rack: f64) -> f64 {
-    if side == axle.side { rack } else { -rack }
-}
-
-/// The travel of the wheel on `side` whose unsteered contact patch lies on `ground`.
-fn wheel_travel(
-    axle: &AxleModel,
-    side: Side,
-    ground: &Ground,
-    name: &'static str,
-) -> Result<f64, CarError> {
-    let at = axle.suspension.analysis.travel_at;
+/// The travel of `wheel` whose unsteered contact patch lies on `ground`.
+fn wheel_travel(wheel: &WheelModel, ground: &Ground, name: &'static str) -> Result<f64, CarError> {
+    let at = wheel.suspension.analysis.travel_at;
     let distance = |t: f64| -> Result<f64, CarError> {
-        let pose = axle
+        let pose = wheel
             .corner()
             .solve(t, 0.0, at)
             .map_err(|error| CarError::Wheel { wheel: name, error })?;
-        let cp = to_vehicle(&pose.cp, side);
+        let cp = to_vehicle(&pose.cp, wheel.wheel_side);
         Ok(ground.normal.dot(&(cp - ground.pivot)) - ground.offset)
     };
     // The ground rises in the body frame by `−d`; travel moves the patch about 1:1.
@@ -269,7 +262,7 @@ fn wheel_travel(
 
 /// The rack displacements `[left, right]` of an axle's wheels in their corners' frames.
 fn steers(axle: &AxleModel, rack: f64) -> [f64; 2] {
-    [Side::Left, Side::Right].map(|s| steer_of(axle, s, rack))
+    axle.wheels.each_ref().map(|w| w.steer(rack))
 }
 
 /// The poses `[left, right]` of an axle's wheels at their travels with the rack at `rack`.
@@ -279,11 +272,11 @@ fn axle_poses(
     rack: f64,
     names: [&'static str; 2],
 ) -> Result<[Pose; 2], CarError> {
-    let at = axle.suspension.analysis.travel_at;
     let steer = steers(axle, rack);
     let solve = |i: usize| -> Result<Pose, CarError> {
-        axle.corner()
-            .solve(travels[i], steer[i], at)
+        let w = &axle.wheels[i];
+        w.corner()
+            .solve(travels[i], steer[i], w.suspension.analysis.travel_at)
             .map_err(|error| CarError::Wheel {
                 wheel: names[i],
                 error,
@@ -293,8 +286,8 @@ fn axle_poses(
 }
 
 /// An axle's wheels `[left, right]` at their travels with the rack at `rack`, each with its
-/// characteristics against the other.
-fn axle_wheels(
+/// characteristics against the other (its actual pose, through its own corner).
+pub(crate) fn axle_wheels(
     axle: &AxleModel,
     travels: [f64; 2],
     rack: f64,
@@ -303,9 +296,13 @@ fn axle_wheels(
     let poses = axle_poses(axle, travels, rack, names)?;
     let steer = steers(axle, rack);
     let position = |i: usize| -> Result<Position, CarError> {
-        let characteristics = axle
-            .analyser
-            .characteristics(Mode::Roll, &poses[i], &poses[1 - i]);
+        let (this, other) = (&axle.wheels[i], &axle.wheels[1 - i]);
+        let characteristics = this.analyser.characteristics_against(
+            Mode::Roll,
+            &poses[i],
+            &other.analyser,
+            &poses[1 - i],
+        );
         characteristics
             .check(travels[i], steer[i])
             .map_err(|error: PoseError| CarError::Wheel {

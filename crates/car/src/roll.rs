@@ -5,22 +5,25 @@
 //! through the two axles' roll centres at the reference; the sprung mass's CG lies on the
 //! car's centreline at `cg_height`, at the longitudinal position the static front weight share
 //! gives (`x_cg = x_front − (1 − weight_front)·L`), and the sprung mass is shared between the
-//! axles as the total weight is; each axle's unsprung mass (two of its corner file's
-//! `unsprung_mass`, 0 when not given) has its CG at `unsprung_cg_height` (default: the wheel
+//! axles as the total weight is; each wheel's unsprung mass (its corner file's
+//! `unsprung_mass`, 0 when not given) has its CG at `unsprung_cg_height` (default: its wheel
 //! radius).
 //!
-//! * **Roll stiffness** of an axle: `K = T²/2 · k` per radian, with T the track and k the wheel
-//!   rate in roll — the spring's wheel rate plus the bar's (both from the corner's ride model at
-//!   the reference) in series with the tyre's vertical rate where given — in Nm/deg.
+//! * **Roll stiffness** of an axle: `K = Σ k·y²` per radian over its two wheels, with y the
+//!   lateral distance of the wheel's reference contact patch from the centreline and k its
+//!   wheel rate in roll — the spring's wheel rate plus the bar's (both from the wheel's own
+//!   corner's ride model at the reference, the bar's as if the other end were that corner's
+//!   mirror image) in series with the tyre's vertical rate where given — in Nm/deg; a
+//!   symmetric axle's is `T²/2 · k` with T the track. `None` unless both wheels have a rate.
 //! * **Roll gradient**: `m_s g h / (K_f + K_r − m_s g h)`, deg/g, with h the sprung CG's height
 //!   above the roll axis.
 //! * **Lateral load transfer** of an axle per g:
-//!   `ΔW = (1/T) [W_s s z_rc + W_s h K/(K_f + K_r − W_s h) + W_u z_u]` — geometric through the
+//!   `ΔW = (1/T) [W_s s z_rc + W_s h K/(K_f + K_r − W_s h) + Σ W_u z_u]` — geometric through the
 //!   roll centre at height `z_rc`, elastic through the roll stiffness, unsprung — with the
 //!   axle's share `s` of the sprung weight; **LLTD front** is the front's share of the total,
 //!   %.
 
-use crate::{AxleModel, Car};
+use crate::{AxleModel, Car, WheelModel};
 use hardpoint_characteristics::Position;
 use hardpoint_kinematics::PoseError;
 
@@ -44,10 +47,10 @@ pub struct RollBalance {
     pub sprung_mass: f64,
 }
 
-/// An axle's wheel rate in roll (N/mm) at the reference: spring and bar, with the tyre in
-/// series where its rate is given; `None` without a ride model.
-fn roll_wheel_rate(axle: &AxleModel, reference: &Position) -> Result<Option<f64>, PoseError> {
-    let Some(ride) = axle.analyser.ride(reference).transpose()? else {
+/// A wheel's rate in roll (N/mm) at the reference: spring and bar, with the tyre in series
+/// where its rate is given; `None` without a ride model.
+fn roll_wheel_rate(wheel: &WheelModel, reference: &Position) -> Result<Option<f64>, PoseError> {
+    let Some(ride) = wheel.analyser.ride(reference).transpose()? else {
         return Ok(None);
     };
     let r = ride.ride;
@@ -55,7 +58,7 @@ fn roll_wheel_rate(axle: &AxleModel, reference: &Position) -> Result<Option<f64>
     if k == 0.0 {
         return Ok(None);
     }
-    Ok(Some(match axle.suspension.wheel.vertical_rate {
+    Ok(Some(match wheel.suspension.wheel.vertical_rate {
         Some(t) => k * (t / (k + t)),
         None => k,
     }))
@@ -66,24 +69,27 @@ impl Car {
     pub fn roll_balance(&self) -> Result<RollBalance, PoseError> {
         let v = &self.file.vehicle;
         let refs = self.reference();
-        let z = refs
-            .each_ref()
-            .map(|p| p.characteristics.roll_centre_height);
+        let z = self.reference_roll_centre_heights();
         let axis_at_cg = self.axis_at_cg(z);
         let tracks = [self.front.track(), self.rear.track()];
-        // K = T²/2 · k (N·mm/rad) in Nm/deg.
-        let stiffness =
-            |axle: &AxleModel, t: f64, p: &Position| -> Result<Option<f64>, PoseError> {
-                Ok(roll_wheel_rate(axle, p)?
-                    .map(|k| t * t / 2.0 * k / 1000.0 * std::f64::consts::PI / 180.0))
-            };
+        // K = Σ k·y² (N·mm/rad) in Nm/deg, y the wheel's lateral distance from the centreline.
+        let stiffness = |axle: &AxleModel, refs: &[Position]| -> Result<Option<f64>, PoseError> {
+            let mut k = 0.0;
+            for (w, p) in axle.wheels.iter().zip(refs) {
+                let Some(rate) = roll_wheel_rate(w, p)? else {
+                    return Ok(None);
+                };
+                let y = w.contact_patch.y;
+                k += rate * y * y;
+            }
+            Ok(Some(k / 1000.0 * std::f64::consts::PI / 180.0))
+        };
         let k = [
-            stiffness(&self.front, tracks[0], &refs[0])?,
-            stiffness(&self.rear, tracks[1], &refs[1])?,
+            stiffness(&self.front, &refs[..2])?,
+            stiffness(&self.rear, &refs[2..])?,
         ];
-        let unsprung =
-            |axle: &AxleModel| 2.0 * axle.suspension.vehicle.unsprung_mass.unwrap_or(0.0);
-        let m_u = [unsprung(&self.front), unsprung(&self.rear)];
+        let unsprung = |w: &WheelModel| w.suspension.vehicle.unsprung_mass.unwrap_or(0.0);
+        let m_u = [&self.front, &self.rear].map(|a| unsprung(a.left()) + unsprung(a.right()));
         let m_s = v.mass - m_u[0] - m_u[1];
         // Sprung weight (N) times the CG's height above the roll axis (m), and the roll
         // stiffnesses in N·m/rad.
@@ -95,15 +101,22 @@ impl Car {
                 let h = (v.cg_height - axis) / 1000.0;
                 let net = kf + kr - w_s * h;
                 let gradient = (net > 0.0).then(|| (w_s * h / net).to_degrees());
-                let z_u = |axle: &AxleModel| {
-                    v.unsprung_cg_height.unwrap_or(axle.suspension.wheel.radius) / 1000.0
+                // The unsprung weights' moment about the ground (N·m per g).
+                let unsprung_moment = |axle: &AxleModel| {
+                    axle.wheels
+                        .iter()
+                        .map(|w| {
+                            let z_u = v.unsprung_cg_height.unwrap_or(w.suspension.wheel.radius);
+                            unsprung(w) * G * z_u / 1000.0
+                        })
+                        .sum::<f64>()
                 };
-                let transfer = |t: f64, share: f64, z_rc: f64, k: f64, m_u: f64, axle| {
-                    (w_s * share * z_rc / 1000.0 + w_s * h * k / net + m_u * G * z_u(axle))
+                let transfer = |t: f64, share: f64, z_rc: f64, k: f64, axle| {
+                    (w_s * share * z_rc / 1000.0 + w_s * h * k / net + unsprung_moment(axle))
                         / (t / 1000.0)
                 };
-                let front = transfer(tracks[0], v.weight_front, zf, kf, m_u[0], &self.front);
-                let rear = transfer(tracks[1], 1.0 - v.weight_front, zr, kr, m_u[1], &self.rear);
+                let front = transfer(tracks[0], v.weight_front, zf, kf, &self.front);
+                let rear = transfer(tracks[1], 1.0 - v.weight_front, zr, kr, &self.rear);
                 let lltd = (net > 0.0).then(|| 100.0 * front / (front + rear));
                 (gradient, lltd)
             }

@@ -6,14 +6,15 @@
 //!   turns to the vehicle's left — from the spin axis of the solved pose, so it is exact.
 //! * **Ackermann** (%): `100 (δi − δo) / (δi,ideal − δo)` with the inner and outer wheels'
 //!   absolute angles and `δi,ideal = atan(L / (L / tan δo − T))` (wheelbase L, front track T at
-//!   the reference, contact patch to contact patch): 100 % is ideal Ackermann, 0 % parallel
+//!   the reference, contact patch to contact patch; [`AxleModel::track`](crate::AxleModel::track)): 100 % is ideal Ackermann, 0 % parallel
 //!   steer, negative anti-Ackermann (Milliken, *Race Car Vehicle Dynamics*, §19.2).
 //! * **Steering ratio**: `d(steering wheel) / d(mean road-wheel angle)`, a central difference
 //!   over ±0.5° of steering wheel at the position's travels (the solver is exact; the
 //!   difference's error is of order 1e-6 relative).
 //! * **Turning radius** (m): the distance from the outer front contact patch to the turn
 //!   centre, where the outer front wheel's axis (on the ground, through its contact patch)
-//!   meets the rear axle line (the lateral line through the rear contact patches).
+//!   meets the rear axle line (the lateral line through the midpoint of the rear contact
+//!   patches).
 
 use crate::Car;
 use hardpoint_kinematics::{Pose, Side};
@@ -21,7 +22,6 @@ use hardpoint_kinematics::{Pose, Side};
 impl Car {
     /// The road-wheel angles of `[FL, FR]` (deg), from the spin axes.
     pub(crate) fn road_wheel_angles(&self, wheels: &[Pose; 2]) -> [f64; 2] {
-        let reference = self.front.corner().reference_pose();
         // About the body vertical, positive to the left: for a left wheel (corner y = vehicle
         // left) the heading's angle is atan2(−a_x, a_y), for a right one atan2(a_x, a_y).
         let heading = |p: &Pose, side: Side| {
@@ -31,12 +31,11 @@ impl Car {
                 Side::Right => a.x.atan2(a.y),
             }
         };
-        [Side::Left, Side::Right].map(|side| {
-            let i = match side {
-                Side::Left => 0,
-                Side::Right => 1,
-            };
-            (heading(&wheels[i], side) - heading(&reference, side)).to_degrees()
+        // Each wheel from its own corner's straight-ahead reference.
+        [0, 1].map(|i| {
+            let w = &self.front.wheels[i];
+            let reference = w.corner().reference_pose();
+            (heading(&wheels[i], w.wheel_side) - heading(&reference, w.wheel_side)).to_degrees()
         })
     }
 
@@ -66,7 +65,7 @@ impl Car {
         let p = wheels[outer];
         let (ax, ay) = (p.axis.x, p.axis.y);
         let radius = (ax != 0.0)
-            .then(|| ((self.rear.contact_patch.x - p.cp.x) / ax).abs() * ax.hypot(ay) / 1000.0);
+            .then(|| ((self.rear.centre().x - p.cp.x) / ax).abs() * ax.hypot(ay) / 1000.0);
         (
             ackermann.filter(|a| a.is_finite()),
             radius.filter(|r| r.is_finite()),

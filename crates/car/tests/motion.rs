@@ -200,14 +200,14 @@ fn pure_heave_raises_every_patch_by_the_heave() {
 #[test]
 fn at_rest_the_wheels_are_the_corner_solvers_at_plus_and_minus_rack() {
     let car = example_car();
-    let corner = car.front.corner();
-    let at = car.front.suspension.analysis.travel_at;
+    let corner = car.front.left().corner();
+    let at = car.front.left().suspension.analysis.travel_at;
     for steering_wheel in [-150.0, -30.0, 0.0, 60.0] {
         let p = car.steering(steering_wheel).unwrap();
         let rack = steering_wheel / 360.0 * car.file.rack_ratio;
         assert_eq!(p.rack, rack);
         // The example's file corner is the left one: FL takes the rack, FR its opposite.
-        assert_eq!(car.front.side, Side::Left);
+        assert_eq!(car.front.left().side, Side::Left);
         assert_eq!(p.wheels[0].pose, corner.solve(0.0, rack, at).unwrap());
         assert_eq!(p.wheels[1].pose, corner.solve(0.0, -rack, at).unwrap());
         for w in &p.wheels {
@@ -439,7 +439,13 @@ fn pitch_gradients_by_hand() {
 fn car_file_loads_with_its_own_values_in_the_corners() {
     let car = Car::new(CarFile::load(support::example_dir().join("car.toml")).unwrap()).unwrap();
     let v = car.file.vehicle;
-    assert_eq!(car.front.suspension.vehicle.cg_height, v.cg_height);
-    assert_eq!(car.rear.suspension.vehicle.brake_bias, 1.0 - v.brake_bias);
-    assert_eq!(car.front.suspension.vehicle.wheelbase, car.wheelbase());
+    assert_eq!(car.front.left().suspension.vehicle.cg_height, v.cg_height);
+    assert_eq!(
+        car.rear.left().suspension.vehicle.brake_bias,
+        1.0 - v.brake_bias
+    );
+    assert_eq!(
+        car.front.left().suspension.vehicle.wheelbase,
+        car.wheelbase()
+    );
 }

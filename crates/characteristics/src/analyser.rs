@@ -653,6 +653,22 @@ impl Analyser {
         self.context.characteristics_of_poses(mode, pose, other)
     }
 
+    /// The characteristics of `pose` in `mode` with the opposite wheel at `other_pose`, a pose
+    /// of another corner (`other`'s, in its own corner frame: x forward, y outboard, z up), as
+    /// on an axle whose two corners are not mirror images: the opposite wheel's instant centre
+    /// through its own pivots. With `other` this analyser's corner it is
+    /// [`Analyser::characteristics`], bit for bit.
+    pub fn characteristics_against(
+        &self,
+        mode: Mode,
+        pose: &Pose,
+        other: &Analyser,
+        other_pose: &Pose,
+    ) -> Characteristics {
+        self.context
+            .characteristics_of_poses_against(mode, pose, &other.context, other_pose)
+    }
+
     /// The optimiser's three positions in roll: down (−travel), reference and up (+travel),
     /// rack centred. Each wheel's opposite is the other end of the stroke, so only two poses
     /// are solved.

@@ -863,6 +863,23 @@ impl Context {
         )
     }
 
+    /// [`Context::characteristics_of_poses`] with the opposite wheel a pose of another corner
+    /// (`other_context`'s, in its own corner frame): its arm planes through its own pivots.
+    #[inline]
+    pub(crate) fn characteristics_of_poses_against(
+        &self,
+        mode: Mode,
+        this: &Pose,
+        other_context: &Context,
+        other: &Pose,
+    ) -> Characteristics {
+        self.eval(
+            mode,
+            &WheelLanes::of_pose(&self.pivots, this),
+            &WheelLanes::of_pose(&other_context.pivots, other),
+        )
+    }
+
     /// [`Context::characteristics`] of two positions at once (`[(this, other); 2]`), bit for
     /// bit what two calls give, for a little more than the price of one: the two are
     /// computed in the two lanes of [`F64x2`].
