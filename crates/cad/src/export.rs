@@ -305,14 +305,27 @@ pub fn car_geometry(
     poses: &[PoseKind],
     opts: &ExportOptions,
 ) -> Result<Vec<PoseSet>, ExportError> {
+    car_geometry_sides((front, None), (rear, None), poses, opts)
+}
+
+/// [`car_geometry`] of a car whose axles may be asymmetric: each axle's corner file and, for
+/// an asymmetric axle, its other side's own corner file (`None`: the first one's mirror
+/// image), as `hardpoint_car::CarFile` holds them.
+pub fn car_geometry_sides(
+    front: (&Suspension, Option<&Suspension>),
+    rear: (&Suspension, Option<&Suspension>),
+    poses: &[PoseKind],
+    opts: &ExportOptions,
+) -> Result<Vec<PoseSet>, ExportError> {
     let mut out = Vec::new();
     let unsteered: Vec<PoseKind> = poses
         .iter()
         .copied()
         .filter(|p| !matches!(p, PoseKind::RackLeft | PoseKind::RackRight))
         .collect();
-    for (axle, s, poses) in [("F", front, poses), ("R", rear, &unsteered[..])] {
-        for c in [s.clone(), mirrored(s)] {
+    for (axle, (s, other), poses) in [("F", front, poses), ("R", rear, &unsteered[..])] {
+        let other = other.map_or_else(|| mirrored(s), Suspension::clone);
+        for c in [s.clone(), other] {
             let side = c.side().map_err(|e| ExportError::Geometry(e.to_string()))?;
             let prefix = match side {
                 hardpoint_kinematics::Side::Left => format!("{axle}L_"),

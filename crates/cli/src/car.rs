@@ -138,8 +138,7 @@ type WheelRides = [Vec<(RideCharacteristic, Option<f64>)>; 4];
 fn rides(car: &Car, p: &CarPosition) -> Result<WheelRides, String> {
     let mut out: WheelRides = Default::default();
     for (i, wheel) in p.wheels.iter().enumerate() {
-        let axle = if i < 2 { &car.front } else { &car.rear };
-        if let Some(ride) = axle.analyser.ride(wheel) {
+        if let Some(ride) = car.wheel(i).analyser.ride(wheel) {
             let ride = ride.map_err(|e| format!("the {} wheel: {e}", WHEELS[i]))?;
             out[i] = ride.ride.iter().collect();
         }
@@ -210,7 +209,7 @@ fn table(car: &Car, positions: &[CarPosition], roll: &RollBalance, pitch: &Pitch
         row(&mut out, k.label(), k.unit(), values);
     }
     for (i, wheel) in WHEELS.iter().enumerate() {
-        let axle = if i < 2 { &car.front } else { &car.rear };
+        let axle = car.wheel(i);
         let rows: &[Characteristic] = if i < 2 { &FRONT_ROWS } else { &REAR_ROWS };
         let at = axle.suspension.analysis.travel_at;
         let label = format!("travel ({at}) {wheel}");

@@ -3,7 +3,7 @@
 use crate::error::CliError;
 use crate::import::parse_unit;
 use crate::output;
-use hardpoint_cad::export::{ExportOptions, PoseKind, car_geometry, csv, geometry};
+use hardpoint_cad::export::{ExportOptions, PoseKind, car_geometry_sides, csv, geometry};
 use hardpoint_cad::{CadFrame, Unit, step};
 use hardpoint_kinematics::Suspension;
 use std::path::PathBuf;
@@ -90,7 +90,12 @@ pub fn run(args: Args) -> Result<(), CliError> {
     };
     let input = |e: &dyn std::fmt::Display| CliError::input(format!("{file}: {e}"));
     let sets = match &car {
-        Some(c) => car_geometry(&c.front, &c.rear, poses, &opts),
+        Some(c) => car_geometry_sides(
+            (&c.front, c.front_right.as_ref()),
+            (&c.rear, c.rear_right.as_ref()),
+            poses,
+            &opts,
+        ),
         None => geometry(&susp, poses, &opts),
     }
     .map_err(|e| input(&e))?;

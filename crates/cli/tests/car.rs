@@ -266,3 +266,111 @@ fn optimize_a_car_problem_writes_a_car_that_analyses() {
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("--json is not available for a car problem"));
 }
+
+/// A corner file's text on the other side of the car: every point's lateral coordinate
+/// negated (a three-number array in `[hardpoints]`, `[actuation]`, `[anti_roll_bar]`), its
+/// `[packaging]` (not read by the car) left out; `tr1_z` is added to TR1's third coordinate.
+fn mirrored(text: &str, tr1_z: f64) -> String {
+    let mut table: toml::Table = toml::from_str(text).unwrap();
+    table.remove("packaging");
+    for section in ["hardpoints", "actuation", "anti_roll_bar"] {
+        let Some(toml::Value::Table(t)) = table.get_mut(section) else {
+            continue;
+        };
+        for (key, v) in t.iter_mut() {
+            if let toml::Value::Array(a) = v
+                && a.len() == 3
+                && a.iter().all(toml::Value::is_float)
+            {
+                let y = a[1].as_float().unwrap();
+                a[1] = (-y).into();
+                if key == "TR1" {
+                    a[2] = (a[2].as_float().unwrap() + tr1_z).into();
+                }
+            }
+        }
+    }
+    toml::to_string(&table).unwrap()
+}
+
+/// The example car in a temporary folder with its front axle named side by side, the right
+/// file the mirror image of the left with TR1 moved by `tr1_z` (mm, file frame).
+fn asymmetric_car(tr1_z: f64) -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    for f in ["front.toml", "suspension.toml"] {
+        std::fs::copy(example(f), dir.path().join(f)).unwrap();
+    }
+    let front = std::fs::read_to_string(example("front.toml")).unwrap();
+    std::fs::write(dir.path().join("fr.toml"), mirrored(&front, tr1_z)).unwrap();
+    let car = std::fs::read_to_string(example("car.toml"))
+        .unwrap()
+        .replacen(
+            "front = \"front.toml\"",
+            "front_left = \"front.toml\"\nfront_right = \"fr.toml\"",
+            1,
+        );
+    let path = dir.path().join("car.toml");
+    std::fs::write(&path, car).unwrap();
+    (dir, path)
+}
+
+#[test]
+fn an_asymmetric_car_analyses_and_sweeps() {
+    let (_dir, path) = asymmetric_car(-2.0);
+    let c = path.to_str().unwrap();
+    let o = hardpoint(&["analyze", c, "--heave", "15", "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let toe = |w: &str| {
+        v["positions"][0]["wheels"][w]["characteristics"]["toe"]
+            .as_f64()
+            .unwrap()
+    };
+    let lib = Car::new(CarFile::load(&path).unwrap()).unwrap();
+    let p = lib
+        .position(&CarMotion {
+            heave: 15.0,
+            ..CarMotion::default()
+        })
+        .unwrap();
+    for (i, w) in ["FL", "FR", "RL", "RR"].into_iter().enumerate() {
+        assert_eq!(toe(w), p.wheels[i].characteristics.toe, "{w}");
+    }
+    assert!((toe("FL") - toe("FR")).abs() > 1e-3, "the moved tie rod");
+    // The mirror image with nothing moved: the symmetric car's numbers.
+    let (_dir2, same) = asymmetric_car(0.0);
+    let o2 = hardpoint(&[
+        "analyze",
+        same.to_str().unwrap(),
+        "--heave",
+        "15",
+        "--format",
+        "json",
+    ]);
+    let o3 = hardpoint(&[
+        "analyze",
+        example("car.toml").to_str().unwrap(),
+        "--heave",
+        "15",
+        "--format",
+        "json",
+    ]);
+    let (a, b): (Value, Value) = (
+        serde_json::from_slice(&o2.stdout).unwrap(),
+        serde_json::from_slice(&o3.stdout).unwrap(),
+    );
+    for w in ["FL", "FR", "RL", "RR"] {
+        let t = |v: &Value| {
+            v["positions"][0]["wheels"][w]["characteristics"]["toe"]
+                .as_f64()
+                .unwrap()
+        };
+        assert!((t(&a) - t(&b)).abs() < 1e-9, "{w}");
+    }
+    let o = hardpoint(&["sweep", c, "--roll=-2:2:1", "--steering-wheel", "30"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(text(&o.stdout).lines().count(), 6);
+    // And the table.
+    let o = hardpoint(&["analyze", c]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+}

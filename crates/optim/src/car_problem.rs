@@ -54,6 +54,10 @@
 //! same code): each term's bell weighted by its significance, each limit a constraint. The
 //! car is rebuilt from its two corner files for every design ([`Car::new`]), so every term —
 //! the anti-features and rates too — sees the design.
+//!
+//! The car must be symmetric (each axle one corner file, `front` and `rear`, its other wheel
+//! the mirror image): freeing `[bounds.front]` moves both front wheels together. A car file
+//! naming `front_left`/`front_right` or `rear_left`/`rear_right` is an error naming the keys.
 
 use crate::objective::{
     EvaluationError, FEASIBILITY_TOL, INFEASIBLE_CONSTRAINT, INFEASIBLE_OBJECTIVE, Score, Scoring,
@@ -257,6 +261,23 @@ impl CarProblem {
             message: format!("{} (the car named in {shown})", e.message),
             ..e
         })?;
+        if !car.is_symmetric() {
+            let axles: Vec<&str> = [
+                (car.front_right.is_some(), "front_left/front_right"),
+                (car.rear_right.is_some(), "rear_left/rear_right"),
+            ]
+            .into_iter()
+            .filter_map(|(asymmetric, keys)| asymmetric.then_some(keys))
+            .collect();
+            return Err(err(
+                "car".into(),
+                format!(
+                    "{} names {}: a car problem frees the corner files of a symmetric car only (each axle one file, `front` and `rear`, both wheels moving together)",
+                    car_path.display(),
+                    axles.join(" and ")
+                ),
+            ));
+        }
         let mut variables = Vec::new();
         for (axle, bounds) in [&raw.bounds.front, &raw.bounds.rear]
             .into_iter()
@@ -324,7 +345,9 @@ impl CarProblem {
         Ok(CarProblem::new(name, car_path, car, variables, terms))
     }
 
-    /// A car problem from its parts (terms and bounds as [`CarProblem::load`] checks them).
+    /// A car problem from its parts (terms and bounds as [`CarProblem::load`] checks them, the
+    /// car symmetric: [`CarProblem::design`] sets the free coordinates in
+    /// [`CarFile::front`] and [`CarFile::rear`]).
     pub fn new(
         name: String,
         car_path: PathBuf,
@@ -451,14 +474,11 @@ impl CarProblem {
                         let w = &positions[m].wheels[wheel];
                         match key {
                             TermKey::Characteristic(c) => w.characteristics.get(c),
-                            TermKey::Ride(r) => {
-                                let axle = if wheel < 2 { &car.front } else { &car.rear };
-                                match axle.analyser.ride(w) {
-                                    Some(Ok(ride)) => ride.ride.get(r),
-                                    Some(Err(e)) => return Err(fail(e.to_string())),
-                                    None => None,
-                                }
-                            }
+                            TermKey::Ride(r) => match car.wheel(wheel).analyser.ride(w) {
+                                Some(Ok(ride)) => ride.ride.get(r),
+                                Some(Err(e)) => return Err(fail(e.to_string())),
+                                None => None,
+                            },
                         }
                     }
                     (_, None) => None,

@@ -263,3 +263,54 @@ fn bad_files_name_the_field() {
     let e = load_error(|t| t.replacen("car = \"car.toml\"", "car = \"none.toml\"", 1));
     assert!(e.contains("the car named in"), "{e}");
 }
+
+#[test]
+fn an_asymmetric_car_is_refused_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    for f in ["front.toml", "suspension.toml", "car-problem.toml"] {
+        std::fs::copy(example(f), dir.path().join(f)).unwrap();
+    }
+    // The rear axle named side by side (the same left file twice would be refused as a left
+    // corner on the right, so the right one is the left one with its lateral coordinates
+    // negated: SAE points are `[x, y, z]` with y the lateral one).
+    let rear = std::fs::read_to_string(example("suspension.toml")).unwrap();
+    let mut table: toml::Table = toml::from_str(&rear).unwrap();
+    table.remove("packaging");
+    for section in ["hardpoints", "actuation", "anti_roll_bar"] {
+        if let Some(toml::Value::Table(t)) = table.get_mut(section) {
+            for (_, v) in t.iter_mut() {
+                if let toml::Value::Array(a) = v
+                    && a.len() == 3
+                {
+                    let y = a[1].as_float().unwrap();
+                    a[1] = (-y).into();
+                }
+            }
+        }
+    }
+    std::fs::write(
+        dir.path().join("rear-right.toml"),
+        toml::to_string(&table).unwrap(),
+    )
+    .unwrap();
+    let car = std::fs::read_to_string(example("car.toml"))
+        .unwrap()
+        .replacen(
+            "rear = \"suspension.toml\"",
+            "rear_left = \"suspension.toml\"\nrear_right = \"rear-right.toml\"",
+            1,
+        );
+    std::fs::write(dir.path().join("car.toml"), car).unwrap();
+    // The car itself builds.
+    hardpoint_car::Car::new(hardpoint_car::CarFile::load(dir.path().join("car.toml")).unwrap())
+        .unwrap();
+    let e = CarProblem::load(dir.path().join("car-problem.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("car-problem.toml")
+            && e.contains("rear_left/rear_right")
+            && e.contains("symmetric"),
+        "{e}"
+    );
+}
