@@ -400,7 +400,7 @@ fn saving_a_corner_of_the_car_rebuilds_the_car() {
     h.run();
     assert!(!h.state().workspace().doc().is_dirty());
     let loaded = h.state().car().loaded().unwrap();
-    assert_eq!(loaded.car.front.suspension.wheel.radius, 212.0);
+    assert_eq!(loaded.car.front.left().suspension.wheel.radius, 212.0);
     std::fs::remove_dir_all(&dir).ok();
 }
 

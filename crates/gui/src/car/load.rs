@@ -1,5 +1,5 @@
-//! A car file opened in the app: the library's car, the paths of its two corner files (to
-//! edit them) and what is computed once per car (the balances, the Ackermann curve).
+//! A car file opened in the app: the library's car, the paths of its corner files (to edit
+//! them) and what is computed once per car (the balances, the Ackermann curve).
 
 use super::plot::AckermannCurve;
 use hardpoint_car::{Car, CarFile, PitchBalance, RollBalance, is_car_file};
@@ -12,9 +12,9 @@ pub struct LoadedCar {
     pub path: PathBuf,
     /// The car.
     pub car: Car,
-    /// The corner files `[front, rear]` it names (relative to its folder, as the library
-    /// reads them).
-    pub corner_paths: [PathBuf; 2],
+    /// The corner file of each wheel `[FL, FR, RL, RR]` (joined to the car file's folder, as
+    /// the library reads them): a symmetric axle's one file for both its wheels.
+    pub corner_paths: [PathBuf; 4],
     /// The roll balance at the reference, or why it cannot be computed.
     pub roll: Result<RollBalance, String>,
     /// The pitch balance at the reference, or why it cannot be computed.
@@ -67,20 +67,31 @@ impl LoadedCar {
     }
 }
 
-/// The corner files `[front, rear]` a car file names, joined to its folder. Only called once
-/// [`CarFile::load`] has read the same file, so both keys are there.
-fn corner_paths(path: &Path) -> Result<[PathBuf; 2], String> {
+/// The corner file of each wheel `[FL, FR, RL, RR]` a car file names, joined to its folder.
+/// Only called once [`CarFile::load`] has read the same file, so each axle has its one key or
+/// both side keys.
+fn corner_paths(path: &Path) -> Result<[PathBuf; 4], String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
     let table: toml::Table =
         toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
     let dir = path.parent().unwrap_or(Path::new("."));
-    let corner = |key: &str| {
-        table
-            .get(key)
-            .and_then(|v| v.as_str())
-            .map(|f| dir.join(f))
-            .ok_or_else(|| format!("{}: `{key}` names no corner file", path.display()))
+    let key = |key: &str| table.get(key).and_then(|v| v.as_str()).map(|f| dir.join(f));
+    let axle = |axle: &str| -> Result<[PathBuf; 2], String> {
+        match (
+            key(axle),
+            key(&format!("{axle}_left")),
+            key(&format!("{axle}_right")),
+        ) {
+            (Some(one), None, None) => Ok([one.clone(), one]),
+            (None, Some(left), Some(right)) => Ok([left, right]),
+            _ => Err(format!(
+                "{}: `{axle}` (or `{axle}_left` and `{axle}_right`) names no corner file",
+                path.display()
+            )),
+        }
     };
-    Ok([corner("front")?, corner("rear")?])
+    let [fl, fr] = axle("front")?;
+    let [rl, rr] = axle("rear")?;
+    Ok([fl, fr, rl, rr])
 }

@@ -49,7 +49,7 @@ pub fn build(car: &Car, pos: &CarPosition) -> Scene {
 /// Wheel `i`'s members, its centre as a marker (clicking it edits its corner file) and the
 /// points that frame it.
 fn corner(s: &mut Scene, car: &Car, i: usize, wheel: &Position) {
-    let axle = if i < 2 { &car.front } else { &car.rear };
+    let axle = car.wheel(i);
     let side = WHEEL_SIDES[i];
     let map = |p: &Point| to_vehicle(p, side);
     let hp = axle.corner().reference();
@@ -187,7 +187,7 @@ fn roll_axis_and_cg(s: &mut Scene, car: &Car, pos: &CarPosition, cp: &[P3; 4]) {
         }
     }
     // The CG is fixed in the body: at the reference it is cg_height above the ground.
-    let (f, r) = (car.front.contact_patch, car.rear.contact_patch);
+    let (f, r) = (car.front.centre(), car.rear.centre());
     let x_cg = car.x_cg();
     let ground_z = r.z + (f.z - r.z) * (x_cg - r.x) / (f.x - r.x);
     let cg = P3::new(x_cg, 0.0, ground_z + car.file.vehicle.cg_height);

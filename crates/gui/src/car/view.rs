@@ -77,14 +77,26 @@ fn side_panel(ui: &mut Ui, car: &CarView) -> Option<CarAction> {
     let mut action = None;
     ui.heading(loaded.title());
     ui.horizontal(|ui| {
+        // One button per corner file: a symmetric axle's one, an asymmetric axle's two.
         for (i, axle) in ["front", "rear"].into_iter().enumerate() {
-            let path = &loaded.corner_paths[i];
-            if ui
-                .button(format!("Edit {axle} corner"))
-                .on_hover_text(format!("open {} in the corner views", path.display()))
-                .clicked()
-            {
-                action = Some(CarAction::Edit(path.clone()));
+            let [left, right] = [&loaded.corner_paths[2 * i], &loaded.corner_paths[2 * i + 1]];
+            let buttons: Vec<(String, &PathBuf)> = if left == right {
+                vec![(format!("Edit {axle} corner"), left)]
+            } else {
+                let w = &hardpoint_car::WHEELS[2 * i..2 * i + 2];
+                vec![
+                    (format!("Edit {} corner", w[0]), left),
+                    (format!("Edit {} corner", w[1]), right),
+                ]
+            };
+            for (label, path) in buttons {
+                if ui
+                    .button(label)
+                    .on_hover_text(format!("open {} in the corner views", path.display()))
+                    .clicked()
+                {
+                    action = Some(CarAction::Edit(path.clone()));
+                }
             }
         }
     });
@@ -115,10 +127,11 @@ fn sliders(ui: &mut Ui, car: &mut CarView) {
     let heave_range = loaded
         .car
         .front
+        .left()
         .suspension
         .analysis
         .travel
-        .min(loaded.car.rear.suspension.analysis.travel);
+        .min(loaded.car.rear.left().suspension.analysis.travel);
     let m = &mut car.motion;
     ui.add_space(4.0);
     ui.horizontal_wrapped(|ui| {
@@ -245,5 +258,5 @@ fn scene_view(ui: &mut Ui, car: &mut CarView) -> Option<CarAction> {
         .clicked_marker
         .and_then(|m| WHEELS.iter().position(|w| *w == m.name))?;
     let loaded = car.loaded.as_ref()?;
-    Some(CarAction::Edit(loaded.corner_paths[wheel / 2].clone()))
+    Some(CarAction::Edit(loaded.corner_paths[wheel].clone()))
 }
