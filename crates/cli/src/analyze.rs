@@ -67,6 +67,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
             &crate::car::ANALYZE_ANGLES,
             args.format,
             args.out.as_deref(),
+            None,
         );
     }
     if let Some(flag) = args.motion.first_given() {

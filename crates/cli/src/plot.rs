@@ -1,5 +1,6 @@
 //! Plots of sweeps (`hardpoint sweep --plot`): the chosen characteristics against travel or
-//! steer, one chart per key, to SVG or PNG.
+//! steer (a corner) or against the swept body motion (a car, [`crate::car::charts`]), one chart
+//! per key, to SVG or PNG.
 //!
 //! One line per curve (per steer value in a grid), the reference position marked by a dashed
 //! line and a dot, the ends of curves that stop short (a pose that does not assemble) by a
@@ -7,6 +8,7 @@
 
 use crate::error::CliError;
 use crate::output;
+use hardpoint_car::CarKey;
 use hardpoint_characteristics::curves::{Grid, Key, Variable};
 use hardpoint_characteristics::display;
 use hardpoint_kinematics::{Axle, TravelAt};
@@ -37,6 +39,50 @@ pub struct Plot<'a> {
     pub size: Option<(u32, u32)>,
     /// The main suspension first, then the compared ones.
     pub inputs: &'a [Input<'a>],
+}
+
+/// A key of `sweep --plot`: a corner key (for a car: one line per wheel) or a car key.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlotKey {
+    /// A characteristic, derived quantity or ride characteristic (`camber`, `camber_gain`,
+    /// `motion_ratio`, …).
+    Corner(Key),
+    /// A car-level value of a position (`ackermann`, `steering_ratio`, …).
+    Car(CarKey),
+    /// Both front road-wheel angles in one chart (`road_wheel_angle`).
+    RoadWheelAngles,
+}
+
+/// The key of both road-wheel angles.
+pub const ROAD_WHEEL_ANGLES: &str = "road_wheel_angle";
+
+/// Parses a `--plot` key: a corner key, a car key or `road_wheel_angle`.
+pub fn parse_plot_key(s: &str) -> Result<PlotKey, String> {
+    match s.parse::<Key>() {
+        Ok(k) => Ok(PlotKey::Corner(k)),
+        Err(corner) => {
+            if let Ok(k) = s.parse::<CarKey>() {
+                Ok(PlotKey::Car(k))
+            } else if s.trim() == ROAD_WHEEL_ANGLES {
+                Ok(PlotKey::RoadWheelAngles)
+            } else {
+                Err(format!(
+                    "{corner}; for a car also {ROAD_WHEEL_ANGLES} (both front wheels), {}",
+                    CarKey::ALL.map(|k| k.key()).join(", ")
+                ))
+            }
+        }
+    }
+}
+
+impl std::fmt::Display for PlotKey {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PlotKey::Corner(k) => write!(f, "{k}"),
+            PlotKey::Car(k) => write!(f, "{k}"),
+            PlotKey::RoadWheelAngles => f.write_str(ROAD_WHEEL_ANGLES),
+        }
+    }
 }
 
 /// The image formats.
@@ -109,30 +155,45 @@ fn register_fonts() {
 
 /// Renders the plot as an SVG document (for pages that inline it).
 pub fn svg(plot: &Plot) -> Result<String, CliError> {
+    svg_of(&corner_charts(plot), plot.size)
+}
+
+/// Renders the plot to `path` (atomically), as SVG or PNG by its extension.
+pub fn render(plot: &Plot, path: &Path) -> Result<(), CliError> {
+    render_charts(&corner_charts(plot), plot.size, path)
+}
+
+/// Renders charts as an SVG document, `size` pixels (default from [`default_size`]).
+pub fn svg_of(charts: &[Chart], size: Option<(u32, u32)>) -> Result<String, CliError> {
     register_fonts();
-    let size = plot.size.unwrap_or_else(|| default_size(plot.keys.len()));
+    let size = size.unwrap_or_else(|| default_size(charts.len()));
     let fail = |e: String| CliError::Internal(format!("drawing a plot: {e}"));
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-        draw(&root, plot).map_err(fail)?;
+        draw(&root, charts).map_err(fail)?;
         root.present().map_err(|e| fail(e.to_string()))?;
     }
     Ok(svg)
 }
 
-/// Renders the plot to `path` (atomically), as SVG or PNG by its extension.
-pub fn render(plot: &Plot, path: &Path) -> Result<(), CliError> {
+/// Renders charts to `path` (atomically), as SVG or PNG by its extension, `size` pixels
+/// (default from [`default_size`]).
+pub fn render_charts(
+    charts: &[Chart],
+    size: Option<(u32, u32)>,
+    path: &Path,
+) -> Result<(), CliError> {
     let format = format_of(path)?;
     register_fonts();
-    let size = plot.size.unwrap_or_else(|| default_size(plot.keys.len()));
+    let size = size.unwrap_or_else(|| default_size(charts.len()));
     let fail = |e: String| CliError::Internal(format!("drawing {}: {e}", path.display()));
     let bytes = match format {
         ImageFormat::Svg => {
             let mut svg = String::new();
             {
                 let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-                draw(&root, plot).map_err(fail)?;
+                draw(&root, charts).map_err(fail)?;
                 root.present().map_err(|e| fail(e.to_string()))?;
             }
             svg.into_bytes()
@@ -141,7 +202,7 @@ pub fn render(plot: &Plot, path: &Path) -> Result<(), CliError> {
             let mut rgb = vec![0u8; size.0 as usize * size.1 as usize * 3];
             {
                 let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
-                draw(&root, plot).map_err(fail)?;
+                draw(&root, charts).map_err(fail)?;
                 root.present().map_err(|e| fail(e.to_string()))?;
             }
             encode_png(&rgb, size).map_err(fail)?
@@ -174,7 +235,7 @@ const PALETTE: [RGBColor; 6] = [
 ];
 
 /// Colour of curve `j` of `n` of suspension `i` (of `inputs`).
-fn colour(i: usize, inputs: usize, j: usize, n: usize) -> RGBColor {
+pub fn colour(i: usize, inputs: usize, j: usize, n: usize) -> RGBColor {
     let t = if n > 1 {
         j as f64 / (n - 1) as f64
     } else {
@@ -241,14 +302,14 @@ fn labelled(j: usize, n: usize, centre: usize) -> bool {
     n <= 7 || j == 0 || j + 1 == n || j == centre
 }
 
-fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, plot: &Plot) -> Result<(), String> {
+fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, charts: &[Chart]) -> Result<(), String> {
     root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let charts = plot.keys.len().max(1);
-    let cols = columns(charts);
-    let rows = charts.div_ceil(cols);
+    let n = charts.len().max(1);
+    let cols = columns(n);
+    let rows = n.div_ceil(cols);
     let areas = root.split_evenly((rows, cols));
-    for (area, key) in areas.iter().zip(plot.keys) {
-        draw_chart(area, plot, *key)?;
+    for (area, chart) in areas.iter().zip(charts) {
+        draw_chart(area, chart)?;
     }
     Ok(())
 }
@@ -293,7 +354,7 @@ fn legend_texts(plot: &Plot, along: Variable) -> Vec<Vec<Option<String>>> {
 }
 
 /// The axis title of a key: `camber (deg)`, `toe (+ in, deg)`.
-fn value_label(label: &str, unit: &str) -> String {
+pub fn value_label(label: &str, unit: &str) -> String {
     match label.strip_suffix(')') {
         Some(head) if head.contains('(') => format!("{head}, {unit})"),
         _ => format!("{label} ({unit})"),
@@ -302,23 +363,140 @@ fn value_label(label: &str, unit: &str) -> String {
 
 const END_LABEL: &str = "curve ends: pose does not assemble";
 
-fn draw_chart<DB: DrawingBackend>(
+/// One line of a chart.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Line {
+    /// The points `(x, y)` in order.
+    pub points: Vec<(f64, f64)>,
+    /// Its colour.
+    pub colour: RGBColor,
+    /// Stroke width (px).
+    pub width: u32,
+    /// Its legend entry (`None`: none of its own).
+    pub label: Option<String>,
+}
+
+/// A dot on a chart: a line's reference position.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mark {
+    /// Where.
+    pub at: (f64, f64),
+    /// The colour of its line.
+    pub colour: RGBColor,
+    /// Whether it carries the chart's [`Chart::mark_label`] in the legend.
+    pub labelled: bool,
+}
+
+/// One chart of a plot: the data and labels [`draw_chart`] draws, built from a corner's sweep
+/// by [`corner_chart`] or from a car's positions by [`car_chart`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chart {
+    /// The caption.
+    pub title: String,
+    /// The x axis title.
+    pub x_label: String,
+    /// The y axis title.
+    pub y_label: String,
+    /// The lines, drawn in order.
+    pub lines: Vec<Line>,
+    /// Ends of lines that stop short (a pose that does not assemble): a cross each.
+    pub ends: Vec<(f64, f64)>,
+    /// Dots at the lines' reference positions.
+    pub marks: Vec<Mark>,
+    /// The legend text of the labelled mark.
+    pub mark_label: Option<String>,
+}
+
+/// The charts of a corner plot: one per key.
+pub fn corner_charts(plot: &Plot) -> Vec<Chart> {
+    plot.keys.iter().map(|k| corner_chart(plot, *k)).collect()
+}
+
+/// The chart of `key` in a corner plot: one line per curve of each suspension.
+pub fn corner_chart(plot: &Plot, key: Key) -> Chart {
+    let label = key.label(plot.axle);
+    let (along, title) = match plot.inputs.first() {
+        Some(first) => {
+            let along = first.grid.spec.along();
+            let mode = first.grid.spec.options.mode;
+            (along, format!("{label} vs {along} ({mode} mode)"))
+        }
+        None => (Variable::Travel, label.to_string()),
+    };
+    let mut chart = Chart {
+        title,
+        x_label: axis_label(along, plot.travel_at),
+        y_label: value_label(label, key.unit()),
+        lines: vec![],
+        ends: vec![],
+        marks: vec![],
+        mark_label: None,
+    };
+    let Some(first) = plot.inputs.first() else {
+        return chart;
+    };
+    let texts = legend_texts(plot, along);
+    let inputs = plot.inputs.len();
+    let mut series: Vec<Vec<Vec<(f64, f64)>>> = vec![];
+    for (i, inp) in plot.inputs.iter().enumerate() {
+        let n = inp.grid.curves.len();
+        let centre = central(inp.grid);
+        let ser: Vec<Vec<(f64, f64)>> = inp.grid.curves.iter().map(|c| c.series(key)).collect();
+        for (j, pts) in ser.iter().enumerate() {
+            if pts.is_empty() {
+                continue;
+            }
+            chart.lines.push(Line {
+                points: pts.clone(),
+                colour: colour(i, inputs, j, n),
+                width: if j == centre { 3 } else { 2 },
+                label: texts[i][j].clone(),
+            });
+        }
+        series.push(ser);
+    }
+    // Ends of curves that stop short.
+    for (inp, ser) in plot.inputs.iter().zip(&series) {
+        for (curve, pts) in inp.grid.curves.iter().zip(ser) {
+            for end in &curve.ends {
+                let Some(last) = end.last else { continue };
+                if let Some(&p) = pts.iter().find(|(x, _)| *x == last) {
+                    chart.ends.push(p);
+                }
+            }
+        }
+    }
+    chart.mark_label = first.grid.reference().map(|r| {
+        format!(
+            "reference (travel {} mm, steer {} mm)",
+            fixed_mm(r.position.travel),
+            fixed_mm(r.position.steer)
+        )
+    });
+    for (i, inp) in plot.inputs.iter().enumerate() {
+        let Some(r) = inp.grid.reference() else {
+            continue;
+        };
+        let Some(v) = key.of(r) else { continue };
+        chart.marks.push(Mark {
+            at: (along.of(&r.position), v),
+            colour: colour(i, inputs, central(inp.grid), inp.grid.curves.len()),
+            labelled: i == 0,
+        });
+    }
+    chart
+}
+
+/// Draws one chart: the lines, a dashed line at x = 0, the ends' crosses, the marks and a
+/// legend in the corner with no data under it (or above the data, with headroom).
+pub fn draw_chart<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    plot: &Plot,
-    key: Key,
+    chart: &Chart,
 ) -> Result<(), String> {
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    let Some(first) = plot.inputs.first() else {
-        return Ok(());
-    };
-    let along = first.grid.spec.along();
-    let mode = first.grid.spec.options.mode;
-    let series: Vec<Vec<Vec<(f64, f64)>>> = plot
-        .inputs
-        .iter()
-        .map(|inp| inp.grid.curves.iter().map(|c| c.series(key)).collect())
-        .collect();
-    let pts = || series.iter().flatten().flatten();
+    let series: Vec<Vec<Vec<(f64, f64)>>> =
+        vec![chart.lines.iter().map(|l| l.points.clone()).collect()];
+    let pts = || chart.lines.iter().flat_map(|l| &l.points);
     let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
     for &(x, y) in pts() {
         x0 = x0.min(x);
@@ -326,8 +504,7 @@ fn draw_chart<DB: DrawingBackend>(
         y0 = y0.min(y);
         y1 = y1.max(y);
     }
-    let label = key.label(plot.axle);
-    let title = format!("{label} vs {along} ({mode} mode)");
+    let title = &chart.title;
     if x0 > x1 {
         // Nothing to draw: say so in the chart.
         area.draw(&Text::new(
@@ -351,31 +528,15 @@ fn draw_chart<DB: DrawingBackend>(
     let (y0, mut y1) = (y0 - pad, y1 + pad);
 
     // The legend entries, to find room for the legend.
-    let texts = legend_texts(plot, along);
-    let has_end = plot.inputs.iter().zip(&series).any(|(inp, ser)| {
-        inp.grid.curves.iter().zip(ser).any(|(c, pts)| {
-            c.ends
-                .iter()
-                .any(|e| e.last.is_some_and(|l| pts.iter().any(|p| p.0 == l)))
-        })
-    });
-    let reference_text = first.grid.reference().map(|r| {
-        format!(
-            "reference (travel {} mm, steer {} mm)",
-            fixed_mm(r.position.travel),
-            fixed_mm(r.position.steer)
-        )
-    });
-    let mut entries: Vec<&str> = texts
+    let mut entries: Vec<&str> = chart
+        .lines
         .iter()
-        .flatten()
-        .flatten()
-        .map(String::as_str)
+        .filter_map(|l| l.label.as_deref())
         .collect();
-    if has_end {
+    if !chart.ends.is_empty() {
         entries.push(END_LABEL);
     }
-    if let Some(t) = &reference_text {
+    if let Some(t) = &chart.mark_label {
         entries.push(t);
     }
     let (aw, ah) = area.dim_in_pixel();
@@ -391,17 +552,16 @@ fn draw_chart<DB: DrawingBackend>(
     }
     let (y_step, x_step) = (tick_step(y0, y1), tick_step(x0, x1));
 
-    let mut chart = ChartBuilder::on(area)
-        .caption(&title, (FONT, 22, FontStyle::Bold))
+    let mut ctx = ChartBuilder::on(area)
+        .caption(title, (FONT, 22, FontStyle::Bold))
         .margin(16)
         .x_label_area_size(56)
         .y_label_area_size(86)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc(axis_label(along, plot.travel_at))
-        .y_desc(value_label(label, key.unit()))
+    ctx.configure_mesh()
+        .x_desc(chart.x_label.as_str())
+        .y_desc(chart.y_label.as_str())
         .label_style((FONT, 16))
         .x_labels(LABELS)
         .y_labels(LABELS)
@@ -414,81 +574,57 @@ fn draw_chart<DB: DrawingBackend>(
         .draw()
         .map_err(err)?;
 
-    // The reference position: a dashed line at 0 and a dot on each suspension's curve.
+    // The reference position: a dashed line at 0 and a dot on each line that has one.
     let grey = RGBColor(110, 110, 110);
     if x0 <= 0.0 && 0.0 <= x1 {
-        chart
-            .draw_series(DashedLineSeries::new(
-                [(0.0, y0), (0.0, y1)],
-                8,
-                6,
-                grey.stroke_width(1),
+        ctx.draw_series(DashedLineSeries::new(
+            [(0.0, y0), (0.0, y1)],
+            8,
+            6,
+            grey.stroke_width(1),
+        ))
+        .map_err(err)?;
+    }
+    for line in &chart.lines {
+        let c = line.colour;
+        let drawn = ctx
+            .draw_series(LineSeries::new(
+                line.points.iter().copied(),
+                c.stroke_width(line.width),
             ))
             .map_err(err)?;
-    }
-    let inputs = plot.inputs.len();
-    for (i, inp) in plot.inputs.iter().enumerate() {
-        let n = inp.grid.curves.len();
-        let centre = central(inp.grid);
-        for (j, pts) in series[i].iter().enumerate() {
-            if pts.is_empty() {
-                continue;
-            }
-            let c = colour(i, inputs, j, n);
-            let width = if j == centre { 3 } else { 2 };
-            let drawn = chart
-                .draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(width)))
-                .map_err(err)?;
-            if let Some(text) = &texts[i][j] {
-                drawn.label(text).legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 24, y)], c.stroke_width(3))
-                });
-            }
+        if let Some(text) = &line.label {
+            drawn
+                .label(text)
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], c.stroke_width(3)));
         }
     }
-    // Ends of curves that stop short.
+    // Ends of lines that stop short.
     let red = RGBColor(200, 0, 0);
-    let mut end_labelled = false;
-    for (i, inp) in plot.inputs.iter().enumerate() {
-        for (curve, pts) in inp.grid.curves.iter().zip(&series[i]) {
-            for end in &curve.ends {
-                let Some(last) = end.last else { continue };
-                let Some(&p) = pts.iter().find(|(x, _)| *x == last) else {
-                    continue;
-                };
-                let s = chart
-                    .draw_series(std::iter::once(Cross::new(p, 7, red.stroke_width(3))))
-                    .map_err(err)?;
-                if !end_labelled {
-                    s.label(END_LABEL)
-                        .legend(move |(x, y)| Cross::new((x + 12, y), 6, red.stroke_width(3)));
-                    end_labelled = true;
-                }
-            }
+    for (k, &p) in chart.ends.iter().enumerate() {
+        let s = ctx
+            .draw_series(std::iter::once(Cross::new(p, 7, red.stroke_width(3))))
+            .map_err(err)?;
+        if k == 0 {
+            s.label(END_LABEL)
+                .legend(move |(x, y)| Cross::new((x + 12, y), 6, red.stroke_width(3)));
         }
     }
-    for (i, inp) in plot.inputs.iter().enumerate() {
-        let Some(r) = inp.grid.reference() else {
-            continue;
-        };
-        let Some(v) = key.of(r) else { continue };
-        let x = along.of(&r.position);
-        let c = colour(i, inputs, central(inp.grid), inp.grid.curves.len());
-        let s = chart
+    for m in &chart.marks {
+        let s = ctx
             .draw_series([
-                Circle::new((x, v), 6, BLACK.filled()),
-                Circle::new((x, v), 4, c.filled()),
+                Circle::new(m.at, 6, BLACK.filled()),
+                Circle::new(m.at, 4, m.colour.filled()),
             ])
             .map_err(err)?;
-        if i == 0
-            && let Some(t) = &reference_text
+        if m.labelled
+            && let Some(t) = &chart.mark_label
         {
             s.label(t)
                 .legend(|(x, y)| Circle::new((x + 12, y), 5, BLACK.filled()));
         }
     }
-    chart
-        .configure_series_labels()
+    ctx.configure_series_labels()
         .position(position)
         .margin(10)
         .label_font((FONT, 16))

@@ -51,9 +51,12 @@ pub struct Args {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Characteristics or derived quantities to plot, comma separated (e.g.
-    /// `camber,toe,camber_gain`). Default with --plot-out: camber,toe.
-    #[arg(long, value_delimiter = ',', value_parser = parse_key)]
-    pub plot: Option<Vec<Key>>,
+    /// `camber,toe,camber_gain`). Default with --plot-out: camber,toe. A car file plots each
+    /// wheel's characteristics and ride characteristics, the car keys (`ackermann`, …) and
+    /// `road_wheel_angle` (both front wheels) against the swept motion; its default: along
+    /// the steering wheel ackermann,road_wheel_angle,camber,toe, else camber,toe.
+    #[arg(long, value_delimiter = ',', value_parser = plot::parse_plot_key)]
+    pub plot: Option<Vec<plot::PlotKey>>,
     /// The plot file: `.svg` or `.png`.
     #[arg(long)]
     pub plot_out: Option<PathBuf>,
@@ -75,33 +78,55 @@ pub struct Args {
 }
 
 /// `sweep CAR.toml`: the car's positions (as `analyze` gives them) over the motions, CSV by
-/// default. The corner's options and plots are refused by name.
+/// default, and their plot with `--plot-out`. The corner's options are refused by name.
 fn run_car(args: &Args) -> Result<(), CliError> {
     let corner_only = [
         ("--travel", args.travel.is_some()),
         ("--steer", args.steer.is_some()),
         ("--mode", args.mode.is_some()),
         ("--travel-at", args.travel_at.is_some()),
-        ("--plot", args.plot.is_some() || args.plot_out.is_some()),
         ("--compare", !args.compare.is_empty()),
     ];
     if let Some((flag, _)) = corner_only.iter().find(|(_, given)| *given) {
         return Err(CliError::input(format!(
-            "{}: {flag} is for a corner file; a car sweeps --heave, --roll, --pitch and --steering-wheel (plots of a car are not available: plot the CSV)",
+            "{}: {flag} is for a corner file; a car sweeps --heave, --roll, --pitch and --steering-wheel",
             args.file.display()
         )));
     }
+    let plot = match (&args.plot, &args.plot_out) {
+        (Some(_), None) => {
+            return Err(CliError::input(
+                "--plot needs --plot-out FILE.svg or FILE.png",
+            ));
+        }
+        (keys, Some(path)) => Some(crate::car::CarPlot {
+            keys: keys.as_deref(),
+            path,
+            size: args.plot_size,
+        }),
+        (None, None) => None,
+    };
     crate::car::run(
         &args.file,
         &args.motion,
         &crate::car::sweep_angles(),
         args.format,
         args.out.as_deref(),
+        plot.as_ref(),
     )
 }
 
-fn parse_key(s: &str) -> Result<Key, String> {
-    s.parse()
+/// The corner keys of `--plot`; a car key is refused by name.
+fn corner_keys(file: &std::path::Path, keys: &[plot::PlotKey]) -> Result<Vec<Key>, CliError> {
+    keys.iter()
+        .map(|k| match k {
+            plot::PlotKey::Corner(k) => Ok(*k),
+            other => Err(CliError::input(format!(
+                "{}: --plot {other} is for a car file; a corner plots its characteristics, derived quantities and ride characteristics",
+                file.display()
+            ))),
+        })
+        .collect()
 }
 
 /// One suspension of the sweep (the main one or a compared one).
@@ -169,7 +194,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
                 "--plot needs --plot-out FILE.svg or FILE.png",
             ));
         }
-        (Some(k), Some(_)) => k.clone(),
+        (Some(k), Some(_)) => corner_keys(&args.file, k)?,
         (None, Some(_)) => vec![
             Key::Characteristic(Characteristic::Camber),
             Key::Characteristic(Characteristic::Toe),

@@ -226,13 +226,111 @@ fn sweep_of_a_car_is_the_ackermann_curve_by_default() {
     let want = lib.steering(90.0).unwrap().ackermann.unwrap();
     let got: f64 = value(lines[49], "ackermann").parse().unwrap();
     assert_eq!(got, want);
-    // Roll sweeps as typed, and a corner's plot option is refused by name.
+    // Roll sweeps as typed, and a corner's option is refused by name.
     let o = hardpoint(&["sweep", c, "--roll=-2:2:1", "--steering-wheel", "0"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert_eq!(text(&o.stdout).lines().count(), 6);
-    let o = hardpoint(&["sweep", c, "--plot", "camber", "--plot-out", "x.svg"]);
+    let o = hardpoint(&["sweep", c, "--travel", "10"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o.stderr).contains("--plot is for a corner file"));
+    assert!(text(&o.stderr).contains("--travel is for a corner file"));
+}
+
+#[test]
+fn sweep_of_a_car_plots_png_and_svg() {
+    let dir = tempfile::tempdir().unwrap();
+    let car = example("car.toml");
+    let c = car.to_str().unwrap();
+    // The Ackermann curve's default charts: Ackermann, both road-wheel angles, camber, toe.
+    let png_path = dir.path().join("ackermann.png");
+    let o = hardpoint(&["sweep", c, "--plot-out", png_path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(
+        text(&o.stdout).lines().count(),
+        62,
+        "the CSV as without a plot"
+    );
+    let bytes = std::fs::read(&png_path).unwrap();
+    let decoder = png::Decoder::new(std::io::Cursor::new(&bytes));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    // Four charts: two columns of 1000 px, two rows of 560 px.
+    assert_eq!((info.width, info.height), (2000, 1120));
+    // Not a blank page: some pixels are neither white nor grey (the lines' colours).
+    let coloured = buf[..info.buffer_size()]
+        .chunks(3)
+        .filter(|p| p[0].abs_diff(p[1]) > 40 || p[1].abs_diff(p[2]) > 40)
+        .count();
+    assert!(coloured > 1000, "{coloured} coloured pixels");
+    // SVG, chosen keys, along roll with a line per wheel and steering-wheel angle.
+    let svg_path = dir.path().join("roll.svg");
+    let o = hardpoint(&[
+        "sweep",
+        c,
+        "--roll=-2:2:0.5",
+        "--steering-wheel",
+        "0,90",
+        "--plot",
+        "camber,ackermann",
+        "--plot-out",
+        svg_path.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    for t in [
+        "camber vs roll",
+        "Ackermann vs roll",
+        "roll (deg, + right side down)",
+        "FL, steering wheel 0 deg",
+        "RR, steering wheel 90 deg",
+        "Ackermann, steering wheel 90 deg",
+    ] {
+        assert!(svg.contains(t), "{t} missing");
+    }
+    // 8 camber lines (4 wheels × 2 angles) and Ackermann's one (undefined straight ahead),
+    // each with its legend sample, and the dashed line at 0.
+    let polylines = svg.matches("<polyline").count();
+    assert!(polylines >= 9, "{polylines} polylines");
+    // What a car cannot plot, and a car key on a corner, are refused by name.
+    let x = dir.path().join("x.svg");
+    let o = hardpoint(&[
+        "sweep",
+        c,
+        "--plot",
+        "camber_gain",
+        "--plot-out",
+        x.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("camber_gain"),
+        "{}",
+        text(&o.stderr)
+    );
+    let o = hardpoint(&["sweep", c, "--plot", "ackermann"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("--plot-out"),
+        "{}",
+        text(&o.stderr)
+    );
+    let corner = example("suspension.toml");
+    let o = hardpoint(&[
+        "sweep",
+        corner.to_str().unwrap(),
+        "--plot",
+        "ackermann",
+        "--plot-out",
+        x.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("--plot ackermann is for a car file"),
+        "{}",
+        text(&o.stderr)
+    );
+    assert!(!x.exists());
 }
 
 #[test]
