@@ -26,6 +26,12 @@
 //! Frames: vehicle ISO 8855 (x forward, y left, z up) for the car-level quantities; each
 //! wheel's characteristics are its corner's, in its corner frame, as the corner crates define
 //! them. Wheels are indexed `[FL, FR, RL, RR]` ([`WHEELS`]).
+//!
+//! An axle is symmetric (one corner file, the other wheel its mirror image) or asymmetric (a
+//! left and a right corner file, `front_left`/`front_right` in the car file, see [`mod@file`]).
+//! Either way every wheel is its own [`WheelModel`]: solved, steered, put on the ground and
+//! rated through its own corner, and its characteristics taken against the other wheel of its
+//! axle as that wheel's own corner places it.
 #![warn(missing_docs)]
 
 pub mod file;
@@ -50,7 +56,9 @@ pub enum CarError {
     /// A corner does not build.
     #[error("the {axle} corner: {error}")]
     Geometry {
-        /// `"front"` or `"rear"`.
+        /// The car file's key of the corner: `"front"` or `"rear"` for a symmetric axle,
+        /// `"front_left"`, `"front_right"`, `"rear_left"` or `"rear_right"` for an asymmetric
+        /// one.
         axle: &'static str,
         /// Why.
         error: GeometryError,
@@ -176,15 +184,16 @@ fn reference_contact_patch(susp: &Suspension, axle: &'static str) -> Result<Poin
     Ok(to_vehicle(&corner.reference_pose().cp, side))
 }
 
-/// The corner files of an axle's wheels `[left, right]` with their keys in the car file.
+/// The corner files of an axle's wheels `[left, right]` with their keys in the car file
+/// (`keys`: the axle's one key, then its side keys).
 fn axle_files<'a>(
     one: &'a Suspension,
     right: Option<&'a Suspension>,
-    axle: &'static str,
-) -> [(&'a Suspension, String); 2] {
+    [axle, left_key, right_key]: [&'static str; 3],
+) -> [(&'a Suspension, &'static str); 2] {
     match right {
-        None => [(one, axle.to_string()), (one, axle.to_string())],
-        Some(r) => [(one, format!("{axle}_left")), (r, format!("{axle}_right"))],
+        None => [(one, axle), (one, axle)],
+        Some(r) => [(one, left_key), (r, right_key)],
     }
 }
 
@@ -216,8 +225,16 @@ impl Car {
     pub fn new(file: CarFile) -> Result<Car, CarError> {
         use hardpoint_kinematics::Axle;
         let files = [
-            axle_files(&file.front, file.front_right.as_ref(), "front"),
-            axle_files(&file.rear, file.rear_right.as_ref(), "rear"),
+            axle_files(
+                &file.front,
+                file.front_right.as_ref(),
+                ["front", "front_left", "front_right"],
+            ),
+            axle_files(
+                &file.rear,
+                file.rear_right.as_ref(),
+                ["rear", "rear_left", "rear_right"],
+            ),
         ];
         let mut centres = [Point::zeros(); 2];
         for (i, (axle, want, sides)) in [
@@ -237,8 +254,8 @@ impl Car {
             }
             let [(l, lk), (r, rk)] = sides;
             let (a, b) = (
-                reference_contact_patch(l, axle)?,
-                reference_contact_patch(r, axle)?,
+                reference_contact_patch(l, lk)?,
+                reference_contact_patch(r, rk)?,
             );
             if !std::ptr::eq(*l, *r) {
                 for (what, u, v) in [("x", a.x, b.x), ("z", a.z, b.z)] {
@@ -271,7 +288,7 @@ impl Car {
         let v = &file.vehicle;
         let unsprung = |s: &Suspension| s.vehicle.unsprung_mass.unwrap_or(0.0);
         let axle_unsprung =
-            |[(l, _), (r, _)]: &[(&Suspension, String); 2]| unsprung(l) + unsprung(r);
+            |[(l, _), (r, _)]: &[(&Suspension, &'static str); 2]| unsprung(l) + unsprung(r);
         let sprung = v.mass - axle_unsprung(&files[0]) - axle_unsprung(&files[1]);
         let car_vehicle = |s: &Suspension, share: fn(f64) -> f64| Vehicle {
             wheelbase: l,
@@ -285,11 +302,10 @@ impl Car {
             vehicle: car_vehicle(s, share),
             ..s.clone()
         };
-        let axle = |sides: &[(&Suspension, String); 2],
-                    share: fn(f64) -> f64,
-                    name: &'static str|
+        let axle = |sides: &[(&Suspension, &'static str); 2],
+                    share: fn(f64) -> f64|
          -> Result<AxleModel, CarError> {
-            let left = WheelModel::new(&with_car(sides[0].0, share), Side::Left, name)?;
+            let left = WheelModel::new(&with_car(sides[0].0, share), Side::Left, sides[0].1)?;
             let right = if std::ptr::eq(sides[0].0, sides[1].0) {
                 WheelModel {
                     wheel_side: Side::Right,
@@ -297,14 +313,14 @@ impl Car {
                     ..left.clone()
                 }
             } else {
-                WheelModel::new(&with_car(sides[1].0, share), Side::Right, name)?
+                WheelModel::new(&with_car(sides[1].0, share), Side::Right, sides[1].1)?
             };
             Ok(AxleModel {
                 wheels: [left, right],
             })
         };
-        let front = axle(&files[0], |x| x, "front")?;
-        let rear = axle(&files[1], |x| 1.0 - x, "rear")?;
+        let front = axle(&files[0], |x| x)?;
+        let rear = axle(&files[1], |x| 1.0 - x)?;
         let [fl, fr] = motion::axle_wheels(&front, [0.0; 2], 0.0, ["FL", "FR"])?;
         let [rl, rr] = motion::axle_wheels(&rear, [0.0; 2], 0.0, ["RL", "RR"])?;
         Ok(Car {

@@ -1,5 +1,5 @@
 //! Plots of sweeps (`hardpoint sweep --plot`): the chosen characteristics against travel or
-//! steer (a corner) or against the swept body motion (a car, [`crate::car::charts`]), one chart
+//! steer (a corner) or against the swept body motion (a car, [`crate::car::series`]), one chart
 //! per key, to SVG or PNG.
 //!
 //! One line per curve (per steer value in a grid), the reference position marked by a dashed
@@ -388,7 +388,7 @@ pub struct Mark {
 }
 
 /// One chart of a plot: the data and labels [`draw_chart`] draws, built from a corner's sweep
-/// by [`corner_chart`] or from a car's positions by [`car_chart`].
+/// by [`corner_chart`] or from a car's positions by `crate::car`'s `chart`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Chart {
     /// The caption.
