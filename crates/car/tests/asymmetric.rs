@@ -393,3 +393,26 @@ fn the_two_contact_patches_of_an_axle_must_be_level() {
         "{e}"
     );
 }
+
+#[test]
+fn a_car_file_of_side_keys_is_a_car_file_and_names_each_wheels_file() {
+    assert!(hardpoint_car::is_car_file(&car_text(
+        ASYMMETRIC_FRONT,
+        ASYMMETRIC_REAR
+    )));
+    assert!(hardpoint_car::is_car_file("front_right = \"a.toml\""));
+    assert!(!hardpoint_car::is_car_file("frontage = 1\nfront_lefty = 2"));
+    let folder = Folder::new();
+    let file = CarFile::load(folder.write(
+        "car.toml",
+        &car_text(ASYMMETRIC_FRONT, "rear = \"suspension.toml\""),
+    ))
+    .unwrap();
+    let right = Suspension::load(folder.path("front-right.toml")).unwrap();
+    let rear = Suspension::load(folder.path("suspension.toml")).unwrap();
+    assert_eq!(file.wheel_file(1), &right);
+    assert_eq!(file.front_right.as_ref(), Some(&right));
+    assert_eq!(file.wheel_file(2), &rear);
+    assert_eq!(file.wheel_file(3), &rear);
+    assert!(file.rear_right.is_none() && !file.is_symmetric());
+}

@@ -457,3 +457,78 @@ fn editing_the_corner_already_open_keeps_its_edits() {
     assert_eq!(h.state().view_state().view(), View::Analysis);
     assert_eq!(h.state().workspace().doc().draft.wheel.radius, 213.0);
 }
+
+/// A folder with the example car's front axle named side by side: `fr.toml` is `front.toml`
+/// with every point's lateral coordinate negated and TR1 2 mm higher (SAE z down).
+fn asymmetric_car(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("hardpoint-gui-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for f in ["front.toml", "suspension.toml"] {
+        std::fs::copy(example_dir().join(f), dir.join(f)).unwrap();
+    }
+    let front = std::fs::read_to_string(example_dir().join("front.toml")).unwrap();
+    let mut table: toml::Table = toml::from_str(&front).unwrap();
+    for section in ["hardpoints", "actuation", "anti_roll_bar"] {
+        let Some(toml::Value::Table(t)) = table.get_mut(section) else {
+            continue;
+        };
+        for (key, v) in t.iter_mut() {
+            if let toml::Value::Array(a) = v
+                && a.len() == 3
+                && a.iter().all(toml::Value::is_float)
+            {
+                a[1] = (-a[1].as_float().unwrap()).into();
+                if key == "TR1" {
+                    a[2] = (a[2].as_float().unwrap() - 2.0).into();
+                }
+            }
+        }
+    }
+    std::fs::write(dir.join("fr.toml"), toml::to_string(&table).unwrap()).unwrap();
+    let car = std::fs::read_to_string(car_path()).unwrap().replacen(
+        "front = \"front.toml\"",
+        "front_left = \"front.toml\"\nfront_right = \"fr.toml\"",
+        1,
+    );
+    std::fs::write(dir.join("car.toml"), car).unwrap();
+    dir
+}
+
+#[test]
+fn an_asymmetric_car_opens_with_a_button_per_front_corner() {
+    let dir = asymmetric_car("asymmetric");
+    let path = dir.join("car.toml");
+    let mut app = HardpointApp::example();
+    app.open_car(&path).unwrap();
+    let mut h = harness(app);
+    h.run();
+    let lib = Car::new(CarFile::load(&path).unwrap()).unwrap();
+    assert_eq!(drawn(&h), lib.position(&CarMotion::default()).unwrap());
+    let loaded = h.state().car().loaded().unwrap();
+    let names: Vec<String> = loaded
+        .corner_paths
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "front.toml",
+            "fr.toml",
+            "suspension.toml",
+            "suspension.toml"
+        ]
+    );
+    // The rear axle keeps its one button; the front has one per side.
+    assert!(h.query_by_label("Edit front corner").is_none());
+    h.get_by_label("Edit rear corner");
+    h.get_by_label("Edit FR corner").click();
+    h.run();
+    let app = h.state();
+    assert_eq!(app.view_state().view(), View::Analysis);
+    assert!(same_file(
+        app.workspace().doc().path.as_deref().unwrap(),
+        &dir.join("fr.toml")
+    ));
+    std::fs::remove_dir_all(&dir).ok();
+}
