@@ -340,6 +340,23 @@ impl Car {
         &axle.wheels[i % 2]
     }
 
+    /// The linkage and ride characteristics of wheel `i` (`[FL, FR, RL, RR]`) at `position`
+    /// (one of [`CarPosition::wheels`]): its own corner's, the bar's other lever through the
+    /// other wheel of its axle's own corner ([`Analyser::ride_against`]); `None` without an
+    /// actuation or bar.
+    ///
+    /// # Panics
+    /// If `i` is 4 or more.
+    pub fn ride(
+        &self,
+        i: usize,
+        position: &Position,
+    ) -> Option<Result<hardpoint_characteristics::RidePose, PoseError>> {
+        let axle = if i < 2 { &self.front } else { &self.rear };
+        let (this, other) = (&axle.wheels[i % 2], &axle.wheels[1 - i % 2]);
+        this.analyser.ride_against(position, &other.analyser)
+    }
+
     /// Whether both axles are symmetric (see [`CarFile::is_symmetric`]).
     pub fn is_symmetric(&self) -> bool {
         self.file.is_symmetric()

@@ -22,7 +22,7 @@
 //! load transfer through the car's CG, sprung and unsprung alike (as the anti-features are
 //! defined).
 
-use crate::{Car, WheelModel, roll::G};
+use crate::{Car, roll::G};
 use hardpoint_characteristics::{Characteristic, Position};
 use hardpoint_kinematics::PoseError;
 
@@ -45,10 +45,12 @@ pub struct PitchBalance {
 
 /// A wheel's spring wheel rate (N/mm) and tyre rate (N/mm; `None` = rigid) at the reference.
 fn rates(
-    wheel: &WheelModel,
+    car: &Car,
+    i: usize,
     reference: &Position,
 ) -> Result<Option<(f64, Option<f64>)>, PoseError> {
-    let Some(ride) = wheel.analyser.ride(reference).transpose()? else {
+    let wheel = car.wheel(i);
+    let Some(ride) = car.ride(i, reference).transpose()? else {
         return Ok(None);
     };
     Ok(ride
@@ -83,10 +85,9 @@ impl Car {
         let axle_deflection = |axle: usize, c| -> Result<Option<f64>, PoseError> {
             let mut sum = 0.0;
             for i in [2 * axle, 2 * axle + 1] {
-                let (Some(k), Some(a)) = (
-                    rates(self.wheel(i), &refs[i])?,
-                    refs[i].characteristics.get(c),
-                ) else {
+                let (Some(k), Some(a)) =
+                    (rates(self, i, &refs[i])?, refs[i].characteristics.get(c))
+                else {
                     return Ok(None);
                 };
                 sum += deflection(k, a);

@@ -12,8 +12,8 @@
 //! * **Roll stiffness** of an axle: `K = Σ k·y²` per radian over its two wheels, with y the
 //!   lateral distance of the wheel's reference contact patch from the centreline and k its
 //!   wheel rate in roll — the spring's wheel rate plus the bar's (both from the wheel's own
-//!   corner's ride model at the reference, the bar's as if the other end were that corner's
-//!   mirror image) in series with the tyre's vertical rate where given — in Nm/deg; a
+//!   corner's ride model at the reference, the bar's other lever through the other wheel's
+//!   own corner, [`Car::ride`]) in series with the tyre's vertical rate where given — in Nm/deg; a
 //!   symmetric axle's is `T²/2 · k` with T the track. `None` unless both wheels have a rate.
 //! * **Roll gradient**: `m_s g h / (K_f + K_r − m_s g h)`, deg/g, with h the sprung CG's height
 //!   above the roll axis.
@@ -49,8 +49,9 @@ pub struct RollBalance {
 
 /// A wheel's rate in roll (N/mm) at the reference: spring and bar, with the tyre in series
 /// where its rate is given; `None` without a ride model.
-fn roll_wheel_rate(wheel: &WheelModel, reference: &Position) -> Result<Option<f64>, PoseError> {
-    let Some(ride) = wheel.analyser.ride(reference).transpose()? else {
+fn roll_wheel_rate(car: &Car, i: usize, reference: &Position) -> Result<Option<f64>, PoseError> {
+    let wheel = car.wheel(i);
+    let Some(ride) = car.ride(i, reference).transpose()? else {
         return Ok(None);
     };
     let r = ride.ride;
@@ -73,21 +74,18 @@ impl Car {
         let axis_at_cg = self.axis_at_cg(z);
         let tracks = [self.front.track(), self.rear.track()];
         // K = Σ k·y² (N·mm/rad) in Nm/deg, y the wheel's lateral distance from the centreline.
-        let stiffness = |axle: &AxleModel, refs: &[Position]| -> Result<Option<f64>, PoseError> {
+        let stiffness = |axle: usize| -> Result<Option<f64>, PoseError> {
             let mut k = 0.0;
-            for (w, p) in axle.wheels.iter().zip(refs) {
-                let Some(rate) = roll_wheel_rate(w, p)? else {
+            for i in [2 * axle, 2 * axle + 1] {
+                let Some(rate) = roll_wheel_rate(self, i, &refs[i])? else {
                     return Ok(None);
                 };
-                let y = w.contact_patch.y;
+                let y = self.wheel(i).contact_patch.y;
                 k += rate * y * y;
             }
             Ok(Some(k / 1000.0 * std::f64::consts::PI / 180.0))
         };
-        let k = [
-            stiffness(&self.front, &refs[..2])?,
-            stiffness(&self.rear, &refs[2..])?,
-        ];
+        let k = [stiffness(0)?, stiffness(1)?];
         let unsprung = |w: &WheelModel| w.suspension.vehicle.unsprung_mass.unwrap_or(0.0);
         let m_u = [&self.front, &self.rear].map(|a| unsprung(a.left()) + unsprung(a.right()));
         let m_s = v.mass - m_u[0] - m_u[1];

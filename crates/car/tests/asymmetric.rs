@@ -8,7 +8,7 @@
 mod support;
 
 use hardpoint_car::{BalanceKey, Car, CarFile, CarKey, CarMotion, CarPosition};
-use hardpoint_characteristics::{Analyser, Characteristic};
+use hardpoint_characteristics::{Analyser, Characteristic, RideCharacteristic};
 use hardpoint_kinematics::{Mode, Pose, Side, Suspension};
 use std::path::{Path, PathBuf};
 use support::{edit, example_car, example_text};
@@ -415,4 +415,48 @@ fn a_car_file_of_side_keys_is_a_car_file_and_names_each_wheels_file() {
     assert_eq!(file.wheel_file(2), &rear);
     assert_eq!(file.wheel_file(3), &rear);
     assert!(file.rear_right.is_none() && !file.is_symmetric());
+}
+
+#[test]
+fn the_bar_twists_between_each_wheels_own_lever() {
+    // FR's drop link meets its bar lever 3 mm lower (SAE z down): in heave its lever turns
+    // otherwise than FL's, so the bar twists; the twist is each lever's angle less the other
+    // one's, so FL's is FR's negated — which needs FR's lever from FR's own linkage.
+    let folder = Folder::new();
+    let front = example_text("front.toml");
+    let line = front
+        .lines()
+        .find(|l| l.trim_start().starts_with("AR2"))
+        .unwrap();
+    let moved = edit(line, "-300.0]", "-297.0]");
+    folder.write(
+        "front-right.toml",
+        &mirrored(&edit(&front, line, &moved), 0.0),
+    );
+    let car = load(&folder.write(
+        "car.toml",
+        &car_text(ASYMMETRIC_FRONT, "rear = \"suspension.toml\""),
+    ));
+    let symmetric = example_car();
+    let twist = |car: &Car, p: &CarPosition, i: usize| {
+        car.ride(i, &p.wheels[i])
+            .unwrap()
+            .unwrap()
+            .ride
+            .get(RideCharacteristic::ArbTwist)
+            .unwrap()
+    };
+    for heave in [-15.0, 15.0] {
+        let m = CarMotion {
+            heave,
+            ..CarMotion::default()
+        };
+        let (p, s) = (car.position(&m).unwrap(), symmetric.position(&m).unwrap());
+        let (fl, fr) = (twist(&car, &p, 0), twist(&car, &p, 1));
+        assert!(fl.abs() > 1e-3, "heave {heave}: FL twist {fl}");
+        assert!((fl + fr).abs() < 1e-9, "heave {heave}: FL {fl}, FR {fr}");
+        // The symmetric car's bar does not twist in heave; its rear still does not.
+        assert!(twist(&symmetric, &s, 0).abs() < 1e-9);
+        assert!(twist(&car, &p, 2).abs() < 1e-9);
+    }
 }

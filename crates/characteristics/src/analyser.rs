@@ -131,6 +131,26 @@ impl Analyser {
         })
     }
 
+    /// [`Analyser::ride`] with the opposite wheel (`position.other`) on `other`'s corner, in
+    /// its own corner frame (an axle whose two corners are not mirror images): the bar's
+    /// other lever through `other`'s own linkage ([`RideModel::ride_against`]).
+    pub fn ride_against(
+        &self,
+        position: &Position,
+        other: &Analyser,
+    ) -> Option<Result<RidePose, PoseError>> {
+        self.ride.as_ref().map(|r| {
+            r.ride_against(
+                &self.corner,
+                &position.pose,
+                other.ride.as_ref().map(|o| (o, &other.corner)),
+                &position.other,
+                position.travel,
+                position.steer,
+            )
+        })
+    }
+
     /// The pose solver.
     pub fn corner(&self) -> &Corner {
         &self.corner

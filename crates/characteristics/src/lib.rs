@@ -49,6 +49,7 @@
 //! | [`Context::characteristics`], [`Context::characteristics_pair`] | poses you solved yourself, prepared with [`Context::prepare`] | [`Characteristics`] |
 //! | [`DesignBatch::roll3`], [`DesignBatch::roll3_all`], [`DesignBatch::roll3_one`] | roll3 of many designs of one corner (four at a time), or of one | a [`DesignResult`] per design |
 //! | [`Analyser::ride`], [`RideModel::roll3`] | a position an analyser solved; roll3 | [`RidePose`] (the linkage's points and the [`Ride`] characteristics); `[Ride; 3]` |
+//! | [`Analyser::characteristics_against`], [`Analyser::ride_against`] | poses of an axle whose two corners differ, the opposite wheel solved by its own analyser | [`Characteristics`]; [`RidePose`] |
 //!
 //! An optimiser's inner loop builds the corner and its [`Context`] per design and calls
 //! [`Context::roll3_values`]; finite differences and studies of many designs call

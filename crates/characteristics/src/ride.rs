@@ -66,18 +66,38 @@ impl RideModel {
         travel: f64,
         steer: f64,
     ) -> Result<RidePose, PoseError> {
+        self.ride_against(corner, pose, Some((self, corner)), other, travel, steer)
+    }
+
+    /// [`RideModel::ride`] with the opposite wheel on another corner (an axle whose two
+    /// corners are not mirror images): `opposite` is that corner's ride model and solver and
+    /// `other` its pose in its own corner frame, so the bar's other lever follows the other
+    /// corner's own linkage. Without a bar on both sides (`opposite` `None`, or its linkage
+    /// without one) the bar's values are undefined. With `opposite` this model and `corner`
+    /// it is [`RideModel::ride`].
+    pub fn ride_against(
+        &self,
+        corner: &Corner,
+        pose: &Pose,
+        opposite: Option<(&RideModel, &Corner)>,
+        other: &Pose,
+        travel: f64,
+        steer: f64,
+    ) -> Result<RidePose, PoseError> {
         let this = self
             .linkage
             .solve(corner, pose)
             .map_err(|e| e.at(travel, steer))?;
-        let opposite = if self.linkage.has_bar() {
-            Some(
-                self.linkage
-                    .solve(corner, other)
-                    .map_err(|e| e.at(travel, steer))?,
-            )
-        } else {
-            None
+        let opposite = match opposite {
+            Some((model, other_corner)) if self.linkage.has_bar() && model.linkage.has_bar() => {
+                Some(
+                    model
+                        .linkage
+                        .solve(other_corner, other)
+                        .map_err(|e| e.at(travel, steer))?,
+                )
+            }
+            _ => None,
         };
         let ride = self.characteristics(&this, opposite.as_ref());
         ride.check(travel, steer)?;

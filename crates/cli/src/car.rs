@@ -394,7 +394,7 @@ pub type WheelRides = [Vec<(RideCharacteristic, Option<f64>)>; 4];
 fn rides(car: &Car, p: &CarPosition) -> Result<WheelRides, String> {
     let mut out: WheelRides = Default::default();
     for (i, wheel) in p.wheels.iter().enumerate() {
-        if let Some(ride) = car.wheel(i).analyser.ride(wheel) {
+        if let Some(ride) = car.ride(i, wheel) {
             let ride = ride.map_err(|e| format!("the {} wheel: {e}", WHEELS[i]))?;
             out[i] = ride.ride.iter().collect();
         }

@@ -474,7 +474,7 @@ impl CarProblem {
                         let w = &positions[m].wheels[wheel];
                         match key {
                             TermKey::Characteristic(c) => w.characteristics.get(c),
-                            TermKey::Ride(r) => match car.wheel(wheel).analyser.ride(w) {
+                            TermKey::Ride(r) => match car.ride(wheel, w) {
                                 Some(Ok(ride)) => ride.ride.get(r),
                                 Some(Err(e)) => return Err(fail(e.to_string())),
                                 None => None,
