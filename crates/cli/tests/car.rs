@@ -471,4 +471,16 @@ fn an_asymmetric_car_analyses_and_sweeps() {
     // And the table.
     let o = hardpoint(&["analyze", c]);
     assert!(o.status.success(), "{}", text(&o.stderr));
+    // The export writes FR from its own file (TR1 2 mm off the mirror image), not FL mirrored.
+    let o = hardpoint(&["export", c, "--format", "csv", "--pose", "ride"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let csv = text(&o.stdout);
+    assert!(
+        csv.lines().any(|l| l == "FL_TR1,-704.8,-411.45,-194.6"),
+        "{csv}"
+    );
+    assert!(
+        csv.lines().any(|l| l == "FR_TR1,-704.8,411.45,-196.6"),
+        "{csv}"
+    );
 }
