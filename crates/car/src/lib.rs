@@ -257,11 +257,12 @@ impl Car {
                 reference_contact_patch(l, lk)?,
                 reference_contact_patch(r, rk)?,
             );
+            // Two files (an asymmetric axle; a symmetric one names the same file twice).
             if !std::ptr::eq(*l, *r) {
                 for (what, u, v) in [("x", a.x, b.x), ("z", a.z, b.z)] {
                     if (u - v).abs() > WHEELBASE_TOL || u.is_nan() || v.is_nan() {
                         return Err(CarError::Inconsistent(format!(
-                            "the {axle} contact patches are not level: `{lk}`'s is at {what} = {u:.3} mm, `{rk}`'s at {what} = {v:.3} mm (vehicle ISO frame; they may differ by {WHEELBASE_TOL} mm)"
+                            "the {axle} contact patches do not line up: `{lk}`'s is at {what} = {u:.3} mm, `{rk}`'s at {what} = {v:.3} mm (vehicle ISO frame; they may differ by {WHEELBASE_TOL} mm)"
                         )));
                     }
                 }

@@ -362,7 +362,7 @@ fn a_side_key_naming_the_other_sides_corner() {
 }
 
 #[test]
-fn the_two_contact_patches_of_an_axle_must_be_level() {
+fn the_two_contact_patches_of_an_axle_must_line_up() {
     let folder = Folder::new();
     let front = example_text("front.toml");
     let car = car_text(ASYMMETRIC_FRONT, "rear = \"suspension.toml\"");
