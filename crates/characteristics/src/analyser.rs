@@ -131,6 +131,26 @@ impl Analyser {
         })
     }
 
+    /// [`Analyser::ride`] with the opposite wheel (`position.other`) on `other`'s corner, in
+    /// its own corner frame (an axle whose two corners are not mirror images): the bar's
+    /// other lever through `other`'s own linkage ([`RideModel::ride_against`]).
+    pub fn ride_against(
+        &self,
+        position: &Position,
+        other: &Analyser,
+    ) -> Option<Result<RidePose, PoseError>> {
+        self.ride.as_ref().map(|r| {
+            r.ride_against(
+                &self.corner,
+                &position.pose,
+                other.ride.as_ref().map(|o| (o, &other.corner)),
+                &position.other,
+                position.travel,
+                position.steer,
+            )
+        })
+    }
+
     /// The pose solver.
     pub fn corner(&self) -> &Corner {
         &self.corner
@@ -651,6 +671,22 @@ impl Analyser {
     /// own, mirrored, corner frame): the argument order of [`Context::characteristics`].
     pub fn characteristics(&self, mode: Mode, pose: &Pose, other: &Pose) -> Characteristics {
         self.context.characteristics_of_poses(mode, pose, other)
+    }
+
+    /// The characteristics of `pose` in `mode` with the opposite wheel at `other_pose`, a pose
+    /// of another corner (`other`'s, in its own corner frame: x forward, y outboard, z up), as
+    /// on an axle whose two corners are not mirror images: the opposite wheel's instant centre
+    /// through its own pivots. With `other` this analyser's corner it is
+    /// [`Analyser::characteristics`], bit for bit.
+    pub fn characteristics_against(
+        &self,
+        mode: Mode,
+        pose: &Pose,
+        other: &Analyser,
+        other_pose: &Pose,
+    ) -> Characteristics {
+        self.context
+            .characteristics_of_poses_against(mode, pose, &other.context, other_pose)
     }
 
     /// The optimiser's three positions in roll: down (−travel), reference and up (+travel),

@@ -226,13 +226,111 @@ fn sweep_of_a_car_is_the_ackermann_curve_by_default() {
     let want = lib.steering(90.0).unwrap().ackermann.unwrap();
     let got: f64 = value(lines[49], "ackermann").parse().unwrap();
     assert_eq!(got, want);
-    // Roll sweeps as typed, and a corner's plot option is refused by name.
+    // Roll sweeps as typed, and a corner's option is refused by name.
     let o = hardpoint(&["sweep", c, "--roll=-2:2:1", "--steering-wheel", "0"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
     assert_eq!(text(&o.stdout).lines().count(), 6);
-    let o = hardpoint(&["sweep", c, "--plot", "camber", "--plot-out", "x.svg"]);
+    let o = hardpoint(&["sweep", c, "--travel", "10"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(text(&o.stderr).contains("--plot is for a corner file"));
+    assert!(text(&o.stderr).contains("--travel is for a corner file"));
+}
+
+#[test]
+fn sweep_of_a_car_plots_png_and_svg() {
+    let dir = tempfile::tempdir().unwrap();
+    let car = example("car.toml");
+    let c = car.to_str().unwrap();
+    // The Ackermann curve's default charts: Ackermann, both road-wheel angles, camber, toe.
+    let png_path = dir.path().join("ackermann.png");
+    let o = hardpoint(&["sweep", c, "--plot-out", png_path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(
+        text(&o.stdout).lines().count(),
+        62,
+        "the CSV as without a plot"
+    );
+    let bytes = std::fs::read(&png_path).unwrap();
+    let decoder = png::Decoder::new(std::io::Cursor::new(&bytes));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    // Four charts: two columns of 1000 px, two rows of 560 px.
+    assert_eq!((info.width, info.height), (2000, 1120));
+    // Not a blank page: some pixels are neither white nor grey (the lines' colours).
+    let coloured = buf[..info.buffer_size()]
+        .chunks(3)
+        .filter(|p| p[0].abs_diff(p[1]) > 40 || p[1].abs_diff(p[2]) > 40)
+        .count();
+    assert!(coloured > 1000, "{coloured} coloured pixels");
+    // SVG, chosen keys, along roll with a line per wheel and steering-wheel angle.
+    let svg_path = dir.path().join("roll.svg");
+    let o = hardpoint(&[
+        "sweep",
+        c,
+        "--roll=-2:2:0.5",
+        "--steering-wheel",
+        "0,90",
+        "--plot",
+        "camber,ackermann",
+        "--plot-out",
+        svg_path.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    for t in [
+        "camber vs roll",
+        "Ackermann vs roll",
+        "roll (deg, + right side down)",
+        "FL, steering wheel 0 deg",
+        "RR, steering wheel 90 deg",
+        "Ackermann, steering wheel 90 deg",
+    ] {
+        assert!(svg.contains(t), "{t} missing");
+    }
+    // 8 camber lines (4 wheels × 2 angles) and Ackermann's one (undefined straight ahead),
+    // each with its legend sample, and the dashed line at 0.
+    let polylines = svg.matches("<polyline").count();
+    assert!(polylines >= 9, "{polylines} polylines");
+    // What a car cannot plot, and a car key on a corner, are refused by name.
+    let x = dir.path().join("x.svg");
+    let o = hardpoint(&[
+        "sweep",
+        c,
+        "--plot",
+        "camber_gain",
+        "--plot-out",
+        x.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("camber_gain"),
+        "{}",
+        text(&o.stderr)
+    );
+    let o = hardpoint(&["sweep", c, "--plot", "ackermann"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("--plot-out"),
+        "{}",
+        text(&o.stderr)
+    );
+    let corner = example("suspension.toml");
+    let o = hardpoint(&[
+        "sweep",
+        corner.to_str().unwrap(),
+        "--plot",
+        "ackermann",
+        "--plot-out",
+        x.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        text(&o.stderr).contains("--plot ackermann is for a car file"),
+        "{}",
+        text(&o.stderr)
+    );
+    assert!(!x.exists());
 }
 
 #[test]
@@ -267,4 +365,124 @@ fn optimize_a_car_problem_writes_a_car_that_analyses() {
     let o = hardpoint(&["optimize", problem.to_str().unwrap(), "--json", "x.json"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("--json is not available for a car problem"));
+}
+
+/// A corner file's text on the other side of the car: every point's lateral coordinate
+/// negated (a three-number array in `[hardpoints]`, `[actuation]`, `[anti_roll_bar]`), its
+/// `[packaging]` (not read by the car) left out; `tr1_z` is added to TR1's third coordinate.
+fn mirrored(text: &str, tr1_z: f64) -> String {
+    let mut table: toml::Table = toml::from_str(text).unwrap();
+    table.remove("packaging");
+    for section in ["hardpoints", "actuation", "anti_roll_bar"] {
+        let Some(toml::Value::Table(t)) = table.get_mut(section) else {
+            continue;
+        };
+        for (key, v) in t.iter_mut() {
+            if let toml::Value::Array(a) = v
+                && a.len() == 3
+                && a.iter().all(toml::Value::is_float)
+            {
+                let y = a[1].as_float().unwrap();
+                a[1] = (-y).into();
+                if key == "TR1" {
+                    a[2] = (a[2].as_float().unwrap() + tr1_z).into();
+                }
+            }
+        }
+    }
+    toml::to_string(&table).unwrap()
+}
+
+/// The example car in a temporary folder with its front axle named side by side, the right
+/// file the mirror image of the left with TR1 moved by `tr1_z` (mm, file frame).
+fn asymmetric_car(tr1_z: f64) -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    for f in ["front.toml", "suspension.toml"] {
+        std::fs::copy(example(f), dir.path().join(f)).unwrap();
+    }
+    let front = std::fs::read_to_string(example("front.toml")).unwrap();
+    std::fs::write(dir.path().join("fr.toml"), mirrored(&front, tr1_z)).unwrap();
+    let car = std::fs::read_to_string(example("car.toml"))
+        .unwrap()
+        .replacen(
+            "front = \"front.toml\"",
+            "front_left = \"front.toml\"\nfront_right = \"fr.toml\"",
+            1,
+        );
+    let path = dir.path().join("car.toml");
+    std::fs::write(&path, car).unwrap();
+    (dir, path)
+}
+
+#[test]
+fn an_asymmetric_car_analyses_and_sweeps() {
+    let (_dir, path) = asymmetric_car(-2.0);
+    let c = path.to_str().unwrap();
+    let o = hardpoint(&["analyze", c, "--heave", "15", "--format", "json"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let toe = |w: &str| {
+        v["positions"][0]["wheels"][w]["characteristics"]["toe"]
+            .as_f64()
+            .unwrap()
+    };
+    let lib = Car::new(CarFile::load(&path).unwrap()).unwrap();
+    let p = lib
+        .position(&CarMotion {
+            heave: 15.0,
+            ..CarMotion::default()
+        })
+        .unwrap();
+    for (i, w) in ["FL", "FR", "RL", "RR"].into_iter().enumerate() {
+        assert_eq!(toe(w), p.wheels[i].characteristics.toe, "{w}");
+    }
+    assert!((toe("FL") - toe("FR")).abs() > 1e-3, "the moved tie rod");
+    // The mirror image with nothing moved: the symmetric car's numbers.
+    let (_dir2, same) = asymmetric_car(0.0);
+    let o2 = hardpoint(&[
+        "analyze",
+        same.to_str().unwrap(),
+        "--heave",
+        "15",
+        "--format",
+        "json",
+    ]);
+    let o3 = hardpoint(&[
+        "analyze",
+        example("car.toml").to_str().unwrap(),
+        "--heave",
+        "15",
+        "--format",
+        "json",
+    ]);
+    let (a, b): (Value, Value) = (
+        serde_json::from_slice(&o2.stdout).unwrap(),
+        serde_json::from_slice(&o3.stdout).unwrap(),
+    );
+    for w in ["FL", "FR", "RL", "RR"] {
+        let t = |v: &Value| {
+            v["positions"][0]["wheels"][w]["characteristics"]["toe"]
+                .as_f64()
+                .unwrap()
+        };
+        assert!((t(&a) - t(&b)).abs() < 1e-9, "{w}");
+    }
+    let o = hardpoint(&["sweep", c, "--roll=-2:2:1", "--steering-wheel", "30"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert_eq!(text(&o.stdout).lines().count(), 6);
+    // And the table.
+    let o = hardpoint(&["analyze", c]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    // The export writes FR from its own file (TR1 2 mm off the mirror image), not FL mirrored.
+    let o = hardpoint(&["export", c, "--format", "csv", "--pose", "ride"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let csv = text(&o.stdout);
+    assert!(
+        csv.lines().any(|l| l == "FL_TR1,-704.8,-411.45,-194.6"),
+        "{csv}"
+    );
+    assert!(
+        csv.lines().any(|l| l == "FR_TR1,-704.8,411.45,-196.6"),
+        "{csv}"
+    );
 }
