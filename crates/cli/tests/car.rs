@@ -353,7 +353,10 @@ fn optimize_a_car_problem_writes_a_car_that_analyses() {
     assert!(out.contains("best design, term by term"), "{out}");
     assert!(out.contains("front.TR2.x"), "{out}");
     // The run's first lines are the corner problem's, with why the multi-start stopped.
-    assert!(out.contains("4 local runs in") && out.contains("; all starts done)"), "{out}");
+    assert!(
+        out.contains("4 local runs in") && out.contains("; all starts done)"),
+        "{out}"
+    );
     // The written car loads, and its front corner carries the design.
     let lib = Car::new(CarFile::load(best.join("car.toml")).unwrap()).unwrap();
     let start = Car::new(CarFile::load(example("car.toml")).unwrap()).unwrap();
