@@ -20,6 +20,23 @@ pub const INFEASIBLE_CONSTRAINT: f64 = -10.0;
 /// to keep clear): comfortably met.
 pub const NO_PACKAGING_ITEM: f64 = 1000.0;
 
+/// The packaging of the start design on the problem's grid (`spec`'s steps where it gives
+/// them): prepared once, each design reuses its settings ([`hardpoint_packaging::Packaging::with_design`]).
+fn prepared_packaging(
+    spec: &crate::problem::PackagingSpec,
+    susp: &Suspension,
+) -> Option<hardpoint_packaging::Packaging> {
+    let mut p = hardpoint_packaging::Packaging::new(susp).ok()?;
+    let g = p.spec().grid;
+    p.set_grid(hardpoint_packaging::Grid {
+        n_travel: spec.travel_steps.unwrap_or(g.n_travel),
+        n_rack: spec.rack_steps.unwrap_or(g.n_rack),
+        ..g
+    })
+    .ok()?;
+    Some(p)
+}
+
 /// Tolerance (in each characteristic's unit) within which a limit counts as met.
 pub const FEASIBILITY_TOL: f64 = 1e-6;
 
@@ -95,8 +112,13 @@ pub struct SuspensionProblem {
     /// The slots whose term is a ride characteristic (computed from the linkage after the
     /// corner's characteristics; their entries of `roll3` are placeholders).
     ride_slots: Vec<usize>,
-    /// The packaging checks enforced, if any: their constraints follow the limits'.
-    packaging: Option<crate::problem::PackagingSpec>,
+    /// The packaging checks enforced, if any (their constraints follow the limits'), with the
+    /// start design's packaging prepared on the problem's grid (`None` where it cannot be
+    /// made: every design is then infeasible).
+    packaging: Option<(
+        crate::problem::PackagingSpec,
+        Option<hardpoint_packaging::Packaging>,
+    )>,
     /// The designs of this problem's car, for [`LocalProblem::evaluate_many`] four at a time.
     batch: DesignBatch,
 }
@@ -191,7 +213,10 @@ impl SuspensionProblem {
             roll3: request,
             ride_slots,
             batch: DesignBatch::new(side, s.wheel.radius, s.axle, &s.vehicle),
-            packaging: problem.packaging.clone(),
+            packaging: problem
+                .packaging
+                .clone()
+                .map(|spec| (spec.clone(), prepared_packaging(&spec, &problem.suspension))),
             scoring,
             problem: problem.clone(),
         })
@@ -383,9 +408,9 @@ impl SuspensionProblem {
         let slots = scratch(&mut stack, &mut heap, padded(n));
         let packed = match &self.packaging {
             None => Ok(()),
-            Some(spec) => {
+            Some(_) => {
                 let m = self.scoring.n_limits();
-                self.packaging_margins(spec, x, &mut g[1 + m..])
+                self.packaging_margins(x, &mut g[1 + m..])
             }
         };
         match (self.term_values(isa, x, &mut slots[..n]), packed) {
@@ -405,30 +430,14 @@ impl SuspensionProblem {
     /// The smallest margin of each enforced packaging check for design `x` (into `out`, one
     /// per check; a check with no item for the design has nothing to keep, and gets
     /// [`NO_PACKAGING_ITEM`]), or `Err` where the check cannot be made.
-    fn packaging_margins(
-        &self,
-        spec: &crate::problem::PackagingSpec,
-        x: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), ()> {
-        let mut p = hardpoint_packaging::Packaging::new(&self.suspension(x)).map_err(|_| ())?;
-        if spec.travel_steps.is_some() || spec.rack_steps.is_some() {
-            let g = p.spec().grid;
-            p.set_grid(hardpoint_packaging::Grid {
-                n_travel: spec.travel_steps.unwrap_or(g.n_travel),
-                n_rack: spec.rack_steps.unwrap_or(g.n_rack),
-                ..g
-            })
-            .map_err(|_| ())?;
-        }
-        let report = p.check().map_err(|_| ())?;
-        for (o, check) in out.iter_mut().zip(&spec.checks) {
-            *o = report
-                .items
-                .iter()
-                .filter(|i| i.check == *check)
-                .map(|i| i.margin())
-                .fold(NO_PACKAGING_ITEM, f64::min);
+    fn packaging_margins(&self, x: &[f64], out: &mut [f64]) -> Result<(), ()> {
+        let Some((spec, Some(start))) = &self.packaging else {
+            return Err(());
+        };
+        let design = start.with_design(&self.suspension(x)).map_err(|_| ())?;
+        let margins = design.margins(&spec.checks).map_err(|_| ())?;
+        for (o, m) in out.iter_mut().zip(margins) {
+            *o = m.map_or(NO_PACKAGING_ITEM, |m| m.min(NO_PACKAGING_ITEM));
         }
         if out.iter().all(|v| v.is_finite()) {
             Ok(())
@@ -444,9 +453,9 @@ impl SuspensionProblem {
         &self,
         x: &[f64],
     ) -> Option<Vec<(hardpoint_packaging::Check, f64)>> {
-        let spec = self.packaging.as_ref()?;
+        let (spec, _) = self.packaging.as_ref()?;
         let mut out = vec![0.0; spec.checks.len()];
-        self.packaging_margins(spec, x, &mut out).ok()?;
+        self.packaging_margins(x, &mut out).ok()?;
         Some(spec.checks.iter().copied().zip(out).collect())
     }
 
@@ -573,7 +582,7 @@ impl LocalProblem for SuspensionProblem {
     /// One assembly constraint (`+1` assembled, `−1` not), one per limit, then one per
     /// enforced packaging check.
     fn n_constraints(&self) -> usize {
-        1 + self.scoring.n_limits() + self.packaging.as_ref().map_or(0, |p| p.checks.len())
+        1 + self.scoring.n_limits() + self.packaging.as_ref().map_or(0, |(p, _)| p.checks.len())
     }
 
     fn lower(&self) -> &[f64] {

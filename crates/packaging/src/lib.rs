@@ -171,6 +171,16 @@ struct Worst {
     part: Option<Part>,
 }
 
+impl Worst {
+    /// The value in the check's unit (a misalignment in degrees).
+    fn reported(&self) -> f64 {
+        match self.tilt {
+            Some(t) => t.radians().to_degrees(),
+            None => self.value,
+        }
+    }
+}
+
 impl Packaging {
     /// The corner, actuation, parts and `[packaging]` settings of a suspension file.
     pub fn new(susp: &Suspension) -> Result<Packaging, PackagingError> {
@@ -218,17 +228,77 @@ impl Packaging {
     /// A pose of the grid that does not assemble (or puts the actuation past a toggle point) is
     /// an error naming it.
     pub fn check(&self) -> Result<Report, PackagingError> {
-        let grid = self.spec.grid;
-        let poses: Vec<(f64, f64)> = grid
-            .travels()
-            .flat_map(|t| grid.racks().map(move |s| (t, s)))
-            .collect();
-        self.check_poses(&poses)
+        self.check_poses(&self.grid_poses())
     }
 
     /// Checks every item over the poses `(travel, steer)` (mm: travel measured as the file's
     /// `travel_at` says, rack displacement positive towards the vehicle's right).
     pub fn check_poses(&self, poses: &[(f64, f64)]) -> Result<Report, PackagingError> {
+        let (measures, worst) = self.scan(poses)?;
+        let items = measures
+            .iter()
+            .zip(worst)
+            .filter_map(|(m, w)| w.map(|w| self.item(*m, w)))
+            .collect();
+        Ok(Report { items })
+    }
+
+    /// The smallest margin ([`Item::margin`]: the room left to the limit, ≥ 0 where it passes)
+    /// of each of `checks` over the grid: what [`Packaging::check`] would report as the worst
+    /// item of each, without naming the items. `None` for a check with no item.
+    pub fn margins(&self, checks: &[Check]) -> Result<Vec<Option<f64>>, PackagingError> {
+        let (measures, worst) = self.scan(&self.grid_poses())?;
+        let mut out = vec![None; checks.len()];
+        for (m, w) in measures.iter().zip(worst) {
+            let (Some(w), (check, limit)) = (w, self.check_and_limit(*m)) else {
+                continue;
+            };
+            let value = w.reported();
+            let margin = if check.is_minimum() {
+                value - limit
+            } else {
+                limit - value
+            };
+            for (o, c) in out.iter_mut().zip(checks) {
+                if *c == check {
+                    *o = Some(o.map_or(margin, |x: f64| x.min(margin)));
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// The same settings (the `[packaging]` and `[members]` sections as already read, and the
+    /// grid in use) for `susp`: the same file with other hardpoints, e.g. an optimiser's
+    /// design. Reading the settings again is what [`Packaging::new`] spends most of its time on.
+    pub fn with_design(&self, susp: &Suspension) -> Result<Packaging, PackagingError> {
+        let corner = susp.corner()?;
+        let linkage = susp.linkage(&corner)?;
+        let layout = Layout::new(susp, &corner, linkage.as_ref(), &self.spec)?;
+        Ok(Packaging {
+            corner,
+            linkage,
+            layout,
+            spec: self.spec.clone(),
+            travel_at: self.travel_at,
+            mode: self.mode,
+        })
+    }
+
+    /// The poses of the grid in use, travel-major.
+    fn grid_poses(&self) -> Vec<(f64, f64)> {
+        let grid = self.spec.grid;
+        grid.travels()
+            .flat_map(|t| grid.racks().map(move |s| (t, s)))
+            .collect()
+    }
+
+    /// The measures of the corner and the worst value of each over `poses` (`None` for one
+    /// that never applied, e.g. a tube never within the rim's width).
+    fn scan(
+        &self,
+        poses: &[(f64, f64)],
+    ) -> Result<(Vec<Measure>, Vec<Option<Worst>>), PackagingError> {
         let measures = self.measures();
         let mut scan = Scan {
             worst: vec![None; measures.len()],
@@ -261,12 +331,7 @@ impl Packaging {
                 return Err(PackagingError::NotFinite { travel, steer });
             }
         }
-        let items = measures
-            .iter()
-            .zip(scan.worst)
-            .filter_map(|(m, w)| w.map(|w| self.item(*m, w)))
-            .collect();
-        Ok(Report { items })
+        Ok((measures, scan.worst))
     }
 
     /// The parts of the corner: its tubes with their radii, its joints, the pairs of tubes
@@ -387,10 +452,23 @@ impl Packaging {
         debug_assert_eq!(k, scan.worst.len());
     }
 
-    fn item(&self, m: Measure, mut w: Worst) -> Item {
-        if let Some(t) = w.tilt {
-            w.value = t.radians().to_degrees();
+    /// The check a measure belongs to and its limit.
+    fn check_and_limit(&self, m: Measure) -> (Check, f64) {
+        let l = &self.layout;
+        match m {
+            Measure::Misalignment(j) => (Check::Misalignment, l.joints[j].limit),
+            Measure::RimTube(_) | Measure::RimJoint(_) => {
+                (Check::RimClearance, self.spec.rim_clearance)
+            }
+            Measure::Pair(..) => (Check::LinkClearance, self.spec.link_clearance),
+            Measure::KeepOut(k) => (Check::KeepOut, self.spec.keep_out[k].limit),
+            Measure::ChassisSide(_) => (Check::ChassisSide, 0.0),
         }
+    }
+
+    fn item(&self, m: Measure, w: Worst) -> Item {
+        let value = w.reported();
+        let (check, limit) = self.check_and_limit(m);
         let l = &self.layout;
         let tube = |t: usize| l.tubes[t].member.key().to_string();
         let joint = |j: usize| slot_name(l.joints[j].slot).to_string();
@@ -399,34 +477,24 @@ impl Packaging {
             Some(Part::Tube(t)) => tube(t),
             None => String::new(),
         };
-        let (check, parts, limit) = match m {
-            Measure::Misalignment(j) => (Check::Misalignment, vec![joint(j)], l.joints[j].limit),
-            Measure::RimTube(t) => (Check::RimClearance, vec![tube(t)], self.spec.rim_clearance),
-            Measure::RimJoint(j) => (Check::RimClearance, vec![joint(j)], self.spec.rim_clearance),
-            Measure::Pair(i, j) => (
-                Check::LinkClearance,
-                vec![tube(i), tube(j)],
-                self.spec.link_clearance,
-            ),
-            Measure::KeepOut(k) => {
-                let k = &self.spec.keep_out[k];
-                (Check::KeepOut, vec![k.name.clone(), part(w.part)], k.limit)
+        let parts = match m {
+            Measure::Misalignment(j) | Measure::RimJoint(j) => vec![joint(j)],
+            Measure::RimTube(t) => vec![tube(t)],
+            Measure::Pair(i, j) => vec![tube(i), tube(j)],
+            Measure::KeepOut(k) => vec![self.spec.keep_out[k].name.clone(), part(w.part)],
+            Measure::ChassisSide(c) => {
+                vec![self.spec.chassis_side[c].name.clone(), part(w.part)]
             }
-            Measure::ChassisSide(c) => (
-                Check::ChassisSide,
-                vec![self.spec.chassis_side[c].name.clone(), part(w.part)],
-                0.0,
-            ),
         };
         let pass = if check.is_minimum() {
-            w.value >= limit
+            value >= limit
         } else {
-            w.value <= limit
+            value <= limit
         };
         Item {
             check,
             parts,
-            worst: w.value,
+            worst: value,
             limit,
             pass,
             at: At {

@@ -358,3 +358,41 @@ fn the_example_damper_swings_in_the_rocker_plane_without_misaligning() {
     // leaves that plane and the rod ends misalign, a little.
     assert!(item(&report, Check::Misalignment, &["PR1"]).worst > 1e-3);
 }
+
+/// The example with its inboard pickups and tie rod moved (an optimiser's design).
+fn moved_design() -> Suspension {
+    let mut susp = vulpes();
+    for (h, d) in [
+        (Hardpoint::Tr1, [0.0, 3.0, -2.0]),
+        (Hardpoint::Uca3, [1.5, -2.0, 1.0]),
+        (Hardpoint::Lca1, [-2.0, 0.0, 1.5]),
+    ] {
+        let p = susp.hardpoints[h];
+        susp.hardpoints[h] = p + hardpoint_kinematics::Point::from(d);
+    }
+    susp
+}
+
+#[test]
+fn margins_are_the_worst_items_and_a_design_keeps_the_settings() {
+    let base = Packaging::new(&vulpes()).unwrap();
+    let design = moved_design();
+    let fresh = Packaging::new(&design).unwrap();
+    let reused = base.with_design(&design).unwrap();
+    let report = fresh.check().unwrap();
+    assert_eq!(reused.check().unwrap(), report);
+    let margins = reused.margins(&Check::ALL).unwrap();
+    for (check, m) in Check::ALL.iter().zip(margins) {
+        let want = report
+            .items
+            .iter()
+            .filter(|i| i.check == *check)
+            .map(|i| i.margin())
+            .reduce(f64::min);
+        assert_eq!(m, want, "{check}");
+    }
+    // A design that does not build is an error, not a panic.
+    let mut broken = vulpes();
+    broken.hardpoints[Hardpoint::Uca3] = broken.hardpoints[Hardpoint::Uca1];
+    assert!(base.with_design(&broken).is_err());
+}
