@@ -109,13 +109,13 @@ pub struct WheelModel {
 }
 
 impl WheelModel {
-    fn new(susp: &Suspension, wheel_side: Side, axle: &'static str) -> Result<Self, CarError> {
+    fn new(susp: Suspension, wheel_side: Side, axle: &'static str) -> Result<Self, CarError> {
         let geometry = |error| CarError::Geometry { axle, error };
-        let analyser = Analyser::new(susp).map_err(geometry)?;
+        let analyser = Analyser::new(&susp).map_err(geometry)?;
         let side = susp.side().map_err(geometry)?;
         let contact_patch = to_vehicle(&analyser.corner().reference_pose().cp, wheel_side);
         Ok(WheelModel {
-            suspension: susp.clone(),
+            suspension: susp,
             side,
             wheel_side,
             contact_patch,
@@ -306,7 +306,7 @@ impl Car {
         let axle = |sides: &[(&Suspension, &'static str); 2],
                     share: fn(f64) -> f64|
          -> Result<AxleModel, CarError> {
-            let left = WheelModel::new(&with_car(sides[0].0, share), Side::Left, sides[0].1)?;
+            let left = WheelModel::new(with_car(sides[0].0, share), Side::Left, sides[0].1)?;
             let right = if std::ptr::eq(sides[0].0, sides[1].0) {
                 WheelModel {
                     wheel_side: Side::Right,
@@ -314,7 +314,7 @@ impl Car {
                     ..left.clone()
                 }
             } else {
-                WheelModel::new(&with_car(sides[1].0, share), Side::Right, sides[1].1)?
+                WheelModel::new(with_car(sides[1].0, share), Side::Right, sides[1].1)?
             };
             Ok(AxleModel {
                 wheels: [left, right],
