@@ -1,18 +1,9 @@
 //! `hardpoint analyze` end to end: formats, arguments as users type them, exit codes.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod support;
 
-fn example() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/suspension.toml")
-}
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
-}
+use std::process::Output;
+use support::*;
 
 fn stdout(o: &Output) -> String {
     String::from_utf8(o.stdout.clone()).unwrap()

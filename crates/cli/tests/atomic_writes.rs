@@ -7,25 +7,17 @@
 //! path through a regular file, and a trailing slash after an existing file (the rename fails
 //! after the data was written to the temporary file).
 
+mod support;
+
 use hardpoint_kinematics::Suspension;
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
+use support::*;
 
-fn example(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/vulpes-r")
-        .join(name)
-        .to_str()
-        .unwrap()
-        .to_string()
-}
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
+/// The example's file `name` as an argument.
+fn example_arg(name: &str) -> String {
+    example_file(name).to_str().unwrap().to_string()
 }
 
 fn stderr(o: &Output) -> String {
@@ -78,7 +70,7 @@ fn optimize(dir: &Path) -> Outputs {
     };
     let o = hardpoint(&[
         "optimize",
-        &example("wide.toml"),
+        &example_arg("wide.toml"),
         "--starts",
         "4",
         "--threads",
@@ -135,7 +127,7 @@ fn optimize_writes_files_that_parse_and_a_failed_write_keeps_the_previous_file()
     let slash = format!("{}/", s(&out.best));
     let o = hardpoint(&[
         "optimize",
-        &example("wide.toml"),
+        &example_arg("wide.toml"),
         "--starts",
         "1",
         "--threads",
@@ -154,7 +146,7 @@ fn optimize_writes_files_that_parse_and_a_failed_write_keeps_the_previous_file()
     fs::write(taken.join("keep.txt"), b"keep").unwrap();
     let o = hardpoint(&[
         "optimize",
-        &example("wide.toml"),
+        &example_arg("wide.toml"),
         "--starts",
         "1",
         "--max-evals",
@@ -171,7 +163,7 @@ fn optimize_writes_files_that_parse_and_a_failed_write_keeps_the_previous_file()
     let through = out.csv.join("X.json");
     let o = hardpoint(&[
         "optimize",
-        &example("wide.toml"),
+        &example_arg("wide.toml"),
         "--starts",
         "1",
         "--max-evals",
@@ -228,7 +220,7 @@ fn sweep_outputs_and_plots_are_written_atomically() {
     let csv_path = dir.join("curves.csv");
     let svg = dir.join("curves.svg");
     let png = dir.join("curves.png");
-    let susp = example("suspension.toml");
+    let susp = example_arg("suspension.toml");
     for plot in [&svg, &png] {
         let o = hardpoint(&[
             "sweep",
@@ -303,7 +295,7 @@ fn analyze_out_keeps_the_previous_file_when_the_write_fails() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path();
     let out = dir.join("a.json");
-    let susp = example("suspension.toml");
+    let susp = example_arg("suspension.toml");
     let o = hardpoint(&["analyze", &susp, "--format", "json", "--out", s(&out)]);
     assert!(o.status.success(), "{}", stderr(&o));
     let before = fs::read(&out).unwrap();

@@ -1,22 +1,10 @@
 //! `hardpoint import` and `hardpoint export` end to end: files, the report, exit codes.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod support;
 
-fn example() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/suspension.toml")
-}
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8(b.to_vec()).unwrap()
-}
+use std::path::Path;
+use std::process::Command;
+use support::*;
 
 #[test]
 fn export_then_import_reproduces_the_file_and_reports_the_matches() {

@@ -2,31 +2,16 @@
 //! negative values as typed, the library's numbers, CSV, and the flags of the other kind of
 //! file refused with a message naming them.
 
+mod support;
+
 use hardpoint_car::{Car, CarFile, CarMotion};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/vulpes-r")
-        .join(name)
-}
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8(b.to_vec()).unwrap()
-}
+use support::*;
 
 #[test]
 fn json_positions_are_every_combination_with_four_wheels() {
-    let car = example("car.toml");
+    let car = example_file("car.toml");
     let o = hardpoint(&[
         "analyze",
         car.to_str().unwrap(),
@@ -99,9 +84,9 @@ fn json_positions_are_every_combination_with_four_wheels() {
 fn the_car_files_frame_sets_the_axes_of_its_points() {
     let dir = tempfile::tempdir().unwrap();
     for f in ["car.toml", "front.toml", "suspension.toml"] {
-        std::fs::copy(example(f), dir.path().join(f)).unwrap();
+        std::fs::copy(example_file(f), dir.path().join(f)).unwrap();
     }
-    let car_text = std::fs::read_to_string(example("car.toml")).unwrap();
+    let car_text = std::fs::read_to_string(example_file("car.toml")).unwrap();
     let sae = dir.path().join("car-sae.toml");
     std::fs::write(
         &sae,
@@ -158,7 +143,7 @@ fn the_car_files_frame_sets_the_axes_of_its_points() {
 
 #[test]
 fn table_and_csv() {
-    let car = example("car.toml");
+    let car = example_file("car.toml");
     let c = car.to_str().unwrap();
     let o = hardpoint(&["analyze", c, "--pitch", "-1,1"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
@@ -185,11 +170,11 @@ fn table_and_csv() {
 
 #[test]
 fn corner_flags_on_a_car_and_car_flags_on_a_corner_are_refused() {
-    let car = example("car.toml");
+    let car = example_file("car.toml");
     let o = hardpoint(&["analyze", car.to_str().unwrap(), "--travel", "10"]);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
     assert!(text(&o.stderr).contains("--travel is for a corner file"));
-    let corner = example("suspension.toml");
+    let corner = example_file("suspension.toml");
     let o = hardpoint(&["analyze", corner.to_str().unwrap(), "--roll", "1"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("--roll is for a car file"));
@@ -197,7 +182,7 @@ fn corner_flags_on_a_car_and_car_flags_on_a_corner_are_refused() {
 
 #[test]
 fn a_motion_the_car_cannot_reach_names_the_motion_and_the_wheel() {
-    let car = example("car.toml");
+    let car = example_file("car.toml");
     let o = hardpoint(&["analyze", car.to_str().unwrap(), "--heave", "400"]);
     assert!(!o.status.success());
     let e = text(&o.stderr);
@@ -207,7 +192,7 @@ fn a_motion_the_car_cannot_reach_names_the_motion_and_the_wheel() {
 
 #[test]
 fn sweep_of_a_car_is_the_ackermann_curve_by_default() {
-    let car = example("car.toml");
+    let car = example_file("car.toml");
     let c = car.to_str().unwrap();
     let o = hardpoint(&["sweep", c]);
     assert!(o.status.success(), "{}", text(&o.stderr));
@@ -238,7 +223,7 @@ fn sweep_of_a_car_is_the_ackermann_curve_by_default() {
 #[test]
 fn sweep_of_a_car_plots_png_and_svg() {
     let dir = tempfile::tempdir().unwrap();
-    let car = example("car.toml");
+    let car = example_file("car.toml");
     let c = car.to_str().unwrap();
     // The Ackermann curve's default charts: Ackermann, both road-wheel angles, camber, toe.
     let png_path = dir.path().join("ackermann.png");
@@ -315,7 +300,7 @@ fn sweep_of_a_car_plots_png_and_svg() {
         "{}",
         text(&o.stderr)
     );
-    let corner = example("suspension.toml");
+    let corner = example_file("suspension.toml");
     let o = hardpoint(&[
         "sweep",
         corner.to_str().unwrap(),
@@ -335,7 +320,7 @@ fn sweep_of_a_car_plots_png_and_svg() {
 
 #[test]
 fn optimize_a_car_problem_writes_a_car_that_analyses() {
-    let problem = example("car-problem.toml");
+    let problem = example_file("car-problem.toml");
     let dir = tempfile::tempdir().unwrap();
     let best = dir.path().join("best");
     let o = hardpoint(&[
@@ -359,7 +344,7 @@ fn optimize_a_car_problem_writes_a_car_that_analyses() {
     );
     // The written car loads, and its front corner carries the design.
     let lib = Car::new(CarFile::load(best.join("car.toml")).unwrap()).unwrap();
-    let start = Car::new(CarFile::load(example("car.toml")).unwrap()).unwrap();
+    let start = Car::new(CarFile::load(example_file("car.toml")).unwrap()).unwrap();
     assert_eq!(lib.file.rear.hardpoints, start.file.rear.hardpoints);
     assert_ne!(lib.file.front.hardpoints, start.file.front.hardpoints);
     let o = hardpoint(&["analyze", best.join("car.toml").to_str().unwrap()]);
@@ -401,11 +386,11 @@ fn mirrored(text: &str, tr1_z: f64) -> String {
 fn asymmetric_car(tr1_z: f64) -> (tempfile::TempDir, PathBuf) {
     let dir = tempfile::tempdir().unwrap();
     for f in ["front.toml", "suspension.toml"] {
-        std::fs::copy(example(f), dir.path().join(f)).unwrap();
+        std::fs::copy(example_file(f), dir.path().join(f)).unwrap();
     }
-    let front = std::fs::read_to_string(example("front.toml")).unwrap();
+    let front = std::fs::read_to_string(example_file("front.toml")).unwrap();
     std::fs::write(dir.path().join("fr.toml"), mirrored(&front, tr1_z)).unwrap();
-    let car = std::fs::read_to_string(example("car.toml"))
+    let car = std::fs::read_to_string(example_file("car.toml"))
         .unwrap()
         .replacen(
             "front = \"front.toml\"",
@@ -452,7 +437,7 @@ fn an_asymmetric_car_analyses_and_sweeps() {
     ]);
     let o3 = hardpoint(&[
         "analyze",
-        example("car.toml").to_str().unwrap(),
+        example_file("car.toml").to_str().unwrap(),
         "--heave",
         "15",
         "--format",

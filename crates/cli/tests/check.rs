@@ -1,26 +1,13 @@
 //! `hardpoint check` end to end: the JSON's shape against the library, the table, `--strict`
 //! and `--out`, and errors that name the file and key.
 
+mod support;
+
 use hardpoint_kinematics::Suspension;
 use hardpoint_packaging::Packaging;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn example() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/suspension.toml")
-}
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8(b.to_vec()).unwrap()
-}
+use std::path::PathBuf;
+use support::*;
 
 /// The example with the keys of `extra` added to its `[packaging]` section, in a temporary
 /// folder (unknown keys as well: the file is written as TOML, not checked here).

@@ -1,19 +1,11 @@
 //! The documented exit codes: 0 success (and `--help`, `--version`), 2 bad input or usage,
 //! 1 internal error. No panic message ever reaches the user for bad input.
 
+mod support;
+
 use std::path::Path;
-use std::process::{Command, Output};
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use std::process::Command;
+use support::*;
 
 #[test]
 fn help_and_version_exit_0_and_help_documents_the_exit_codes() {

@@ -1,35 +1,19 @@
 //! `hardpoint fix` end to end: the wide problem's start is fixed, the `--best` file meets
 //! every limit when analysed on its own, the JSON's shape, and errors that name what is wrong.
 
+mod support;
+
 use hardpoint_characteristics::Analyser;
 use hardpoint_kinematics::Suspension;
 use hardpoint_optim::{Problem, TermKey};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/vulpes-r")
-        .join(name)
-}
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8(b.to_vec()).unwrap()
-}
+use support::*;
 
 #[test]
 fn fixed_design_meets_every_limit_when_analysed_alone() {
     let dir = tempfile::tempdir().unwrap();
     let best = dir.path().join("fixed.toml");
-    let file = example("wide.toml");
+    let file = example_file("wide.toml");
     let o = hardpoint(&[
         "fix",
         file.to_str().unwrap(),
@@ -82,7 +66,7 @@ fn fixed_design_meets_every_limit_when_analysed_alone() {
 
 #[test]
 fn table_and_weights() {
-    let file = example("wide.toml");
+    let file = example_file("wide.toml");
     let f = file.to_str().unwrap();
     let o = hardpoint(&["fix", f, "--weights", "LCA3=5,UCA3.x=0.5"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
@@ -92,7 +76,7 @@ fn table_and_weights() {
 
 #[test]
 fn bad_arguments_name_what_is_wrong() {
-    let file = example("wide.toml");
+    let file = example_file("wide.toml");
     let f = file.to_str().unwrap();
     for (args, needle) in [
         (vec!["fix", f, "--weights", "XYZ=1"], "XYZ"),
@@ -108,7 +92,7 @@ fn bad_arguments_name_what_is_wrong() {
         assert_eq!(o.status.code(), Some(2), "{args:?}");
         assert!(text(&o.stderr).contains(needle), "{}", text(&o.stderr));
     }
-    let susp = example("suspension.toml");
+    let susp = example_file("suspension.toml");
     let o = hardpoint(&["fix", susp.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
 }

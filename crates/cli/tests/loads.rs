@@ -1,26 +1,13 @@
 //! `hardpoint loads` end to end: the JSON's shape and frames, a case chosen by name, the
 //! bump case's numbers against the library, and errors that name what is wrong.
 
+mod support;
+
 use hardpoint_kinematics::Suspension;
 use hardpoint_loads::{Loads, Member};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn example() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/suspension.toml")
-}
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8(b.to_vec()).unwrap()
-}
+use support::*;
 
 #[test]
 fn json_has_every_case_member_and_factor_in_the_file_frame() {

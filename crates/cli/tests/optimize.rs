@@ -1,31 +1,16 @@
 //! `hardpoint optimize` and `hardpoint compare` end to end.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod support;
 
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/vulpes-r")
-        .join(name)
-}
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8(b.to_vec()).unwrap()
-}
+use std::path::Path;
+use support::*;
 
 /// Settings out of range are refused, before any work, with the library's message for them
 /// (`MultiStart::check`, the GUI's rule too) after `--`.
 #[test]
 fn bad_settings_exit_2_with_the_library_rule() {
     use hardpoint_optim::MultiStart;
-    let wide = example("wide.toml");
+    let wide = example_file("wide.toml");
     let w = wide.to_str().unwrap();
     let checked = |cfg: MultiStart| cfg.check().unwrap_err().to_string();
     for (args, rule) in [
@@ -85,7 +70,7 @@ fn bad_settings_exit_2_with_the_library_rule() {
 
 fn optimize_json(threads: &str, dir: &Path) -> serde_json::Value {
     let out = dir.join(format!("r{threads}.json"));
-    let wide = example("wide.toml");
+    let wide = example_file("wide.toml");
     let o = hardpoint(&[
         "optimize",
         wide.to_str().unwrap(),
@@ -163,7 +148,7 @@ fn best_design_is_a_suspension_file_that_analyze_reads_and_matches() {
     let dir = tempfile::tempdir().unwrap();
     let best = dir.path().join("best.toml");
     let csv = dir.path().join("runs.csv");
-    let wide = example("wide.toml");
+    let wide = example_file("wide.toml");
     let o = hardpoint(&[
         "optimize",
         wide.to_str().unwrap(),
@@ -216,7 +201,7 @@ fn best_design_is_a_suspension_file_that_analyze_reads_and_matches() {
 
 #[test]
 fn narrow_problem_says_honestly_that_nothing_is_feasible() {
-    let narrow = example("narrow.toml");
+    let narrow = example_file("narrow.toml");
     let o = hardpoint(&[
         "optimize",
         narrow.to_str().unwrap(),
@@ -234,7 +219,7 @@ fn narrow_problem_says_honestly_that_nothing_is_feasible() {
 
 #[test]
 fn bad_requests_exit_2_with_a_message() {
-    let wide = example("wide.toml");
+    let wide = example_file("wide.toml");
     let w = wide.to_str().unwrap();
     let o = hardpoint(&["optimize", w, "--backend", "simplex"]);
     assert_eq!(o.status.code(), Some(2));
@@ -255,7 +240,7 @@ fn bad_requests_exit_2_with_a_message() {
 
 #[test]
 fn compare_gives_one_row_per_backend() {
-    let wide = example("wide.toml");
+    let wide = example_file("wide.toml");
     let o = hardpoint(&[
         "compare",
         wide.to_str().unwrap(),
@@ -290,7 +275,7 @@ fn compare_gives_one_row_per_backend() {
 /// least violation of its runs (relative to the limit bands), as the runs' own report does.
 #[test]
 fn compare_reports_the_least_violation_when_nothing_is_feasible() {
-    let narrow = example("narrow.toml");
+    let narrow = example_file("narrow.toml");
     let dir = tempfile::tempdir().unwrap();
     let json = dir.path().join("runs.json");
     let args = [
@@ -358,7 +343,7 @@ fn compare_reports_the_least_violation_when_nothing_is_feasible() {
 /// `nlopt` feature no longer fails on the NLopt names of a fixed default list).
 #[test]
 fn compare_defaults_to_every_backend_of_the_build() {
-    let wide = example("wide.toml");
+    let wide = example_file("wide.toml");
     let o = hardpoint(&[
         "compare",
         wide.to_str().unwrap(),
@@ -389,7 +374,7 @@ fn compare_defaults_to_every_backend_of_the_build() {
 /// infeasible) each plain run stays within its budget, each restored one takes more.
 #[test]
 fn no_restore_keeps_the_backends_end_points() {
-    let narrow = example("narrow.toml");
+    let narrow = example_file("narrow.toml");
     let dir = tempfile::tempdir().unwrap();
     let runs = |extra: &[&str]| {
         let json = dir.path().join(format!("runs{}.json", extra.len()));

@@ -1,24 +1,21 @@
 //! `hardpoint report`: a self-contained page with the file's values, checked in a headless
 //! browser where one is installed.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod support;
 
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/vulpes-r")
-        .join(name)
-}
+use std::path::Path;
+use std::process::Command;
+use support::*;
 
 fn report(dir: &Path, baseline: bool) -> String {
     let out = dir.join("report.html");
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_hardpoint"));
     cmd.arg("report")
-        .arg(example("suspension.toml"))
+        .arg(example_file("suspension.toml"))
         .arg("-o")
         .arg(&out);
     if baseline {
-        cmd.arg("--baseline").arg(example("front.toml"));
+        cmd.arg("--baseline").arg(example_file("front.toml"));
     }
     let o = cmd.output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -109,7 +106,7 @@ fn the_page_renders_in_headless_chromium() {
 fn the_page_holds_the_design_check_and_the_loads_of_the_library() {
     let dir = tempfile::tempdir().unwrap();
     let html = report(dir.path(), false);
-    let susp = hardpoint_kinematics::Suspension::load(example("suspension.toml")).unwrap();
+    let susp = hardpoint_kinematics::Suspension::load(example_file("suspension.toml")).unwrap();
     // The design check: every item, the failing ones first, with the library's worst values.
     let check = hardpoint_packaging::Packaging::new(&susp)
         .unwrap()

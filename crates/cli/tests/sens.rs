@@ -1,28 +1,12 @@
 //! `hardpoint sens` end to end: the JSON's shape, a derivative against an independent central
 //! difference of `Analyser::position`, the problem's decomposition, and errors.
 
+mod support;
+
 use hardpoint_characteristics::{Analyser, Characteristic};
 use hardpoint_kinematics::{Hardpoint, Suspension};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/vulpes-r")
-        .join(name)
-}
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8(b.to_vec()).unwrap()
-}
+use support::*;
 
 /// Camber at +travel with UCA3.z moved by `dz` (file frame), by `Analyser::position`.
 fn camber_up(susp: &Suspension, dz: f64) -> f64 {
@@ -40,7 +24,7 @@ fn camber_up(susp: &Suspension, dz: f64) -> f64 {
 
 #[test]
 fn suspension_json_shape_and_a_derivative() {
-    let file = example("suspension.toml");
+    let file = example_file("suspension.toml");
     let o = hardpoint(&["sens", file.to_str().unwrap(), "--format", "json"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -65,7 +49,7 @@ fn suspension_json_shape_and_a_derivative() {
 
 #[test]
 fn problem_has_its_terms_and_directions() {
-    let file = example("wide.toml");
+    let file = example_file("wide.toml");
     let o = hardpoint(&["sens", file.to_str().unwrap(), "--format", "json"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -94,7 +78,7 @@ fn problem_has_its_terms_and_directions() {
 
 #[test]
 fn bad_arguments_name_what_is_wrong() {
-    let file = example("suspension.toml");
+    let file = example_file("suspension.toml");
     let f = file.to_str().unwrap();
     for (args, needle) in [
         (vec!["sens", f, "--characteristic", "wobble"], "wobble"),

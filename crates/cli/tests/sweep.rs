@@ -1,24 +1,16 @@
 //! `hardpoint sweep` end to end: CSV/JSON/table, values against `hardpoint analyze`, gradients
 //! against finite differences of `analyze`, curve ends, the outer-wheel camber check, plots.
 
+mod support;
+
 use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn example() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/vulpes-r/suspension.toml")
-}
+use std::process::Output;
+use support::*;
 
 fn example_str() -> String {
     example().to_str().unwrap().to_string()
-}
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
 }
 
 fn ok(args: &[&str]) -> Output {

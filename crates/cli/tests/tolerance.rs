@@ -1,26 +1,10 @@
 //! `hardpoint tolerance` end to end: the JSON's shape, reproducibility by seed, a problem's
 //! share outside its limits, and errors that name what is wrong.
 
+mod support;
+
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/vulpes-r")
-        .join(name)
-}
-
-fn hardpoint(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hardpoint"))
-        .args(args)
-        .output()
-        .expect("run hardpoint")
-}
-
-fn text(b: &[u8]) -> String {
-    String::from_utf8(b.to_vec()).unwrap()
-}
+use support::*;
 
 fn json(args: &[&str]) -> Value {
     let o = hardpoint(args);
@@ -30,7 +14,7 @@ fn json(args: &[&str]) -> Value {
 
 #[test]
 fn json_shape_and_reproducible_by_seed() {
-    let file = example("suspension.toml");
+    let file = example_file("suspension.toml");
     let f = file.to_str().unwrap();
     let args = [
         "tolerance",
@@ -68,7 +52,7 @@ fn json_shape_and_reproducible_by_seed() {
 
 #[test]
 fn problem_reports_the_share_outside_its_limits() {
-    let file = example("wide.toml");
+    let file = example_file("wide.toml");
     let v = json(&[
         "tolerance",
         file.to_str().unwrap(),
@@ -91,7 +75,7 @@ fn problem_reports_the_share_outside_its_limits() {
 
 #[test]
 fn bad_arguments_name_what_is_wrong() {
-    let file = example("suspension.toml");
+    let file = example_file("suspension.toml");
     let f = file.to_str().unwrap();
     for (args, needle) in [
         (vec!["tolerance", f, "--per-point", "XYZ=1"], "XYZ"),
