@@ -3,17 +3,13 @@
 //! objective and limits are the thesis's formulas written out here, a short optimisation
 //! improves the start and meets every limit, and bad files name the field.
 
+mod common;
+
+use common::{beside_examples, example};
 use hardpoint_car::{Car, CarFile, CarMotion};
 use hardpoint_kinematics::Hardpoint;
 use hardpoint_optim::{CarProblem, LocalProblem, MultiStart, Registry, multistart};
-use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
-
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/vulpes-r")
-        .join(name)
-}
 
 fn problem() -> CarProblem {
     CarProblem::load(example("car-problem.toml")).unwrap()
@@ -138,12 +134,7 @@ fn a_short_optimisation_meets_every_limit_and_improves_the_start() {
 /// The example with `edit` applied, in a folder with the car's files.
 fn edited(edit: impl Fn(&str) -> String) -> (tempfile::TempDir, Result<CarProblem, String>) {
     let text = edit(&std::fs::read_to_string(example("car-problem.toml")).unwrap());
-    let dir = tempfile::tempdir().unwrap();
-    for f in ["car.toml", "front.toml", "suspension.toml"] {
-        std::fs::copy(example(f), dir.path().join(f)).unwrap();
-    }
-    let path = dir.path().join("p.toml");
-    std::fs::write(&path, text).unwrap();
+    let (dir, path) = beside_examples(&text, &["car.toml", "front.toml", "suspension.toml"]);
     let p = CarProblem::load(&path).map_err(|e| e.to_string());
     (dir, p)
 }

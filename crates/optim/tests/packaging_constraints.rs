@@ -2,27 +2,16 @@
 //! `hardpoint-packaging` gives for the design on the problem's grid, a design the optimiser
 //! calls feasible passes those checks, and a bad `[packaging]` names its key.
 
+mod common;
+
+use common::beside_examples;
 use hardpoint_optim::{LocalProblem, MultiStart, Problem, Registry, SuspensionProblem, multistart};
 use hardpoint_packaging::{Check, Grid, Packaging};
-use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
-
-fn example(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../examples/vulpes-r")
-        .join(name)
-}
 
 /// A problem in a temporary folder next to a copy of the example suspension.
 fn problem(text: &str) -> (tempfile::TempDir, Result<Problem, String>) {
-    let dir = tempfile::tempdir().unwrap();
-    std::fs::copy(
-        example("suspension.toml"),
-        dir.path().join("suspension.toml"),
-    )
-    .unwrap();
-    let path = dir.path().join("p.toml");
-    std::fs::write(&path, text).unwrap();
+    let (dir, path) = beside_examples(text, &["suspension.toml"]);
     let p = Problem::load(&path).map_err(|e| e.to_string());
     (dir, p)
 }

@@ -1,4 +1,6 @@
-//! Test problems shared by the integration tests.
+//! Test problems and example files shared by the integration tests.
+// Each test file uses the part it needs.
+#![allow(dead_code)]
 
 use hardpoint_optim::LocalProblem;
 
@@ -21,4 +23,23 @@ impl LocalProblem for Toy {
         g[0] = 2.0 - x[0] - x[1];
         (x[0] - 1.0).powi(2) + (x[1] - 2.0).powi(2)
     }
+}
+
+/// The shipped file `name` of the VulpesR example.
+pub fn example(name: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/vulpes-r")
+        .join(name)
+}
+
+/// `text` written as `p.toml` into a new temporary folder beside copies of the example's
+/// files `siblings` (which it names), and its path; the folder lives as long as the guard.
+pub fn beside_examples(text: &str, siblings: &[&str]) -> (tempfile::TempDir, std::path::PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    for f in siblings {
+        std::fs::copy(example(f), dir.path().join(f)).unwrap();
+    }
+    let path = dir.path().join("p.toml");
+    std::fs::write(&path, text).unwrap();
+    (dir, path)
 }
