@@ -18,11 +18,13 @@ fi
 command -v valgrind >/dev/null || { echo "valgrind is needed (apt-get install valgrind)" >&2; exit 2; }
 
 cargo build --release -q -p hardpoint-cli
-cargo build --release -q -p hardpoint-benches --example sweep_count --example loads_count
+cargo build --release -q -p hardpoint-benches --example sweep_count --example loads_count \
+    --example packaging_count
 target="${CARGO_TARGET_DIR:-target}"
 bin=$target/release/hardpoint
 sweep=$target/release/examples/sweep_count
 loads=$target/release/examples/loads_count
+packaging=$target/release/examples/packaging_count
 
 # Instructions of one run of the command.
 ir() {
@@ -48,7 +50,7 @@ echo "machine: $(lscpu | sed -n 's/^Model name: *//p' | head -n 1), $(nproc) cor
 echo
 echo "| what | instructions (AVX2 where the processor has it) | SSE2 (HARDPOINT_SIMD=baseline) |"
 echo "|---|---:|---:|"
-declare -A eval_one eval_ride eval_four eval_car objective sweep61 loads7 loads1
+declare -A eval_one eval_ride eval_four eval_car objective sweep61 loads7 loads1 check45
 for isa in dispatch baseline; do
     if [ $isa = baseline ]; then export HARDPOINT_SIMD=baseline; else unset HARDPOINT_SIMD; fi
     eval_one[$isa]=$(per_call 20000 $bin bench examples/vulpes-r/suspension.toml --evals @N@)
@@ -59,6 +61,7 @@ for isa in dispatch baseline; do
     sweep61[$isa]=$(per_call 2000 $sweep @N@)
     loads7[$isa]=$(per_call 2000 $loads all @N@)
     loads1[$isa]=$(per_call 2000 $loads one @N@)
+    check45[$isa]=$(per_call 200 $packaging @N@)
 done
 unset HARDPOINT_SIMD
 row "corner evaluation: prepare + down/reference/up in roll + every characteristic (\`hardpoint bench suspension.toml\`)" "${eval_one[dispatch]}" "${eval_one[baseline]}"
@@ -69,6 +72,7 @@ row "wide objective and constraints at the start point (\`hardpoint bench wide.t
 row "61-position roll sweep, every characteristic (\`sweep_count\`)" "${sweep61[dispatch]}" "${sweep61[baseline]}"
 row "member forces and safety factors of the 7 default load cases at the reference (\`loads_count all\`)" "${loads7[dispatch]}" "${loads7[baseline]}"
 row "the same, one case (\`loads_count one\`)" "${loads1[dispatch]}" "${loads1[baseline]}"
+row "packaging check of the example over its 9 × 5 grid, every item (\`packaging_count\`)" "${check45[dispatch]}" "${check45[baseline]}"
 
 if [ -n "$compare_seconds" ]; then
     for problem in wide narrow; do
