@@ -47,8 +47,10 @@ pub use motion::{CarMotion, CarPosition, GROUND_TOL, WHEEL_SIDES, WHEELS, to_veh
 pub use pitch::PitchBalance;
 pub use roll::RollBalance;
 
-use hardpoint_characteristics::{Analyser, Position, RideModel};
-use hardpoint_kinematics::{Corner, GeometryError, Point, PoseError, Side, Suspension, Vehicle};
+use hardpoint_characteristics::{Analyser, Position, RideModel, RidePose};
+use hardpoint_kinematics::{
+    Corner, GeometryError, LinkageError, Point, PoseError, Side, Suspension, Vehicle,
+};
 
 /// Why a car cannot be built.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -356,6 +358,36 @@ impl Car {
         let axle = if i < 2 { &self.front } else { &self.rear };
         let (this, other) = (&axle.wheels[i % 2], &axle.wheels[1 - i % 2]);
         this.analyser.ride_against(position, &other.analyser)
+    }
+
+    /// [`Car::ride`] of every wheel `[FL, FR, RL, RR]` of one car position (its
+    /// [`CarPosition::wheels`], where each wheel's [`Position::other`] is the other wheel of
+    /// its axle's pose): each wheel's linkage is solved once and is also the other wheel's
+    /// bar lever, instead of twice as four calls of [`Car::ride`] solve it.
+    pub fn rides(&self, wheels: &[Position; 4]) -> [Option<Result<RidePose, PoseError>>; 4] {
+        // Each wheel's ride model and its linkage at the position.
+        let linkages: [_; 4] = std::array::from_fn(|i| {
+            let w = self.wheel(i);
+            w.ride()
+                .map(|m| (m, m.linkage.solve(w.corner(), &wheels[i].pose)))
+        });
+        std::array::from_fn(|i| {
+            let (model, this) = linkages[i].as_ref()?;
+            let p = &wheels[i];
+            let at = |e: &LinkageError| e.at(p.travel, p.steer);
+            // The other wheel of the axle: FL and FR, RL and RR.
+            let ride = || {
+                let this = this.as_ref().map_err(at)?;
+                let opposite = match &linkages[i ^ 1] {
+                    Some((o, other)) if model.twists_against(o) => {
+                        Some(other.as_ref().map_err(at)?)
+                    }
+                    _ => None,
+                };
+                model.ride_of(*this, opposite, p.travel, p.steer)
+            };
+            Some(ride())
+        })
     }
 
     /// Whether both axles are symmetric (see [`CarFile::is_symmetric`]).

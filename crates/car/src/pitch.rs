@@ -22,8 +22,8 @@
 //! load transfer through the car's CG, sprung and unsprung alike (as the anti-features are
 //! defined).
 
-use crate::{Car, roll::G};
-use hardpoint_characteristics::{Characteristic, Position};
+use crate::{Car, WheelModel, roll::G};
+use hardpoint_characteristics::{Characteristic, RidePose};
 use hardpoint_kinematics::PoseError;
 
 /// The pitch balance of the car (see the [module docs](self)).
@@ -43,15 +43,15 @@ pub struct PitchBalance {
     pub pitch_gradient_traction: Option<f64>,
 }
 
-/// A wheel's spring wheel rate (N/mm) and tyre rate (N/mm; `None` = rigid) at the reference.
+/// A wheel's spring wheel rate (N/mm) and tyre rate (N/mm; `None` = rigid) at the reference,
+/// from its `ride` there ([`Car::rides`]).
 fn rates(
-    car: &Car,
-    i: usize,
-    reference: &Position,
+    wheel: &WheelModel,
+    ride: &Option<Result<RidePose, PoseError>>,
 ) -> Result<Option<(f64, Option<f64>)>, PoseError> {
-    let wheel = car.wheel(i);
-    let Some(ride) = car.ride(i, reference).transpose()? else {
-        return Ok(None);
+    let ride = match ride {
+        None => return Ok(None),
+        Some(ride) => (*ride)?,
     };
     Ok(ride
         .ride
@@ -64,6 +64,7 @@ impl Car {
     /// The pitch balance at the reference.
     pub fn pitch_balance(&self) -> Result<PitchBalance, PoseError> {
         let refs = self.reference();
+        let rides = self.rides(refs);
         // An axle's anti-feature: the mean of its two wheels' (each carries half the force).
         let anti = |axle: usize, c| -> Option<f64> {
             let [l, r] = [2 * axle, 2 * axle + 1].map(|i| refs[i].characteristics.get(c));
@@ -85,9 +86,10 @@ impl Car {
         let axle_deflection = |axle: usize, c| -> Result<Option<f64>, PoseError> {
             let mut sum = 0.0;
             for i in [2 * axle, 2 * axle + 1] {
-                let (Some(k), Some(a)) =
-                    (rates(self, i, &refs[i])?, refs[i].characteristics.get(c))
-                else {
+                let (Some(k), Some(a)) = (
+                    rates(self.wheel(i), &rides[i])?,
+                    refs[i].characteristics.get(c),
+                ) else {
                     return Ok(None);
                 };
                 sum += deflection(k, a);

@@ -24,7 +24,7 @@
 //!   %.
 
 use crate::{AxleModel, Car, WheelModel};
-use hardpoint_characteristics::Position;
+use hardpoint_characteristics::RidePose;
 use hardpoint_kinematics::PoseError;
 
 /// Standard gravity (m/s²).
@@ -47,14 +47,17 @@ pub struct RollBalance {
     pub sprung_mass: f64,
 }
 
-/// A wheel's rate in roll (N/mm) at the reference: spring and bar, with the tyre in series
-/// where its rate is given; `None` without a ride model.
-fn roll_wheel_rate(car: &Car, i: usize, reference: &Position) -> Result<Option<f64>, PoseError> {
-    let wheel = car.wheel(i);
-    let Some(ride) = car.ride(i, reference).transpose()? else {
-        return Ok(None);
+/// A wheel's rate in roll (N/mm) at the reference from its `ride` there ([`Car::rides`]):
+/// spring and bar, with the tyre in series where its rate is given; `None` without a ride
+/// model.
+fn roll_wheel_rate(
+    wheel: &WheelModel,
+    ride: &Option<Result<RidePose, PoseError>>,
+) -> Result<Option<f64>, PoseError> {
+    let r = match ride {
+        None => return Ok(None),
+        Some(ride) => (*ride)?.ride,
     };
-    let r = ride.ride;
     let k = r.wheel_rate.unwrap_or(0.0) + r.arb_wheel_rate.unwrap_or(0.0);
     if k == 0.0 {
         return Ok(None);
@@ -73,11 +76,12 @@ impl Car {
         let z = self.reference_roll_centre_heights();
         let axis_at_cg = self.axis_at_cg(z);
         let tracks = [self.front.track(), self.rear.track()];
+        let rides = self.rides(refs);
         // K = Σ k·y² (N·mm/rad) in Nm/deg, y the wheel's lateral distance from the centreline.
         let stiffness = |axle: usize| -> Result<Option<f64>, PoseError> {
             let mut k = 0.0;
             for i in [2 * axle, 2 * axle + 1] {
-                let Some(rate) = roll_wheel_rate(self, i, &refs[i])? else {
+                let Some(rate) = roll_wheel_rate(self.wheel(i), &rides[i])? else {
                     return Ok(None);
                 };
                 let y = self.wheel(i).contact_patch.y;

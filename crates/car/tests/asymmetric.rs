@@ -460,3 +460,31 @@ fn the_bar_twists_between_each_wheels_own_lever() {
         assert!(twist(&car, &p, 2).abs() < 1e-9);
     }
 }
+
+/// `Car::rides` shares each wheel's linkage solve with the other wheel of its axle; it must
+/// give what `Car::ride` gives wheel by wheel (which solves the other wheel's linkage again
+/// from `Position::other`), on the symmetric example and on an axle whose right corner has
+/// its own linkage (moved tie rod, so its poses and its lever differ from the left's).
+#[test]
+fn the_rides_of_a_position_are_each_wheels_ride() {
+    let folder = Folder::new();
+    folder.write(
+        "front-right.toml",
+        &moved_tie_rod(&example_text("front.toml")),
+    );
+    let path = folder.write(
+        "car.toml",
+        &car_text(ASYMMETRIC_FRONT, "rear = \"suspension.toml\""),
+    );
+    for car in [example_car(), load(&path)] {
+        for m in motions() {
+            let p = car.position(&m).unwrap();
+            let rides = car.rides(&p.wheels);
+            for (i, ride) in rides.iter().enumerate() {
+                let one = car.ride(i, &p.wheels[i]);
+                assert!(one.is_some(), "{m:?}: wheel {i} has a ride model");
+                assert_eq!(ride, &one, "{m:?}: wheel {i}");
+            }
+        }
+    }
+}

@@ -89,22 +89,38 @@ impl RideModel {
             .solve(corner, pose)
             .map_err(|e| e.at(travel, steer))?;
         let opposite = match opposite {
-            Some((model, other_corner)) if self.linkage.has_bar() && model.linkage.has_bar() => {
-                Some(
-                    model
-                        .linkage
-                        .solve(other_corner, other)
-                        .map_err(|e| e.at(travel, steer))?,
-                )
-            }
+            Some((model, other_corner)) if self.twists_against(model) => Some(
+                model
+                    .linkage
+                    .solve(other_corner, other)
+                    .map_err(|e| e.at(travel, steer))?,
+            ),
             _ => None,
         };
-        let ride = self.characteristics(&this, opposite.as_ref());
+        self.ride_of(this, opposite.as_ref(), travel, steer)
+    }
+
+    /// Whether the bar twists between this side and `opposite`'s: both linkages have one.
+    /// Otherwise the opposite side's linkage is not needed and the bar's values are undefined.
+    pub fn twists_against(&self, opposite: &RideModel) -> bool {
+        self.linkage.has_bar() && opposite.linkage.has_bar()
+    }
+
+    /// The ride of `linkage`, this model's linkage solved at a pose of `travel` and `steer`,
+    /// with `opposite` the opposite side's for the bar (`None` unless
+    /// [`RideModel::twists_against`]): its [`RideModel::characteristics`], checked as
+    /// [`RideModel::ride`] checks them (errors name `travel` and `steer`). For callers that
+    /// solve each side's linkage once and share it, as a car does for its two wheels.
+    pub fn ride_of(
+        &self,
+        linkage: LinkagePose,
+        opposite: Option<&LinkagePose>,
+        travel: f64,
+        steer: f64,
+    ) -> Result<RidePose, PoseError> {
+        let ride = self.characteristics(&linkage, opposite);
         ride.check(travel, steer)?;
-        Ok(RidePose {
-            ride,
-            linkage: this,
-        })
+        Ok(RidePose { ride, linkage })
     }
 
     /// The ride characteristics of the optimiser's three positions in roll (down at −travel,

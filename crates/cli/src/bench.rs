@@ -223,10 +223,8 @@ fn run_car(args: &Args) -> Result<(), CliError> {
             };
             let p = car.position(&m).map_err(|e| err(&e))?;
             sum += p.wheels[1].characteristics.camber + p.steering_ratio.unwrap_or(0.0);
-            for (i, w) in p.wheels.iter().enumerate() {
-                if let Some(r) = car.ride(i, w) {
-                    sum += r.map_err(|e| err(&e))?.ride.wheel_rate.unwrap_or(0.0);
-                }
+            for r in car.rides(&p.wheels).into_iter().flatten() {
+                sum += r.map_err(|e| err(&e))?.ride.wheel_rate.unwrap_or(0.0);
             }
         }
         let roll = car.roll_balance().map_err(|e| err(&e))?;

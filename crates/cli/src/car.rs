@@ -393,8 +393,8 @@ pub type WheelRides = [Vec<(RideCharacteristic, Option<f64>)>; 4];
 
 fn rides(car: &Car, p: &CarPosition) -> Result<WheelRides, String> {
     let mut out: WheelRides = Default::default();
-    for (i, wheel) in p.wheels.iter().enumerate() {
-        if let Some(ride) = car.ride(i, wheel) {
+    for (i, ride) in car.rides(&p.wheels).into_iter().enumerate() {
+        if let Some(ride) = ride {
             let ride = ride.map_err(|e| format!("the {} wheel: {e}", WHEELS[i]))?;
             out[i] = ride.ride.iter().collect();
         }

@@ -463,6 +463,8 @@ impl CarProblem {
         } else {
             None
         };
+        // Each motion's ride characteristics, solved when a term first needs them.
+        let mut rides = vec![None; positions.len()];
         self.terms
             .iter()
             .zip(&self.term_motion)
@@ -474,7 +476,9 @@ impl CarProblem {
                         let w = &positions[m].wheels[wheel];
                         match key {
                             TermKey::Characteristic(c) => w.characteristics.get(c),
-                            TermKey::Ride(r) => match car.ride(wheel, w) {
+                            TermKey::Ride(r) => match &rides[m]
+                                .get_or_insert_with(|| car.rides(&positions[m].wheels))[wheel]
+                            {
                                 Some(Ok(ride)) => ride.ride.get(r),
                                 Some(Err(e)) => return Err(fail(e.to_string())),
                                 None => None,
