@@ -205,9 +205,9 @@ pub struct Car {
     /// The car file.
     pub file: CarFile,
     /// The front axle.
-    pub front: AxleModel,
+    pub front: Box<AxleModel>,
     /// The rear axle.
-    pub rear: AxleModel,
+    pub rear: Box<AxleModel>,
     /// The wheels at the reference `[FL, FR, RL, RR]`.
     reference: [Position; 4],
 }
@@ -307,7 +307,7 @@ impl Car {
         };
         let axle = |sides: &[(&Suspension, &'static str); 2],
                     share: fn(f64) -> f64|
-         -> Result<AxleModel, CarError> {
+         -> Result<Box<AxleModel>, CarError> {
             let left = WheelModel::new(with_car(sides[0].0, share), Side::Left, sides[0].1)?;
             let right = if std::ptr::eq(sides[0].0, sides[1].0) {
                 WheelModel {
@@ -318,9 +318,9 @@ impl Car {
             } else {
                 WheelModel::new(with_car(sides[1].0, share), Side::Right, sides[1].1)?
             };
-            Ok(AxleModel {
+            Ok(Box::new(AxleModel {
                 wheels: [left, right],
-            })
+            }))
         };
         let front = axle(&files[0], |x| x)?;
         let rear = axle(&files[1], |x| 1.0 - x)?;
