@@ -16,7 +16,7 @@ fn with_packaging(extra: &str) -> (tempfile::TempDir, PathBuf) {
     let path = dir.path().join("corner.toml");
     let mut susp = Suspension::load(example()).unwrap();
     let section = susp
-        .load_tables
+        .load_tables_mut()
         .entry("packaging")
         .or_insert_with(|| toml::Value::Table(Default::default()));
     let extra: toml::Table = toml::from_str(extra).unwrap();

@@ -119,7 +119,7 @@ fn entry(i: usize, v: &toml::Value) -> Result<Entry, String> {
 /// zero components in N, zero moments and a zero pose are left out.
 pub fn set_entries(susp: &mut Suspension, list: &[Entry]) {
     if list.is_empty() {
-        susp.load_tables.remove(KEY);
+        susp.load_tables_mut().remove(KEY);
         return;
     }
     let tables = list
@@ -155,7 +155,7 @@ pub fn set_entries(susp: &mut Suspension, list: &[Entry]) {
             toml::Value::Table(t)
         })
         .collect();
-    susp.load_tables
+    susp.load_tables_mut()
         .insert(KEY.into(), toml::Value::Array(tables));
 }
 
@@ -272,13 +272,13 @@ mod tests {
     fn entries_the_editor_cannot_show_name_the_key() {
         let mut susp = example();
         let bad = |t: &str| -> toml::Value { toml::from_str::<toml::Table>(t).unwrap().into() };
-        susp.load_tables.insert(
+        susp.load_tables_mut().insert(
             KEY.into(),
             toml::Value::Array(vec![bad("name = \"a\"\nfx = 1.0\nfx_g = 1.0")]),
         );
         let e = entries(&susp).unwrap_err();
         assert!(e.starts_with("load_case[1].fx"), "{e}");
-        susp.load_tables.insert(
+        susp.load_tables_mut().insert(
             KEY.into(),
             toml::Value::Array(vec![bad("name = \"a\"\nwobble = 1.0")]),
         );

@@ -147,7 +147,7 @@ fn an_edit_the_library_refuses_shows_its_message_and_stays_editable() {
     h.run();
     let mut g = susp.clone();
     let entry = g
-        .load_tables
+        .load_tables_mut()
         .get_mut("load_case")
         .unwrap()
         .as_array_mut()

@@ -40,6 +40,7 @@ use serde::{Deserialize, Serialize};
 use std::fmt::{self, Write as _};
 use std::ops::Range;
 use std::path::Path;
+use std::sync::Arc;
 use toml::Spanned;
 
 mod raw_actuation;
@@ -203,8 +204,10 @@ pub struct Suspension {
     pub anti_roll_bar: Option<AntiRollBar>,
     /// The file's tables that other crates read, as written: `[[load_case]]` and `[members]`
     /// (keys `load_case` and `members`, for `hardpoint-loads`) and `[packaging]` (key
-    /// `packaging`, for `hardpoint-packaging`); written back unchanged.
-    pub load_tables: toml::Table,
+    /// `packaging`, for `hardpoint-packaging`); written back unchanged. Shared between
+    /// clones (a car or an optimiser clones a file per design); edit it through
+    /// [`Suspension::load_tables_mut`].
+    pub load_tables: Arc<toml::Table>,
 }
 
 /// A problem with a suspension (or other input) file: where it is and what is wrong.
@@ -590,14 +593,16 @@ impl Suspension {
             analysis,
             actuation,
             anti_roll_bar,
-            load_tables: [
-                ("load_case", raw.load_case),
-                ("members", raw.members),
-                ("packaging", raw.packaging),
-            ]
-            .into_iter()
-            .filter_map(|(k, v)| v.map(|v| (k.to_string(), v)))
-            .collect(),
+            load_tables: Arc::new(
+                [
+                    ("load_case", raw.load_case),
+                    ("members", raw.members),
+                    ("packaging", raw.packaging),
+                ]
+                .into_iter()
+                .filter_map(|(k, v)| v.map(|v| (k.to_string(), v)))
+                .collect(),
+            ),
         };
         let corner = s.corner().map_err(|e| {
             let hp = geometry_hardpoint(&e);
@@ -704,6 +709,12 @@ impl Suspension {
         }
     }
 
+    /// [`Suspension::load_tables`] to edit: this file's own copy of them (a clone's edits do not
+    /// reach the file it was cloned from).
+    pub fn load_tables_mut(&mut self) -> &mut toml::Table {
+        Arc::make_mut(&mut self.load_tables)
+    }
+
     /// Writes the suspension as a file `from_toml_str` reads back to the same values.
     pub fn to_toml_string(&self) -> String {
         let mut s = String::new();
@@ -762,7 +773,7 @@ impl Suspension {
         );
         raw_actuation::write(&mut s, self.actuation.as_ref(), self.anti_roll_bar.as_ref());
         if !self.load_tables.is_empty()
-            && let Ok(t) = toml::to_string(&self.load_tables)
+            && let Ok(t) = toml::to_string(&*self.load_tables)
         {
             s.push('\n');
             s.push_str(&t);

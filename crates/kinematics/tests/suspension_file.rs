@@ -56,6 +56,27 @@ fn written_files_read_back_to_the_same_suspension() {
     assert_eq!(s, again);
 }
 
+/// The tables other crates read are shared between clones: an edit of a clone's is its own
+/// and is written with it, and the file it was cloned from keeps its own.
+#[test]
+fn an_edit_of_a_clones_tables_stays_with_the_clone() {
+    let s = parse(EXAMPLE).unwrap();
+    let mut edited = s.clone();
+    edited.load_tables_mut().insert(
+        "members".into(),
+        toml::from_str::<toml::Table>("[rod]\nrated_load = 12000.0")
+            .unwrap()
+            .into(),
+    );
+    assert!(
+        !s.load_tables.contains_key("members"),
+        "the original is unchanged"
+    );
+    let again = parse(&edited.to_toml_string()).unwrap();
+    assert_eq!(again.load_tables, edited.load_tables);
+    assert_ne!(again.load_tables, s.load_tables);
+}
+
 #[test]
 fn unknown_keys_are_typos() {
     rejects(&edit("cg_height", "cg_hieght = 300.0"), &["cg_hieght", ":"]);

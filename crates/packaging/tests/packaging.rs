@@ -249,7 +249,7 @@ fn bad_packaging_entries_are_errors_naming_the_key() {
     assert_eq!(spec_key("rim_radius = -3.0"), "packaging.rim_radius");
     let mut grid = vulpes();
     let section = grid
-        .load_tables
+        .load_tables_mut()
         .entry("packaging")
         .or_insert_with(|| toml::Value::Table(Default::default()));
     section
