@@ -18,7 +18,9 @@
 mod crank;
 mod linkage;
 
-pub use linkage::{BarPose, Linkage, LinkageError, LinkagePose, RodPose, SpringPose};
+pub use linkage::{
+    BarPose, Linkage, LinkageError, LinkagePlacement, LinkagePose, RodPose, SpringPose,
+};
 
 use crate::hardpoints::Point;
 use crate::motion::Body;

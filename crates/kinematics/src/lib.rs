@@ -46,7 +46,7 @@ pub mod suspension;
 
 pub use actuation::{
     Actuation, Actuator, AntiRollBar, LayoutError, LinkOn, LinkPoint, Linkage, LinkageError,
-    LinkagePose,
+    LinkagePlacement, LinkagePose,
 };
 pub use frame::{AxisSigns, Frame, Side};
 pub use hardpoints::{Hardpoint, Hardpoints, Point, UnknownHardpoint};

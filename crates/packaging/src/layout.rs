@@ -13,7 +13,7 @@
 use crate::spec::{DEFAULT_ROD_END_HOUSING, DEFAULT_SPHERICAL_HOUSING, JointSpec, Spec, SpecError};
 use hardpoint_kinematics::motion::{Rotation, body_rotation};
 use hardpoint_kinematics::{
-    Actuator, Body, Corner, Hardpoint, LinkOn, LinkPoint, Linkage, LinkagePose, Point, Pose,
+    Actuator, Body, Corner, Hardpoint, LinkOn, LinkPoint, Linkage, LinkageError, Point, Pose,
     Suspension,
 };
 use hardpoint_loads::Member;
@@ -404,61 +404,62 @@ pub struct Placed {
 }
 
 impl Placed {
-    /// The parts of `layout` in `pose`, with the parts of `linkage` as solved in the same pose
-    /// (`parts`).
+    /// The parts of `layout` in `pose`, with the parts of `linkage` placed by
+    /// [`Linkage::place`] (positions only: no velocities, so a dead point of the corner is
+    /// placed too). A crank of the linkage that cannot close is an error.
     pub fn new(
         layout: &Layout,
         corner: &Corner,
         pose: &Pose,
         linkage: Option<&Linkage>,
-        parts: Option<&LinkagePose>,
-    ) -> Placed {
+    ) -> Result<Placed, LinkageError> {
+        use Hardpoint::*;
         let mut at = layout.reference;
         for h in Hardpoint::ALL {
             at[hp(h)] = pose.point(corner, h);
         }
-        let turn = |axis: Option<(Point, Point)>, angle: f64| {
-            axis.map(|(pivot, axis)| Rotation {
-                pivot,
-                axis,
-                cos: angle.cos(),
-                sin: angle.sin(),
-            })
+        let bodies = [Body::Lca, Body::Uca, Body::Upright].map(|b| body_rotation(corner, pose, b));
+        // A point fixed in a body: turned about the arm's inner front pivot, or carried with
+        // the upright's LCA3.
+        let r = corner.reference();
+        let place = |body: Body, p: &Point| {
+            let (from, to) = match body {
+                Body::Lca => (r[Lca1], r[Lca1]),
+                Body::Uca => (r[Uca1], r[Uca1]),
+                Body::Upright => (r[Lca3], pose.lca3),
+            };
+            to + bodies[body_index(body)] * (p - from)
         };
+        let parts = linkage.map(|l| l.place(corner, pose, place)).transpose()?;
         let (mut rocker, mut lever) = (None, None);
-        if let Some(s) = parts.and_then(|p| p.spring.as_ref()) {
-            at[lp(LinkPoint::Dm1)] = s.dm1;
-            if let Some(r) = &s.rod {
-                at[lp(LinkPoint::Pr1)] = r.pr1;
-                at[lp(LinkPoint::Pr2)] = r.pr2;
-                rocker = turn(linkage.and_then(|l| l.rocker_axis()), r.rocker_angle);
+        if let Some(parts) = &parts {
+            if let Some(dm1) = parts.dm1 {
+                at[lp(LinkPoint::Dm1)] = dm1;
+            }
+            if let Some(([pr1, pr2], turn)) = parts.rod {
+                at[lp(LinkPoint::Pr1)] = pr1;
+                at[lp(LinkPoint::Pr2)] = pr2;
+                rocker = Some(turn);
+            }
+            if let Some(([ar1, ar2], turn)) = parts.bar {
+                at[lp(LinkPoint::Ar1)] = ar1;
+                at[lp(LinkPoint::Ar2)] = ar2;
+                lever = Some(turn);
             }
         }
-        if let Some(b) = parts.and_then(|p| p.bar.as_ref()) {
-            at[lp(LinkPoint::Ar1)] = b.ar1;
-            at[lp(LinkPoint::Ar2)] = b.ar2;
-            lever = turn(linkage.and_then(|l| l.bar_axis()), b.lever_angle);
-        }
-        Placed {
+        Ok(Placed {
             at,
-            bodies: [Body::Lca, Body::Uca, Body::Upright].map(|b| body_rotation(corner, pose, b)),
+            bodies,
             rocker,
             lever,
-        }
+        })
     }
 
     /// A direction fixed in `mount`, `d` at the reference, in this pose.
     pub fn turn(&self, mount: Mount, d: &Point) -> Point {
         match mount {
             Mount::Chassis | Mount::Rack => *d,
-            Mount::Body(b) => {
-                let i = match b {
-                    Body::Lca => 0,
-                    Body::Uca => 1,
-                    Body::Upright => 2,
-                };
-                self.bodies[i] * d
-            }
+            Mount::Body(b) => self.bodies[body_index(b)] * d,
             Mount::Rocker => self.rocker.map_or(*d, |r| r.turn(d)),
             Mount::Lever => self.lever.map_or(*d, |r| r.turn(d)),
         }
@@ -475,6 +476,15 @@ impl Placed {
                 Tilt::between(&bolt, &link).less(&angle0)
             }
         }
+    }
+}
+
+/// The index of a body in [`Placed`]'s rotations.
+fn body_index(b: Body) -> usize {
+    match b {
+        Body::Lca => 0,
+        Body::Uca => 1,
+        Body::Upright => 2,
     }
 }
 

@@ -26,7 +26,7 @@
 //! All in the corner frame (x forward, y outboard, z up), millimetres and degrees; the grid's
 //! poses are the solver's ([`hardpoint_kinematics::Corner::solve`]) at the file's
 //! `travel_at`, and the actuation's parts are placed by
-//! [`hardpoint_kinematics::Linkage::solve`].
+//! [`hardpoint_kinematics::Linkage::place`].
 //! * **Misalignment** of a joint: the bolt's direction is fixed in one body and the housing's
 //!   axis in another; they coincide at the reference, and the misalignment is the angle between
 //!   them in a pose ([`layout`] gives the default bolts). A rod end's housing is in its link,
@@ -61,8 +61,7 @@ pub use spec::{Grid, Spec, SpecError};
 
 use distance::RimCylinder;
 use hardpoint_kinematics::{
-    Corner, GeometryError, LayoutError, Linkage, LinkageError, Mode, Pose, PoseError, Suspension,
-    TravelAt,
+    Corner, GeometryError, LayoutError, Linkage, Mode, Pose, PoseError, Suspension, TravelAt,
 };
 use layout::{Layout, Placed, SLOTS, slot_name};
 
@@ -353,18 +352,8 @@ impl Packaging {
     /// The solved pose `(travel, steer)` and the parts placed in it.
     fn solve_at(&self, travel: f64, steer: f64) -> Result<(Pose, Placed), PackagingError> {
         let pose = self.corner.solve(travel, steer, self.travel_at)?;
-        let at_pose = |e: LinkageError| PackagingError::Pose(e.at(travel, steer));
-        let parts = match &self.linkage {
-            Some(l) => Some(l.solve(&self.corner, &pose).map_err(at_pose)?),
-            None => None,
-        };
-        let placed = Placed::new(
-            &self.layout,
-            &self.corner,
-            &pose,
-            self.linkage.as_ref(),
-            parts.as_ref(),
-        );
+        let placed = Placed::new(&self.layout, &self.corner, &pose, self.linkage.as_ref())
+            .map_err(|e| PackagingError::Pose(e.at(travel, steer)))?;
         Ok((pose, placed))
     }
 

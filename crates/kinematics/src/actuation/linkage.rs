@@ -105,6 +105,19 @@ pub struct BarPose {
     pub lever_rate: f64,
 }
 
+/// Where the parts of a [`Linkage`] are in one pose of the corner ([`Linkage::place`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinkagePlacement {
+    /// The spring-damper's end on the rocker or the body (DM1), if the corner has an actuation.
+    pub dm1: Option<Point>,
+    /// The rod's ends (PR1, PR2) and the rocker's rotation from the reference, in the rocker
+    /// layout.
+    pub rod: Option<([Point; 2], Rotation)>,
+    /// The drop link's ends (AR1, AR2) and the lever's rotation from the reference, if the
+    /// corner has an anti-roll bar.
+    pub bar: Option<([Point; 2], Rotation)>,
+}
+
 /// Every part of a [`Linkage`] in one pose of the corner.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LinkagePose {
@@ -267,38 +280,25 @@ impl Linkage {
     /// gives its rates per millimetre of wheel-centre travel at fixed rack.
     pub fn solve(&self, corner: &Corner, pose: &Pose) -> Result<LinkagePose, LinkageError> {
         let motion = BodyMotion::new(corner, pose)?;
-        // At the reference every part is where the file puts it, exactly.
-        let at_reference = pose == &corner.reference_pose();
-        let place = |body: Body, p: &Point| {
-            if at_reference {
-                *p
-            } else {
-                motion.place(body, p)
-            }
-        };
-        // The rocker's rotation and angular velocity, when there is one.
-        let mut rocker: Option<(Rotation, Point)> = None;
-        let spring = match &self.spring {
-            None => None,
-            Some(Spring::Rocker {
-                rod_on,
-                pr1,
-                pr2,
-                rocker: crank,
-                dm1,
-                dm2,
-            }) => {
-                let p1 = place(*rod_on, pr1);
+        let placed = self.place(corner, pose, |body, p| motion.place(body, p))?;
+        // The rocker's angular velocity, when there is one.
+        let mut omega = None;
+        let spring = match (&self.spring, placed.dm1) {
+            (
+                Some(Spring::Rocker {
+                    rod_on,
+                    rocker,
+                    dm2,
+                    ..
+                }),
+                Some(d1),
+            ) => {
+                let ([p1, p2], turn) = placed.rod.expect("a rocker layout places its rod");
                 let v1 = motion.velocity(*rod_on, &p1);
-                let turn = crank
-                    .rotation(&p1, at_reference)
-                    .map_err(link(LinkPoint::Pr2))?;
-                let p2 = turn.apply(pr2);
-                let rate = crank.rate(&p2, &p1, &v1).map_err(link(LinkPoint::Pr2))?;
-                let omega = crank.axis * rate;
-                rocker = Some((turn, omega));
-                let d1 = turn.apply(dm1);
-                let v_d1 = omega.cross(&(d1 - crank.pivot));
+                let rate = rocker.rate(&p2, &p1, &v1).map_err(link(LinkPoint::Pr2))?;
+                let w = rocker.axis * rate;
+                omega = Some(w);
+                let v_d1 = w.cross(&(d1 - rocker.pivot));
                 let rod_dir = p2 - p1;
                 let rod_angle = rod_dir.cross(&v1).norm().atan2(rod_dir.dot(&v1).abs());
                 Some(spring_pose(
@@ -308,58 +308,118 @@ impl Linkage {
                     Some(RodPose {
                         pr1: p1,
                         pr2: p2,
-                        rocker_angle: if at_reference { 0.0 } else { turn.angle() },
+                        rocker_angle: turn.angle(),
                         rocker_rate: rate,
                         rod_angle,
-                        transmission_angle: crank.transmission_angle(&p2, &p1),
+                        transmission_angle: rocker.transmission_angle(&p2, &p1),
                     }),
                 ))
             }
-            Some(Spring::Direct {
-                damper_on,
-                dm1,
-                dm2,
-            }) => {
-                let d1 = place(*damper_on, dm1);
+            (Some(Spring::Direct { damper_on, dm2, .. }), Some(d1)) => {
                 let v = motion.velocity(*damper_on, &d1);
                 Some(spring_pose(d1, dm2, &v, None))
             }
+            _ => None,
         };
-        let bar = match &self.bar {
-            None => None,
-            Some(b) => {
-                let (a1, v1) = match (arm_body(b.link_on), &rocker) {
-                    (Some(body), _) => {
-                        let a1 = place(body, &b.ar1);
-                        (a1, motion.velocity(body, &a1))
-                    }
-                    (None, Some((turn, omega))) => {
-                        let a1 = turn.apply(&b.ar1);
-                        (a1, omega.cross(&(a1 - turn.pivot)))
-                    }
-                    // Not reached: `Linkage::new` accepts link_on = rocker only with a rocker.
-                    (None, None) => {
+        let bar = match (&self.bar, placed.bar) {
+            (Some(b), Some(([a1, a2], turn))) => {
+                let v1 = match (arm_body(b.link_on), omega, self.rocker_axis()) {
+                    (Some(body), _, _) => motion.velocity(body, &a1),
+                    (None, Some(w), Some((pivot, _))) => w.cross(&(a1 - pivot)),
+                    // Not reached: `Linkage::place` places a drop link on the rocker only
+                    // with a rocker.
+                    _ => {
                         return Err(LinkageError::Link {
                             point: LinkPoint::Ar1,
                             failure: LinkFailure::Unreachable,
                         });
                     }
                 };
-                let turn = b
-                    .lever
-                    .rotation(&a1, at_reference)
-                    .map_err(link(LinkPoint::Ar2))?;
-                let a2 = turn.apply(&b.ar2);
                 let rate = b.lever.rate(&a2, &a1, &v1).map_err(link(LinkPoint::Ar2))?;
                 Some(BarPose {
                     ar1: a1,
                     ar2: a2,
-                    lever_angle: if at_reference { 0.0 } else { turn.angle() },
+                    lever_angle: turn.angle(),
                     lever_rate: rate,
                 })
             }
+            _ => None,
         };
         Ok(LinkagePose { spring, bar })
+    }
+
+    /// Where every part is in `pose` of `corner` (the corner the linkage was prepared with):
+    /// the positions of [`Linkage::solve`] and the cranks' rotations, without the velocity
+    /// fields, rates and angles. `place` carries a point fixed in a body from the reference to
+    /// `pose` (as [`BodyMotion::place`] does); it needs no velocities, so this is defined at
+    /// the corner's dead points too, and fails only where a crank cannot close.
+    ///
+    /// ```
+    /// use hardpoint_kinematics::{BodyMotion, Suspension};
+    /// let susp = Suspension::load("../../examples/vulpes-r/suspension.toml")?;
+    /// let corner = susp.corner()?;
+    /// let linkage = susp.linkage(&corner)?.expect("the example has an actuation");
+    /// let up = corner.solve(20.0, 0.0, Default::default())?;
+    /// let motion = BodyMotion::new(&corner, &up)?;
+    /// let placed = linkage.place(&corner, &up, |body, p| motion.place(body, p))?;
+    /// let solved = linkage.solve(&corner, &up)?.spring.expect("a spring-damper");
+    /// assert_eq!(placed.dm1, Some(solved.dm1));
+    /// # Ok::<(), Box<dyn std::error::Error>>(())
+    /// ```
+    pub fn place(
+        &self,
+        corner: &Corner,
+        pose: &Pose,
+        place: impl Fn(Body, &Point) -> Point,
+    ) -> Result<LinkagePlacement, LinkageError> {
+        // At the reference every part is where the file puts it, exactly.
+        let at_reference = pose == &corner.reference_pose();
+        let place = |body: Body, p: &Point| if at_reference { *p } else { place(body, p) };
+        let mut placed = LinkagePlacement {
+            dm1: None,
+            rod: None,
+            bar: None,
+        };
+        match &self.spring {
+            None => {}
+            Some(Spring::Rocker {
+                rod_on,
+                pr1,
+                pr2,
+                rocker,
+                dm1,
+                ..
+            }) => {
+                let p1 = place(*rod_on, pr1);
+                let turn = rocker
+                    .rotation(&p1, at_reference)
+                    .map_err(link(LinkPoint::Pr2))?;
+                placed.rod = Some(([p1, turn.apply(pr2)], turn));
+                placed.dm1 = Some(turn.apply(dm1));
+            }
+            Some(Spring::Direct { damper_on, dm1, .. }) => {
+                placed.dm1 = Some(place(*damper_on, dm1));
+            }
+        }
+        if let Some(b) = &self.bar {
+            let a1 = match (arm_body(b.link_on), &placed.rod) {
+                (Some(body), _) => place(body, &b.ar1),
+                (None, Some((_, turn))) => turn.apply(&b.ar1),
+                // Not reached: `Linkage::new` accepts link_on = rocker only with a rocker.
+                (None, None) => {
+                    return Err(LinkageError::Link {
+                        point: LinkPoint::Ar1,
+                        failure: LinkFailure::Unreachable,
+                    });
+                }
+            };
+            let turn = b
+                .lever
+                .rotation(&a1, at_reference)
+                .map_err(link(LinkPoint::Ar2))?;
+            placed.bar = Some(([a1, turn.apply(&b.ar2)], turn));
+        }
+        Ok(placed)
     }
 
     /// Whether the linkage has a spring-damper.
