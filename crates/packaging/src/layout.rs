@@ -465,6 +465,17 @@ impl Placed {
         }
     }
 
+    /// What has moved from `before` to this pose: the slots whose position changed, the mounts
+    /// whose rotation changed.
+    pub fn moved_since(&self, before: &Placed) -> Moved {
+        Moved {
+            slots: std::array::from_fn(|s| self.at[s] != before.at[s]),
+            bodies: std::array::from_fn(|b| self.bodies[b] != before.bodies[b]),
+            rocker: self.rocker != before.rocker,
+            lever: self.lever != before.lever,
+        }
+    }
+
     /// The misalignment of `joint` in this pose: the angle between its bolt and its housing's
     /// axis (see [`Housing`]).
     pub fn misalignment(&self, joint: &Joint) -> Tilt {
@@ -476,6 +487,44 @@ impl Placed {
                 Tilt::between(&bolt, &link).less(&angle0)
             }
         }
+    }
+}
+
+/// What has moved between two poses ([`Placed::moved_since`]). A value computed from parts
+/// none of which moved is the value of the earlier pose, exactly.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Moved {
+    /// Whether each slot's position changed.
+    pub slots: [bool; SLOTS],
+    bodies: [bool; 3],
+    rocker: bool,
+    lever: bool,
+}
+
+impl Moved {
+    /// Whether the rotation of `mount` changed (what [`Placed::turn`] does to a direction).
+    pub fn turned(&self, mount: Mount) -> bool {
+        match mount {
+            Mount::Chassis | Mount::Rack => false,
+            Mount::Body(b) => self.bodies[body_index(b)],
+            Mount::Rocker => self.rocker,
+            Mount::Lever => self.lever,
+        }
+    }
+
+    /// Whether anything [`Placed::misalignment`] of `joint` reads changed.
+    pub fn joint(&self, joint: &Joint) -> bool {
+        self.slots[joint.slot]
+            || self.turned(joint.bolt_mount)
+            || match joint.housing {
+                Housing::Mount(m) => self.turned(m),
+                Housing::Link { other, .. } => self.slots[other],
+            }
+    }
+
+    /// Whether an end of `tube` moved.
+    pub fn tube(&self, tube: &Tube) -> bool {
+        tube.ends.iter().any(|&s| self.slots[s])
     }
 }
 

@@ -63,7 +63,7 @@ use distance::RimCylinder;
 use hardpoint_kinematics::{
     Corner, GeometryError, LayoutError, Linkage, Mode, Pose, PoseError, Suspension, TravelAt,
 };
-use layout::{Layout, Placed, SLOTS, slot_name};
+use layout::{Layout, Moved, Placed, SLOTS, slot_name};
 
 /// Why a packaging check cannot be made.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -312,8 +312,10 @@ impl Packaging {
                 .collect(),
             finite: true,
         };
+        let mut previous: Option<Placed> = None;
         for &(travel, steer) in poses {
             let (pose, placed) = self.solve_at(travel, steer)?;
+            let moved = previous.as_ref().map(|q| placed.moved_since(q));
             let rim = self.spec.rim_radius.map(|radius| {
                 let mid = self.spec.rim_offset;
                 let half = self.spec.rim_width / 2.0;
@@ -325,10 +327,17 @@ impl Packaging {
                     hi: mid + half,
                 }
             });
-            self.scan_pose(&placed, rim.as_ref(), (travel, steer), &mut scan);
+            self.scan_pose(
+                &placed,
+                moved.as_ref(),
+                rim.as_ref(),
+                (travel, steer),
+                &mut scan,
+            );
             if !scan.finite {
                 return Err(PackagingError::NotFinite { travel, steer });
             }
+            previous = Some(placed);
         }
         Ok((measures, scan.worst))
     }
@@ -358,9 +367,14 @@ impl Packaging {
     }
 
     /// Every measure of one pose into `scan`, in the order of [`Packaging::measures`].
+    ///
+    /// `moved` is what moved since the previous pose scanned: a misalignment or a pair
+    /// distance of parts none of which moved is the value that pose had, not a new worst
+    /// (the worst is the first pose of the extreme value), and is not computed again.
     fn scan_pose(
         &self,
         placed: &Placed,
+        moved: Option<&Moved>,
         rim: Option<&RimCylinder>,
         at: (f64, f64),
         scan: &mut Scan,
@@ -370,8 +384,10 @@ impl Packaging {
         let ends = |t: &layout::Tube| (&p[t.ends[0]], &p[t.ends[1]]);
         let mut k = 0;
         for joint in &l.joints {
-            let tilt = placed.misalignment(joint);
-            scan.see(k, tilt.key(), at, None, Some(tilt));
+            if moved.is_none_or(|m| m.joint(joint)) {
+                let tilt = placed.misalignment(joint);
+                scan.see(k, tilt.key(), at, None, Some(tilt));
+            }
             k += 1;
         }
         if let Some(rim) = rim {
@@ -391,9 +407,11 @@ impl Packaging {
         }
         for &(i, j) in &l.pairs {
             let (ti, tj) = (&l.tubes[i], &l.tubes[j]);
-            let ((a0, a1), (b0, b1)) = (ends(ti), ends(tj));
-            let d = distance::segment_segment(a0, a1, b0, b1);
-            scan.see(k, d - ti.radius - tj.radius, at, None, None);
+            if moved.is_none_or(|m| m.tube(ti) || m.tube(tj)) {
+                let ((a0, a1), (b0, b1)) = (ends(ti), ends(tj));
+                let d = distance::segment_segment(a0, a1, b0, b1);
+                scan.see(k, d - ti.radius - tj.radius, at, None, None);
+            }
             k += 1;
         }
         for keep in &self.spec.keep_out {
