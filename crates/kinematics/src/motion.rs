@@ -81,9 +81,14 @@ impl Rotation {
         v * self.cos + u.cross(v) * self.sin + u * (u.dot(v) * (1.0 - self.cos))
     }
 
-    /// The angle (rad, −π to π).
+    /// The angle (rad, −π to π): 0 for the identity (a crank at the reference) without the
+    /// arc tangent.
     pub fn angle(&self) -> f64 {
-        self.sin.atan2(self.cos)
+        if self.sin == 0.0 && self.cos == 1.0 {
+            0.0
+        } else {
+            self.sin.atan2(self.cos)
+        }
     }
 }
 
