@@ -26,7 +26,7 @@
 //! All in the corner frame (x forward, y outboard, z up), millimetres and degrees; the grid's
 //! poses are the solver's ([`hardpoint_kinematics::Corner::solve`]) at the file's
 //! `travel_at`, and the actuation's parts are placed by
-//! [`hardpoint_kinematics::Linkage::solve`].
+//! [`hardpoint_kinematics::Linkage::place`].
 //! * **Misalignment** of a joint: the bolt's direction is fixed in one body and the housing's
 //!   axis in another; they coincide at the reference, and the misalignment is the angle between
 //!   them in a pose ([`layout`] gives the default bolts). A rod end's housing is in its link,
@@ -61,10 +61,9 @@ pub use spec::{Grid, Spec, SpecError};
 
 use distance::RimCylinder;
 use hardpoint_kinematics::{
-    Corner, GeometryError, LayoutError, Linkage, LinkageError, Mode, Pose, PoseError, Suspension,
-    TravelAt,
+    Corner, GeometryError, LayoutError, Linkage, Mode, Pose, PoseError, Suspension, TravelAt,
 };
-use layout::{Layout, Placed, SLOTS, slot_name};
+use layout::{Layout, Moved, Placed, SLOTS, slot_name};
 
 /// Why a packaging check cannot be made.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -313,8 +312,10 @@ impl Packaging {
                 .collect(),
             finite: true,
         };
+        let mut previous: Option<Placed> = None;
         for &(travel, steer) in poses {
             let (pose, placed) = self.solve_at(travel, steer)?;
+            let moved = previous.as_ref().map(|q| placed.moved_since(q));
             let rim = self.spec.rim_radius.map(|radius| {
                 let mid = self.spec.rim_offset;
                 let half = self.spec.rim_width / 2.0;
@@ -326,10 +327,17 @@ impl Packaging {
                     hi: mid + half,
                 }
             });
-            self.scan_pose(&placed, rim.as_ref(), (travel, steer), &mut scan);
+            self.scan_pose(
+                &placed,
+                moved.as_ref(),
+                rim.as_ref(),
+                (travel, steer),
+                &mut scan,
+            );
             if !scan.finite {
                 return Err(PackagingError::NotFinite { travel, steer });
             }
+            previous = Some(placed);
         }
         Ok((measures, scan.worst))
     }
@@ -353,25 +361,20 @@ impl Packaging {
     /// The solved pose `(travel, steer)` and the parts placed in it.
     fn solve_at(&self, travel: f64, steer: f64) -> Result<(Pose, Placed), PackagingError> {
         let pose = self.corner.solve(travel, steer, self.travel_at)?;
-        let at_pose = |e: LinkageError| PackagingError::Pose(e.at(travel, steer));
-        let parts = match &self.linkage {
-            Some(l) => Some(l.solve(&self.corner, &pose).map_err(at_pose)?),
-            None => None,
-        };
-        let placed = Placed::new(
-            &self.layout,
-            &self.corner,
-            &pose,
-            self.linkage.as_ref(),
-            parts.as_ref(),
-        );
+        let placed = Placed::new(&self.layout, &self.corner, &pose, self.linkage.as_ref())
+            .map_err(|e| PackagingError::Pose(e.at(travel, steer)))?;
         Ok((pose, placed))
     }
 
     /// Every measure of one pose into `scan`, in the order of [`Packaging::measures`].
+    ///
+    /// `moved` is what moved since the previous pose scanned: a misalignment or a pair
+    /// distance of parts none of which moved is the value that pose had, not a new worst
+    /// (the worst is the first pose of the extreme value), and is not computed again.
     fn scan_pose(
         &self,
         placed: &Placed,
+        moved: Option<&Moved>,
         rim: Option<&RimCylinder>,
         at: (f64, f64),
         scan: &mut Scan,
@@ -381,8 +384,10 @@ impl Packaging {
         let ends = |t: &layout::Tube| (&p[t.ends[0]], &p[t.ends[1]]);
         let mut k = 0;
         for joint in &l.joints {
-            let tilt = placed.misalignment(joint);
-            scan.see(k, tilt.key(), at, None, Some(tilt));
+            if moved.is_none_or(|m| m.joint(joint)) {
+                let tilt = placed.misalignment(joint);
+                scan.see(k, tilt.key(), at, None, Some(tilt));
+            }
             k += 1;
         }
         if let Some(rim) = rim {
@@ -402,9 +407,11 @@ impl Packaging {
         }
         for &(i, j) in &l.pairs {
             let (ti, tj) = (&l.tubes[i], &l.tubes[j]);
-            let ((a0, a1), (b0, b1)) = (ends(ti), ends(tj));
-            let d = distance::segment_segment(a0, a1, b0, b1);
-            scan.see(k, d - ti.radius - tj.radius, at, None, None);
+            if moved.is_none_or(|m| m.tube(ti) || m.tube(tj)) {
+                let ((a0, a1), (b0, b1)) = (ends(ti), ends(tj));
+                let d = distance::segment_segment(a0, a1, b0, b1);
+                scan.see(k, d - ti.radius - tj.radius, at, None, None);
+            }
             k += 1;
         }
         for keep in &self.spec.keep_out {
