@@ -51,6 +51,7 @@ use hardpoint_characteristics::{Analyser, Position, RideModel, RidePose};
 use hardpoint_kinematics::{
     Corner, GeometryError, LinkageError, Point, PoseError, Side, Suspension, Vehicle,
 };
+use std::sync::OnceLock;
 
 /// Why a car cannot be built.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -210,6 +211,8 @@ pub struct Car {
     pub rear: Box<AxleModel>,
     /// The wheels at the reference `[FL, FR, RL, RR]`.
     reference: [Position; 4],
+    /// Their rides ([`Car::reference_rides`]), solved when first asked for.
+    reference_rides: OnceLock<[Option<Result<RidePose, PoseError>>; 4]>,
 }
 
 impl Car {
@@ -324,13 +327,18 @@ impl Car {
         };
         let front = axle(&files[0], |x| x)?;
         let rear = axle(&files[1], |x| 1.0 - x)?;
-        let [fl, fr] = motion::axle_wheels(&front, [0.0; 2], 0.0, ["FL", "FR"])?;
-        let [rl, rr] = motion::axle_wheels(&rear, [0.0; 2], 0.0, ["RL", "RR"])?;
+        let at_rest = |axle: &AxleModel, names| {
+            let poses = motion::axle_poses(axle, [0.0; 2], 0.0, names)?;
+            motion::axle_wheels(axle, [0.0; 2], poses, 0.0, names)
+        };
+        let [fl, fr] = at_rest(&front, ["FL", "FR"])?;
+        let [rl, rr] = at_rest(&rear, ["RL", "RR"])?;
         Ok(Car {
             file,
             front,
             rear,
             reference: [fl, fr, rl, rr],
+            reference_rides: OnceLock::new(),
         })
     }
 
@@ -400,6 +408,13 @@ impl Car {
     /// [`Car::position`] gives them).
     pub fn reference(&self) -> &[Position; 4] {
         &self.reference
+    }
+
+    /// [`Car::rides`] at the reference, solved once for the car (the roll and the pitch
+    /// balance both read them).
+    pub fn reference_rides(&self) -> &[Option<Result<RidePose, PoseError>>; 4] {
+        self.reference_rides
+            .get_or_init(|| self.rides(&self.reference))
     }
 
     /// The reference roll-centre heights `[front, rear]` (mm; `None` at infinity): each

@@ -118,11 +118,18 @@ impl Car {
     /// The car in the body motion `motion` (see the [module docs](self)).
     pub fn position(&self, motion: &CarMotion) -> Result<CarPosition, CarError> {
         let ground = self.ground(motion);
-        let front = travels(&self.front, &ground, ["FL", "FR"])?;
-        let rear = travels(&self.rear, &ground, ["RL", "RR"])?;
+        let (front, front_poses) = on_ground(&self.front, &ground, ["FL", "FR"])?;
+        let (rear, rear_poses) = on_ground(&self.rear, &ground, ["RL", "RR"])?;
         let rack = self.rack(motion.steering_wheel);
-        let [fl, fr] = axle_wheels(&self.front, front, rack, ["FL", "FR"])?;
-        let [rl, rr] = axle_wheels(&self.rear, rear, 0.0, ["RL", "RR"])?;
+        // The wheels were placed on the ground with the rack centred: those are the poses
+        // unless the front steers.
+        let front_poses = if rack == 0.0 {
+            front_poses
+        } else {
+            axle_poses(&self.front, front, rack, ["FL", "FR"])?
+        };
+        let [fl, fr] = axle_wheels(&self.front, front, front_poses, rack, ["FL", "FR"])?;
+        let [rl, rr] = axle_wheels(&self.rear, rear, rear_poses, 0.0, ["RL", "RR"])?;
         let road_wheel_angle = self.road_wheel_angles(&[fl.pose, fr.pose]);
         // At the straight-ahead steering wheel the wheels' angles are bump and roll steer only:
         // neither Ackermann nor a turning circle is defined.
@@ -202,15 +209,15 @@ impl Car {
 }
 
 /// The travels `[left, right]` of an axle's wheels that put their unsteered contact patches
-/// on `ground`.
-fn travels(
+/// on `ground`, and their poses there with the rack centred.
+fn on_ground(
     axle: &AxleModel,
     ground: &Ground,
     names: [&'static str; 2],
-) -> Result<[f64; 2], CarError> {
-    let left = wheel_travel(axle.left(), ground, names[0])?;
-    let right = wheel_travel(axle.right(), ground, names[1])?;
-    Ok([left, right])
+) -> Result<([f64; 2], [Pose; 2]), CarError> {
+    let (left, left_pose) = wheel_travel(axle.left(), ground, names[0])?;
+    let (right, right_pose) = wheel_travel(axle.right(), ground, names[1])?;
+    Ok(([left, right], [left_pose, right_pose]))
 }
 
 /// The sides of the wheels in [`CarPosition::wheels`] order.
@@ -225,33 +232,43 @@ pub fn to_vehicle(p: &Point, side: Side) -> Point {
     }
 }
 
-/// The travel of `wheel` whose unsteered contact patch lies on `ground`.
-fn wheel_travel(wheel: &WheelModel, ground: &Ground, name: &'static str) -> Result<f64, CarError> {
+/// The travel of `wheel` whose unsteered contact patch lies on `ground`, and its pose there
+/// (with the rack centred, as [`axle_poses`] solves it).
+fn wheel_travel(
+    wheel: &WheelModel,
+    ground: &Ground,
+    name: &'static str,
+) -> Result<(f64, Pose), CarError> {
     let at = wheel.suspension.analysis.travel_at;
-    let distance = |t: f64| -> Result<f64, CarError> {
+    let centred = wheel.steer(0.0);
+    let distance = |t: f64| -> Result<(f64, Pose), CarError> {
         let pose = wheel
             .corner()
-            .solve(t, 0.0, at)
+            .solve(t, centred, at)
             .map_err(|error| CarError::Wheel { wheel: name, error })?;
         let cp = to_vehicle(&pose.cp, wheel.wheel_side);
-        Ok(ground.normal.dot(&(cp - ground.pivot)) - ground.offset)
+        Ok((
+            ground.normal.dot(&(cp - ground.pivot)) - ground.offset,
+            pose,
+        ))
     };
     // The ground rises in the body frame by `−d`; travel moves the patch about 1:1.
-    let (mut t0, mut d0) = (0.0, distance(0.0)?);
+    let (mut t0, (mut d0, pose)) = (0.0, distance(0.0)?);
     if d0.abs() <= GROUND_TOL {
-        return Ok(0.0);
+        return Ok((0.0, pose));
     }
-    let (mut t1, mut d1) = (-d0, distance(-d0)?);
+    let (mut t1, (mut d1, mut pose)) = (-d0, distance(-d0)?);
     for _ in 0..MAX_ITERATIONS {
         if d1.abs() <= GROUND_TOL {
-            return Ok(t1);
+            return Ok((t1, pose));
         }
         if d1 == d0 {
             break;
         }
         let t2 = t1 - d1 * (t1 - t0) / (d1 - d0);
         (t0, d0) = (t1, d1);
-        (t1, d1) = (t2, distance(t2)?);
+        t1 = t2;
+        (d1, pose) = distance(t2)?;
     }
     Err(CarError::Ground {
         wheel: name,
@@ -266,7 +283,7 @@ fn steers(axle: &AxleModel, rack: f64) -> [f64; 2] {
 }
 
 /// The poses `[left, right]` of an axle's wheels at their travels with the rack at `rack`.
-fn axle_poses(
+pub(crate) fn axle_poses(
     axle: &AxleModel,
     travels: [f64; 2],
     rack: f64,
@@ -285,15 +302,16 @@ fn axle_poses(
     Ok([solve(0)?, solve(1)?])
 }
 
-/// An axle's wheels `[left, right]` at their travels with the rack at `rack`, each with its
-/// characteristics against the other (its actual pose, through its own corner).
+/// An axle's wheels `[left, right]` at their travels with the rack at `rack` (`poses`, as
+/// [`axle_poses`] solves them), each with its characteristics against the other (its actual
+/// pose, through its own corner).
 pub(crate) fn axle_wheels(
     axle: &AxleModel,
     travels: [f64; 2],
+    poses: [Pose; 2],
     rack: f64,
     names: [&'static str; 2],
 ) -> Result<[Position; 2], CarError> {
-    let poses = axle_poses(axle, travels, rack, names)?;
     let steer = steers(axle, rack);
     let position = |i: usize| -> Result<Position, CarError> {
         let (this, other) = (&axle.wheels[i], &axle.wheels[1 - i]);

@@ -64,7 +64,7 @@ impl Car {
     /// The pitch balance at the reference.
     pub fn pitch_balance(&self) -> Result<PitchBalance, PoseError> {
         let refs = self.reference();
-        let rides = self.rides(refs);
+        let rides = self.reference_rides();
         // An axle's anti-feature: the mean of its two wheels' (each carries half the force).
         let anti = |axle: usize, c| -> Option<f64> {
             let [l, r] = [2 * axle, 2 * axle + 1].map(|i| refs[i].characteristics.get(c));

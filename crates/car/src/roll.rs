@@ -72,11 +72,10 @@ impl Car {
     /// The roll balance at the reference.
     pub fn roll_balance(&self) -> Result<RollBalance, PoseError> {
         let v = &self.file.vehicle;
-        let refs = self.reference();
         let z = self.reference_roll_centre_heights();
         let axis_at_cg = self.axis_at_cg(z);
         let tracks = [self.front.track(), self.rear.track()];
-        let rides = self.rides(refs);
+        let rides = self.reference_rides();
         // K = Σ k·y² (N·mm/rad) in Nm/deg, y the wheel's lateral distance from the centreline.
         let stiffness = |axle: usize| -> Result<Option<f64>, PoseError> {
             let mut k = 0.0;
