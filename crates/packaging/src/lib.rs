@@ -233,7 +233,7 @@ impl Packaging {
     /// Checks every item over the poses `(travel, steer)` (mm: travel measured as the file's
     /// `travel_at` says, rack displacement positive towards the vehicle's right).
     pub fn check_poses(&self, poses: &[(f64, f64)]) -> Result<Report, PackagingError> {
-        let (measures, worst) = self.scan(poses)?;
+        let (measures, worst) = self.scan(poses, &Check::ALL)?;
         let items = measures
             .iter()
             .zip(worst)
@@ -246,7 +246,7 @@ impl Packaging {
     /// of each of `checks` over the grid: what [`Packaging::check`] would report as the worst
     /// item of each, without naming the items. `None` for a check with no item.
     pub fn margins(&self, checks: &[Check]) -> Result<Vec<Option<f64>>, PackagingError> {
-        let (measures, worst) = self.scan(&self.grid_poses())?;
+        let (measures, worst) = self.scan(&self.grid_poses(), checks)?;
         let mut out = vec![None; checks.len()];
         for (m, w) in measures.iter().zip(worst) {
             let (Some(w), (check, limit)) = (w, self.check_and_limit(*m)) else {
@@ -292,12 +292,15 @@ impl Packaging {
             .collect()
     }
 
-    /// The measures of the corner and the worst value of each over `poses` (`None` for one
-    /// that never applied, e.g. a tube never within the rim's width).
+    /// The measures of the corner and the worst value over `poses` of each that belongs to one
+    /// of `checks` (`None` for the others, and for one that never applied, e.g. a tube never
+    /// within the rim's width).
     fn scan(
         &self,
         poses: &[(f64, f64)],
+        checks: &[Check],
     ) -> Result<(Vec<Measure>, Vec<Option<Worst>>), PackagingError> {
+        let wanted = Check::ALL.map(|c| checks.contains(&c));
         let measures = self.measures();
         let mut scan = Scan {
             worst: vec![None; measures.len()],
@@ -332,6 +335,7 @@ impl Packaging {
                 moved.as_ref(),
                 rim.as_ref(),
                 (travel, steer),
+                wanted,
                 &mut scan,
             );
             if !scan.finite {
@@ -371,90 +375,104 @@ impl Packaging {
     /// `moved` is what moved since the previous pose scanned: a misalignment or a pair
     /// distance of parts none of which moved is the value that pose had, not a new worst
     /// (the worst is the first pose of the extreme value), and is not computed again.
+    /// `wanted` says which of [`Check::ALL`] to measure (an optimiser enforces a few).
     fn scan_pose(
         &self,
         placed: &Placed,
         moved: Option<&Moved>,
         rim: Option<&RimCylinder>,
         at: (f64, f64),
+        wanted: [bool; Check::ALL.len()],
         scan: &mut Scan,
     ) {
         let l = &self.layout;
         let p = &placed.at;
         let ends = |t: &layout::Tube| (&p[t.ends[0]], &p[t.ends[1]]);
+        // `Check::ALL` lists the checks in their declaration order.
+        let want = |c: Check| wanted[c as usize];
         let mut k = 0;
         for joint in &l.joints {
-            if moved.is_none_or(|m| m.joint(joint)) {
+            if want(Check::Misalignment) && moved.is_none_or(|m| m.joint(joint)) {
                 let tilt = placed.misalignment(joint);
                 scan.see(k, tilt.key(), at, None, Some(tilt));
             }
             k += 1;
         }
         if let Some(rim) = rim {
-            for tube in &l.tubes {
-                let (a, b) = ends(tube);
-                if let Some(room) = rim.room(a, b) {
-                    scan.see(k, room - tube.radius, at, None, None);
+            if want(Check::RimClearance) {
+                for (i, tube) in l.tubes.iter().enumerate() {
+                    let (a, b) = ends(tube);
+                    if let Some(room) = rim.room(a, b) {
+                        scan.see(k + i, room - tube.radius, at, None, None);
+                    }
                 }
-                k += 1;
-            }
-            for joint in &l.joints {
-                if let Some(room) = rim.point_room(&p[joint.slot]) {
-                    scan.see(k, room - joint.housing_radius, at, None, None);
+                for (i, joint) in l.joints.iter().enumerate() {
+                    if let Some(room) = rim.point_room(&p[joint.slot]) {
+                        let k = k + l.tubes.len() + i;
+                        scan.see(k, room - joint.housing_radius, at, None, None);
+                    }
                 }
-                k += 1;
             }
+            k += l.tubes.len() + l.joints.len();
         }
         for &(i, j) in &l.pairs {
             let (ti, tj) = (&l.tubes[i], &l.tubes[j]);
-            if moved.is_none_or(|m| m.tube(ti) || m.tube(tj)) {
+            if want(Check::LinkClearance) && moved.is_none_or(|m| m.tube(ti) || m.tube(tj)) {
                 let ((a0, a1), (b0, b1)) = (ends(ti), ends(tj));
                 let d = distance::segment_segment(a0, a1, b0, b1);
                 scan.see(k, d - ti.radius - tj.radius, at, None, None);
             }
             k += 1;
         }
-        for keep in &self.spec.keep_out {
-            let shape = &keep.shape;
-            let mut deepest = (f64::NEG_INFINITY, None);
-            let mut deeper = |x: f64, part: Part| {
-                if x > deepest.0 {
-                    deepest = (x, Some(part));
-                }
-            };
-            // Each point's signed distance once: the points, the joints' centres and, for a
-            // plane (linear along a segment), the tubes' ends.
-            let mut sd = [0.0; SLOTS];
-            for s in (0..SLOTS).filter(|&s| l.present[s]) {
-                sd[s] = shape.signed_distance(&p[s]);
-                deeper(-sd[s], Part::Slot(s));
-            }
-            for j in &l.joints {
-                deeper(j.housing_radius - sd[j.slot], Part::Slot(j.slot));
-            }
-            let plane = matches!(shape, distance::Shape::Plane { .. });
-            for (t, tube) in l.tubes.iter().enumerate() {
-                let d = if plane {
-                    sd[tube.ends[0]].min(sd[tube.ends[1]])
-                } else {
-                    let (a, b) = ends(tube);
-                    shape.segment_distance(a, b)
+        if want(Check::KeepOut) {
+            for keep in &self.spec.keep_out {
+                let shape = &keep.shape;
+                let mut deepest = (f64::NEG_INFINITY, None);
+                let mut deeper = |x: f64, part: Part| {
+                    if x > deepest.0 {
+                        deepest = (x, Some(part));
+                    }
                 };
-                deeper(tube.radius - d, Part::Tube(t));
-            }
-            scan.see(k, deepest.0, at, deepest.1, None);
-            k += 1;
-        }
-        for (plane, slots) in self.spec.chassis_side.iter().zip(&l.chassis_side) {
-            let mut farthest = (f64::NEG_INFINITY, None);
-            for &s in slots {
-                let x = plane.normal.dot(&(p[s] - plane.point));
-                if x > farthest.0 {
-                    farthest = (x, Some(Part::Slot(s)));
+                // Each point's signed distance once: the points, the joints' centres and, for a
+                // plane (linear along a segment), the tubes' ends.
+                let mut sd = [0.0; SLOTS];
+                for s in (0..SLOTS).filter(|&s| l.present[s]) {
+                    sd[s] = shape.signed_distance(&p[s]);
+                    deeper(-sd[s], Part::Slot(s));
                 }
+                for j in &l.joints {
+                    deeper(j.housing_radius - sd[j.slot], Part::Slot(j.slot));
+                }
+                let plane = matches!(shape, distance::Shape::Plane { .. });
+                for (t, tube) in l.tubes.iter().enumerate() {
+                    let d = if plane {
+                        sd[tube.ends[0]].min(sd[tube.ends[1]])
+                    } else {
+                        let (a, b) = ends(tube);
+                        shape.segment_distance(a, b)
+                    };
+                    deeper(tube.radius - d, Part::Tube(t));
+                }
+                scan.see(k, deepest.0, at, deepest.1, None);
+                k += 1;
             }
-            scan.see(k, farthest.0, at, farthest.1, None);
-            k += 1;
+        } else {
+            k += self.spec.keep_out.len();
+        }
+        if want(Check::ChassisSide) {
+            for (plane, slots) in self.spec.chassis_side.iter().zip(&l.chassis_side) {
+                let mut farthest = (f64::NEG_INFINITY, None);
+                for &s in slots {
+                    let x = plane.normal.dot(&(p[s] - plane.point));
+                    if x > farthest.0 {
+                        farthest = (x, Some(Part::Slot(s)));
+                    }
+                }
+                scan.see(k, farthest.0, at, farthest.1, None);
+                k += 1;
+            }
+        } else {
+            k += l.chassis_side.len();
         }
         debug_assert_eq!(k, scan.worst.len());
     }

@@ -390,7 +390,22 @@ fn margins_are_the_worst_items_and_a_design_keeps_the_settings() {
             .map(|i| i.margin())
             .reduce(f64::min);
         assert_eq!(m, want, "{check}");
+        // Asked alone (the scan then measures that check only), the same margin.
+        assert_eq!(
+            reused.margins(&[*check]).unwrap(),
+            vec![want],
+            "{check} alone"
+        );
     }
+    // A few checks, in the order asked.
+    let some = [Check::KeepOut, Check::RimClearance, Check::Misalignment];
+    let all = reused.margins(&Check::ALL).unwrap();
+    let at = |c: Check| all[Check::ALL.iter().position(|k| *k == c).unwrap()];
+    assert_eq!(
+        reused.margins(&some).unwrap(),
+        some.map(at).to_vec(),
+        "{some:?}"
+    );
     // A design that does not build is an error, not a panic.
     let mut broken = vulpes();
     broken.hardpoints[Hardpoint::Uca3] = broken.hardpoints[Hardpoint::Uca1];
