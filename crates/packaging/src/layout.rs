@@ -156,7 +156,9 @@ impl Layout {
             reference[lp(p)] = signs.apply(q);
             present[lp(p)] = true;
         };
-        let mut tubes = vec![];
+        // At most one tube per member, one joint per slot, one pair per two tubes: sized once
+        // (an optimiser lays out every design).
+        let mut tubes = Vec::with_capacity(Member::ALL.len());
         // The tubes of `hardpoint-loads` (the spring-damper is not one of them).
         let members = hardpoint_loads::strength::tubes(susp).map_err(|e| err(e.key, e.message))?;
         let radius = |m: Member| {
@@ -277,7 +279,7 @@ impl Layout {
                 Mount::Chassis | Mount::Rack => None,
             }
         };
-        let mut joints = vec![];
+        let mut joints = Vec::with_capacity(SLOTS);
         for (h, arm) in [(Lca3, Body::Lca), (Uca3, Body::Uca)] {
             let name = h.name();
             let js = spec.joints.get(name).copied().unwrap_or_default();
@@ -346,7 +348,7 @@ impl Layout {
                 ));
             }
         }
-        let mut pairs = vec![];
+        let mut pairs = Vec::with_capacity(tubes.len() * tubes.len().saturating_sub(1) / 2);
         for i in 0..tubes.len() {
             for j in i + 1..tubes.len() {
                 let (a, b) = (&tubes[i], &tubes[j]);
@@ -359,9 +361,9 @@ impl Layout {
                 }
             }
         }
-        let mut chassis_side = vec![];
+        let mut chassis_side = Vec::with_capacity(spec.chassis_side.len());
         for c in &spec.chassis_side {
-            let mut slots = vec![];
+            let mut slots = Vec::with_capacity(c.points.len());
             for p in &c.points {
                 match (0..SLOTS).find(|&i| present[i] && slot_name(i) == p) {
                     Some(i) => slots.push(i),
