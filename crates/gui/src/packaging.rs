@@ -9,7 +9,7 @@
 //! placed by [`Packaging::place`] at the current position.
 
 use crate::document::Model;
-use crate::scene::{P3, Prim, ToDisplay, colors, dashed, fade, seg};
+use crate::scene::{P3, Prim, ToDisplay, circle, colors, dashed, fade, seg};
 use eframe::egui::Color32;
 use hardpoint_characteristics::display::fixed;
 use hardpoint_kinematics::{Point, Side};
@@ -221,7 +221,7 @@ fn volume(out: &mut Vec<Prim>, shape: &Shape, color: Color32, centre: &Point, to
         Shape::Cylinder { a, b, radius } => {
             let axis = (b - a).normalize();
             let n = 24;
-            let ends = [ring(a, &axis, *radius, n), ring(b, &axis, *radius, n)];
+            let ends = [circle(*a, axis, *radius, n), circle(*b, axis, *radius, n)];
             for k in 0..n {
                 let l = (k + 1) % n;
                 out.push(Prim::Fill {
@@ -301,23 +301,6 @@ fn plane(
         fade(color, 0.9),
         2.0,
     );
-}
-
-/// `n` points of the circle of `radius` about `centre` square to the unit `axis`.
-fn ring(centre: &Point, axis: &Point, radius: f64, n: usize) -> Vec<Point> {
-    let helper = if axis.z.abs() < 0.9 {
-        Point::z()
-    } else {
-        Point::x()
-    };
-    let u = axis.cross(&helper).normalize();
-    let v = axis.cross(&u);
-    (0..n)
-        .map(|i| {
-            let t = std::f64::consts::TAU * i as f64 / n as f64;
-            centre + (u * t.cos() + v * t.sin()) * radius
-        })
-        .collect()
 }
 
 #[cfg(test)]

@@ -251,7 +251,7 @@ impl Scene {
 }
 
 /// A circle of radius `r` about `centre` in the plane normal to the unit vector `axis`.
-fn circle(centre: P3, axis: P3, r: f64, n: usize) -> Vec<P3> {
+pub(crate) fn circle(centre: P3, axis: P3, r: f64, n: usize) -> Vec<P3> {
     let helper = if axis.z.abs() < 0.9 {
         P3::new(0.0, 0.0, 1.0)
     } else {
